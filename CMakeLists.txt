@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.18)
+project(steadymap VERSION 0.1.0 LANGUAGES C CXX)
+
+# steadymap: static-only NDT-OM lidar maps and an NDT-MCL localizer (see README.md, docs/).
+# The build type is the caller's choice; scripts/ build RelWithDebInfo.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+option(STEADYMAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STEADYMAP_WERROR "Treat warnings of the project's own targets as errors" ON)
+option(STEADYMAP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(STEADYMAP_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(STEADYMAP_LOCALIZER_ONLY "Build only formats + localizer (what embedding projects need)" OFF)
+
+include(cmake/Ccache.cmake)
+include(cmake/ProjectWarnings.cmake)
+include(cmake/Sanitizers.cmake)
+
+# Dependencies, all from Debian packages.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(Threads REQUIRED)
+if(NOT STEADYMAP_LOCALIZER_ONLY)
+  find_package(PCL 1.12 REQUIRED COMPONENTS common io kdtree search segmentation sample_consensus filters registration)
+  find_package(octomap REQUIRED)
+  find_package(Ceres REQUIRED)
+  find_package(Boost REQUIRED COMPONENTS serialization)
+  find_package(PNG REQUIRED)
+  find_package(CLI11 REQUIRED)
+  find_package(yaml-cpp REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(TBB REQUIRED)
+endif()
+
+# The pipeline, in data-flow order.
+add_subdirectory(formats)
+foreach(module converters simulator mapper localizer inspectors apps)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    if(NOT STEADYMAP_LOCALIZER_ONLY OR module STREQUAL "localizer")
+      add_subdirectory(${module})
+    endif()
+  endif()
+endforeach()
+
+if(STEADYMAP_BUILD_TESTS AND NOT STEADYMAP_LOCALIZER_ONLY)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(STEADYMAP_BUILD_BENCH AND NOT STEADYMAP_LOCALIZER_ONLY AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/Install.cmake)

@@ -1,0 +1,10 @@
+# apps: the `steadymap` CLI. Subcommands only parse and dispatch to the module libraries.
+file(GLOB STEADYMAP_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cc)
+add_executable(steadymap main.cc ${STEADYMAP_COMMAND_SOURCES})
+target_link_libraries(steadymap PRIVATE steadymap_inspectors CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+foreach(lib steadymap_converters steadymap_simulator steadymap_mapper steadymap_localizer)
+  if(TARGET ${lib})
+    target_link_libraries(steadymap PRIVATE ${lib})
+  endif()
+endforeach()
+steadymap_target_options(steadymap)

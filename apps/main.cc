@@ -1,0 +1,29 @@
+// steadymap: one executable, git-style subcommands. Each subcommand only parses its arguments and
+// calls a library; any bad input surfaces here as one line on stderr and a non-zero exit status.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "commands/commands.h"
+#include "steadymap/formats/error.h"
+#include "steadymap/formats/version.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"steadymap: lidar maps of what does not move (NDT-OM) and NDT-MCL localisation in them"};
+  app.set_version_flag("--version", steadymap::writer_version_string());
+  app.require_subcommand(1);
+  app.fallthrough(false);
+  steadymap::cli::add_inspect_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const steadymap::InputError& e) {
+    std::cerr << "steadymap: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "steadymap: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

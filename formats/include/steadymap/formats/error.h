@@ -1,0 +1,18 @@
+#pragma once
+// The one exception type for bad files and bad user input. Programmer invariants use assert.
+// Messages name the file, the record (line, byte offset or HDF5 object), what was expected and
+// what was found; the CLI prints what() on one line and exits non-zero.
+#include <stdexcept>
+#include <string>
+
+namespace steadymap {
+
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+};
+
+/// "<file>: <where>: <what>" — the shape of every InputError message.
+std::string located(const std::string& file, const std::string& where, const std::string& what);
+
+}  // namespace steadymap

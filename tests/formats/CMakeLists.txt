@@ -1,0 +1,17 @@
+steadymap_add_test(formats_tests
+  SOURCES archive_test.cc archive_errors_test.cc ndt_cell_test.cc pose_test.cc tum_test.cc
+  LIBS steadymap::formats)
+target_include_directories(formats_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(formats_tests PRIVATE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
+
+add_executable(write_sample_archive write_sample_archive.cc)
+target_link_libraries(write_sample_archive PRIVATE steadymap::formats)
+target_include_directories(write_sample_archive PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+steadymap_target_options(write_sample_archive)
+
+add_test(NAME formats_h5py_interop
+  COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/h5py_interop.py
+          $<TARGET_FILE:write_sample_archive> ${CMAKE_CURRENT_BINARY_DIR}/h5py_interop)
+add_test(NAME formats_inspect_cli
+  COMMAND ${CMAKE_COMMAND} -DSTEADYMAP=$<TARGET_FILE:steadymap> -DWRITER_SAMPLE=$<TARGET_FILE:write_sample_archive>
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/inspect_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/inspect_cli.cmake)
