@@ -1,10 +1,19 @@
 # apps: the `steadymap` CLI. Subcommands only parse and dispatch to the module libraries.
-file(GLOB STEADYMAP_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cc)
-add_executable(steadymap main.cc ${STEADYMAP_COMMAND_SOURCES})
-target_link_libraries(steadymap PRIVATE steadymap_inspectors CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
-foreach(lib steadymap_converters steadymap_simulator steadymap_mapper steadymap_localizer)
-  if(TARGET ${lib})
-    target_link_libraries(steadymap PRIVATE ${lib})
-  endif()
+# A module's commands live in commands/<module>_*.cc and are compiled in when the module is enabled;
+# main.cc registers them under #ifdef STEADYMAP_WITH_<MODULE>.
+set(command_sources "")
+set(command_definitions "")
+set(command_libraries "")
+foreach(module ${STEADYMAP_ENABLED_MODULES})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/${module}_*.cc)
+  list(APPEND command_sources ${sources})
+  string(TOUPPER ${module} upper)
+  list(APPEND command_definitions STEADYMAP_WITH_${upper})
+  list(APPEND command_libraries steadymap_${module})
 endforeach()
+add_executable(steadymap main.cc ${command_sources})
+target_compile_definitions(steadymap PRIVATE ${command_definitions})
+target_include_directories(steadymap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(steadymap PRIVATE steadymap::formats ${command_libraries} CLI11::CLI11
+                                        nlohmann_json::nlohmann_json Threads::Threads)
 steadymap_target_options(steadymap)

@@ -13,7 +13,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", steadymap::writer_version_string());
   app.require_subcommand(1);
   app.fallthrough(false);
-  steadymap::cli::add_inspect_command(app);
+  using namespace steadymap::cli;
+#ifdef STEADYMAP_WITH_INSPECTORS
+  add_inspect_command(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -5,6 +5,7 @@
 
 namespace steadymap::cli {
 
+// inspectors_*.cc
 void add_inspect_command(CLI::App& app);
 
 }  // namespace steadymap::cli

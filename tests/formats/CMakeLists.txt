@@ -12,6 +12,3 @@ steadymap_target_options(write_sample_archive)
 add_test(NAME formats_h5py_interop
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/h5py_interop.py
           $<TARGET_FILE:write_sample_archive> ${CMAKE_CURRENT_BINARY_DIR}/h5py_interop)
-add_test(NAME formats_inspect_cli
-  COMMAND ${CMAKE_COMMAND} -DSTEADYMAP=$<TARGET_FILE:steadymap> -DWRITER_SAMPLE=$<TARGET_FILE:write_sample_archive>
-          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/inspect_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/inspect_cli.cmake)

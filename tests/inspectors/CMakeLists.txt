@@ -1,0 +1,3 @@
+add_test(NAME inspect_cli
+  COMMAND ${CMAKE_COMMAND} -DSTEADYMAP=$<TARGET_FILE:steadymap> -DWRITER_SAMPLE=$<TARGET_FILE:write_sample_archive>
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/inspect_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/inspect_cli.cmake)
