@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   using namespace steadymap::cli;
 #ifdef STEADYMAP_WITH_INSPECTORS
   add_inspect_command(app);
+  add_evaluate_command(app);
 #endif
   try {
     app.parse(argc, argv);

@@ -7,5 +7,6 @@ namespace steadymap::cli {
 
 // inspectors_*.cc
 void add_inspect_command(CLI::App& app);
+void add_evaluate_command(CLI::App& app);
 
 }  // namespace steadymap::cli

@@ -1,0 +1,106 @@
+#include "steadymap/inspectors/evaluation.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "steadymap/formats/error.h"
+
+namespace steadymap {
+namespace {
+
+double rmse(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x * x;
+  return v.empty() ? 0.0 : std::sqrt(s / static_cast<double>(v.size()));
+}
+
+// First index from which every error within `window` seconds stays under the threshold and the
+// trajectory does not leave it afterwards for longer than that window.
+std::size_t convergence_index(const std::vector<double>& errors, const std::vector<Timestamp>& stamps,
+                              const EvaluationConfig& config, bool* converged) {
+  const auto window_us = static_cast<Timestamp>(config.convergence_window * 1e6);
+  std::size_t start = 0;
+  bool inside = false;
+  for (std::size_t i = 0; i < errors.size(); ++i) {
+    if (errors[i] >= config.convergence_threshold) {
+      inside = false;
+      continue;
+    }
+    if (!inside) start = i, inside = true;
+    if (stamps[i] - stamps[start] >= window_us) {
+      *converged = true;
+      return start;
+    }
+  }
+  *converged = false;
+  return errors.size();
+}
+
+}  // namespace
+
+EvaluationResult evaluate_trajectory(const Trajectory& estimate, const Trajectory& reference, const EvaluationConfig& config) {
+  EvaluationResult r;
+  r.estimates = estimate.size();
+  std::vector<Eigen::Isometry3d> est, ref;
+  std::vector<Timestamp> stamps;
+  for (const StampedPose& p : estimate.poses()) {
+    Eigen::Isometry3d T_ref;
+    if (!reference.at(p.stamp_us, &T_ref)) continue;
+    est.push_back(p.T_world_body);
+    ref.push_back(T_ref);
+    stamps.push_back(p.stamp_us);
+  }
+  r.associated = est.size();
+  if (r.associated == 0) {
+    throw InputError("evaluate: no estimate time stamp lies within the reference trajectory's time span");
+  }
+  for (std::size_t i = 0; i < est.size(); ++i) r.errors.push_back((est[i].translation() - ref[i].translation()).norm());
+  double sum = 0;
+  for (double e : r.errors) sum += e, r.ate_max = std::max(r.ate_max, e);
+  r.ate_mean = sum / static_cast<double>(r.errors.size());
+  r.ate_rmse = rmse(r.errors);
+
+  std::vector<double> rpe, rpe_yaw;
+  for (std::size_t i = 0; i + 1 < est.size(); ++i) {
+    // E_i = (Q_i⁻¹ Q_{i+1})⁻¹ (P_i⁻¹ P_{i+1}), Q the reference, P the estimate.
+    const Eigen::Isometry3d E = (ref[i].inverse() * ref[i + 1]).inverse() * (est[i].inverse() * est[i + 1]);
+    rpe.push_back(E.translation().norm());
+    rpe_yaw.push_back(Eigen::AngleAxisd(E.linear()).angle());
+  }
+  r.rpe_rmse = rmse(rpe);
+  r.rpe_yaw_rmse = rmse(rpe_yaw);
+
+  const std::size_t c = convergence_index(r.errors, stamps, config, &r.converged);
+  if (r.converged) {
+    r.convergence_time = static_cast<double>(stamps[c] - stamps[0]) * 1e-6;
+    r.ate_rmse_converged = rmse(std::vector<double>(r.errors.begin() + static_cast<std::ptrdiff_t>(c), r.errors.end()));
+  }
+  return r;
+}
+
+std::string evaluation_to_json(const EvaluationResult& r) {
+  nlohmann::json j = {{"estimates", r.estimates},          {"associated", r.associated},
+                      {"ate_rmse", r.ate_rmse},            {"ate_mean", r.ate_mean},
+                      {"ate_max", r.ate_max},              {"ate_rmse_converged", r.ate_rmse_converged},
+                      {"rpe_rmse", r.rpe_rmse},            {"rpe_yaw_rmse", r.rpe_yaw_rmse},
+                      {"converged", r.converged},          {"convergence_time", r.convergence_time}};
+  return j.dump(2);
+}
+
+std::string evaluation_to_text(const EvaluationResult& r) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "associated %zu of %zu estimates\nATE RMSE %.4f m (mean %.4f, max %.4f)\nRPE RMSE %.4f m, %.5f rad\n"
+                "converged %s%s\n",
+                r.associated, r.estimates, r.ate_rmse, r.ate_mean, r.ate_max, r.rpe_rmse, r.rpe_yaw_rmse,
+                r.converged ? "yes" : "no",
+                r.converged ? (" after " + std::to_string(r.convergence_time) + " s; ATE RMSE from then " +
+                               std::to_string(r.ate_rmse_converged) + " m")
+                                  .c_str()
+                            : "");
+  return buf;
+}
+
+}  // namespace steadymap

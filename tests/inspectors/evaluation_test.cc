@@ -1,0 +1,58 @@
+// evaluate against hand-computed ATE / RPE, with missing and extra stamps.
+#include <gtest/gtest.h>
+
+#include "steadymap/formats/error.h"
+#include "steadymap/inspectors/evaluation.h"
+
+namespace steadymap {
+namespace {
+
+StampedPose at(double t_s, double x, double y, double yaw = 0) {
+  return {static_cast<Timestamp>(t_s * 1e6), to_isometry(Pose2{x, y, yaw})};
+}
+
+TEST(Evaluation, HandComputedAteAndRpe) {
+  const Trajectory reference({at(0, 0, 0), at(1, 1, 0), at(2, 2, 0), at(3, 3, 0)});
+  // t = -1 and t = 5 lie outside the reference: not associated. t = 0.5 is 1 m off to the side.
+  const Trajectory estimate({at(-1, 0, 0), at(0.5, 0.5, 1.0), at(1.5, 1.5, 0), at(2.5, 2.5, 0), at(5, 9, 9)});
+  EvaluationConfig config;
+  config.convergence_threshold = 0.5;
+  config.convergence_window = 1.0;
+  const EvaluationResult r = evaluate_trajectory(estimate, reference, config);
+  EXPECT_EQ(r.estimates, 5u);
+  EXPECT_EQ(r.associated, 3u);
+  EXPECT_NEAR(r.ate_rmse, std::sqrt(1.0 / 3.0), 1e-9);
+  EXPECT_NEAR(r.ate_mean, 1.0 / 3.0, 1e-9);
+  EXPECT_NEAR(r.ate_max, 1.0, 1e-9);
+  // Consecutive pairs: reference moves (1, 0) each time, the estimate (1, −1) then (1, 0).
+  EXPECT_NEAR(r.rpe_rmse, std::sqrt(0.5), 1e-9);
+  EXPECT_NEAR(r.rpe_yaw_rmse, 0.0, 1e-9);
+  EXPECT_TRUE(r.converged);
+  EXPECT_NEAR(r.convergence_time, 1.0, 1e-9);
+  EXPECT_NEAR(r.ate_rmse_converged, 0.0, 1e-9);
+}
+
+TEST(Evaluation, RotationErrorShowsInRpe) {
+  const Trajectory reference({at(0, 0, 0), at(1, 0, 0, 0.0), at(2, 0, 0, 0.0)});
+  const Trajectory estimate({at(0, 0, 0, 0.0), at(1, 0, 0, 0.1), at(2, 0, 0, 0.1)});
+  const EvaluationResult r = evaluate_trajectory(estimate, reference);
+  EXPECT_NEAR(r.ate_rmse, 0.0, 1e-12);
+  EXPECT_NEAR(r.rpe_yaw_rmse, std::sqrt(0.01 / 2), 1e-9);
+}
+
+TEST(Evaluation, NeverConvergedWhenErrorStaysLarge) {
+  const Trajectory reference({at(0, 0, 0), at(10, 10, 0)});
+  const Trajectory estimate({at(1, 1, 5), at(5, 5, 5), at(9, 9, 5)});
+  const EvaluationResult r = evaluate_trajectory(estimate, reference);
+  EXPECT_FALSE(r.converged);
+  EXPECT_NEAR(r.ate_rmse, 5.0, 1e-9);
+}
+
+TEST(Evaluation, NothingAssociatedIsAnError) {
+  const Trajectory reference({at(0, 0, 0), at(1, 1, 0)});
+  const Trajectory estimate({at(5, 0, 0)});
+  EXPECT_THROW(evaluate_trajectory(estimate, reference), InputError);
+}
+
+}  // namespace
+}  // namespace steadymap
