@@ -1,0 +1,65 @@
+#include <unistd.h>
+
+#include <climits>
+#include <iostream>
+
+#include "commands.h"
+#include "steadymap/formats/error.h"
+#include "steadymap/inspectors/experiment.h"
+#include "steadymap/inspectors/experiment_runner.h"
+
+namespace steadymap::cli {
+namespace {
+
+std::string self_executable() {
+  char buf[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) throw InputError("experiment: cannot find the steadymap executable (/proc/self/exe)");
+  return std::string(buf, static_cast<std::size_t>(n));
+}
+
+}  // namespace
+
+void add_experiment_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("experiment",
+                                 "The paper's matrix: maps x map types x methods x localisation traversals; resumable");
+  struct Args {
+    std::string config, out, job;
+    int jobs = 1;
+    bool plan_only = false, report_only = false;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("--config", args->config, "Experiment YAML (data_dir, map_types, methods, particles, seed, ...)")->required();
+  cmd->add_option("--out", args->out, "Output folder (plan, maps, runs, results)")->required();
+  cmd->add_option("--jobs", args->jobs, "Jobs run at once on this machine")->capture_default_str();
+  cmd->add_flag("--plan-only", args->plan_only, "Only write plan.json and plan.txt (one command line per job)");
+  cmd->add_option("--job", args->job, "Run only this job of the plan (what plan.txt lines do)");
+  cmd->add_flag("--report-only", args->report_only, "Only collect finished runs into results.csv / results.md / figures");
+  cmd->callback([args] {
+    const ExperimentConfig config = read_experiment_config(args->config);
+    const ExperimentPlan plan = make_plan(config, args->out);
+    const std::string exe = self_executable();
+    write_plan_files(plan, args->config, exe);
+    if (args->plan_only) {
+      std::cout << plan.jobs.size() << " jobs written to " << args->out << "/plan.txt\n";
+      return;
+    }
+    if (!args->job.empty()) {
+      for (const ExperimentJob& job : plan.jobs) {
+        if (job.id == args->job) return run_job(job, exe);
+      }
+      throw InputError("experiment: no job '" + args->job + "' in the plan (see " + args->out + "/plan.json)");
+    }
+    if (!args->report_only) {
+      const int failed = run_plan(plan, exe, args->jobs, std::cerr);
+      if (failed > 0) throw InputError("experiment: " + std::to_string(failed) + " job(s) failed; re-run to retry them");
+    }
+    std::vector<std::string> missing;
+    const auto results = collect_results(plan, &missing);
+    std::cout << write_reports(plan, results);
+    if (!missing.empty()) std::cout << "\n" << missing.size() << " runs not finished yet\n";
+    std::cout << "\nresults: " << args->out << "/results.md, results.csv, fig3_boxplot.png, ate_vs_days.png\n";
+  });
+}
+
+}  // namespace steadymap::cli

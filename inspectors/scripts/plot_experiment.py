@@ -1,0 +1,52 @@
+#!/usr/bin/python3
+"""Figures of an experiment from its results.csv: a box plot like the paper's Fig. 3 (ATE per method,
+baseline vs static map) and mean ATE against days between mapping and localisation."""
+import csv
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+results_csv, out_dir = sys.argv[1], sys.argv[2]
+rows = list(csv.DictReader(open(results_csv)))
+if not rows:
+    sys.exit("no results in " + results_csv)
+methods = [m for m in ["baseline", "filtered", "static", "combined"] if any(r["method"] == m for r in rows)]
+map_types = [t for t in ["baseline", "static"] if any(r["map_type"] == t for r in rows)]
+
+fig, ax = plt.subplots(figsize=(8, 4))
+data, labels, colours = [], [], []
+for m in methods:
+    for t in map_types:
+        data.append([float(r["ate_rmse"]) for r in rows if r["method"] == m and r["map_type"] == t])
+        labels.append("%s\n%s map" % (m, t))
+        colours.append("#9ecae1" if t == "baseline" else "#a1d99b")
+box = ax.boxplot(data, labels=labels, patch_artist=True, whis=1.5,
+                 medianprops=dict(color="red"), flierprops=dict(marker="+", markeredgecolor="red"))
+for patch, c in zip(box["boxes"], colours):
+    patch.set_facecolor(c)
+ax.set_ylabel("ATE RMSE [m]")
+ax.set_title("Localisation error per method and map type (%d runs)" % len(rows))
+ax.grid(axis="y", alpha=0.3)
+plt.xticks(fontsize=7)
+fig.tight_layout()
+fig.savefig(os.path.join(out_dir, "fig3_boxplot.png"), dpi=110)
+
+fig, ax = plt.subplots(figsize=(6, 4))
+for t in map_types:
+    for m in methods:
+        sel = [r for r in rows if r["method"] == m and r["map_type"] == t]
+        days = sorted({int(r["days_between"]) for r in sel})
+        means = [sum(float(r["ate_rmse"]) for r in sel if int(r["days_between"]) == d) /
+                 max(1, sum(1 for r in sel if int(r["days_between"]) == d)) for d in days]
+        ax.plot(days, means, marker="o", linestyle="-" if t == "static" else "--", label="%s map, %s" % (t, m))
+ax.set_xlabel("days between mapping and localisation")
+ax.set_ylabel("mean ATE RMSE [m]")
+ax.grid(alpha=0.3)
+ax.legend(fontsize=7)
+fig.tight_layout()
+fig.savefig(os.path.join(out_dir, "ate_vs_days.png"), dpi=110)
+print("figures written to", out_dir)

@@ -1,0 +1,181 @@
+#include "steadymap/inspectors/experiment.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "steadymap/formats/atomic_file.h"
+#include "steadymap/formats/error.h"
+
+namespace steadymap {
+namespace fs = std::filesystem;
+
+namespace {
+
+template <typename T>
+void read_if(const YAML::Node& node, const char* key, T* value, const std::string& path) {
+  if (!node[key]) return;
+  try {
+    *value = node[key].as<T>();
+  } catch (const YAML::Exception& e) {
+    throw InputError(located(path, std::string("key '") + key + "'", std::string("wrong type: ") + e.what()));
+  }
+}
+
+std::string kind_name(JobKind k) { return k == JobKind::kMap ? "map" : k == JobKind::kScore ? "score" : "run"; }
+
+}  // namespace
+
+ExperimentConfig read_experiment_config(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(located(path, "line " + std::to_string(e.mark.line + 1), std::string("not valid YAML: ") + e.msg));
+  }
+  if (!root.IsMap()) throw InputError(located(path, "", "expected a YAML mapping of experiment settings"));
+  static const char* kKeys[] = {"data_dir", "map_types", "methods", "particles", "seed", "threads_per_job", "build_args", "localize_args"};
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    bool known = false;
+    for (const char* k : kKeys) known |= key == k;
+    if (!known) throw InputError(located(path, "key '" + key + "'", "unknown setting (known: data_dir, map_types, methods, particles, seed, threads_per_job, build_args, localize_args)"));
+  }
+  ExperimentConfig c;
+  read_if(root, "data_dir", &c.data_dir, path);
+  read_if(root, "map_types", &c.map_types, path);
+  read_if(root, "methods", &c.methods, path);
+  read_if(root, "particles", &c.particles, path);
+  read_if(root, "seed", &c.seed, path);
+  read_if(root, "threads_per_job", &c.threads_per_job, path);
+  read_if(root, "build_args", &c.build_args, path);
+  read_if(root, "localize_args", &c.localize_args, path);
+  if (c.data_dir.empty()) throw InputError(located(path, "key 'data_dir'", "required: the folder written by `steadymap simulate`"));
+  if (fs::path(c.data_dir).is_relative()) c.data_dir = (fs::path(path).parent_path() / c.data_dir).lexically_normal().string();
+  for (const std::string& t : c.map_types)
+    if (t != "baseline" && t != "static") throw InputError(located(path, "map_types", "expected baseline or static, found '" + t + "'"));
+  for (const std::string& m : c.methods)
+    if (m != "baseline" && m != "filtered" && m != "static" && m != "combined")
+      throw InputError(located(path, "methods", "expected baseline, filtered, static or combined, found '" + m + "'"));
+  if (c.particles <= 0) throw InputError(located(path, "particles", "expected a positive count"));
+  return c;
+}
+
+std::vector<TraversalEntry> read_dataset_index(const std::string& data_dir) {
+  const std::string path = (fs::path(data_dir) / "preset.json").string();
+  std::ifstream in(path);
+  if (!in) throw InputError(located(path, "", "cannot open the data set index (run `steadymap simulate` first)"));
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(located(path, "", std::string("not valid JSON: ") + e.what()));
+  }
+  std::vector<TraversalEntry> out;
+  if (!j.contains("traversals") || !j["traversals"].is_array()) throw InputError(located(path, "traversals", "expected an array"));
+  for (std::size_t i = 0; i < j["traversals"].size(); ++i) {
+    const auto& t = j["traversals"][i];
+    try {
+      TraversalEntry e;
+      e.name = t.at("name").get<std::string>();
+      e.day = t.at("day").get<int>();
+      e.mapping = t.at("mapping").get<bool>();
+      e.path = (fs::path(data_dir) / e.name).string();
+      out.push_back(e);
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(located(path, "traversals[" + std::to_string(i) + "]", std::string("expected name, day, mapping: ") + e.what()));
+    }
+  }
+  return out;
+}
+
+ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_dir) {
+  const std::vector<TraversalEntry> traversals = read_dataset_index(config.data_dir);
+  ExperimentPlan plan;
+  plan.out_dir = out_dir;
+  const fs::path out(out_dir);
+  auto threads = [&](std::vector<std::string> argv) {
+    if (config.threads_per_job > 0) argv.insert(argv.end(), {"--threads", std::to_string(config.threads_per_job)});
+    return argv;
+  };
+  for (const TraversalEntry& m : traversals) {
+    if (!m.mapping) continue;
+    for (const std::string& type : config.map_types) {
+      ExperimentJob job;
+      job.id = "map_" + m.name + "_" + type;
+      job.kind = JobKind::kMap;
+      job.output = (out / "maps" / (m.name + "_" + type + ".h5")).string();
+      job.argv = threads({"build", "--traversal", m.path, "--map-type", type, "-o", job.output});
+      job.argv.insert(job.argv.end(), config.build_args.begin(), config.build_args.end());
+      plan.jobs.push_back(job);
+    }
+  }
+  for (const TraversalEntry& l : traversals) {
+    if (l.mapping) continue;
+    ExperimentJob job;
+    job.id = "score_" + l.name;
+    job.kind = JobKind::kScore;
+    job.output = (out / "scores" / (l.name + ".json")).string();
+    job.argv = {"partition-score", "--traversal", l.path, "--json", "-o", job.output};
+    job.localization_traversal = l.name;
+    plan.jobs.push_back(job);
+  }
+  int index = 0;
+  for (const TraversalEntry& m : traversals) {
+    if (!m.mapping) continue;
+    for (const std::string& type : config.map_types) {
+      const std::string map = (out / "maps" / (m.name + "_" + type + ".h5")).string();
+      for (const std::string& method : config.methods) {
+        for (const TraversalEntry& l : traversals) {
+          if (l.mapping) continue;
+          char id[32];
+          std::snprintf(id, sizeof id, "run_%03d", index);
+          ExperimentJob job;
+          job.id = id;
+          job.kind = JobKind::kRun;
+          job.map_traversal = m.name;
+          job.map_type = type;
+          job.method = method;
+          job.localization_traversal = l.name;
+          job.days_between = std::abs(l.day - m.day);
+          job.reference = (fs::path(l.path) / "truth" / "poses_velodyne.tum").string();
+          const fs::path dir = out / "runs" / job.id;
+          job.output = (dir / "result.json").string();
+          job.argv = threads({"localize", "--map", map, "--traversal", l.path, "--method", method, "--particles",
+                              std::to_string(config.particles), "--seed", std::to_string(config.seed + 1000u * index),
+                              "-o", (dir / "estimate.tum").string()});
+          job.argv.insert(job.argv.end(), config.localize_args.begin(), config.localize_args.end());
+          plan.jobs.push_back(job);
+          ++index;
+        }
+      }
+    }
+  }
+  return plan;
+}
+
+void write_plan_files(const ExperimentPlan& plan, const std::string& config_path, const std::string& exe) {
+  fs::create_directories(plan.out_dir);
+  nlohmann::json j = nlohmann::json::array();
+  for (const ExperimentJob& job : plan.jobs) {
+    j.push_back({{"id", job.id}, {"kind", kind_name(job.kind)}, {"command", job.argv}, {"output", job.output},
+                 {"map_traversal", job.map_traversal}, {"map_type", job.map_type}, {"method", job.method},
+                 {"localization_traversal", job.localization_traversal}, {"days_between", job.days_between},
+                 {"reference", job.reference}});
+  }
+  write_text_atomically((fs::path(plan.out_dir) / "plan.json").string(), [&](std::ostream& o) { o << j.dump(2) << "\n"; });
+  write_text_atomically((fs::path(plan.out_dir) / "plan.txt").string(), [&](std::ostream& o) {
+    o << "# One job per line. Run every 'map' and 'score' line before the 'run' lines, e.g.\n"
+      << "#   grep -v '^#' plan.txt | grep -- '--job map_\\|--job score_' | parallel -j4 && grep -- '--job run_' plan.txt | parallel -j4\n";
+    for (const ExperimentJob& job : plan.jobs) {
+      o << exe << " experiment --config " << config_path << " --out " << plan.out_dir << " --job " << job.id << "\n";
+    }
+  });
+}
+
+bool job_done(const ExperimentJob& job) { return fs::exists(job.output); }
+
+}  // namespace steadymap

@@ -1,0 +1,174 @@
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "steadymap/formats/atomic_file.h"
+#include "steadymap/formats/error.h"
+#include "steadymap/inspectors/experiment.h"
+
+namespace steadymap {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Stats {
+  double mean = 0, variance = 0;
+  std::size_t n = 0;
+};
+
+// Sample variance (n − 1), like the paper's table.
+Stats stats_of(const std::vector<double>& v) {
+  Stats s;
+  s.n = v.size();
+  if (v.empty()) return s;
+  for (double x : v) s.mean += x;
+  s.mean /= static_cast<double>(v.size());
+  for (double x : v) s.variance += (x - s.mean) * (x - s.mean);
+  s.variance = v.size() > 1 ? s.variance / static_cast<double>(v.size() - 1) : 0.0;
+  return s;
+}
+
+std::string fmt(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4f", x);
+  return buf;
+}
+
+std::string table_iii(const std::vector<RunResult>& results) {
+  std::vector<std::string> methods, map_types;
+  std::map<std::pair<std::string, std::string>, std::vector<const RunResult*>> cells;
+  for (const RunResult& r : results) {
+    if (std::find(methods.begin(), methods.end(), r.job.method) == methods.end()) methods.push_back(r.job.method);
+    if (std::find(map_types.begin(), map_types.end(), r.job.map_type) == map_types.end()) map_types.push_back(r.job.map_type);
+    cells[{r.job.method, r.job.map_type}].push_back(&r);
+  }
+  std::ostringstream md;
+  md << "| method |";
+  for (const auto& t : map_types) md << " ATE mean (" << t << " map) | ATE var | RPE mean | RPE var | converged |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < map_types.size(); ++i) md << "---|---|---|---|---|";
+  md << "\n";
+  for (const std::string& m : methods) {
+    md << "| " << m << " |";
+    for (const std::string& t : map_types) {
+      std::vector<double> ate, rpe;
+      int converged = 0;
+      for (const RunResult* r : cells[{m, t}]) ate.push_back(r->ate_rmse), rpe.push_back(r->rpe_rmse), converged += r->converged;
+      const Stats a = stats_of(ate), p = stats_of(rpe);
+      md << " " << fmt(a.mean) << " | " << fmt(a.variance) << " | " << fmt(p.mean) << " | " << fmt(p.variance) << " | "
+         << converged << "/" << ate.size() << " |";
+    }
+    md << "\n";
+  }
+  return md.str();
+}
+
+std::string ate_by_days(const std::vector<RunResult>& results) {
+  std::map<std::string, std::map<int, std::vector<double>>> by;
+  std::map<int, int> days;
+  for (const RunResult& r : results) {
+    by[r.job.map_type + " map / " + r.job.method][r.job.days_between].push_back(r.ate_rmse);
+    days[r.job.days_between] = 1;
+  }
+  std::ostringstream md;
+  md << "| map / method |";
+  for (const auto& [d, _] : days) md << " " << d << " d |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < days.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& [name, row] : by) {
+    md << "| " << name << " |";
+    for (const auto& [d, _] : days) {
+      auto it = row.find(d);
+      md << " " << (it == row.end() ? std::string("–") : fmt(stats_of(it->second).mean)) << " |";
+    }
+    md << "\n";
+  }
+  return md.str();
+}
+
+std::string filter_scores(const ExperimentPlan& plan) {
+  std::ostringstream md;
+  md << "| localisation traversal | dynamic filter SA | DA | AA | semantic filter semi-static recall |\n|---|---|---|---|---|\n";
+  for (const ExperimentJob& job : plan.jobs) {
+    if (job.kind != JobKind::kScore || !job_done(job)) continue;
+    std::ifstream in(job.output);
+    nlohmann::json j;
+    try {
+      in >> j;
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(located(job.output, "", std::string("not valid JSON: ") + e.what()));
+    }
+    auto num = [&](const char* k) { return j.contains(k) && j[k].is_number() ? fmt(j[k].get<double>()) : std::string("–"); };
+    md << "| " << job.localization_traversal << " | " << num("SA") << " | " << num("DA") << " | " << num("AA") << " | "
+       << num("semi_static_recall") << " |\n";
+  }
+  return md.str();
+}
+
+}  // namespace
+
+std::vector<RunResult> collect_results(const ExperimentPlan& plan, std::vector<std::string>* missing) {
+  std::vector<RunResult> out;
+  for (const ExperimentJob& job : plan.jobs) {
+    if (job.kind != JobKind::kRun) continue;
+    if (!job_done(job)) {
+      if (missing) missing->push_back(job.id);
+      continue;
+    }
+    std::ifstream in(job.output);
+    nlohmann::json j;
+    try {
+      in >> j;
+      RunResult r;
+      r.job = job;
+      r.ate_rmse = j.at("ate_rmse").get<double>();
+      r.rpe_rmse = j.at("rpe_rmse").get<double>();
+      r.ate_max = j.at("ate_max").get<double>();
+      r.converged = j.at("converged").get<bool>();
+      r.convergence_time = j.at("convergence_time").get<double>();
+      r.wall_time = j.at("wall_time").get<double>();
+      out.push_back(r);
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(located(job.output, "", std::string("expected a run result: ") + e.what()));
+    }
+  }
+  return out;
+}
+
+std::string write_reports(const ExperimentPlan& plan, const std::vector<RunResult>& results) {
+  const fs::path out(plan.out_dir);
+  const std::string csv_path = (out / "results.csv").string();
+  write_text_atomically(csv_path, [&](std::ostream& o) {
+    o << "run,map_traversal,map_type,method,localization_traversal,days_between,ate_rmse,rpe_rmse,ate_max,converged,"
+         "convergence_time,wall_time\n";
+    for (const RunResult& r : results) {
+      o << r.job.id << "," << r.job.map_traversal << "," << r.job.map_type << "," << r.job.method << ","
+        << r.job.localization_traversal << "," << r.job.days_between << "," << fmt(r.ate_rmse) << "," << fmt(r.rpe_rmse) << ","
+        << fmt(r.ate_max) << "," << (r.converged ? 1 : 0) << "," << fmt(r.convergence_time) << "," << fmt(r.wall_time) << "\n";
+    }
+  });
+  std::ostringstream md;
+  md << "# Experiment results\n\n" << results.size() << " runs. ATE / RPE RMSE in metres, variance across runs (n − 1).\n\n";
+  md << "## Table III layout\n\n" << table_iii(results) << "\n## Mean ATE by days between mapping and localisation\n\n"
+     << ate_by_days(results) << "\n## Filters against the simulator's truth\n\n" << filter_scores(plan)
+     << "\nFigures: `fig3_boxplot.png` (ATE per method and map type), `ate_vs_days.png`.\n";
+  const std::string text = md.str();
+  write_text_atomically((out / "results.md").string(), [&](std::ostream& o) { o << text; });
+  if (!results.empty()) {
+    const std::string command = std::string("/usr/bin/python3 -s ") + STEADYMAP_PLOT_SCRIPT + " '" + csv_path + "' '" +
+                                out.string() + "' > '" + (out / "plot.log").string() + "' 2>&1";
+    if (std::system(command.c_str()) != 0) {
+      throw InputError(located((out / "plot.log").string(), "", "making the figures failed (python3-matplotlib installed?)"));
+    }
+  }
+  return text;
+}
+
+}  // namespace steadymap

@@ -1,0 +1,131 @@
+#include "steadymap/inspectors/experiment_runner.h"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "steadymap/formats/atomic_file.h"
+#include "steadymap/formats/error.h"
+#include "steadymap/formats/tum.h"
+#include "steadymap/inspectors/evaluation.h"
+
+namespace steadymap {
+namespace fs = std::filesystem;
+
+namespace {
+
+// fork + exec with stdout and stderr appended to log_path; returns the exit status (128 + signal).
+int spawn_and_wait(const std::string& exe, const std::vector<std::string>& args, const std::string& log_path) {
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(exe.c_str()));
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw InputError("experiment: cannot fork a job process");
+  if (pid == 0) {
+    const int fd = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (fd >= 0) {
+      dup2(fd, STDOUT_FILENO);
+      dup2(fd, STDERR_FILENO);
+      close(fd);
+    }
+    execv(exe.c_str(), argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+void write_run_result(const ExperimentJob& job, const std::string& estimate_path, double wall_time) {
+  const EvaluationResult r = evaluate_trajectory(read_tum(estimate_path), read_tum(job.reference));
+  nlohmann::json j = {{"id", job.id},
+                      {"map_traversal", job.map_traversal},
+                      {"map_type", job.map_type},
+                      {"method", job.method},
+                      {"localization_traversal", job.localization_traversal},
+                      {"days_between", job.days_between},
+                      {"ate_rmse", r.ate_rmse},
+                      {"ate_max", r.ate_max},
+                      {"ate_rmse_converged", r.ate_rmse_converged},
+                      {"rpe_rmse", r.rpe_rmse},
+                      {"converged", r.converged},
+                      {"convergence_time", r.convergence_time},
+                      {"associated", r.associated},
+                      {"wall_time", wall_time}};
+  write_text_atomically(job.output, [&](std::ostream& o) { o << j.dump(2) << "\n"; });
+}
+
+}  // namespace
+
+void run_job(const ExperimentJob& job, const std::string& exe) {
+  if (job_done(job)) return;
+  const fs::path dir = fs::path(job.output).parent_path();
+  fs::create_directories(dir);
+  const std::string log_path = (dir / (job.id + ".log")).string();
+  fs::remove(log_path);
+  const auto start = std::chrono::steady_clock::now();
+  const int status = spawn_and_wait(exe, job.argv, log_path);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (status != 0) {
+    throw InputError("experiment: job " + job.id + " failed with status " + std::to_string(status) + " (log: " + log_path + ")");
+  }
+  if (job.kind == JobKind::kRun) {
+    write_run_result(job, (dir / "estimate.tum").string(), wall);
+  } else if (!job_done(job)) {
+    throw InputError("experiment: job " + job.id + " exited 0 but did not write " + job.output);
+  }
+}
+
+int run_plan(const ExperimentPlan& plan, const std::string& exe, int parallel_jobs, std::ostream& log) {
+  int failures = 0;
+  std::mutex mutex;
+  for (JobKind phase : {JobKind::kMap, JobKind::kScore, JobKind::kRun}) {
+    std::vector<const ExperimentJob*> pending;
+    for (const ExperimentJob& job : plan.jobs)
+      if (job.kind == phase && !job_done(job)) pending.push_back(&job);
+    if (pending.empty()) continue;
+    std::atomic<std::size_t> next{0};
+    std::size_t finished = 0;
+    const auto start = std::chrono::steady_clock::now();
+    auto worker = [&] {
+      for (std::size_t i; (i = next++) < pending.size();) {
+        std::string error;
+        try {
+          run_job(*pending[i], exe);
+        } catch (const std::exception& e) {
+          error = e.what();
+        }
+        std::lock_guard<std::mutex> lock(mutex);
+        ++finished;
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double eta = elapsed / static_cast<double>(finished) * static_cast<double>(pending.size() - finished);
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "[experiment] %zu/%zu %-40s %s  (%.1f s elapsed, ETA %.0f s)", finished, pending.size(),
+                      pending[i]->id.c_str(), error.empty() ? "done" : "FAILED", elapsed, eta);
+        log << buf << "\n";
+        if (!error.empty()) {
+          log << "  " << error << "\n";
+          ++failures;
+        }
+        log.flush();
+      }
+    };
+    std::vector<std::thread> threads;
+    for (int t = 0; t < std::max(1, parallel_jobs); ++t) threads.emplace_back(worker);
+    for (std::thread& t : threads) t.join();
+    if (failures > 0 && phase != JobKind::kRun) break;  // runs need the maps
+  }
+  return failures;
+}
+
+}  // namespace steadymap

@@ -1,0 +1,155 @@
+// The experiment matrix: plan size as in the paper, one command line per job, and resume after an
+// interruption runs only the missing jobs (with a stand-in steadymap executable that logs its calls).
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "steadymap/formats/error.h"
+#include "steadymap/formats/tum.h"
+#include "steadymap/inspectors/experiment.h"
+#include "steadymap/inspectors/experiment_runner.h"
+#include "test_util.h"
+
+namespace steadymap {
+namespace {
+namespace fs = std::filesystem;
+
+// A data set index like `simulate --preset paper` writes: 9 traversals over 7 days, two on the first
+// and the last day; the first traversal of those days is a mapping traversal.
+fs::path make_dataset(const fs::path& dir, int days_with_two_traversals_first_and_last = 7) {
+  const int days[] = {0, 0, 1, 2, 4, 5, 6, 8, 8};
+  const bool mapping[] = {true, false, false, false, false, false, false, true, false};
+  std::ostringstream json;
+  json << "{\"preset\": \"paper\", \"traversals\": [";
+  for (int i = 0; i < 9 && i < days_with_two_traversals_first_and_last + 2; ++i) {
+    const std::string name = "trav" + std::to_string(i);
+    fs::create_directories(dir / name / "truth");
+    Trajectory gt({{1000000, to_isometry(Pose2{0, 0, 0})}, {2000000, to_isometry(Pose2{1, 0, 0})}});
+    write_tum((dir / name / "truth" / "poses_velodyne.tum").string(), gt);
+    json << (i ? "," : "") << "{\"name\": \"" << name << "\", \"day\": " << days[i] << ", \"mapping\": "
+         << (mapping[i] ? "true" : "false") << "}";
+  }
+  json << "]}";
+  test::write_text(dir / "preset.json", json.str());
+  return dir;
+}
+
+// Stands in for the steadymap executable: logs each call, writes the job's output.
+std::string make_fake_exe(const fs::path& dir) {
+  const fs::path exe = dir / "fake_steadymap.sh";
+  test::write_text(exe,
+                   "#!/bin/sh\n"
+                   "echo \"$1\" >> " + (dir / "calls.log").string() + "\n"
+                   "cmd=$1; out=''; trav=''\n"
+                   "while [ $# -gt 0 ]; do case $1 in -o) out=$2; shift;; --traversal) trav=$2; shift;; esac; shift; done\n"
+                   "case $cmd in\n"
+                   "  build) echo map > $out;;\n"
+                   "  partition-score) echo '{\"SA\": 0.99, \"DA\": 0.95, \"AA\": 0.97, \"semi_static_recall\": 0.9}' > $out;;\n"
+                   "  localize) cp $trav/truth/poses_velodyne.tum $out;;\n"
+                   "esac\n");
+  chmod(exe.c_str(), 0755);
+  return exe.string();
+}
+
+int count_calls(const fs::path& dir, const std::string& command) {
+  std::ifstream in(dir / "calls.log");
+  int n = 0;
+  for (std::string line; std::getline(in, line);) n += line == command;
+  return n;
+}
+
+TEST(Experiment, PaperMatrixHas112RunsEachWithItsOwnCommandLine) {
+  const fs::path dir = test::scratch_dir("experiment_plan");
+  make_dataset(dir / "data");
+  ExperimentConfig config;
+  config.data_dir = (dir / "data").string();
+  const ExperimentPlan plan = make_plan(config, (dir / "out").string());
+  int maps = 0, scores = 0, runs = 0;
+  for (const ExperimentJob& job : plan.jobs) {
+    maps += job.kind == JobKind::kMap;
+    scores += job.kind == JobKind::kScore;
+    runs += job.kind == JobKind::kRun;
+  }
+  EXPECT_EQ(maps, 4);
+  EXPECT_EQ(scores, 7);
+  EXPECT_EQ(runs, 2 * 2 * 4 * 7);
+  // Days between mapping (day 0 or 8) and localisation.
+  const ExperimentJob& last = plan.jobs.back();
+  EXPECT_EQ(last.map_traversal, "trav7");
+  EXPECT_EQ(last.localization_traversal, "trav8");
+  EXPECT_EQ(last.days_between, 0);
+  EXPECT_EQ(plan.jobs[11].map_traversal, "trav0");
+  EXPECT_EQ(plan.jobs[11].localization_traversal, "trav1");
+  write_plan_files(plan, "exp.yaml", "/usr/bin/steadymap");
+  std::ifstream txt(dir / "out" / "plan.txt");
+  int lines = 0;
+  for (std::string line; std::getline(txt, line);) lines += line.rfind("/usr/bin/steadymap experiment", 0) == 0;
+  EXPECT_EQ(lines, 4 + 7 + 112);
+}
+
+TEST(Experiment, InterruptedExperimentCompletesOnlyTheMissingRuns) {
+  const fs::path dir = test::scratch_dir("experiment_resume");
+  make_dataset(dir / "data", 1);  // trav0 (mapping, day 0), trav1 (day 0), trav2 (day 1)
+  ExperimentConfig config;
+  config.data_dir = (dir / "data").string();
+  config.methods = {"baseline", "combined"};
+  const ExperimentPlan plan = make_plan(config, (dir / "out").string());
+  const std::string exe = make_fake_exe(dir);
+  std::ostringstream log;
+  ASSERT_EQ(run_plan(plan, exe, 2, log), 0) << log.str();
+  EXPECT_EQ(count_calls(dir, "build"), 2);
+  EXPECT_EQ(count_calls(dir, "localize"), 1 * 2 * 2 * 2);
+  std::vector<std::string> missing;
+  std::vector<RunResult> results = collect_results(plan, &missing);
+  ASSERT_EQ(results.size(), 8u);
+  EXPECT_TRUE(missing.empty());
+  EXPECT_NEAR(results[0].ate_rmse, 0.0, 1e-9);  // the stand-in returns the reference
+
+  // "Interrupt": three runs lost their results. A second run does exactly those.
+  for (int i : {1, 4, 6}) fs::remove(fs::path(plan.jobs[3 + i].output));
+  ASSERT_EQ(run_plan(plan, exe, 2, log), 0) << log.str();
+  EXPECT_EQ(count_calls(dir, "build"), 2);
+  EXPECT_EQ(count_calls(dir, "localize"), 8 + 3);
+  results = collect_results(plan, &missing);
+  EXPECT_EQ(results.size(), 8u);
+
+  const std::string md = write_reports(plan, results);
+  EXPECT_NE(md.find("| baseline |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| combined |"), std::string::npos);
+  EXPECT_NE(md.find("0.9900"), std::string::npos);  // the filter score made it into the report
+  EXPECT_TRUE(fs::exists(dir / "out" / "results.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "fig3_boxplot.png"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "ate_vs_days.png"));
+}
+
+TEST(Experiment, FailingJobIsReportedAndLeavesNoResult) {
+  const fs::path dir = test::scratch_dir("experiment_fail");
+  make_dataset(dir / "data", 1);
+  ExperimentConfig config;
+  config.data_dir = (dir / "data").string();
+  const ExperimentPlan plan = make_plan(config, (dir / "out").string());
+  std::ostringstream log;
+  EXPECT_GT(run_plan(plan, "/bin/false", 1, log), 0);
+  EXPECT_NE(log.str().find("FAILED"), std::string::npos);
+  for (const ExperimentJob& job : plan.jobs) EXPECT_FALSE(job_done(job)) << job.id;
+}
+
+TEST(Experiment, ConfigErrorsNameTheKey) {
+  const fs::path dir = test::scratch_dir("experiment_config");
+  test::write_text(dir / "bad.yaml", "data_dir: x\nmethods: [baseline, magic]\n");
+  try {
+    read_experiment_config((dir / "bad.yaml").string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("magic"), std::string::npos) << e.what();
+  }
+  test::write_text(dir / "unknown.yaml", "data_dir: x\nparticels: 3\n");
+  EXPECT_THROW(read_experiment_config((dir / "unknown.yaml").string()), InputError);
+}
+
+}  // namespace
+}  // namespace steadymap
