@@ -24,22 +24,24 @@ void add_experiment_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("experiment",
                                  "The paper's matrix: maps x map types x methods x localisation traversals; resumable");
   struct Args {
-    std::string config, out, job;
+    std::string config, out, job, data;
     int jobs = 1;
     bool plan_only = false, report_only = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--config", args->config, "Experiment YAML (data_dir, map_types, methods, particles, seed, ...)")->required();
   cmd->add_option("--out", args->out, "Output folder (plan, maps, runs, results)")->required();
+  cmd->add_option("--data", args->data, "Data set folder (written by `steadymap simulate`); overrides data_dir of the config");
   cmd->add_option("--jobs", args->jobs, "Jobs run at once on this machine")->capture_default_str();
   cmd->add_flag("--plan-only", args->plan_only, "Only write plan.json and plan.txt (one command line per job)");
   cmd->add_option("--job", args->job, "Run only this job of the plan (what plan.txt lines do)");
   cmd->add_flag("--report-only", args->report_only, "Only collect finished runs into results.csv / results.md / figures");
   cmd->callback([args] {
-    const ExperimentConfig config = read_experiment_config(args->config);
+    ExperimentConfig config = read_experiment_config(args->config, /*require_data_dir=*/args->data.empty());
+    if (!args->data.empty()) config.data_dir = args->data;
     const ExperimentPlan plan = make_plan(config, args->out);
     const std::string exe = self_executable();
-    write_plan_files(plan, args->config, exe);
+    write_plan_files(plan, args->config, args->data, exe);
     if (args->plan_only) {
       std::cout << plan.jobs.size() << " jobs written to " << args->out << "/plan.txt\n";
       return;

@@ -29,7 +29,7 @@ std::string kind_name(JobKind k) { return k == JobKind::kMap ? "map" : k == JobK
 
 }  // namespace
 
-ExperimentConfig read_experiment_config(const std::string& path) {
+ExperimentConfig read_experiment_config(const std::string& path, bool require_data_dir) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -53,8 +53,8 @@ ExperimentConfig read_experiment_config(const std::string& path) {
   read_if(root, "threads_per_job", &c.threads_per_job, path);
   read_if(root, "build_args", &c.build_args, path);
   read_if(root, "localize_args", &c.localize_args, path);
-  if (c.data_dir.empty()) throw InputError(located(path, "key 'data_dir'", "required: the folder written by `steadymap simulate`"));
-  if (fs::path(c.data_dir).is_relative()) c.data_dir = (fs::path(path).parent_path() / c.data_dir).lexically_normal().string();
+  if (c.data_dir.empty() && require_data_dir) throw InputError(located(path, "key 'data_dir'", "required: the folder written by `steadymap simulate`"));
+  if (!c.data_dir.empty() && fs::path(c.data_dir).is_relative()) c.data_dir = (fs::path(path).parent_path() / c.data_dir).lexically_normal().string();
   for (const std::string& t : c.map_types)
     if (t != "baseline" && t != "static") throw InputError(located(path, "map_types", "expected baseline or static, found '" + t + "'"));
   for (const std::string& m : c.methods)
@@ -157,7 +157,8 @@ ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_
   return plan;
 }
 
-void write_plan_files(const ExperimentPlan& plan, const std::string& config_path, const std::string& exe) {
+void write_plan_files(const ExperimentPlan& plan, const std::string& config_path, const std::string& data_override,
+                      const std::string& exe) {
   fs::create_directories(plan.out_dir);
   nlohmann::json j = nlohmann::json::array();
   for (const ExperimentJob& job : plan.jobs) {
@@ -171,7 +172,8 @@ void write_plan_files(const ExperimentPlan& plan, const std::string& config_path
     o << "# One job per line. Run every 'map' and 'score' line before the 'run' lines, e.g.\n"
       << "#   grep -v '^#' plan.txt | grep -- '--job map_\\|--job score_' | parallel -j4 && grep -- '--job run_' plan.txt | parallel -j4\n";
     for (const ExperimentJob& job : plan.jobs) {
-      o << exe << " experiment --config " << config_path << " --out " << plan.out_dir << " --job " << job.id << "\n";
+      o << exe << " experiment --config " << config_path << (data_override.empty() ? "" : " --data " + data_override)
+        << " --out " << plan.out_dir << " --job " << job.id << "\n";
     }
   });
 }

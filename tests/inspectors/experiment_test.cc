@@ -84,7 +84,7 @@ TEST(Experiment, PaperMatrixHas112RunsEachWithItsOwnCommandLine) {
   EXPECT_EQ(last.days_between, 0);
   EXPECT_EQ(plan.jobs[11].map_traversal, "trav0");
   EXPECT_EQ(plan.jobs[11].localization_traversal, "trav1");
-  write_plan_files(plan, "exp.yaml", "/usr/bin/steadymap");
+  write_plan_files(plan, "exp.yaml", "", "/usr/bin/steadymap");
   std::ifstream txt(dir / "out" / "plan.txt");
   int lines = 0;
   for (std::string line; std::getline(txt, line);) lines += line.rfind("/usr/bin/steadymap experiment", 0) == 0;

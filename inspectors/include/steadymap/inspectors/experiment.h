@@ -20,8 +20,9 @@ struct ExperimentConfig {
   std::vector<std::string> localize_args;  ///< Extra arguments for `steadymap localize`.
 };
 
-/// Reads an experiment YAML file (keys as in ExperimentConfig; data_dir relative to the file).
-ExperimentConfig read_experiment_config(const std::string& path);
+/// Reads an experiment YAML file (keys as in ExperimentConfig; data_dir relative to the file, and
+/// optional when the caller supplies it).
+ExperimentConfig read_experiment_config(const std::string& path, bool require_data_dir = true);
 
 struct TraversalEntry {
   std::string name;   ///< e.g. 2019-01-10-11-46-21-radar-oxford-10k
@@ -54,7 +55,9 @@ struct ExperimentPlan {
 ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_dir);
 /// Writes plan.json (every job with its command) and plan.txt (one shell line per job, phases in
 /// order: all map jobs must finish before the runs start).
-void write_plan_files(const ExperimentPlan& plan, const std::string& config_path, const std::string& steadymap_exe);
+/// `data_override` (may be empty) is passed on as --data in plan.txt.
+void write_plan_files(const ExperimentPlan& plan, const std::string& config_path, const std::string& data_override,
+                      const std::string& steadymap_exe);
 
 /// True when the job's result file exists.
 bool job_done(const ExperimentJob& job);
