@@ -16,4 +16,8 @@ target_compile_definitions(steadymap PRIVATE ${command_definitions})
 target_include_directories(steadymap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(steadymap PRIVATE steadymap::formats ${command_libraries} CLI11::CLI11
                                         nlohmann_json::nlohmann_json Threads::Threads)
+# Optional companions of a module (PCL / OctoMap based exporters of inspectors).
+if(TARGET steadymap_exporters)
+  target_link_libraries(steadymap PRIVATE steadymap_exporters)
+endif()
 steadymap_target_options(steadymap)

@@ -14,12 +14,27 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough(false);
   using namespace steadymap::cli;
+#ifdef STEADYMAP_WITH_CONVERTERS
+  add_converters_commands(app);
+#endif
+#ifdef STEADYMAP_WITH_SIMULATOR
+  add_simulate_command(app);
+#endif
+#ifdef STEADYMAP_WITH_MAPPER
+  add_mapper_commands(app);
+#endif
 #ifdef STEADYMAP_WITH_INSPECTORS
   add_inspect_command(app);
   add_evaluate_command(app);
+  add_experiment_command(app);
+  add_diff_command(app);
+  add_render_command(app);
+  add_export_command(app);
 #endif
   try {
     app.parse(argc, argv);
+  } catch (const steadymap::cli::ExitCode& e) {
+    return e.code;
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const steadymap::InputError& e) {

@@ -1,5 +1,7 @@
 #pragma once
 // Small helpers shared by the test suites.
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -8,9 +10,14 @@
 
 namespace steadymap::test {
 
-/// A fresh, empty folder under the build tree for one test.
+/// A fresh, empty folder under the build tree for one test. The running test's name is appended, so
+/// tests of one fixture that ctest runs in parallel processes never share a folder.
 inline std::filesystem::path scratch_dir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(STEADYMAP_BINARY_DIR) / "test_scratch" / name;
+  std::string unique = name;
+  if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info()) {
+    unique += std::string(".") + info->test_suite_name() + "." + info->name();
+  }
+  const std::filesystem::path dir = std::filesystem::path(STEADYMAP_BINARY_DIR) / "test_scratch" / unique;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

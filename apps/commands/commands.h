@@ -5,8 +5,27 @@
 
 namespace steadymap::cli {
 
+/// Thrown by a callback that finished its work but must end with another status than 0, e.g. `diff`
+/// exits 1 when the maps differ (like diff(1)); main returns `code` and prints nothing.
+struct ExitCode {
+  int code = 0;
+};
+
 // inspectors_*.cc
 void add_inspect_command(CLI::App& app);
 void add_evaluate_command(CLI::App& app);
+void add_experiment_command(CLI::App& app);
+void add_diff_command(CLI::App& app);
+void add_render_command(CLI::App& app);
+void add_export_command(CLI::App& app);
+
+// converters_*.cc: align-gt, cloud
+void add_converters_commands(CLI::App& app);
+
+// mapper_*.cc: build, partition-score
+void add_mapper_commands(CLI::App& app);
+
+// simulator_*.cc
+void add_simulate_command(CLI::App& app);
 
 }  // namespace steadymap::cli

@@ -4,3 +4,13 @@ add_test(NAME inspect_cli
 steadymap_add_test(inspectors_tests
   SOURCES evaluation_test.cc experiment_test.cc
   LIBS steadymap_inspectors)
+
+# diff, render and the exports (issue 8): results read back by PCL, OctoMap, libpng and h5py.
+steadymap_add_test(inspectors_io_tests
+  SOURCES diff_test.cc render_test.cc export_test.cc
+  LIBS steadymap_exporters PNG::PNG octomap ${PCL_IO_LIBRARIES} ${PCL_COMMON_LIBRARIES})
+target_include_directories(inspectors_io_tests SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+set_source_files_properties(export_test.cc PROPERTIES COMPILE_OPTIONS "-Wno-pedantic")
+add_test(NAME inspectors_io_cli
+  COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/io_cli_test.py $<TARGET_FILE:steadymap>
+          $<TARGET_FILE:write_sample_archive> ${CMAKE_CURRENT_BINARY_DIR}/io_cli)

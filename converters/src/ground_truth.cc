@@ -1,0 +1,108 @@
+#include "steadymap/converters/ground_truth.h"
+
+#include <algorithm>
+
+#include "steadymap/formats/error.h"
+
+namespace steadymap {
+namespace {
+
+OdometrySource resolve(const Traversal& traversal, OdometrySource requested) {
+  if (requested != OdometrySource::kAuto) return requested;
+  if (traversal.has_ins()) return OdometrySource::kIns;
+  if (traversal.has_gps()) return OdometrySource::kGps;
+  throw InputError(located(traversal.dir(), "", "expected UTM odometry (gps/ins.csv or gps/gps.csv), found neither"));
+}
+
+std::vector<StampedPosition> ins_radar_positions(const InsLog& log, const WorldFrame& world,
+                                                 const Extrinsics& extrinsics) {
+  const Trajectory T_world_ins = ins_trajectory(log, world);
+  const Eigen::Isometry3d T_ins_radar = extrinsics.T_ins_radar();
+  std::vector<StampedPosition> out;
+  out.reserve(T_world_ins.size());
+  for (const StampedPose& p : T_world_ins.poses())
+    out.push_back({p.stamp_us, (p.T_world_body * T_ins_radar).translation()});
+  return out;
+}
+
+}  // namespace
+
+OdometrySource parse_odometry_source(const std::string& name) {
+  if (name == "auto") return OdometrySource::kAuto;
+  if (name == "ins") return OdometrySource::kIns;
+  if (name == "gps") return OdometrySource::kGps;
+  throw InputError("odometry source: expected 'auto', 'ins' or 'gps', found '" + name + "'");
+}
+
+const char* to_string(OdometrySource source) {
+  switch (source) {
+    case OdometrySource::kIns:
+      return "ins";
+    case OdometrySource::kGps:
+      return "gps";
+    case OdometrySource::kAuto:
+      break;
+  }
+  return "auto";
+}
+
+WorldFrame world_frame_of(const Traversal& reference) {
+  if (reference.has_ins()) return world_frame_from_ins(reference.read_ins());
+  if (reference.has_gps()) return world_frame_from_gps(reference.read_gps(), reference.gps_path());
+  throw InputError(
+      located(reference.dir(), "", "expected gps/ins.csv or gps/gps.csv to define the world frame, found neither"));
+}
+
+std::vector<StampedPosition> odometry_positions(const Traversal& traversal, OdometrySource source,
+                                                const WorldFrame& world, const Extrinsics& extrinsics,
+                                                std::size_t* not_good) {
+  *not_good = 0;
+  if (resolve(traversal, source) == OdometrySource::kIns) {
+    const InsLog log = traversal.read_ins();
+    *not_good = log.not_good;
+    return ins_radar_positions(log, world, extrinsics);
+  }
+  return gps_positions(traversal.read_gps(), world, traversal.gps_path());
+}
+
+GroundTruthResult align_ground_truth(const Traversal& traversal, const Traversal& reference,
+                                     const GroundTruthOptions& options) {
+  GroundTruthResult r;
+  r.world = world_frame_of(reference);
+  r.extrinsics = load_extrinsics(traversal.dir(), options.extrinsics_dir);
+  r.odometry = resolve(traversal, options.odometry);
+  r.odometry_file = r.odometry == OdometrySource::kIns ? traversal.ins_path() : traversal.gps_path();
+  const std::vector<StampedPosition> odometry =
+      odometry_positions(traversal, r.odometry, r.world, r.extrinsics, &r.ins_not_good);
+  r.odometry_samples = odometry.size();
+  const Trajectory T_G_radar = chain_radar_odometry(traversal.read_radar_odometry());
+  r.alignment = fit_se2_ceres(match_pairs(T_G_radar, odometry, options.alignment), options.alignment);
+  r.T_world_radar = aligned_radar_trajectory(T_G_radar, r.alignment);
+  if (traversal.has_velodyne()) {
+    r.T_world_velo = velodyne_trajectory(r.T_world_radar, r.extrinsics.T_radar_velo(), traversal.velodyne_stamps());
+  }
+  return r;
+}
+
+Trajectory ins_velodyne_trajectory(const Trajectory& T_world_ins, const Eigen::Isometry3d& T_ins_velo,
+                                   const std::vector<Timestamp>& stamps, Timestamp max_gap_us) {
+  const auto& poses = T_world_ins.poses();
+  std::vector<StampedPose> out;
+  out.reserve(stamps.size());
+  for (Timestamp t : stamps) {
+    auto it = std::lower_bound(poses.begin(), poses.end(), t,
+                               [](const StampedPose& p, Timestamp s) { return p.stamp_us < s; });
+    const bool exact = it != poses.end() && it->stamp_us == t;
+    const bool bracketed = it != poses.end() && it != poses.begin() && it->stamp_us - (it - 1)->stamp_us <= max_gap_us;
+    Eigen::Isometry3d T_world_i;
+    if (!(exact || bracketed) || !T_world_ins.at(t, &T_world_i)) {
+      throw InputError("INS poses: scan stamp " + std::to_string(t) +
+                       " is not covered by INS_SOLUTION_GOOD poses at most " + std::to_string(max_gap_us) +
+                       " µs apart");
+    }
+    out.push_back({t, T_world_i * T_ins_velo});
+  }
+  return Trajectory(std::move(out), "Velodyne INS poses");
+}
+
+}  // namespace steadymap

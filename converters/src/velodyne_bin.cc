@@ -1,0 +1,116 @@
+// Velodyne .bin (planar float32 4×N) reading and writing, ring recovery from the elevation.
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include "steadymap/converters/velodyne.h"
+#include "steadymap/formats/atomic_file.h"
+#include "steadymap/formats/error.h"
+#include "text_reader.h"
+
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the RobotCar binary layouts are little-endian");
+
+namespace steadymap {
+namespace {
+
+std::string offset(std::size_t byte) { return "byte offset " + std::to_string(byte); }
+
+/// Checks every value and decodes one point; `n` points per plane.
+void decode_point(const std::string& path, const std::vector<char>& bytes, std::size_t n, std::size_t i,
+                  VelodyneScan* scan) {
+  static const char* kPlane[4] = {"x", "y", "z", "intensity"};
+  float v[4];
+  for (std::size_t plane = 0; plane < 4; ++plane) {
+    const std::size_t at = (plane * n + i) * sizeof(float);
+    std::memcpy(&v[plane], bytes.data() + at, sizeof(float));
+    if (!std::isfinite(v[plane])) {
+      throw InputError(located(path, offset(at) + " (point " + std::to_string(i) + ", " + kPlane[plane] + ")",
+                               "expected a finite float32, found " + std::to_string(v[plane])));
+    }
+  }
+  if (v[3] < 0.0f || v[3] > 255.0f) {
+    throw InputError(located(path, offset((3 * n + i) * sizeof(float)) + " (point " + std::to_string(i) + ")",
+                             "expected an intensity in [0, 255], found " + std::to_string(v[3])));
+  }
+  const Eigen::Vector3f p(v[0], v[1], v[2]);
+  const int ring = hdl32_ring_of(p);
+  if (ring < 0) {
+    const double el = std::atan2(static_cast<double>(p.z()) + kHdl32BaseToFire, std::hypot(p.x(), p.y()));
+    throw InputError(located(path, offset(i * sizeof(float)) + " (point " + std::to_string(i) + ")",
+                             "expected an HDL-32E elevation within " + std::to_string(kRingTolerance) +
+                                 " rad of the laser table, found " + std::to_string(el) + " rad"));
+  }
+  scan->points_sensor.push_back(p);
+  scan->intensity.push_back(v[3]);
+  scan->ring.push_back(static_cast<std::uint8_t>(ring));
+}
+
+}  // namespace
+
+int hdl32_ring_of(const Eigen::Vector3f& p_sensor, double tolerance) {
+  const double el = std::atan2(static_cast<double>(p_sensor.z()) + kHdl32BaseToFire,
+                               std::hypot(static_cast<double>(p_sensor.x()), static_cast<double>(p_sensor.y())));
+  int best = -1;
+  double best_err = tolerance;
+  for (int k = 0; k < 32; ++k) {
+    const double err = std::abs(el - kHdl32Elevations[k]);
+    if (err <= best_err) {
+      best = k;
+      best_err = err;
+    }
+  }
+  return best;
+}
+
+Timestamp stamp_from_filename(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  std::string stem = path.substr(slash == std::string::npos ? 0 : slash + 1);
+  stem = stem.substr(0, stem.find('.'));
+  if (stem.empty() || stem.size() > 18) return 0;
+  Timestamp t = 0;
+  for (char c : stem) {
+    if (c < '0' || c > '9') return 0;
+    t = t * 10 + (c - '0');
+  }
+  return t;
+}
+
+VelodyneScan read_velodyne_bin(const std::string& path) {
+  const std::vector<char> bytes = detail::read_file_bytes(path, "Velodyne .bin scan");
+  if (bytes.empty() || bytes.size() % 16 != 0) {
+    throw InputError(located(path, "file size",
+                             "expected 16·N bytes with N ≥ 1 (planar float32 x, y, z, intensity), found " +
+                                 std::to_string(bytes.size()) + " bytes"));
+  }
+  const std::size_t n = bytes.size() / 16;
+  VelodyneScan scan;
+  scan.stamp_us = stamp_from_filename(path);
+  scan.points_sensor.reserve(n);
+  scan.intensity.reserve(n);
+  scan.ring.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) decode_point(path, bytes, n, i, &scan);
+  return scan;
+}
+
+void write_velodyne_bin(const std::string& path, const VelodyneScan& scan) {
+  const std::size_t n = scan.size();
+  if (scan.intensity.size() != n) {
+    throw InputError(located(path, "",
+                             "expected one intensity per point, found " + std::to_string(scan.intensity.size()) +
+                                 " for " + std::to_string(n) + " points"));
+  }
+  std::vector<float> planar(4 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) planar[c * n + i] = scan.points_sensor[i][c];
+    planar[3 * n + i] = scan.intensity[i];
+  }
+  write_atomically(path, [&](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(planar.data()),
+              static_cast<std::streamsize>(planar.size() * sizeof(float)));
+    if (!out.flush()) throw InputError(located(path, "", "write failed"));
+  });
+}
+
+}  // namespace steadymap

@@ -1,0 +1,103 @@
+#pragma once
+// `steadymap export`: a map in the formats of the ecosystem, streamed submap by submap.
+//  - Point clouds of the cell means (world frame) with class, N and occupancy fields: PLY (here,
+//    hand-written binary) and PCD (exporters.h, through PCL's header writer).
+//  - beluga's NDT HDF5 layout (here): flat datasets `resolution`, `cells`, `means`, `covariances`.
+//  - OctoMap `.bt` (exporters.h, through the octomap library).
+// This header and the PLY / beluga writers need no PCL or OctoMap; exporters.h does.
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "steadymap/formats/archive.h"
+
+namespace steadymap {
+
+enum class PointFieldType : std::uint8_t { kFloat32, kUint8, kUint32 };
+struct PointField {
+  std::string name;
+  PointFieldType type = PointFieldType::kFloat32;
+};
+std::size_t field_size(PointFieldType type);
+
+/// A streaming writer of points with named scalar fields. Rows are spooled to a temporary file next
+/// to the destination; finish() writes header + rows to another temporary file and renames it into
+/// place, so nothing (or the old file) is at the destination until then. Without finish() the
+/// destructor removes the spool.
+class PointSink {
+ public:
+  virtual ~PointSink();
+  PointSink(const PointSink&) = delete;
+  PointSink& operator=(const PointSink&) = delete;
+
+  const std::vector<PointField>& fields() const { return fields_; }
+  const std::string& destination() const { return destination_; }
+  /// One value per field, in field order, converted to the field's type (integers are rounded and
+  /// clamped to the type's range).
+  void add(const double* values);
+  std::uint64_t count() const { return count_; }
+  void finish();
+
+ protected:
+  PointSink(std::string destination, std::vector<PointField> fields);
+  /// The file header for `count` rows.
+  virtual std::string header(std::uint64_t count) const = 0;
+  /// Appends one row's bytes; default: every field little-endian in field order.
+  virtual void encode(const double* values, std::string* row) const;
+  /// Appends one value as `type`, little-endian (integers rounded and clamped; NaN becomes 0).
+  static void encode_one(PointFieldType type, double value, std::string* row);
+
+ private:
+  std::string destination_;
+  std::vector<PointField> fields_;
+  std::string spool_path_;
+  std::FILE* spool_ = nullptr;
+  std::string row_;
+  std::uint64_t count_ = 0;
+};
+
+/// Binary little-endian PLY 1.0 with one `vertex` element; `comment` lines go into the header.
+std::unique_ptr<PointSink> make_ply_sink(const std::string& path, std::vector<PointField> fields,
+                                         const std::vector<std::string>& comments = {});
+
+/// Which cells become points.
+enum class CellSelection {
+  kWithPoints,  ///< Cells with n > 0 (the default: free-space cells have no mean).
+  kOccupied,    ///< Cells with log-odds > 0.
+  kAll,         ///< Every cell; cells without points sit at their centre.
+};
+/// "points", "occupied", "all"; throws InputError naming the bad value.
+CellSelection parse_cell_selection(const std::string& text);
+
+/// The fields of an exported cell: x y z (mean, world frame [m], float32), red green blue (colour
+/// of the dominant class, render_palette.h), dynamic_class (0 S, 1 E, 2 D, 255 none), n, log_odds,
+/// occupancy (probability 1/(1+exp(−log_odds))), s_points e_points d_points.
+std::vector<PointField> cell_point_fields();
+
+struct ExportStats {
+  std::uint64_t cells_read = 0;       ///< Cells in the archive.
+  std::uint64_t written = 0;          ///< Points / cells / voxels written.
+  std::uint64_t occupied = 0;         ///< Of those written, occupied (log-odds > 0).
+  std::uint64_t free = 0;             ///< Of those written, free (log-odds < 0).
+  std::uint64_t skipped = 0;          ///< Cells read but not written (selection, no Gaussian, unknown).
+};
+std::string export_stats_to_text(const ExportStats& stats, const std::string& format, const std::string& path);
+
+/// Streams the selected cells of `reader` into `sink` (fields: cell_point_fields()) and finishes it.
+ExportStats export_cell_points(const ArchiveReader& reader, CellSelection selection, PointSink* sink);
+
+/// PLY of the cell means (see cell_point_fields()).
+ExportStats export_ply(const std::string& map_path, const std::string& out_path,
+                       CellSelection selection = CellSelection::kWithPoints);
+
+/// beluga's 3-D NDT map (`beluga::io::load_from_hdf5`, beluga_tools NDTMap3D.from_hdf5): datasets
+/// `resolution` (float64 scalar, the voxel size), `cells` (int32 N×3, our cell keys = floor(p / v),
+/// beluga's convention), `means` (float64 N×3, world frame [m]), `covariances` (float64 N×3×3,
+/// regularised as SCHEMA.md says). Only cells that are occupied (log-odds > 0) and have a Gaussian
+/// are written: beluga's map has no other kind of cell. Root attributes record the source map, its
+/// frame and georeference (beluga ignores them).
+ExportStats export_beluga(const std::string& map_path, const std::string& out_path);
+
+}  // namespace steadymap

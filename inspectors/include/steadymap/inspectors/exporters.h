@@ -1,0 +1,42 @@
+#pragma once
+// The exports that need third-party libraries (target steadymap_exporters: PCL I/O and OctoMap),
+// kept out of steadymap_inspectors. No PCL or OctoMap type appears in this header.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "steadymap/inspectors/export.h"
+
+namespace steadymap {
+
+/// Binary PCD v0.7 whose header PCL writes (pcl::PCDWriter::generateHeaderBinary). Fields named
+/// red, green, blue (uint8, consecutive) become one packed float `rgb` field, as PCL viewers expect;
+/// every other field is kept as is.
+std::unique_ptr<PointSink> make_pcd_sink(const std::string& path, const std::vector<PointField>& fields);
+
+/// PLY or PCD chosen by the extension of `path` (.ply / .pcd); InputError for anything else.
+std::unique_ptr<PointSink> make_point_sink(const std::string& path, const std::vector<PointField>& fields);
+
+/// PCD of the cell means (fields: cell_point_fields(), colour packed as `rgb`).
+ExportStats export_pcd(const std::string& map_path, const std::string& out_path,
+                       CellSelection selection = CellSelection::kWithPoints);
+
+/// OctoMap binary tree (.bt, octomap::OcTree::writeBinary) at the map's voxel size. Both occupied
+/// (log-odds > 0) and free (log-odds < 0) cells are written, so viewers show carved free space;
+/// cells with log-odds exactly 0 are unknown and skipped. Voxel boundaries coincide (OctoMap keys
+/// are floor(p / resolution) + 32768), so each cell is exactly one OctoMap voxel; cells beyond
+/// OctoMap's ±32768-voxel range are an InputError. `.bt` keeps only the binary state: the log-odds
+/// magnitude, the Gaussians and the frame are lost. The octree is the one thing held in memory
+/// (a few bytes per voxel after pruning each submap), never more than one submap of cells.
+ExportStats export_octomap(const std::string& map_path, const std::string& out_path);
+
+enum class ExportFormat { kPcd, kPly, kOctomap, kBeluga };
+/// "pcd", "ply", "bt" (or "octomap"), "beluga"; throws InputError naming the bad value.
+ExportFormat parse_export_format(const std::string& text);
+std::string to_string(ExportFormat format);
+
+/// Dispatches to the writers above; `selection` applies to pcd / ply only.
+ExportStats export_map(const std::string& map_path, const std::string& out_path, ExportFormat format,
+                       CellSelection selection = CellSelection::kWithPoints);
+
+}  // namespace steadymap

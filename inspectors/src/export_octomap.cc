@@ -1,0 +1,64 @@
+// OctoMap .bt export (see exporters.h): one voxel per cell, submap by submap, pruned as it goes.
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+
+#include <octomap/OcTree.h>
+
+#include "steadymap/formats/atomic_file.h"
+#include "steadymap/formats/error.h"
+#include "steadymap/inspectors/exporters.h"
+
+namespace steadymap {
+namespace {
+
+void insert_submap(const Submap& submap, double voxel_size, const std::string& map_path, octomap::OcTree* tree,
+                   ExportStats* stats) {
+  for (std::size_t i = 0; i < submap.cells.size(); ++i) {
+    const NdtCell& c = submap.cells[i];
+    ++stats->cells_read;
+    if (c.log_odds == 0.0f) {  // Neither occupied nor free: unknown in OctoMap's terms.
+      ++stats->skipped;
+      continue;
+    }
+    const Eigen::Vector3d centre = cell_center(submap.keys[i], voxel_size);
+    octomap::OcTreeKey key;
+    if (!tree->coordToKeyChecked(octomap::point3d(float(centre.x()), float(centre.y()), float(centre.z())), key)) {
+      throw InputError(located(map_path, "/submaps/" + submap_group_name(submap.key),
+                               "cell centre " + std::to_string(centre.x()) + " " + std::to_string(centre.y()) + " " +
+                                   std::to_string(centre.z()) + " lies outside OctoMap's +-32768-voxel range"));
+    }
+    // OctoMap clamps the value to its own thresholds; only the sign survives writeBinary anyway.
+    tree->setNodeValue(key, c.log_odds, /*lazy_eval=*/true);
+    ++stats->written;
+    if (c.log_odds > 0) {
+      ++stats->occupied;
+    } else {
+      ++stats->free;
+    }
+  }
+}
+
+}  // namespace
+
+ExportStats export_octomap(const std::string& map_path, const std::string& out_path) {
+  const ArchiveReader reader(map_path);
+  const double voxel = reader.metadata().voxel_size;
+  octomap::OcTree tree(voxel);
+  ExportStats stats;
+  for (const SubmapInfo& info : reader.index()) {
+    insert_submap(reader.load_submap(info.key), voxel, map_path, &tree, &stats);
+    tree.updateInnerOccupancy();
+    tree.prune();
+  }
+  write_atomically(out_path, [&](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(located(out_path, "", std::string("cannot create output file: ") + std::strerror(errno)));
+    if (!tree.writeBinary(out)) throw InputError(located(out_path, "", "octomap::OcTree::writeBinary failed"));
+    out.flush();
+    if (!out) throw InputError(located(out_path, "", std::string("write failed: ") + std::strerror(errno)));
+  });
+  return stats;
+}
+
+}  // namespace steadymap

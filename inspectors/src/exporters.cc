@@ -1,0 +1,60 @@
+// Format names, the dispatcher and the point-sink choice by extension.
+#include <algorithm>
+
+#include "steadymap/formats/error.h"
+#include "steadymap/inspectors/exporters.h"
+
+namespace steadymap {
+namespace {
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  if (s.size() < suffix.size()) return false;
+  std::string tail = s.substr(s.size() - suffix.size());
+  std::transform(tail.begin(), tail.end(), tail.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return tail == suffix;
+}
+
+}  // namespace
+
+std::unique_ptr<PointSink> make_point_sink(const std::string& path, const std::vector<PointField>& fields) {
+  if (ends_with(path, ".ply")) return make_ply_sink(path, fields, {"steadymap"});
+  if (ends_with(path, ".pcd")) return make_pcd_sink(path, fields);
+  throw InputError(located(path, "", "expected a .ply or .pcd file name for the point output"));
+}
+
+ExportStats export_pcd(const std::string& map_path, const std::string& out_path, CellSelection selection) {
+  const ArchiveReader reader(map_path);
+  auto sink = make_pcd_sink(out_path, cell_point_fields());
+  return export_cell_points(reader, selection, sink.get());
+}
+
+ExportFormat parse_export_format(const std::string& text) {
+  if (text == "pcd") return ExportFormat::kPcd;
+  if (text == "ply") return ExportFormat::kPly;
+  if (text == "bt" || text == "octomap") return ExportFormat::kOctomap;
+  if (text == "beluga") return ExportFormat::kBeluga;
+  throw InputError(located("--format", "", "expected pcd, ply, bt or beluga, found '" + text + "'"));
+}
+
+std::string to_string(ExportFormat format) {
+  switch (format) {
+    case ExportFormat::kPcd: return "pcd";
+    case ExportFormat::kPly: return "ply";
+    case ExportFormat::kOctomap: return "bt";
+    case ExportFormat::kBeluga: return "beluga";
+  }
+  return "?";
+}
+
+ExportStats export_map(const std::string& map_path, const std::string& out_path, ExportFormat format,
+                       CellSelection selection) {
+  switch (format) {
+    case ExportFormat::kPcd: return export_pcd(map_path, out_path, selection);
+    case ExportFormat::kPly: return export_ply(map_path, out_path, selection);
+    case ExportFormat::kOctomap: return export_octomap(map_path, out_path);
+    case ExportFormat::kBeluga: return export_beluga(map_path, out_path);
+  }
+  throw std::logic_error("export_map: unknown format");
+}
+
+}  // namespace steadymap

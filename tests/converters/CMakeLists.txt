@@ -1,0 +1,10 @@
+steadymap_add_test(converters_tests
+  SOURCES ground_truth_test.cc gt_alignment_test.cc poses_test.cc readers_test.cc self_consistency_test.cc semantickitti_test.cc
+          traversal_test.cc velodyne_test.cc
+  LIBS steadymap::converters PNG::PNG)
+
+add_test(NAME converters_cli
+  COMMAND ${CMAKE_COMMAND} -DSTEADYMAP=$<TARGET_FILE:steadymap>
+          "-DSAMPLE=${STEADYMAP_SHARED_DATA}/oxford_radar_robotcar_2019-01-10-14-36-48-partial"
+          "-DGT_ONLY=${STEADYMAP_SHARED_DATA}/oxford_radar_robotcar_2019-01-10-11-46-21_gt"
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/converters_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/converters_cli.cmake)
