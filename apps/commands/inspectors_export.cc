@@ -1,0 +1,28 @@
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "steadymap/inspectors/exporters.h"
+
+namespace steadymap::cli {
+
+void add_export_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("export", "Write a map as PCD / PLY (cell means), OctoMap .bt or beluga's NDT HDF5");
+  struct Args {
+    std::string map, out, format, cells = "points";
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("map", args->map, "Map archive (.h5)")->required();
+  cmd->add_option("--format", args->format, "pcd | ply | bt | beluga")->required();
+  cmd->add_option("-o,--output", args->out, "Output file")->required();
+  cmd->add_option("--cells", args->cells,
+                  "pcd / ply: which cells become points: 'points' (n > 0), 'occupied' (log-odds > 0) or 'all'")
+      ->capture_default_str();
+  cmd->callback([args] {
+    const ExportFormat format = parse_export_format(args->format);
+    const ExportStats stats = export_map(args->map, args->out, format, parse_cell_selection(args->cells));
+    std::cout << export_stats_to_text(stats, to_string(format), args->out);
+  });
+}
+
+}  // namespace steadymap::cli

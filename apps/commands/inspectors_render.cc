@@ -1,0 +1,34 @@
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "steadymap/inspectors/render.h"
+
+namespace steadymap::cli {
+
+void add_render_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("render", "Draw a map from above as a PNG (class or occupancy colours, scale bar, georeference)");
+  struct Args {
+    std::string map, png, color = "class";
+    RenderConfig config;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("map", args->map, "Map archive (.h5)")->required();
+  cmd->add_option("-o,--output", args->png, "Output PNG")->required();
+  cmd->add_option("--color", args->color, "Colour cells by 'class' (dominant dynamic class) or 'occupancy'")->capture_default_str();
+  cmd->add_option("--resolution", args->config.resolution, "Metres per pixel (0: longer side ~1600 px)")->capture_default_str();
+  cmd->add_option("--trajectory", args->config.trajectories, "TUM trajectory to draw over the map (repeatable)");
+  cmd->add_option("--diff", args->config.diff_map, "Second map: its occupied cells that MAP lacks are drawn red");
+  cmd->add_option("--title", args->config.title, "Caption title (default: the map's file name)");
+  cmd->add_option("--max-pixels", args->config.max_pixels, "Refuse larger pictures")->capture_default_str();
+  cmd->callback([args] {
+    args->config.color = parse_render_color(args->color);
+    const RenderResult r = render_map(args->map, args->png, args->config);
+    std::cout << "render: " << r.width << " x " << r.height << " px at " << r.resolution << " m/px, " << r.cells_drawn
+              << " cells drawn";
+    if (!args->config.diff_map.empty()) std::cout << ", " << r.diff_cells_drawn << " cells only in " << args->config.diff_map;
+    std::cout << " -> " << args->png << "\n";
+  });
+}
+
+}  // namespace steadymap::cli
