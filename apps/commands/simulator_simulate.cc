@@ -1,0 +1,49 @@
+#include <iostream>
+#include <thread>
+
+#include "commands.h"
+#include "steadymap/simulator/presets.h"
+#include "steadymap/simulator/simulate.h"
+
+namespace steadymap::cli {
+
+void add_simulate_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "simulate", "Write a simulated multi-day data set in the Oxford Radar RobotCar layout (with labels and truth)");
+  struct Options {
+    std::string preset = "tiny", out;
+    std::uint64_t seed = 1;
+    bool no_raw_png = false, raw_png = false, quiet = false;
+    int days = 0, threads = 0;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("--preset", o->preset, "tiny (tests), demo (the README's job) or paper (the paper's 9 traversals)")
+      ->capture_default_str();
+  cmd->add_option("--out", o->out, "Output folder: one traversal folder per drive, preset.json, world_frame.json")->required();
+  cmd->add_option("--seed", o->seed, "Random seed; the same seed and preset give byte-identical files")->capture_default_str();
+  cmd->add_flag("--no-raw-png", o->no_raw_png, "Do not write velodyne_left/<stamp>.png (the raw scans, ~10% of the disk use)");
+  cmd->add_flag("--raw-png", o->raw_png, "Write the raw .png scans even where the preset does not (demo)");
+  cmd->add_option("--days", o->days, "Number of days (default: the preset's; first and last day get the mapping traversals)");
+  cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)");
+  cmd->add_flag("--quiet", o->quiet, "No progress lines");
+  cmd->callback([o] {
+    sim::SimulationConfig config = sim::preset_config(o->preset);
+    config.seed = o->seed;
+    if (o->days > 0) sim::set_days(&config, o->days);
+    if (o->raw_png) config.raw_png = true;
+    if (o->no_raw_png) config.raw_png = false;
+    config.threads = o->threads;
+    const sim::ProgressFn progress = o->quiet ? sim::ProgressFn{} : [](const std::string& line) { std::cerr << line << "\n"; };
+    const sim::SimulationSummary s = sim::simulate(config, o->out, progress);
+    std::size_t scans = 0, points = 0;
+    for (const auto& t : s.traversals) {
+      scans += t.scans;
+      points += t.points;
+    }
+    std::cout << "simulated " << s.traversals.size() << " traversals (" << scans << " scans, "
+              << (scans ? points / scans : 0) << " points/scan) in " << s.seconds << " s, " << s.bytes / 1000000
+              << " MB, into " << o->out << "\n";
+  });
+}
+
+}  // namespace steadymap::cli

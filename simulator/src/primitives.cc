@@ -1,0 +1,184 @@
+#include "steadymap/simulator/primitives.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "steadymap/simulator/rng.h"
+
+namespace steadymap::sim {
+namespace {
+
+constexpr double kEps = 1e-6;
+
+// Window grid of a facade: u along the wall, v height above the ground (m).
+bool is_window(double u, double v) {
+  if (v < 1.0) return false;
+  const double fv = std::fmod(v, 3.2), fu = std::fmod(u + 100.0, 3.6);
+  return fv > 0.9 && fv < 2.3 && fu > 0.8 && fu < 2.8;
+}
+
+
+bool intersect_box(const Primitive& p, const Ray& ray, double t_max, std::uint64_t key, RayHit* hit) {
+  const double dx = ray.origin.x() - p.cx, dy = ray.origin.y() - p.cy;
+  const double zc = 0.5 * (p.z_top + p.z_bottom), hz = 0.5 * (p.z_bottom - p.z_top);
+  const double o[3] = {dx * p.cos_yaw + dy * p.sin_yaw, -dx * p.sin_yaw + dy * p.cos_yaw, ray.origin.z() - zc};
+  const Eigen::Vector3d& d = ray.direction;
+  const double v[3] = {d.x() * p.cos_yaw + d.y() * p.sin_yaw, -d.x() * p.sin_yaw + d.y() * p.cos_yaw, d.z()};
+  const double h[3] = {p.half_x, p.half_y, hz};
+  double t0 = kEps, t1 = t_max;
+  int axis = -1;
+  for (int i : {2, 0, 1}) {  // z first: most rays pass over or under
+    if (std::abs(v[i]) < 1e-12) {
+      if (std::abs(o[i]) > h[i]) return false;
+      continue;
+    }
+    const double inv = 1.0 / v[i];
+    double ta = (-h[i] - o[i]) * inv, tb = (h[i] - o[i]) * inv;
+    if (ta > tb) std::swap(ta, tb);
+    if (ta > t0) {
+      t0 = ta;
+      axis = i;
+    }
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  if (axis < 0) return false;  // origin inside, or entry before kEps
+  double t = t0;
+  const double local[3] = {o[0] + t * v[0], o[1] + t * v[1], o[2] + t * v[2]};
+  double edge = 1e9;
+  for (int i = 0; i < 3; ++i) {
+    if (i != axis) edge = std::min(edge, h[i] - std::abs(local[i]));
+  }
+  if ((p.surface.flags & kWindows) && axis < 2 && edge > 0.6) {
+    const double u = axis == 0 ? local[1] : local[0];
+    const double height = p.z_ground - (zc + local[2]);
+    if (is_window(u + p.cx + p.cy, height)) {
+      // Glass: most rays give no return, the rest come back from the room behind.
+      if (hash_uniform(key, p.surface.object, 17) < 0.55) return false;
+      t = std::min(t + 0.5 + 4.0 * hash_uniform(key, p.surface.object, 18), std::max(t, t1 - 0.05));
+    }
+  }
+  const double sign = v[axis] > 0 ? -1.0 : 1.0;
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  if (axis == 0) n = Eigen::Vector3d(p.cos_yaw, p.sin_yaw, 0) * sign;
+  if (axis == 1) n = Eigen::Vector3d(-p.sin_yaw, p.cos_yaw, 0) * sign;
+  if (axis == 2) n = Eigen::Vector3d(0, 0, sign);
+  if (t >= t_max) return false;
+  hit->t = t;
+  hit->normal = n;
+  hit->edge_distance = edge;
+  hit->surface = p.surface;
+  return true;
+}
+
+bool intersect_cylinder(const Primitive& p, const Ray& ray, double t_max, RayHit* hit) {
+  const Eigen::Vector3d& o = ray.origin;
+  const Eigen::Vector3d& d = ray.direction;
+  const double dx = o.x() - p.cx, dy = o.y() - p.cy, r = p.half_x;
+  const double a = d.x() * d.x() + d.y() * d.y();
+  const double b = dx * d.x() + dy * d.y();
+  const double c = dx * dx + dy * dy - r * r;
+  if (c > 0.0 && a > 1e-12) {  // the side, seen from outside
+    const double disc = b * b - a * c;
+    if (disc < 0) return false;
+    const double t_side = (-b - std::sqrt(disc)) / a;
+    if (t_side <= kEps || t_side >= t_max) return false;
+    const double z = o.z() + t_side * d.z();
+    if (z >= p.z_top && z <= p.z_bottom) {
+      hit->t = t_side;
+      hit->normal = Eigen::Vector3d(dx + t_side * d.x(), dy + t_side * d.y(), 0).normalized();
+      hit->edge_distance = std::min(z - p.z_top, p.z_bottom - z);
+      hit->surface = p.surface;
+      return true;
+    }
+    if (z > p.z_bottom) return false;
+  }
+  if (d.z() > 0 && o.z() < p.z_top) {  // coming down on the top
+    const double t = (p.z_top - o.z()) / d.z();
+    const double px = dx + t * d.x(), py = dy + t * d.y();
+    if (t > kEps && t < t_max && px * px + py * py <= r * r) {
+      hit->t = t;
+      hit->normal = Eigen::Vector3d(0, 0, -1);
+      hit->edge_distance = r - std::sqrt(px * px + py * py);
+      hit->surface = p.surface;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool intersect_ellipsoid(const Primitive& p, const Ray& ray, double t_max, std::uint64_t key, RayHit* hit) {
+  const double zc = 0.5 * (p.z_top + p.z_bottom), b = 0.5 * (p.z_bottom - p.z_top), a = p.half_x;
+  const double s = a / b;
+  const Eigen::Vector3d q(ray.origin.x() - p.cx, ray.origin.y() - p.cy, (ray.origin.z() - zc) * s);
+  const Eigen::Vector3d w(ray.direction.x(), ray.direction.y(), ray.direction.z() * s);
+  const double A = w.squaredNorm(), B = q.dot(w), C = q.squaredNorm() - a * a;
+  const double disc = B * B - A * C;
+  if (disc < 0 || C < 0) return false;
+  const double root = std::sqrt(disc);
+  const double t_in = (-B - root) / A, t_out = (-B + root) / A;
+  if (t_in <= kEps || t_in >= t_max) return false;
+  double t = t_in;
+  if (p.surface.flags & kPorous) {
+    if (hash_uniform(key, p.surface.object, 31) < 0.3) return false;  // through a gap in the leaves
+    const double depth = -0.35 * std::log(1.0 - hash_uniform(key, p.surface.object, 32));
+    t = std::min(t_in + depth, 0.5 * (t_in + t_out));
+    if (t >= t_max) return false;
+  }
+  const Eigen::Vector3d x = q + t * w;
+  hit->t = t;
+  hit->normal = Eigen::Vector3d(x.x(), x.y(), x.z() * s).normalized();
+  if (hit->normal.dot(ray.direction) > 0) hit->normal = -hit->normal;
+  hit->edge_distance = 1e9;
+  hit->surface = p.surface;
+  return true;
+}
+
+}  // namespace
+
+double Primitive::footprint_radius() const {
+  return shape == Shape::kBox ? std::hypot(half_x, half_y) : half_x;
+}
+
+Primitive make_box(const Eigen::Vector2d& centre, double yaw, double length, double width, double z_top,
+                   double z_bottom, double z_ground, const Surface& surface) {
+  Primitive p;
+  p.shape = Shape::kBox;
+  p.cx = centre.x();
+  p.cy = centre.y();
+  p.cos_yaw = std::cos(yaw);
+  p.sin_yaw = std::sin(yaw);
+  p.half_x = 0.5 * length;
+  p.half_y = 0.5 * width;
+  p.z_top = z_top;
+  p.z_bottom = z_bottom;
+  p.z_ground = z_ground;
+  p.surface = surface;
+  return p;
+}
+
+Primitive make_cylinder(const Eigen::Vector2d& centre, double radius, double z_top, double z_bottom, double z_ground,
+                        const Surface& surface) {
+  Primitive p = make_box(centre, 0.0, 2 * radius, 2 * radius, z_top, z_bottom, z_ground, surface);
+  p.shape = Shape::kCylinder;
+  return p;
+}
+
+Primitive make_ellipsoid(const Eigen::Vector2d& centre, double z_centre, double radius, double half_height,
+                         double z_ground, const Surface& surface) {
+  Primitive p = make_box(centre, 0.0, 2 * radius, 2 * radius, z_centre - half_height, z_centre + half_height,
+                         z_ground, surface);
+  p.shape = Shape::kEllipsoid;
+  return p;
+}
+
+bool intersect(const Primitive& primitive, const Ray& ray, double t_max, std::uint64_t ray_key, RayHit* hit) {
+  switch (primitive.shape) {
+    case Shape::kBox: return intersect_box(primitive, ray, t_max, ray_key, hit);
+    case Shape::kCylinder: return intersect_cylinder(primitive, ray, t_max, hit);
+    case Shape::kEllipsoid: return intersect_ellipsoid(primitive, ray, t_max, ray_key, hit);
+  }
+  return false;
+}
+
+}  // namespace steadymap::sim

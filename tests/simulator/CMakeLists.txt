@@ -1,0 +1,18 @@
+add_executable(sim_tool sim_tool.cc)
+target_link_libraries(sim_tool PRIVATE steadymap::simulator PNG::PNG)
+steadymap_target_options(sim_tool)
+
+steadymap_add_test(simulator_tests
+  SOURCES geometry_test.cc traffic_test.cc determinism_test.cc
+  LIBS steadymap::simulator)
+
+# The written files read back through the converters' readers.
+if(TARGET steadymap_converters)
+  steadymap_add_test(simulator_files_tests
+    SOURCES simulation_test.cc
+    LIBS steadymap::simulator steadymap::converters nlohmann_json::nlohmann_json)
+endif()
+
+add_test(NAME simulate_cli
+  COMMAND ${CMAKE_COMMAND} -DSTEADYMAP=$<TARGET_FILE:steadymap> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/simulate_cli
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/simulate_cli.cmake)
