@@ -23,6 +23,9 @@ int main(int argc, char** argv) {
 #ifdef STEADYMAP_WITH_MAPPER
   add_mapper_commands(app);
 #endif
+#ifdef STEADYMAP_WITH_LOCALIZER
+  add_localize_command(app);
+#endif
 #ifdef STEADYMAP_WITH_INSPECTORS
   add_inspect_command(app);
   add_evaluate_command(app);

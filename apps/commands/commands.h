@@ -28,4 +28,7 @@ void add_mapper_commands(CLI::App& app);
 // simulator_*.cc
 void add_simulate_command(CLI::App& app);
 
+// localizer_*.cc
+void add_localize_command(CLI::App& app);
+
 }  // namespace steadymap::cli

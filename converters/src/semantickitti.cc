@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "steadymap/converters/velodyne.h"
 #include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/error.h"
 #include "text_reader.h"
@@ -12,7 +13,7 @@
 namespace steadymap {
 
 SemanticKittiScan read_semantickitti_bin(const std::string& path) {
-  const std::vector<char> bytes = detail::read_file_bytes(path, "SemanticKITTI .bin scan");
+  const std::vector<char> bytes = detail::read_file_bytes(path, "SemanticKITTI .bin scan", 16 * kMaxScanPoints);
   if (bytes.empty() || bytes.size() % 16 != 0) {
     throw InputError(located(path, "file size",
                              "expected 16·N bytes with N ≥ 1 (interleaved float32 x, y, z, remission), found " +
@@ -39,7 +40,7 @@ SemanticKittiScan read_semantickitti_bin(const std::string& path) {
 }
 
 std::vector<std::uint32_t> read_labels(const std::string& path, std::size_t expected_count) {
-  const std::vector<char> bytes = detail::read_file_bytes(path, "label file");
+  const std::vector<char> bytes = detail::read_file_bytes(path, "label file", 4 * kMaxScanPoints);
   if (bytes.size() % 4 != 0) {
     throw InputError(located(
         path, "file size", "expected 4·N bytes (uint32 per point), found " + std::to_string(bytes.size()) + " bytes"));

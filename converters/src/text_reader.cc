@@ -27,8 +27,15 @@ bool LineReader::next(std::string* line) {
   return true;
 }
 
-std::vector<char> read_file_bytes(const std::string& path, const std::string& what) {
+std::vector<char> read_file_bytes(const std::string& path, const std::string& what, std::uint64_t max_bytes) {
   if (std::filesystem::is_directory(path)) throw InputError(located(path, "", "expected " + what + ", found a folder"));
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > max_bytes) {
+    throw InputError(located(path, "file size",
+                             "expected " + what + " of at most " + std::to_string(max_bytes) + " bytes, found " +
+                                 std::to_string(size) + " bytes"));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(located(path, "", "cannot open " + what + ": " + std::strerror(errno)));
   std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

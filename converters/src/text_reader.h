@@ -27,8 +27,10 @@ class LineReader {
   int line_no_ = 0;
 };
 
-/// The whole file; throws InputError naming it (and `what` it is) when it cannot be opened.
-std::vector<char> read_file_bytes(const std::string& path, const std::string& what);
+/// The whole file; throws InputError naming it (and `what` it is) when it cannot be opened or is
+/// larger than max_bytes (checked from the file size before anything is allocated).
+std::vector<char> read_file_bytes(const std::string& path, const std::string& what,
+                                  std::uint64_t max_bytes = UINT64_MAX);
 
 /// Splits on `sep`, keeping empty fields.
 std::vector<std::string> split(const std::string& line, char sep);

@@ -77,7 +77,7 @@ Timestamp stamp_from_filename(const std::string& path) {
 }
 
 VelodyneScan read_velodyne_bin(const std::string& path) {
-  const std::vector<char> bytes = detail::read_file_bytes(path, "Velodyne .bin scan");
+  const std::vector<char> bytes = detail::read_file_bytes(path, "Velodyne .bin scan", 16 * kMaxScanPoints);
   if (bytes.empty() || bytes.size() % 16 != 0) {
     throw InputError(located(path, "file size",
                              "expected 16·N bytes with N ≥ 1 (planar float32 x, y, z, intensity), found " +

@@ -293,6 +293,12 @@ ArchiveReader::ArchiveReader(const std::string& path) : impl_(new Impl) {
     s.bounds_min = {lo[3 * i], lo[3 * i + 1], lo[3 * i + 2]};
     s.bounds_max = {hi[3 * i], hi[3 * i + 1], hi[3 * i + 2]};
     s.cell_count = counts[i];
+    // load_submap expects exactly cell_count rows per dataset (and shape checks refuse any
+    // mismatch); a count beyond int64 would read as "any row count", so it is refused here.
+    if (s.cell_count > static_cast<std::uint64_t>(INT64_MAX)) {
+      throw InputError(located(path, "/index/cell_count row " + std::to_string(i),
+                               "expected a cell count below 2^63, found " + std::to_string(s.cell_count)));
+    }
     if (!impl_->by_key.emplace(s.key, impl_->index.size()).second) {
       throw InputError(located(path, "/index/tile_key row " + std::to_string(i), "tile listed twice"));
     }

@@ -33,6 +33,10 @@ constexpr int kHdl32PngRows = 106;                                              
 /// Largest |elevation − table| (rad) accepted when recovering the ring of a .bin point; the real
 /// scans match to 1e-5 rad, the table spacing is 0.023 rad.
 constexpr double kRingTolerance = 2e-3;
+/// Largest point count any scan reader accepts (.bin, .png columns × 32, KITTI .bin, .label); a
+/// file claiming more is refused from its size before anything is allocated. A real HDL-32E scan
+/// has ~25 k points.
+constexpr std::size_t kMaxScanPoints = std::size_t{16} << 20;
 
 /// One scan in the sensor frame (z down), points in file order.
 struct VelodyneScan {

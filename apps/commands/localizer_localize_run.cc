@@ -1,0 +1,261 @@
+// The `steadymap localize` job: map + traversal (+ reference) → TUM estimates (+ ATE).
+#include "commands/localizer_localize.h"
+#if STEADYMAP_LOCALIZE_AVAILABLE
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <chrono>
+#include <memory>
+
+#include "steadymap/converters/extrinsics.h"
+#include "steadymap/converters/ins_poses.h"
+#include "steadymap/converters/traversal.h"
+#include "steadymap/formats/atomic_file.h"
+#include "steadymap/formats/error.h"
+#include "steadymap/formats/tum.h"
+#include "steadymap/inspectors/evaluation.h"
+#include "steadymap/localizer/ndt_mcl.h"
+#include "steadymap/mapper/mapper_config.h"
+#include "steadymap/mapper/partition.h"
+
+namespace steadymap::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr Timestamp kGapUs = 500000;  ///< INS samples further apart than this: an odometry gap.
+
+/// The map's world frame, from its georeference (paper eq. 3: the first INS pose of the reference).
+WorldFrame world_of(const ArchiveMetadata& m, const std::string& path) {
+  if (m.georeference.utm_zone.empty()) {
+    throw InputError(located(path, "/frame utm_zone", "expected a georeferenced map (the INS odometry is in UTM), found none"));
+  }
+  WorldFrame w;
+  const Eigen::Vector3d& o = m.georeference.origin_ned;
+  const Eigen::Vector3d& r = m.georeference.origin_rpy;
+  w.T_ned_world = se3_from_xyzrpy(o.x(), o.y(), o.z(), r.x(), r.y(), r.z());
+  w.utm_zone = m.georeference.utm_zone;
+  w.origin_ned = o;
+  w.origin_rpy = r;
+  w.source = "map " + path;
+  return w;
+}
+
+/// INS odometry of the Velodyne: T_world_velo(t) = T_world_ins(t) · T_ins_velo.
+struct Odometry {
+  Trajectory T_world_ins;
+  Eigen::Isometry3d T_ins_velo = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d at(Timestamp t) const {
+    Eigen::Isometry3d T;
+    T_world_ins.at(t, &T);
+    return T * T_ins_velo;
+  }
+  /// True when the INS samples around [a, b] leave a hole longer than kGapUs.
+  bool gap_between(Timestamp a, Timestamp b) const {
+    const auto& p = T_world_ins.poses();
+    auto it = std::lower_bound(p.begin(), p.end(), a, [](const StampedPose& s, Timestamp t) { return s.stamp_us < t; });
+    if (it != p.begin()) --it;
+    for (; it + 1 != p.end() && it->stamp_us <= b; ++it) {
+      if ((it + 1)->stamp_us - it->stamp_us > kGapUs) return true;
+    }
+    return false;
+  }
+};
+
+Odometry read_odometry(const Traversal& t, const WorldFrame& world, const std::string& extrinsics_dir) {
+  if (!t.has_ins()) throw InputError(located(t.ins_path(), "", "localize needs the INS odometry (gps/ins.csv), found no file"));
+  Odometry o;
+  o.T_world_ins = ins_trajectory(t.read_ins(), world);
+  o.T_ins_velo = load_extrinsics(t.dir(), extrinsics_dir).T_ins_velo();
+  return o;
+}
+
+/// The method's filters (Table I) over the config's dynamic-filter settings.
+PartitionConfig partition_for(LocalizeMethod method, const MapperConfig& mapper) {
+  PartitionConfig p = mapper.partition;
+  p.semantic_filter = method == LocalizeMethod::kStatic || method == LocalizeMethod::kCombined;
+  p.dynamic_filter = method == LocalizeMethod::kFiltered || method == LocalizeMethod::kCombined;
+  return p;
+}
+
+ClassSet kept_classes(LocalizeMethod method) {
+  if (method == LocalizeMethod::kBaseline) return ClassSet::all();
+  if (method == LocalizeMethod::kFiltered) return ClassSet::parse("S,E");
+  return ClassSet::static_only();
+}
+
+void require_labels(const Traversal& t, const std::vector<Timestamp>& stamps, LocalizeMethod method) {
+  if (method != LocalizeMethod::kStatic && method != LocalizeMethod::kCombined) return;
+  for (Timestamp s : stamps) {
+    if (!t.has_labels(s)) {
+      throw InputError(located(t.labels_path(s), "", std::string("method ") + to_string(method) +
+                                                         " uses the semantic filter and needs a label file per scan; this one is missing"));
+    }
+  }
+}
+
+/// Scan stamps with odometry, at most max_scans; *skipped counts those outside the INS span.
+std::vector<Timestamp> usable_stamps(const Traversal& t, const Odometry& odo, std::uint64_t max_scans, std::uint64_t* skipped) {
+  std::vector<Timestamp> out;
+  for (Timestamp s : t.velodyne_stamps()) {
+    if (!odo.T_world_ins.covers(s)) {
+      ++*skipped;
+      continue;
+    }
+    if (max_scans && out.size() >= max_scans) break;
+    out.push_back(s);
+  }
+  if (out.empty()) throw InputError(located(t.dir(), "velodyne_left.timestamps", "no scan lies within the INS time span"));
+  return out;
+}
+
+/// The method's points of one scan (sensor frame).
+class PointSelector {
+ public:
+  PointSelector(LocalizeMethod method, const MapperConfig& mapper) : keep_(kept_classes(method)) {
+    if (method != LocalizeMethod::kBaseline) {
+      const LabelTable table = mapper.label_table.empty() ? LabelTable::semantickitti() : LabelTable::load(mapper.label_table);
+      partitioner_ = std::make_unique<Partitioner>(partition_for(method, mapper), table);
+    }
+  }
+  const std::vector<Eigen::Vector3f>& select(const Traversal& t, const VelodyneScan& scan, const Eigen::Isometry3d& T_world_velo) {
+    if (!partitioner_) return scan.points_sensor;
+    if (partitioner_->config().semantic_filter) labels_ = t.read_scan_labels(scan.stamp_us, scan.size());
+    const PartitionScan ps{scan.stamp_us, &scan.points_sensor, partitioner_->config().semantic_filter ? &labels_ : nullptr,
+                           T_world_velo};
+    partitioner_->classify(ps, &classes_);
+    kept_.clear();
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+      if (keep_.contains(classes_[i])) kept_.push_back(scan.points_sensor[i]);
+    }
+    return kept_;
+  }
+
+ private:
+  ClassSet keep_;
+  std::unique_ptr<Partitioner> partitioner_;
+  std::vector<std::uint32_t> labels_;
+  std::vector<DynamicClass> classes_;
+  std::vector<Eigen::Vector3f> kept_;
+};
+
+void count_status(LocalizationStatus s, LocalizeSummary* summary) {
+  summary->tracking += s == LocalizationStatus::kTracking;
+  summary->lost += s == LocalizationStatus::kLost;
+  summary->initializing += s == LocalizationStatus::kInitializing;
+}
+
+void evaluate(const LocalizeOptions& o, const Trajectory& estimate, LocalizeSummary* summary) {
+  if (o.reference.empty()) return;
+  const EvaluationResult e = evaluate_trajectory(estimate, read_tum(o.reference));
+  summary->has_evaluation = true;
+  summary->ate_rmse = e.ate_rmse;
+  summary->ate_rmse_converged = e.ate_rmse_converged;
+  summary->converged = e.converged;
+  summary->convergence_time = e.convergence_time;
+  summary->associated = e.associated;
+  const std::size_t from = e.errors.size() - e.errors.size() / 4;
+  double sum = 0.0;
+  for (std::size_t i = from; i < e.errors.size(); ++i) sum += e.errors[i] * e.errors[i];
+  summary->ate_rmse_last_quarter = e.errors.size() > from ? std::sqrt(sum / static_cast<double>(e.errors.size() - from)) : 0.0;
+}
+
+/// Everything one run needs, set up from the options.
+struct Job {
+  explicit Job(const LocalizeOptions& o)
+      : config(o.config.empty() ? LocalizeConfig{} : load_localize_config(o.config)),
+        mapper(config.mapper_yaml.empty() ? MapperConfig{} : parse_mapper_config(config.mapper_yaml, o.config)),
+        traversal(o.traversal) {
+    if (o.particles) config.mcl.num_particles = o.particles;
+    if (o.threads) config.mcl.num_threads = o.threads;
+    if (o.seed_given) config.mcl.seed = o.seed;
+    map = std::make_shared<NdtMapView>(o.map, config.mcl.map);
+    odometry = read_odometry(traversal, world_of(map->metadata(), o.map), o.extrinsics);
+  }
+  LocalizeConfig config;
+  MapperConfig mapper;
+  Traversal traversal;
+  std::shared_ptr<NdtMapView> map;
+  Odometry odometry;
+};
+
+/// The paper's start: around the known initial pose (the reference's, else the INS').
+void initialise(const LocalizeOptions& o, const Job& job, Timestamp first, NdtMcl* mcl, LocalizeSummary* summary) {
+  Eigen::Isometry3d T0 = job.odometry.at(first);
+  summary->init_pose_source = "INS";
+  if (!o.reference.empty() && read_tum(o.reference).at(first, &T0)) summary->init_pose_source = "reference " + o.reference;
+  if (o.init == "gaussian") mcl->initialize_gaussian(T0);
+  else if (o.init == "uniform") mcl->initialize_uniform(T0, UniformInit{o.init_extent});
+  else throw InputError("--init: expected uniform or gaussian, found '" + o.init + "'");
+}
+
+/// The scans in the order the vehicle sees them: all of them, or with `skip` scans cut out at
+/// `at` (a kidnapped vehicle: carried ahead while the odometry reports one ordinary step).
+std::vector<std::size_t> scan_order(std::size_t n, std::uint64_t at, std::uint64_t skip) {
+  std::vector<std::size_t> order;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (skip == 0 || k < at || k >= at + skip) order.push_back(k);
+  }
+  return order;
+}
+
+/// One line of the --log CSV.
+void log_line(std::ostream& out, Timestamp stamp, const LocalizationResult& r, std::size_t points, double ms) {
+  out << stamp << ',' << to_string(r.status) << ',' << r.pose.x << ',' << r.pose.y << ',' << r.pose.yaw << ','
+      << std::sqrt(r.covariance(0, 0) + r.covariance(1, 1)) << ',' << std::sqrt(r.covariance(2, 2)) << ','
+      << r.match_fraction << ',' << r.scan_cells << ',' << points << ',' << ms << ",\"" << r.message << "\"\n";
+}
+
+}  // namespace
+
+LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn& progress) {
+  const auto start = Clock::now();
+  Job job(o);
+  LocalizeSummary summary;
+  const std::vector<Timestamp> stamps = usable_stamps(job.traversal, job.odometry, o.max_scans, &summary.scans_without_odometry);
+  require_labels(job.traversal, stamps, o.method);
+  PointSelector selector(o.method, job.mapper);
+  NdtMcl mcl(job.config.mcl, job.map);
+  initialise(o, job, stamps.front(), &mcl, &summary);
+  const std::vector<std::size_t> order = scan_order(stamps.size(), o.kidnap_at, o.kidnap_skip);
+  std::vector<StampedPose> estimates;
+  std::ostringstream log;
+  log << "stamp_us,status,x,y,yaw,sd_xy,sd_yaw,match,scan_cells,points,filter_ms,message\n";
+  LocalizationStatus previous = LocalizationStatus::kInitializing;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const std::size_t k = order[i];
+    const VelodyneScan scan = job.traversal.read_scan(stamps[k]);
+    const Eigen::Isometry3d T_odo = job.odometry.at(stamps[k]);
+    const std::vector<Eigen::Vector3f>& points = selector.select(job.traversal, scan, T_odo);
+    summary.points += scan.size();
+    summary.points_kept += points.size();
+    const auto f0 = Clock::now();
+    if (i > 0) {  // T_prev_curr in the Velodyne frame; after a kidnapping one ordinary step
+      const std::size_t prev = order[i - 1], next = k == prev + 1 ? k : prev + 1;
+      summary.odometry_gaps += job.odometry.gap_between(stamps[prev], stamps[next]);
+      mcl.predict(job.odometry.at(stamps[prev]).inverse() * job.odometry.at(stamps[next]));
+    }
+    const LocalizationResult r = mcl.update(points);
+    const double ms = 1e3 * std::chrono::duration<double>(Clock::now() - f0).count();
+    summary.filter_seconds += 1e-3 * ms;
+    estimates.push_back({stamps[k], r.T_world_vehicle});
+    count_status(r.status, &summary);
+    summary.lost_episodes += r.status == LocalizationStatus::kLost && previous != LocalizationStatus::kLost;
+    previous = r.status;
+    if (!o.log.empty()) log_line(log, stamps[k], r, points.size(), ms);
+    if (progress) {
+      progress({i + 1, order.size(), std::chrono::duration<double>(Clock::now() - start).count(), to_string(r.status),
+                r.match_fraction});
+    }
+  }
+  summary.final_status = to_string(previous);
+  const Trajectory estimate(std::move(estimates), o.output);
+  write_tum(o.output, estimate);
+  if (!o.log.empty()) write_text_atomically(o.log, [&](std::ostream& out) { out << log.str(); });
+  summary.scans = order.size();
+  evaluate(o, estimate, &summary);
+  summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace steadymap::cli
+#endif

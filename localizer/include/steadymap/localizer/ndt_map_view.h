@@ -1,0 +1,90 @@
+#pragma once
+// A lazy, bounded view of an NDT-OM archive for localisation. Only the submaps near the particles
+// are read; their occupied cells (log-odds > 0) with a Gaussian (formats cell_gaussian with the
+// archive's GaussianParams) are kept, precomputed, in one flat hash table, so lookups by world
+// position cross submap borders seamlessly.
+//
+// Threading: prepare() changes what is resident and must not run concurrently with anything else;
+// find() is safe from any number of threads between prepare() calls.
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "steadymap/formats/archive.h"
+#include "steadymap/localizer/detail/flat_table.h"
+#include "steadymap/localizer/ndt_mcl_config.h"
+
+namespace steadymap {
+
+/// A map cell ready for scoring.
+struct MapGaussian {
+  std::array<float, 3> mean{};  ///< Mean minus the cell centre [m, world axes] (as NdtCell::mean).
+  std::array<float, 6> cov{};   ///< Regularised covariance, upper triangle xx xy xz yy yz zz [m²].
+};
+
+/// What one prepare() call did.
+struct MapPrepareStats {
+  std::size_t wanted = 0;      ///< Submaps of the archive within the load radius.
+  std::size_t loaded = 0;      ///< Submaps read from the file by this call.
+  std::size_t evicted = 0;     ///< Submaps dropped from memory by this call.
+  bool truncated = false;      ///< More submaps were wanted than max_cached_submaps: the farthest were left out.
+};
+
+class NdtMapView {
+ public:
+  /// Opens the archive (InputError on a bad file). Reads the index only; no cells yet.
+  explicit NdtMapView(const std::string& archive_path, const MapViewConfig& config = {});
+  explicit NdtMapView(ArchiveReader reader, const MapViewConfig& config = {});
+  ~NdtMapView();
+  NdtMapView(const NdtMapView&) = delete;
+  NdtMapView& operator=(const NdtMapView&) = delete;
+
+  const ArchiveMetadata& metadata() const;
+  double voxel_size() const;
+  const MapViewConfig& config() const;
+
+  /// Makes resident the submaps whose xy extent lies within load_radius of the box (world frame,
+  /// metres; e.g. the particles' bounding box), nearest first, at most max_cached_submaps; evicts
+  /// the least recently wanted others. Throws InputError if a submap cannot be read.
+  MapPrepareStats prepare(const Eigen::AlignedBox2d& xy_box_world);
+
+  /// The Gaussian of the occupied cell with this key, or nullptr.
+  const MapGaussian* find(const CellKey& key) const {
+    return detail::packable(key) ? table_.find(detail::pack(key)) : nullptr;
+  }
+  /// The Gaussian of the occupied cell that holds p (world frame, metres), or nullptr.
+  const MapGaussian* find(const Eigen::Vector3d& p_world) const { return find(cell_key_of(p_world, voxel_size_)); }
+
+  /// The coarse level (MapViewConfig::coarse_factor³ cells merged exactly; same rules), or the
+  /// map's own level when coarse_factor is 1.
+  double coarse_voxel_size() const { return coarse_voxel_size_; }
+  const MapGaussian* find_coarse(const CellKey& coarse_key) const {
+    if (coarse_voxel_size_ == voxel_size_) return find(coarse_key);
+    return detail::packable(coarse_key) ? coarse_table_.find(detail::pack(coarse_key)) : nullptr;
+  }
+  std::size_t resident_coarse_cells() const { return coarse_table_.size(); }
+  /// The lookup table of a level (keys packed with detail::pack), for tight loops.
+  const detail::FlatTable<MapGaussian>& table(bool coarse) const {
+    return coarse && coarse_voxel_size_ != voxel_size_ ? coarse_table_ : table_;
+  }
+
+  std::vector<TileKey> resident_tiles() const;  ///< Sorted.
+  std::size_t resident_cells() const { return table_.size(); }  ///< Cells in the lookup table.
+  std::size_t submap_reads() const;             ///< Submaps read from the file since construction.
+
+ private:
+  void rebuild_table();
+  void rebuild_coarse_table();
+
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  double voxel_size_ = 0.0, coarse_voxel_size_ = 0.0;
+  detail::FlatTable<MapGaussian> table_, coarse_table_;
+};
+
+}  // namespace steadymap

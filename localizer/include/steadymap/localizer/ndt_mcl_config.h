@@ -1,0 +1,145 @@
+#pragma once
+// Configuration of the NDT-MCL localizer (Saarinen et al. 2013; paper §V, Tables I–II; REFERENCE §4).
+// Every field has a default and a unit. NdtMclConfig::is_valid names the first bad field.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace steadymap {
+
+/// Motion model σ_axis = trans_coeff · |Δt| + yaw_coeff · |Δψ| + offset, for the axes x, y, ψ of the
+/// odometry increment in the robot frame. The paper's Table II lists, per axis, a "translation"
+/// column (m) and a "ψ" column (rad); this library reads row `axis` of the table as
+/// (trans_coeff, yaw_coeff): σ_x = 0.100·|Δt| + 0.05·|Δψ|, σ_y = 0.050·|Δt| + 0.05·|Δψ|,
+/// σ_ψ = 0.001·|Δt| + 0.05·|Δψ|, with |Δt| the length of the increment's translation [m] and |Δψ|
+/// the absolute yaw of the increment [rad]. The coefficients scale standard deviations (as the
+/// reference ndt_mcl code uses them), although the table's heading says "variance". Table II's rows
+/// for z, roll and pitch are unused: those axes are not part of the state.
+struct MotionAxisNoise {
+  double trans_coeff = 0.0;  ///< σ per metre travelled [m/m for x, y; rad/m for ψ].
+  double yaw_coeff = 0.0;    ///< σ per radian turned [m/rad for x, y; rad/rad for ψ].
+  double offset = 0.0;       ///< σ added at every prediction, also when standing still [m or rad].
+};
+
+struct MotionModelConfig {
+  MotionAxisNoise x{0.100, 0.05, 0.005};    ///< Forward axis of the robot frame (Table II row x).
+  MotionAxisNoise y{0.050, 0.05, 0.005};    ///< Lateral axis of the robot frame (Table II row y).
+  MotionAxisNoise yaw{0.001, 0.05, 0.001};  ///< Heading (Table II row ψ).
+  double gap_translation = 10.0;  ///< An increment longer than this is reported as an odometry gap [m].
+};
+
+/// How a particle's fit to the scan becomes a weight.
+enum class ScoreModel {
+  kD2dNdtMcl,       ///< NDT-MCL: score = 1 + Σ (d3 + d4·exp(−d2·l/2)), weight ×= score (REFERENCE §4).
+  kNormalizedLogLik ///< log weight += β · mean over scan cells of −½·min(l, l_max); unmatched: −½·l_max.
+};
+
+enum class MapNeighbours {
+  kContaining,  ///< Only the map cell that contains T·m (the reference implementation).
+  kFaces,       ///< That cell and its 6 face neighbours; every matched pair contributes.
+};
+
+struct MeasurementConfig {
+  ScoreModel model = ScoreModel::kD2dNdtMcl;
+  MapNeighbours neighbours = MapNeighbours::kContaining;
+  double d2 = 0.05;            ///< Width of the D2D term exp(−d2·l/2) (D2D registration's d2).
+  double d3 = 0.1;             ///< Constant per matched pair in the D2D score.
+  double d4 = 0.9;             ///< Weight of the Gaussian term in the D2D score.
+  double loglik_scale = 10.0;  ///< β of kNormalizedLogLik: effective number of independent cells.
+  double loglik_max_mahalanobis = 9.0;  ///< l_max of kNormalizedLogLik (squared Mahalanobis cap).
+  double inlier_mahalanobis = 9.0;  ///< A pair with l below this counts as an inlier (status: match fraction).
+  std::uint32_t scan_min_points = 5;  ///< Scan cells with fewer points get no Gaussian.
+  double scan_min_eigen_ratio = 0.01; ///< Eigenvalue floor ratio of scan cell covariances.
+  std::size_t max_scan_cells = 250;   ///< Subsample the scan NDT to at most this many cells (0: all).
+  /// When the cloud's yaw standard deviation is below this, every particle rotates the scan
+  /// covariances by the cloud's mean yaw (the means still by its own), so that (Σ_map + R·C·Rᵀ)⁻¹
+  /// is computed once per map cell hit instead of once per particle [rad]; 0: always exact.
+  double shared_rotation_max_yaw_std = 0.02;
+  /// While initialising or lost and the cloud's xy spread is at least converged_position_std, score
+  /// scan and map at the map view's coarse level (wider basin, fewer cells); otherwise at the
+  /// map's resolution.
+  /// false: always the map's resolution (the paper's NDT-MCL).
+  bool coarse_until_converged = true;
+};
+
+/// Effective-sample-size triggered systematic resampling.
+struct ResamplingConfig {
+  double ess_fraction = 0.5;  ///< Resample when ESS < ess_fraction · N.
+};
+
+/// While initialising or lost, every update resamples; while the cloud is also spread out (scored
+/// at the coarse level) the copies are jittered (roughening, Gordon et al. 1993), so that the cloud
+/// searches the likelihood instead of freezing on its first draws:
+/// σ_xy = clamp(xy_fraction · √λmax(Σ_xy), xy_min, xy_max) and σ_ψ = clamp(yaw_fraction · σ_ψ,cloud,
+/// yaw_min, yaw_max), from the cloud's own spread. Not applied while tracking.
+struct RougheningConfig {
+  bool enabled = true;
+  double xy_fraction = 0.05;  ///< Of the cloud's largest xy standard deviation.
+  double xy_min = 0.1;        ///< [m]
+  double xy_max = 1.0;        ///< [m]
+  double yaw_fraction = 0.5;  ///< Of the cloud's yaw standard deviation.
+  double yaw_min = 0.01;      ///< [rad]
+  double yaw_max = 0.1;       ///< [rad]
+};
+
+/// When the filter counts as converged, tracking or lost, and how it recovers.
+struct StatusConfig {
+  double converged_position_std = 1.5;  ///< √λmax of the xy covariance below this: converged [m].
+  double converged_yaw_std = 0.15;      ///< Yaw standard deviation below this: converged [rad].
+  /// A good update: the estimate (weighted mean) has an inlier (l < inlier_mahalanobis) map match
+  /// at the map's resolution for at least this share of the scan cells.
+  double min_match_fraction = 0.5;
+  std::size_t lost_after_bad_updates = 8;   ///< Consecutive bad updates while tracking → lost.
+  std::size_t recovered_after_good_updates = 3;  ///< Consecutive good, converged updates while lost → tracking.
+  std::size_t max_initialising_updates = 400;    ///< Not converged after this many updates → lost.
+  /// Recovery (expanding re-seeding): on becoming lost, and again whenever the lost cloud has
+  /// converged on a place where the scans do not match (lost_after_bad_updates such updates) or has searched recovery_interval updates
+  /// without contracting to half its spread, this share of the particles is re-drawn uniformly in a square of half side r
+  /// around the estimate (which the odometry keeps moving), yaw within ±π·r/recovery_radius_max of
+  /// the estimate's; r starts at recovery_radius_initial and grows by recovery_radius_growth each
+  /// time, up to recovery_radius_max. Between re-seedings the cloud searches as when initialising.
+  double recovery_fraction = 0.8;
+  std::size_t recovery_interval = 40;    ///< Updates of search before a re-seeding for lack of progress.
+  double recovery_radius_initial = 5.0;  ///< [m]
+  double recovery_radius_growth = 2.0;
+  double recovery_radius_max = 20.0;     ///< [m] (the paper's initialisation extent)
+};
+
+/// Lazy map loading around the particles.
+struct MapViewConfig {
+  double load_radius = 100.0;            ///< Submaps within this xy distance of the particles are loaded [m].
+  std::size_t max_cached_submaps = 16;   ///< At most this many submaps are kept in memory.
+  /// A coarse level of coarse_factor³ map cells (exact merge of their statistics) is kept beside
+  /// the map's own resolution; 1: none.
+  int coarse_factor = 4;
+};
+
+struct NdtMclConfig {
+  std::size_t num_particles = 500;  ///< Particles (the paper's references use 100–500).
+  std::uint64_t seed = 1;           ///< Seed of every random stream (one stream per particle).
+  std::size_t num_threads = 2;      ///< Worker threads for scoring; results do not depend on it.
+  MotionModelConfig motion;
+  MeasurementConfig measurement;
+  ResamplingConfig resampling;
+  RougheningConfig roughening;
+  StatusConfig status;
+  MapViewConfig map;
+
+  /// False (and *error set to "<field>: <what is wrong>") when a field is out of range.
+  bool is_valid(std::string* error) const;
+};
+
+/// Uniform initialisation: the paper's ±20 m in x, y and [0, 2π) in yaw around a known pose.
+struct UniformInit {
+  double half_extent = 20.0;  ///< Half side of the xy square around the pose [m].
+  double yaw_min = 0.0;       ///< Yaw interval start [rad, world].
+  double yaw_max = 6.283185307179586;  ///< Yaw interval end (exclusive) [rad, world].
+};
+
+/// Gaussian initialisation around a pose.
+struct GaussianInit {
+  double sigma_xy = 1.0;   ///< Standard deviation in x and y [m].
+  double sigma_yaw = 0.1;  ///< Standard deviation of yaw [rad].
+};
+
+}  // namespace steadymap

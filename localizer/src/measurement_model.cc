@@ -1,0 +1,225 @@
+#include "measurement_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace steadymap::internal {
+namespace {
+
+/// M⁻¹ of a symmetric positive definite M (upper triangle m, same layout) by the adjugate.
+inline void inverse_sym(const double* m, double* inv) {
+  const double a00 = m[3] * m[5] - m[4] * m[4];
+  const double a01 = m[2] * m[4] - m[1] * m[5];
+  const double a02 = m[1] * m[4] - m[2] * m[3];
+  const double a11 = m[0] * m[5] - m[2] * m[2];
+  const double a12 = m[1] * m[2] - m[0] * m[4];
+  const double a22 = m[0] * m[3] - m[1] * m[1];
+  const double r = 1.0 / (m[0] * a00 + m[1] * a01 + m[2] * a02);
+  inv[0] = a00 * r, inv[1] = a01 * r, inv[2] = a02 * r, inv[3] = a11 * r, inv[4] = a12 * r, inv[5] = a22 * r;
+}
+
+/// dᵀ·M⁻¹·d given M⁻¹ (upper triangle).
+inline double quadratic(const double* inv, double dx, double dy, double dz) {
+  return inv[0] * dx * dx + inv[3] * dy * dy + inv[5] * dz * dz + 2.0 * (inv[1] * dx * dy + inv[2] * dx * dz + inv[4] * dy * dz);
+}
+
+/// Δᵀ M⁻¹ Δ for symmetric positive definite M (upper triangle m).
+inline double mahalanobis_sq(const double* m, const Eigen::Vector3d& d) {
+  double inv[6] = {0, 0, 0, 0, 0, 0};
+  inverse_sym(m, inv);
+  return quadratic(inv, d.x(), d.y(), d.z());
+}
+
+/// e^x for x ≤ 0 (0 below −700): 2^(x·log₂e) split into 2^n·2^f, f ∈ [−½, ½], with a degree-5
+/// Taylor polynomial of e^(f·ln2) in Estrin form (relative error < 3e-6, ample for a score term).
+/// A fraction of the latency of std::exp; a pure function of x, so results stay thread-independent.
+inline double exp_non_positive(double x) {
+  if (x < -700.0) return 0.0;  // (exp(−700) ≈ 1e−304)
+  const double t = x * 1.4426950408889634;  // log2(e)
+  const double n = static_cast<double>(detail::fast_floor(t + 0.5));
+  const double f = (t - n) * 0.6931471805599453;  // back to base e, |f| ≤ ln2 / 2
+  const double f2 = f * f;
+  const double p = (1.0 + f) + f2 * (0.5 + f * (1.0 / 6.0)) + (f2 * f2) * (1.0 / 24.0 + f * (1.0 / 120.0));
+  const std::uint64_t bits = static_cast<std::uint64_t>(static_cast<std::int64_t>(n) + 1023) << 52;
+  double scale;
+  std::memcpy(&scale, &bits, sizeof scale);
+  return p * scale;
+}
+
+}  // namespace
+
+std::vector<PreparedScanCell> prepare_scan(const std::vector<ScanCell>& cells, const SharedAttitude& attitude) {
+  const Eigen::Matrix3d R = attitude.rotation();
+  std::vector<PreparedScanCell> out;
+  out.reserve(cells.size());
+  for (const ScanCell& c : cells) {
+    const Eigen::Vector3d a = R * c.mean_vehicle;
+    const Eigen::Matrix3d C = R * c.cov_vehicle * R.transpose();
+    out.push_back({a.x(), a.y(), a.z() + attitude.z, C(0, 0), C(0, 1), C(0, 2), C(1, 1), C(1, 2), C(2, 2)});
+  }
+  return out;
+}
+
+MeasurementModel::MeasurementModel(const MeasurementConfig& config, const NdtMapView& map, bool coarse)
+    : config_(config),
+      map_(map),
+      voxel_(coarse ? map.coarse_voxel_size() : map.voxel_size()),
+      inv_voxel_(1.0 / voxel_),
+      d2d_(config.model == ScoreModel::kD2dNdtMcl),
+      table_(map.table(coarse)) {
+  offsets_.push_back({0, 0, 0});
+  if (config.neighbours == MapNeighbours::kFaces) {
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int sign : {-1, 1}) {
+        CellKey k;
+        (axis == 0 ? k.x : axis == 1 ? k.y : k.z) = sign;
+        offsets_.push_back(k);
+      }
+    }
+  }
+}
+
+void MeasurementModel::rotate_covariance(const PreparedScanCell& p, double c, double s, double* out) {
+  // R_z(yaw)·C·R_z(yaw)ᵀ in closed form (upper triangle xx xy xz yy yz zz).
+  const double cc = c * c, ss = s * s, cs = c * s;
+  out[0] = cc * p.cxx - 2.0 * cs * p.cxy + ss * p.cyy;
+  out[1] = cs * (p.cxx - p.cyy) + (cc - ss) * p.cxy;
+  out[2] = c * p.cxz - s * p.cyz;
+  out[3] = ss * p.cxx + 2.0 * cs * p.cxy + cc * p.cyy;
+  out[4] = s * p.cxz + c * p.cyz;
+  out[5] = p.czz;
+}
+
+void MeasurementModel::account(double best_l, std::size_t i, BlockState* b) const {
+  if (best_l < config_.inlier_mahalanobis) ++b->inliers[i];
+  b->loglik[i] += -0.5 * std::min(best_l, config_.loglik_max_mahalanobis);
+}
+
+void MeasurementModel::match_cell(const Eigen::Vector3d& q, const double* c_rot, double* best_l, double* d2d_sum) const {
+  const double tx = q.x() * inv_voxel_, ty = q.y() * inv_voxel_, tz = q.z() * inv_voxel_;
+  constexpr double kLimit = detail::kPackLimit - 2;  // keys of the cell and its neighbours stay packable
+  if (!(std::abs(tx) < kLimit && std::abs(ty) < kLimit && std::abs(tz) < kLimit)) return;
+  const CellKey base{detail::fast_floor(tx), detail::fast_floor(ty), detail::fast_floor(tz)};
+  for (const CellKey& o : offsets_) {
+    const CellKey k{base.x + o.x, base.y + o.y, base.z + o.z};
+    const MapGaussian* g = table_.find(detail::pack(k));
+    if (!g) continue;
+    const Eigen::Vector3d delta = cell_center(k, voxel_) + Eigen::Vector3d(g->mean[0], g->mean[1], g->mean[2]) - q;
+    const double m[6] = {g->cov[0] + c_rot[0], g->cov[1] + c_rot[1], g->cov[2] + c_rot[2],
+                         g->cov[3] + c_rot[3], g->cov[4] + c_rot[4], g->cov[5] + c_rot[5]};
+    const double l = mahalanobis_sq(m, delta);
+    if (!std::isfinite(l)) continue;
+    *best_l = std::min(*best_l, l);
+    if (d2d_) *d2d_sum += config_.d3 + config_.d4 * exp_non_positive(-0.5 * config_.d2 * l);
+  }
+}
+
+void MeasurementModel::score(const double* x, const double* y, const double* yaw, std::size_t n,
+                             const std::vector<PreparedScanCell>& cells, ParticleFit* fits, double covariance_yaw) const {
+  for (std::size_t begin = 0; begin < n; begin += kBlock) {
+    score_block(x + begin, y + begin, yaw + begin, std::min(kBlock, n - begin), cells, fits + begin, covariance_yaw);
+  }
+}
+
+// Scan cells in the outer loop and particles in the inner one: the particles of a converged cloud
+// look up the same few map cells one after the other, which stay in cache. Per scan cell, the
+// lookups of the whole block run first and the arithmetic after, so that the independent pairs
+// overlap in the pipeline. Each particle still sums over the cells in scan order, so its result
+// does not depend on the blocking.
+void MeasurementModel::score_block(const double* x, const double* y, const double* yaw, std::size_t n,
+                                   const std::vector<PreparedScanCell>& cells, ParticleFit* fits,
+                                   double covariance_yaw) const {
+  const bool shared = std::isfinite(covariance_yaw);
+  const double c0 = std::cos(covariance_yaw), s0 = std::sin(covariance_yaw);
+  BlockState b;
+  for (std::size_t i = 0; i < n; ++i) {
+    b.c[i] = std::cos(yaw[i]);
+    b.s[i] = std::sin(yaw[i]);
+    b.d2d[i] = 1.0;
+    b.loglik[i] = 0.0;
+    b.inliers[i] = 0;
+  }
+  for (const PreparedScanCell& p : cells) {
+    if (offsets_.size() == 1) {
+      double c_shared[6];
+      if (shared) rotate_covariance(p, c0, s0, c_shared);
+      score_cell_containing(p, x, y, n, shared ? c_shared : nullptr, &b);
+      continue;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const double ci = b.c[i], si = b.s[i];
+      const Eigen::Vector3d q(ci * p.ax - si * p.ay + x[i], si * p.ax + ci * p.ay + y[i], p.az);
+      double c_rot[6];
+      rotate_covariance(p, ci, si, c_rot);
+      double best_l = std::numeric_limits<double>::infinity();
+      match_cell(q, c_rot, &best_l, &b.d2d[i]);
+      account(best_l, i, &b);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    fits[i].inliers = b.inliers[i];
+    fits[i].log_weight_increment = d2d_ ? std::log(b.d2d[i])
+                                   : cells.empty() ? 0.0
+                                                   : config_.loglik_scale * b.loglik[i] / static_cast<double>(cells.size());
+  }
+}
+
+inline void MeasurementModel::add_pair(double l, std::size_t i, BlockState* b, double* best_l) const {
+  if (!std::isfinite(l)) return;
+  *best_l = std::min(*best_l, l);
+  if (d2d_) b->d2d[i] += config_.d3 + config_.d4 * exp_non_positive(-0.5 * config_.d2 * l);
+}
+
+void MeasurementModel::score_cell_containing(const PreparedScanCell& p, const double* x, const double* y, std::size_t n,
+                                             const double* c_shared, BlockState* b) const {
+  constexpr double kLimit = detail::kPackLimit - 2;
+  const MapGaussian* g[kBlock];
+  double dx[kBlock], dy[kBlock];
+  const double tz = p.az * inv_voxel_;
+  const bool z_ok = std::abs(tz) < kLimit;
+  const std::int32_t kz = z_ok ? detail::fast_floor(tz) : 0;
+  const double dz = (kz + 0.5) * voxel_ - p.az;
+  for (std::size_t i = 0; i < n; ++i) {  // lookups
+    const double qx = b->c[i] * p.ax - b->s[i] * p.ay + x[i], qy = b->s[i] * p.ax + b->c[i] * p.ay + y[i];
+    const double tx = qx * inv_voxel_, ty = qy * inv_voxel_;
+    g[i] = nullptr;
+    if (!(z_ok && std::abs(tx) < kLimit && std::abs(ty) < kLimit)) continue;
+    const CellKey k{detail::fast_floor(tx), detail::fast_floor(ty), kz};
+    g[i] = table_.find(detail::pack(k));
+    dx[i] = (k.x + 0.5) * voxel_ - qx;  // cell centre − q; the cell mean offset is added below
+    dy[i] = (k.y + 0.5) * voxel_ - qy;
+  }
+  // With c_shared, M⁻¹ depends on the map cell only: a few recent ones are kept (a converged
+  // cloud sends each scan cell into one to four map cells).
+  constexpr int kCache = 4;
+  const MapGaussian* cached[kCache] = {nullptr, nullptr, nullptr, nullptr};
+  double cached_inv[kCache][6];
+  int next = 0;
+  for (std::size_t i = 0; i < n; ++i) {  // arithmetic
+    double best_l = std::numeric_limits<double>::infinity();
+    if (const MapGaussian* m = g[i]) {
+      const double* inv = nullptr;
+      for (int e = 0; c_shared && e < kCache; ++e) {
+        if (cached[e] == m) inv = cached_inv[e];
+      }
+      if (!inv) {
+        double c_rot[6];
+        if (!c_shared) rotate_covariance(p, b->c[i], b->s[i], c_rot);
+        const double* c = c_shared ? c_shared : c_rot;
+        const double cov[6] = {m->cov[0] + c[0], m->cov[1] + c[1], m->cov[2] + c[2],
+                               m->cov[3] + c[3], m->cov[4] + c[4], m->cov[5] + c[5]};
+        inverse_sym(cov, cached_inv[next]);
+        cached[next] = m;
+        inv = cached_inv[next];
+        next = (next + 1) % kCache;
+      }
+      add_pair(quadratic(inv, dx[i] + m->mean[0], dy[i] + m->mean[1], dz + m->mean[2]), i, b, &best_l);
+    }
+    account(best_l, i, b);
+  }
+}
+
+
+}  // namespace steadymap::internal

@@ -1,0 +1,208 @@
+// NdtMcl: the measurement update, ESS-triggered systematic resampling and recovery when lost.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include <Eigen/Eigenvalues>
+
+#include "ndt_mcl_state.h"
+#include "rng.h"
+
+namespace steadymap {
+namespace {
+
+std::string describe_unusable_scan(const ScanNdtStats& st, std::uint32_t min_points) {
+  if (st.points == 0) return "empty scan: weights unchanged";
+  std::string m = "scan of " + std::to_string(st.points) + " points has no cell with >= " + std::to_string(min_points) +
+                  " points";
+  if (st.points_non_finite > 0) m += " (" + std::to_string(st.points_non_finite) + " non-finite points)";
+  return m + ": weights unchanged";
+}
+
+Eigen::AlignedBox2d particle_box(const internal::Particles& p) {
+  Eigen::AlignedBox2d box;
+  for (std::size_t i = 0; i < p.size(); ++i) box.extend(Eigen::Vector2d(p.x[i], p.y[i]));
+  return box;
+}
+
+/// √λmax of the xy block: the standard deviation along the cloud's longest axis [m].
+double largest_xy_std(const Eigen::Matrix3d& cov) {
+  const double lambda_max = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov.topLeftCorner<2, 2>()).eigenvalues()[1];
+  return std::sqrt(std::max(lambda_max, 0.0));
+}
+
+bool is_converged(const Eigen::Matrix3d& cov, const StatusConfig& c) {
+  return largest_xy_std(cov) < c.converged_position_std && std::sqrt(cov(2, 2)) < c.converged_yaw_std;
+}
+
+/// Share of the scan cells with an inlier match at the map's resolution for the estimate (weighted mean).
+double estimate_match(const Pose2& estimate, const std::vector<internal::PreparedScanCell>& fine_scan,
+                      const internal::MeasurementModel& fine) {
+  const std::uint32_t inliers = fine.score(estimate.x, estimate.y, estimate.yaw, fine_scan).inliers;
+  return static_cast<double>(inliers) / static_cast<double>(fine_scan.size());
+}
+
+std::string percent(double f) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f%%", 100.0 * f);
+  return buf;
+}
+
+}  // namespace
+
+LocalizationResult NdtMcl::update(const std::vector<Eigen::Vector3f>& points_vehicle) {
+  const Eigen::Map<const Eigen::Matrix3Xf> m(points_vehicle.empty() ? nullptr : points_vehicle.front().data(), 3,
+                                             static_cast<Eigen::Index>(points_vehicle.size()));
+  return update(m);
+}
+
+LocalizationResult NdtMcl::update(const Eigen::Ref<const Eigen::Matrix3Xf>& points_vehicle) {
+  State& s = *state_;
+  s.resampled = false;
+  if (s.tracker.status() == LocalizationStatus::kUninitialized) {
+    s.message = "update before initialisation: ignored";
+    return estimate();
+  }
+  s.used_coarse = use_coarse_level();
+  const std::vector<ScanCell>& cells = scan_builder_.build(points_vehicle, config_.measurement.max_scan_cells, &scan_stats_);
+  if (cells.empty()) {
+    s.message = describe_unusable_scan(scan_stats_, config_.measurement.scan_min_points);
+    return estimate();
+  }
+  s.fine_scan = internal::prepare_scan(cells, s.attitude);
+  if (s.used_coarse) {
+    ScanNdtStats coarse_stats;
+    s.scan = internal::prepare_scan(coarse_scan_builder_.build(points_vehicle, config_.measurement.max_scan_cells, &coarse_stats),
+                                    s.attitude);
+  }
+  const MapPrepareStats map_stats = map_->prepare(particle_box(s.particles));
+  score_particles(s.used_coarse ? s.scan : s.fine_scan);
+  Pose2 mean;
+  Eigen::Matrix3d cov;
+  internal::weighted_estimate(s.particles, &mean, &cov);
+  s.match_fraction = estimate_match(mean, s.fine_scan, s.fine);
+  const bool good = s.match_fraction >= config_.status.min_match_fraction;
+  std::string why;
+  const bool converged = is_converged(cov, config_.status);
+  s.converged_bad_updates = (converged && !good) ? s.converged_bad_updates + 1 : 0;
+  s.tracker.on_update(good, converged, &why);
+  s.message = why + " (match " + percent(s.match_fraction) + " of " + std::to_string(s.fine_scan.size()) + " cells" +
+              (s.used_coarse ? "; scored on " + std::to_string(s.scan.size()) + " coarse cells)" : ")");
+  if (map_->resident_cells() == 0) {
+    s.message += "; no map cells within " + std::to_string(static_cast<int>(map_->config().load_radius)) +
+                 " m of the particles";
+  }
+  if (map_stats.truncated) {
+    s.message += "; " + std::to_string(map_stats.wanted) + " submaps in reach, cache holds " +
+                 std::to_string(map_->config().max_cached_submaps);
+  }
+  resample_if_needed();
+  if (s.tracker.status() == LocalizationStatus::kLost) recover();
+  return estimate();
+}
+
+// The coarse level while the cloud is spread out in position (initialising or lost, and the xy
+// spread above converged_position_std); the map's resolution once it has contracted, so that it
+// can refine there (yaw included) and be judged there.
+bool NdtMcl::use_coarse_level() const {
+  const State& s = *state_;
+  const LocalizationStatus status = s.tracker.status();
+  if (!config_.measurement.coarse_until_converged || !(map_->coarse_voxel_size() > map_->voxel_size())) return false;
+  if (status != LocalizationStatus::kInitializing && status != LocalizationStatus::kLost) return false;
+  Pose2 mean;
+  Eigen::Matrix3d cov;
+  internal::weighted_estimate(s.particles, &mean, &cov);
+  return largest_xy_std(cov) >= config_.status.converged_position_std;
+}
+
+void NdtMcl::score_particles(const std::vector<internal::PreparedScanCell>& scan) {
+  State& s = *state_;
+  internal::Particles& p = s.particles;
+  s.fits.assign(p.size(), internal::ParticleFit{});
+  const internal::MeasurementModel& model = s.used_coarse ? s.coarse : s.fine;
+  Pose2 mean;
+  Eigen::Matrix3d cov;
+  internal::weighted_estimate(p, &mean, &cov);
+  const double covariance_yaw = std::sqrt(cov(2, 2)) < config_.measurement.shared_rotation_max_yaw_std
+                                    ? mean.yaw
+                                    : std::numeric_limits<double>::quiet_NaN();
+  s.pool.run(p.size(), [&](std::size_t begin, std::size_t end) {
+    model.score(&p.x[begin], &p.y[begin], &p.yaw[begin], end - begin, scan, &s.fits[begin], covariance_yaw);
+  });
+  for (std::size_t i = 0; i < p.size(); ++i) p.log_w[i] += s.fits[i].log_weight_increment;  // fixed order
+  s.ess = internal::normalise_weights(&p);
+  s.scan_cells = scan.size();
+  ++s.updates;
+}
+
+void NdtMcl::resample_if_needed() {
+  State& s = *state_;
+  const LocalizationStatus status = s.tracker.status();
+  const bool searching = status == LocalizationStatus::kLost || status == LocalizationStatus::kInitializing;
+  if (!searching && s.ess >= config_.resampling.ess_fraction * static_cast<double>(s.particles.size())) return;
+  internal::StreamRng rng(config_.seed, internal::RngPurpose::kResample, 0, s.resamplings);
+  internal::apply_resampling(internal::systematic_resample(s.particles.w, rng.uniform()), &s.particles);
+  s.resampled = true;
+  if (searching && s.used_coarse) roughen();
+  ++s.resamplings;
+}
+
+void NdtMcl::roughen() {
+  State& s = *state_;
+  const RougheningConfig& c = config_.roughening;
+  if (!c.enabled) return;
+  internal::Particles& p = s.particles;
+  Pose2 mean;
+  Eigen::Matrix3d cov;
+  internal::weighted_estimate(p, &mean, &cov);
+  const double sigma_xy = std::clamp(c.xy_fraction * largest_xy_std(cov), c.xy_min, c.xy_max);
+  const double sigma_yaw = std::clamp(c.yaw_fraction * std::sqrt(cov(2, 2)), c.yaw_min, c.yaw_max);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    internal::StreamRng rng(config_.seed, internal::RngPurpose::kRoughen, i, s.resamplings);
+    p.x[i] += sigma_xy * rng.normal();
+    p.y[i] += sigma_xy * rng.normal();
+    p.yaw[i] = wrap_angle(p.yaw[i] + sigma_yaw * rng.normal());
+  }
+}
+
+// Expanding re-seeding (cf. mcl_3dl's expansion resetting); see StatusConfig for the rule.
+void NdtMcl::recover() {
+  State& s = *state_;
+  const StatusConfig& c = config_.status;
+  const bool entering = s.tracker.lost_updates() <= 1;
+  if (entering) s.recovery_round = 0;
+  Pose2 centre;
+  Eigen::Matrix3d cov;
+  internal::weighted_estimate(s.particles, &centre, &cov);
+  // Converged, yet the scans keep not matching there (at the map's resolution).
+  const bool wrong_mode = s.converged_bad_updates >= c.lost_after_bad_updates;
+  const bool stalled = s.updates - s.last_reseed_update >= c.recovery_interval &&
+                       largest_xy_std(cov) > 0.5 * s.spread_after_reseed;  // searched, without contracting
+  if (!entering && !wrong_mode && !stalled) return;
+  const double r = std::min(c.recovery_radius_initial * std::pow(c.recovery_radius_growth, s.recovery_round),
+                            c.recovery_radius_max);
+  ++s.recovery_round;
+  s.last_reseed_update = s.updates;
+  const double yaw_half = 0.5 * internal::kTwoPi * std::min(1.0, r / c.recovery_radius_max);
+  internal::Particles& p = s.particles;
+  std::size_t reseeded = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double f = c.recovery_fraction;  // slots where ⌊(i+1)·f⌋ steps up: spread evenly
+    if (std::floor(static_cast<double>(i + 1) * f) == std::floor(static_cast<double>(i) * f)) continue;
+    internal::StreamRng rng(config_.seed, internal::RngPurpose::kRecovery, i, s.reseedings);
+    p.x[i] = centre.x + rng.uniform(-r, r);
+    p.y[i] = centre.y + rng.uniform(-r, r);
+    p.yaw[i] = wrap_angle(centre.yaw + rng.uniform(-yaw_half, yaw_half));
+    ++reseeded;
+  }
+  p.set_uniform_weights();
+  internal::weighted_estimate(s.particles, &centre, &cov);
+  s.spread_after_reseed = largest_xy_std(cov);
+  ++s.reseedings;
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "; re-seeded %zu particles within ±%.1f m", reseeded, r);
+  s.message += buf;
+}
+
+}  // namespace steadymap

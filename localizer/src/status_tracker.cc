@@ -1,0 +1,54 @@
+#include "status_tracker.h"
+
+namespace steadymap::internal {
+
+void StatusTracker::reset(LocalizationStatus status) {
+  status_ = status;
+  initialising_updates_ = bad_updates_ = good_updates_ = lost_updates_ = 0;
+}
+
+LocalizationStatus StatusTracker::on_update(bool good, bool converged, std::string* why) {
+  switch (status_) {
+    case LocalizationStatus::kUninitialized:
+      *why = "not initialised";
+      break;
+    case LocalizationStatus::kInitializing:
+      if (good && converged) {
+        status_ = LocalizationStatus::kTracking;
+        *why = "converged after " + std::to_string(initialising_updates_ + 1) + " updates";
+      } else if (++initialising_updates_ >= config_.max_initialising_updates) {
+        status_ = LocalizationStatus::kLost;
+        lost_updates_ = 1;
+        *why = "not converged after " + std::to_string(initialising_updates_) + " updates: re-seeding";
+      } else {
+        *why = good ? "matching, particles not converged yet" : "particles not converged yet";
+      }
+      break;
+    case LocalizationStatus::kTracking:
+      bad_updates_ = good ? 0 : bad_updates_ + 1;
+      if (bad_updates_ >= config_.lost_after_bad_updates) {
+        status_ = LocalizationStatus::kLost;
+        lost_updates_ = 1;
+        good_updates_ = 0;
+        *why = std::to_string(bad_updates_) + " consecutive scans did not match the map: re-seeding";
+      } else {
+        *why = good ? "scan matches the map" : "scan does not match the map well";
+      }
+      break;
+    case LocalizationStatus::kLost:
+      good_updates_ = (good && converged) ? good_updates_ + 1 : 0;
+      if (good_updates_ >= config_.recovered_after_good_updates) {
+        status_ = LocalizationStatus::kTracking;
+        *why = "recovered after " + std::to_string(lost_updates_) + " lost updates";
+        lost_updates_ = 0;
+        bad_updates_ = 0;
+      } else {
+        ++lost_updates_;
+        *why = "lost for " + std::to_string(lost_updates_) + " updates: re-seeding";
+      }
+      break;
+  }
+  return status_;
+}
+
+}  // namespace steadymap::internal

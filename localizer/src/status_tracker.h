@@ -1,0 +1,33 @@
+#pragma once
+// The filter's health as a small state machine:
+//   initializing ──good & converged──▶ tracking ──lost_after_bad_updates bad──▶ lost
+//   initializing ──max_initialising_updates without converging──▶ lost
+//   lost ──recovered_after_good_updates good & converged──▶ tracking
+// "good" = the best particle matches at least min_match_fraction of the scan cells;
+// "converged" = the particle spread is below the configured position and yaw bounds.
+#include <cstddef>
+#include <string>
+
+#include "steadymap/localizer/localization_result.h"
+#include "steadymap/localizer/ndt_mcl_config.h"
+
+namespace steadymap::internal {
+
+class StatusTracker {
+ public:
+  explicit StatusTracker(const StatusConfig& config) : config_(config) {}
+  /// Starts over (after an initialisation).
+  void reset(LocalizationStatus status);
+  /// Accounts one weight-changing update; *why explains the status.
+  LocalizationStatus on_update(bool good, bool converged, std::string* why);
+  LocalizationStatus status() const { return status_; }
+  /// Consecutive updates spent lost so far (drives the recovery radius); 0 unless lost.
+  std::size_t lost_updates() const { return lost_updates_; }
+
+ private:
+  StatusConfig config_;
+  LocalizationStatus status_ = LocalizationStatus::kUninitialized;
+  std::size_t initialising_updates_ = 0, bad_updates_ = 0, good_updates_ = 0, lost_updates_ = 0;
+};
+
+}  // namespace steadymap::internal

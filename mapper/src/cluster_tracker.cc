@@ -1,0 +1,164 @@
+#include "steadymap/mapper/cluster_tracker.h"
+
+#include <algorithm>
+#include <tuple>
+
+#include "steadymap/formats/error.h"
+#include "steadymap/mapper/cluster_motion.h"
+
+namespace steadymap {
+
+std::string TrackerConfig::validate() const {
+  if (!(gate > 0.0)) return "tracker.gate must be > 0";
+  if (!(max_unseen > 0.0)) return "tracker.max_unseen must be > 0";
+  if (!(velocity_window > 0.0)) return "tracker.velocity_window must be > 0";
+  if (!(min_velocity_span > 0.0 && min_velocity_span <= velocity_window)) return "tracker.min_velocity_span must be in (0, velocity_window]";
+  if (min_observations < 2) return "tracker.min_observations must be >= 2";
+  if (!(icp_radius_start >= icp_radius_end && icp_radius_end > 0.0)) return "tracker.icp_radius_start must be >= icp_radius_end > 0";
+  if (icp_iterations < 1) return "tracker.icp_iterations must be >= 1";
+  if (!(icp_min_inliers >= 0.0 && icp_min_inliers <= 1.0)) return "tracker.icp_min_inliers must be in [0, 1]";
+  if (!(icp_line_weight >= 0.0)) return "tracker.icp_line_weight must be >= 0";
+  if (max_points < 3) return "tracker.max_points must be >= 3";
+  if (!(moving_speed > 0.0)) return "tracker.moving_speed must be > 0";
+  if (!(stop_speed >= 0.0 && stop_speed <= moving_speed)) return "tracker.stop_speed must be in [0, moving_speed]";
+  if (!(small_extent >= 0.0)) return "tracker.small_extent must be >= 0";
+  if (!(moving_speed_small > 0.0)) return "tracker.moving_speed_small must be > 0";
+  if (!(stop_speed_small >= 0.0 && stop_speed_small <= moving_speed_small)) return "tracker.stop_speed_small must be in [0, moving_speed_small]";
+  return "";
+}
+
+ClusterTracker::ClusterTracker(const TrackerConfig& config) : config_(config) {}
+
+void ClusterTracker::restore(std::vector<Track> tracks, std::uint64_t next_id, Timestamp last_stamp) {
+  tracks_ = std::move(tracks);
+  next_id_ = next_id;
+  last_stamp_ = last_stamp;
+}
+
+namespace {
+
+/// Least-squares slope of values over times (seconds relative to any origin).
+template <class V>
+V fit_velocity(const std::vector<double>& t, const std::vector<V>& v) {
+  const std::size_t n = t.size();
+  double t_mean = 0.0;
+  V v_mean = V::Zero();
+  for (std::size_t i = 0; i < n; ++i) t_mean += t[i], v_mean += v[i];
+  t_mean /= n;
+  v_mean /= static_cast<double>(n);
+  double stt = 0.0;
+  V stv = V::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    stt += (t[i] - t_mean) * (t[i] - t_mean);
+    stv += (t[i] - t_mean) * (v[i] - v_mean);
+  }
+  return stt > 0.0 ? V(stv / stt) : V::Zero();
+}
+
+template <class T>
+void drop_front(std::vector<T>* v, std::size_t n) {
+  v->erase(v->begin(), v->begin() + static_cast<std::ptrdiff_t>(n));
+}
+
+}  // namespace
+
+void ClusterTracker::observe(Track* t, Timestamp stamp_us, const TrackedCluster& c) const {
+  // Points of this observation, evenly subsampled; only movable objects need them.
+  const bool can_move = !c.labelled || c.movable;
+  std::vector<Eigen::Vector2f> points;
+  const std::size_t stride = (c.points_xy.size() + config_.max_points - 1) / config_.max_points;
+  for (std::size_t i = 0; can_move && i < c.points_xy.size(); i += std::max<std::size_t>(stride, 1)) points.push_back(c.points_xy[i]);
+  // Extend the registered path by the points' shift since the last observation.
+  Eigen::Vector2d reg = c.centroid_world.head<2>();
+  if (!t->stamps_us.empty() && can_move && !t->last_points.empty()) {
+    const double dt = (stamp_us - t->stamps_us.back()) * 1e-6;
+    const Eigen::Vector2d initial =
+        config_.icp_from_motion && t->velocity_valid ? Eigen::Vector2d(t->motion * dt) : Eigen::Vector2d::Zero();
+    const Registration r = register_translation(t->last_points, points, initial, config_.icp_radius_start,
+                                                config_.icp_radius_end, config_.icp_iterations, config_.icp_line_weight);
+    const Eigen::Vector2d shift = r.inlier_fraction >= config_.icp_min_inliers
+                                      ? r.shift
+                                      : Eigen::Vector2d((c.centroid_world - t->positions.back()).head<2>());
+    reg = t->registered.back() + shift;
+  }
+  t->stamps_us.push_back(stamp_us);
+  t->positions.push_back(c.centroid_world);
+  t->registered.push_back(reg);
+  t->last_points = std::move(points);
+  ++t->observations;
+  const Timestamp window = static_cast<Timestamp>(config_.velocity_window * 1e6);
+  std::size_t drop = 0;
+  while (t->stamps_us.size() - drop > 2 && t->stamps_us[drop] < stamp_us - window) ++drop;
+  drop_front(&t->stamps_us, drop);
+  drop_front(&t->positions, drop);
+  drop_front(&t->registered, drop);
+  std::vector<double> times;
+  for (Timestamp s : t->stamps_us) times.push_back((s - stamp_us) * 1e-6);
+  t->velocity_valid = -times.front() >= config_.min_velocity_span;
+  t->velocity = t->velocity_valid ? fit_velocity(times, t->positions) : Eigen::Vector3d::Zero();
+  t->motion = t->velocity_valid ? fit_velocity(times, t->registered) : Eigen::Vector2d::Zero();
+  t->speed = t->motion.norm();
+  t->extent = c.extent;
+  if (c.labelled) {
+    t->movable = c.movable;
+    t->labelled = true;
+  }
+  const bool may_move = t->movable && t->velocity_valid && t->observations >= static_cast<std::uint32_t>(config_.min_observations);
+  if (!may_move) {
+    t->moving = false;
+    return;
+  }
+  const bool small = t->extent < config_.small_extent;
+  if (t->moving) {
+    t->moving = t->speed >= (small ? config_.stop_speed_small : config_.stop_speed);
+  } else {
+    t->moving = t->speed > (small ? config_.moving_speed_small : config_.moving_speed);
+  }
+}
+
+std::vector<std::uint8_t> ClusterTracker::update(Timestamp stamp_us, const std::vector<TrackedCluster>& clusters) {
+  if (!tracks_.empty() && stamp_us <= last_stamp_) {
+    throw InputError("dynamic filter: scan stamp " + std::to_string(stamp_us) + " does not follow " + std::to_string(last_stamp_));
+  }
+  last_stamp_ = stamp_us;
+  // Candidate pairs within the gate, nearest first (ties by index: deterministic).
+  std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
+  for (std::size_t t = 0; t < tracks_.size(); ++t) {
+    const Track& tr = tracks_[t];
+    const double dt = (stamp_us - tr.stamps_us.back()) * 1e-6;
+    const Eigen::Vector3d predicted = tr.positions.back() + tr.velocity * dt;
+    for (std::size_t c = 0; c < clusters.size(); ++c) {
+      if (tr.labelled && clusters[c].labelled && tr.movable != clusters[c].movable) continue;
+      const double d = (clusters[c].centroid_world - predicted).head<2>().norm();
+      if (d <= config_.gate) pairs.emplace_back(d, t, c);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<std::int64_t> track_of(clusters.size(), -1);
+  std::vector<std::uint8_t> track_used(tracks_.size(), 0);
+  for (const auto& [d, t, c] : pairs) {
+    if (track_used[t] || track_of[c] >= 0) continue;
+    track_used[t] = 1;
+    track_of[c] = static_cast<std::int64_t>(t);
+  }
+  std::vector<std::uint8_t> moving(clusters.size(), 0);
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    if (track_of[c] < 0) {
+      Track fresh;
+      fresh.id = next_id_++;
+      tracks_.push_back(fresh);
+      track_used.push_back(1);
+      track_of[c] = static_cast<std::int64_t>(tracks_.size() - 1);
+    }
+    Track& tr = tracks_[static_cast<std::size_t>(track_of[c])];
+    observe(&tr, stamp_us, clusters[c]);
+    moving[c] = tr.moving ? 1 : 0;
+  }
+  const Timestamp max_unseen = static_cast<Timestamp>(config_.max_unseen * 1e6);
+  tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
+                               [&](const Track& t) { return stamp_us - t.stamps_us.back() > max_unseen; }),
+                tracks_.end());
+  return moving;
+}
+
+}  // namespace steadymap

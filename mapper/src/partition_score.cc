@@ -1,0 +1,133 @@
+#include "steadymap/mapper/partition_score.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+
+#include "build_plan.h"
+#include "scan_preparer.h"
+#include "steadymap/formats/error.h"
+
+namespace steadymap {
+namespace {
+
+double ratio(std::uint64_t a, std::uint64_t b) { return b ? static_cast<double>(a) / b : 0.0; }
+
+std::vector<std::uint8_t> read_truth_classes(const std::string& path, std::size_t expected) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(located(path, "", "cannot open the truth file (is this a simulated traversal?)"));
+  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), {});
+  if (bytes.size() != 3 * expected) {
+    throw InputError(located(path, "", "expected " + std::to_string(expected) + " records of 3 bytes (one per scan point), found " +
+                                           std::to_string(bytes.size()) + " bytes"));
+  }
+  std::vector<std::uint8_t> cls(expected);
+  for (std::size_t i = 0; i < expected; ++i) {
+    cls[i] = static_cast<std::uint8_t>(bytes[3 * i]);
+    if (cls[i] > 2) throw InputError(located(path, "byte " + std::to_string(3 * i), "expected a class 0, 1 or 2, found " + std::to_string(cls[i])));
+  }
+  return cls;
+}
+
+void finish(PartitionScore* s) {
+  s->SA = ratio(s->static_kept, s->truth_static + s->truth_semi_static);
+  s->DA = ratio(s->dynamic_removed, s->truth_dynamic);
+  s->AA = std::sqrt(s->SA * s->DA);
+  s->semi_static_recall = ratio(s->semi_static_removed, s->truth_semi_static);
+  s->static_kept_by_semantic = ratio(s->static_labelled_static, s->truth_static);
+  s->combined_static_kept_rate = ratio(s->combined_static_kept, s->truth_static);
+  s->combined_nonstatic_removed_rate = ratio(s->combined_nonstatic_removed, s->truth_semi_static + s->truth_dynamic);
+}
+
+}  // namespace
+
+PartitionScore score_partition(const PartitionScoreOptions& o) {
+  BuildOptions bo;
+  bo.traversals = {o.traversal};
+  bo.poses = o.poses;
+  bo.extrinsics_dir = o.extrinsics_dir;
+  bo.max_scans = o.max_scans;
+  bo.map_classes = ClassSet::static_only();  // demands labels for every scan
+  bo.config = o.config;
+  bo.config.partition.semantic_filter = false;  // classes from the dynamic filter alone; labels still gate movability
+  bo.config.partition.dynamic_filter = true;
+  if (std::string e = bo.config.validate(); !e.empty()) throw InputError("partition-score config: " + e);
+  const build::Plan plan = build::make_plan(bo);
+  const LabelTable table = o.config.label_table.empty() ? LabelTable::semantickitti() : LabelTable::load(o.config.label_table);
+  build::ScanPreparer preparer(plan, bo.config, table);
+  const build::TraversalPlan& t = plan.traversals.front();
+  PartitionScore s;
+  s.poses_used = t.poses_used;
+  build::PreparedScan ps;
+  for (std::uint64_t g = 0; g < plan.total_scans; ++g) {
+    preparer.prepare(g, false, &ps);
+    const std::size_t n = ps.scan.points_world.size();
+    const std::vector<std::uint8_t> truth =
+        read_truth_classes(t.dir + "/truth/velodyne_left/" + std::to_string(ps.stamp_us) + ".truth", n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool moving = ps.scan.classes[i] == DynamicClass::kDynamic;
+      const DynamicClass semantic = table.class_of(ps.labels[i]);
+      const bool kept_static_map = !moving && semantic == DynamicClass::kStatic;
+      switch (truth[i]) {
+        case 0:
+          ++s.truth_static;
+          s.static_kept += !moving;
+          s.static_labelled_static += semantic == DynamicClass::kStatic;
+          s.combined_static_kept += kept_static_map;
+          break;
+        case 1:
+          ++s.truth_semi_static;
+          s.static_kept += !moving;
+          s.semi_static_removed += semantic != DynamicClass::kStatic;
+          s.combined_nonstatic_removed += !kept_static_map;
+          break;
+        default:
+          ++s.truth_dynamic;
+          s.dynamic_removed += moving;
+          s.combined_nonstatic_removed += !kept_static_map;
+      }
+    }
+    s.points += n;
+    ++s.scans;
+    s.partition_ms_mean += ps.partition_ms;
+    s.partition_ms_max = std::max(s.partition_ms_max, ps.partition_ms);
+  }
+  s.partition_ms_mean /= std::max<std::uint64_t>(1, s.scans);
+  finish(&s);
+  return s;
+}
+
+std::string partition_score_to_text(const PartitionScore& s) {
+  char buf[2048];
+  std::snprintf(buf, sizeof buf,
+                "scans %llu, points %llu (truth: static %llu, semi-static %llu, dynamic %llu)\n"
+                "dynamic filter:  SA %.4f  DA %.4f  AA %.4f   (semi-static counts as static)\n"
+                "semantic filter: semi-static recall %.4f, static points labelled static %.4f\n"
+                "combined (S):    static kept %.4f, semi-static + dynamic removed %.4f\n"
+                "partition time:  %.2f ms per scan on average, %.2f ms at most\n"
+                "poses: %s\n",
+                static_cast<unsigned long long>(s.scans), static_cast<unsigned long long>(s.points),
+                static_cast<unsigned long long>(s.truth_static), static_cast<unsigned long long>(s.truth_semi_static),
+                static_cast<unsigned long long>(s.truth_dynamic), s.SA, s.DA, s.AA, s.semi_static_recall,
+                s.static_kept_by_semantic, s.combined_static_kept_rate, s.combined_nonstatic_removed_rate, s.partition_ms_mean,
+                s.partition_ms_max, s.poses_used.c_str());
+  return buf;
+}
+
+std::string partition_score_to_json(const PartitionScore& s) {
+  char buf[2048];
+  std::snprintf(buf, sizeof buf,
+                "{\"scans\": %llu, \"points\": %llu, \"truth_static\": %llu, \"truth_semi_static\": %llu, \"truth_dynamic\": %llu, "
+                "\"SA\": %.6f, \"DA\": %.6f, \"AA\": %.6f, \"semi_static_recall\": %.6f, \"static_kept_by_semantic\": %.6f, "
+                "\"combined_static_kept\": %.6f, \"combined_nonstatic_removed\": %.6f, \"partition_ms_mean\": %.3f, "
+                "\"partition_ms_max\": %.3f}",
+                static_cast<unsigned long long>(s.scans), static_cast<unsigned long long>(s.points),
+                static_cast<unsigned long long>(s.truth_static), static_cast<unsigned long long>(s.truth_semi_static),
+                static_cast<unsigned long long>(s.truth_dynamic), s.SA, s.DA, s.AA, s.semi_static_recall,
+                s.static_kept_by_semantic, s.combined_static_kept_rate, s.combined_nonstatic_removed_rate, s.partition_ms_mean,
+                s.partition_ms_max);
+  return buf;
+}
+
+}  // namespace steadymap

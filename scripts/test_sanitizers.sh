@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# The sanitizer suite (issue 9 §4): configures build-asan with ASan+UBSan (STEADYMAP_SANITIZE=ON),
+# builds it and runs the documented subset under LeakSanitizer:
+#   formats, converters and inspectors unit tests, the fuzz replay of every seed and crash
+#   reproducer (tests/fuzz/corpus), the limits tests and the CLI bad-input corpus (tests/bad_inputs).
+# Modules: converters;inspectors (mapper, localizer and simulator are not part of the subset; the
+# bad-input cases of commands that are not built are skipped).
+#   bash scripts/test_sanitizers.sh            # from a clean folder: see tests/fuzz/README.md for timings
+# Environment: SAN_BUILD (default build-asan), SAN_JOBS (default nproc).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${SAN_BUILD:-$root/build-asan}
+jobs=${SAN_JOBS:-$(nproc)}
+start=$(date +%s)
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTEADYMAP_SANITIZE=ON -DSTEADYMAP_BUILD_BENCH=OFF \
+  -DSTEADYMAP_MODULES="converters;inspectors"
+cmake --build "$build" -j"$jobs"
+built=$(date +%s)
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# Every test of this configuration is in the subset (formats, converters, inspectors, fuzz_*,
+# Limits.*, bad_inputs.cli).
+ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 900
+end=$(date +%s)
+echo "sanitizer suite: build $((built - start)) s, tests $((end - built)) s"

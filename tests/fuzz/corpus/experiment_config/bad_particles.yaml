@@ -1,0 +1,2 @@
+map_types: [baseline, static]
+particles: -1

@@ -1,0 +1,2 @@
+format: steadymap-label-table
+version: x

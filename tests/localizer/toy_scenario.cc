@@ -1,0 +1,45 @@
+#include "toy_scenario.h"
+
+#include <cmath>
+
+#include "test_util.h"
+
+namespace steadymap::test {
+
+const ToyScenario& toy_scenario() {
+  static const ToyScenario scenario = [] {
+    ToyScenario s;
+    s.world = make_toy_world();
+    s.archive = (scratch_dir("localizer_toy_world") / "toy.h5").string();
+    write_toy_archive(s.world, s.archive);
+    s.drive = toy_drive(s.world);
+    s.odometry = drifting_odometry(s.drive);
+    for (std::size_t k = 0; k < s.drive.size(); ++k) s.scans.push_back(simulate_scan(s.world, s.drive[k], 100 + k));
+    return s;
+  }();
+  return scenario;
+}
+
+std::vector<RunStep> run_along_drive(NdtMcl* mcl, std::size_t first, std::size_t last,
+                                     const std::function<std::size_t(std::size_t)>& truth_index) {
+  const ToyScenario& s = toy_scenario();
+  std::vector<RunStep> steps;
+  for (std::size_t k = first; k < last; ++k) {
+    const std::size_t j = truth_index ? truth_index(k) : k;
+    if (k > first) mcl->predict(s.odometry[j - 1]);  // the motion of the (possibly carried) vehicle
+    RunStep step;
+    step.k = k;
+    step.result = mcl->update(s.scans[j]);
+    step.truth = to_pose2(s.drive[j]);
+    steps.push_back(step);
+  }
+  return steps;
+}
+
+double rmse(const std::vector<RunStep>& steps, std::size_t from) {
+  double sum = 0.0;
+  for (std::size_t i = from; i < steps.size(); ++i) sum += steps[i].position_error() * steps[i].position_error();
+  return std::sqrt(sum / static_cast<double>(steps.size() - from));
+}
+
+}  // namespace steadymap::test
