@@ -119,7 +119,8 @@ ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_
     job.id = "score_" + l.name;
     job.kind = JobKind::kScore;
     job.output = (out / "scores" / (l.name + ".json")).string();
-    job.argv = {"partition-score", "--traversal", l.path, "--json", "-o", job.output};
+    job.argv = {"partition-score", "--traversal", l.path, "--json"};
+    job.stdout_is_output = true;
     job.localization_traversal = l.name;
     plan.jobs.push_back(job);
   }

@@ -22,8 +22,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// fork + exec with stdout and stderr appended to log_path; returns the exit status (128 + signal).
-int spawn_and_wait(const std::string& exe, const std::vector<std::string>& args, const std::string& log_path) {
+// fork + exec with stdout (or only stderr, when stdout_path is given) appended to log_path; returns the
+// exit status (128 + signal).
+int spawn_and_wait(const std::string& exe, const std::vector<std::string>& args, const std::string& log_path,
+                   const std::string& stdout_path = "") {
   std::vector<char*> argv;
   argv.push_back(const_cast<char*>(exe.c_str()));
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
@@ -36,6 +38,10 @@ int spawn_and_wait(const std::string& exe, const std::vector<std::string>& args,
       dup2(fd, STDOUT_FILENO);
       dup2(fd, STDERR_FILENO);
       close(fd);
+    }
+    if (!stdout_path.empty()) {
+      const int out = ::open(stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (out >= 0) dup2(out, STDOUT_FILENO), close(out);
     }
     execv(exe.c_str(), argv.data());
     _exit(127);
@@ -74,8 +80,13 @@ void run_job(const ExperimentJob& job, const std::string& exe) {
   const std::string log_path = (dir / (job.id + ".log")).string();
   fs::remove(log_path);
   const auto start = std::chrono::steady_clock::now();
-  const int status = spawn_and_wait(exe, job.argv, log_path);
+  const std::string stdout_tmp = job.stdout_is_output ? temporary_path_for(job.output) : std::string();
+  const int status = spawn_and_wait(exe, job.argv, log_path, stdout_tmp);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!stdout_tmp.empty()) {
+    if (status == 0) fs::rename(stdout_tmp, job.output);
+    else fs::remove(stdout_tmp);
+  }
   if (status != 0) {
     throw InputError("experiment: job " + job.id + " failed with status " + std::to_string(status) + " (log: " + log_path + ")");
   }

@@ -48,7 +48,7 @@ std::string make_fake_exe(const fs::path& dir) {
                    "while [ $# -gt 0 ]; do case $1 in -o) out=$2; shift;; --traversal) trav=$2; shift;; esac; shift; done\n"
                    "case $cmd in\n"
                    "  build) echo map > $out;;\n"
-                   "  partition-score) echo '{\"SA\": 0.99, \"DA\": 0.95, \"AA\": 0.97, \"semi_static_recall\": 0.9}' > $out;;\n"
+                   "  partition-score) echo '{\"SA\": 0.99, \"DA\": 0.95, \"AA\": 0.97, \"semi_static_recall\": 0.9}';;\n"
                    "  localize) cp $trav/truth/poses_velodyne.tum $out;;\n"
                    "esac\n");
   chmod(exe.c_str(), 0755);

@@ -41,6 +41,7 @@ struct ExperimentJob {
   JobKind kind = JobKind::kRun;
   std::vector<std::string> argv;   ///< The steadymap subcommand line (without the executable).
   std::string output;              ///< File whose existence means the job is done.
+  bool stdout_is_output = false;   ///< The command prints its result; it is written atomically to `output`.
   // Runs only:
   std::string map_traversal, map_type, method, localization_traversal, reference;
   int days_between = 0;
