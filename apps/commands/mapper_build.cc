@@ -45,7 +45,7 @@ void add_build_command(CLI::App& app) {
   cmd->add_option("--poses", a->poses, "gt: converters' aligned radar ground truth (default); truth: simulator truth/poses_velodyne.tum");
   cmd->add_option("--config", a->config, "YAML configuration (see mapper/config/build_default.yaml)");
   cmd->add_option("--extrinsics", a->extrinsics, "Extrinsics folder; default <traversal>/extrinsics, else the SDK values");
-  cmd->add_option("--threads", a->threads, "Threads for ray traversal (the map does not depend on it); default from config (2)");
+  cmd->add_option("--threads", a->threads, "Ray-traversal threads, 1 or 2 (the map does not depend on it; reading and mapping already run on two threads)");
   cmd->add_option("--checkpoint-every", a->checkpoint_every, "Write a checkpoint every N scans (0 = never)");
   cmd->add_option("--checkpoint-dir", a->checkpoint_dir, "Checkpoint folder; default <output>.checkpoint");
   cmd->add_flag("--resume", a->resume, "Continue a killed build from its checkpoint");

@@ -80,6 +80,7 @@ void NdtMcl::finish_initialisation(const Eigen::Isometry3d& T_world_vehicle) {
   s.scan_cells = 0;
   s.updates = 0;
   s.resampled = false;
+  s.has_last_good = false;
   ++s.initialisations;
 }
 
@@ -100,6 +101,7 @@ void NdtMcl::predict(const Eigen::Isometry3d& T_prev_curr) {
     const double nx = step.sigma_x * rng.normal(), ny = step.sigma_y * rng.normal(), nyaw = step.sigma_yaw * rng.normal();
     internal::apply_motion(step, nx, ny, nyaw, &p.x[i], &p.y[i], &p.yaw[i]);
   }
+  if (s.has_last_good) internal::apply_motion(step, 0.0, 0.0, 0.0, &s.last_good.x, &s.last_good.y, &s.last_good.yaw);
   s.attitude = step.next;
   ++s.predictions;
   if (step.translation > config_.motion.gap_translation) {

@@ -36,6 +36,10 @@ struct NdtMcl::State {
   std::size_t scan_cells = 0;
   std::size_t updates = 0;
   bool resampled = false;
+  /// The estimate after the last good, converged update, moved on by the odometry since: where
+  /// recovery re-seeds (the odometry-propagated estimate).
+  Pose2 last_good;
+  bool has_last_good = false;
   std::size_t last_reseed_update = 0;  ///< Value of `updates` at the last recovery re-seeding.
   double recovery_round = 0;           ///< Re-seedings since the filter became lost.
   double spread_after_reseed = 0.0;    ///< √λmax of the cloud's xy covariance right after it [m].
@@ -43,6 +47,7 @@ struct NdtMcl::State {
   bool used_coarse = false;  ///< The last update scored at the coarse level.
 
   std::vector<internal::PreparedScanCell> fine_scan;  ///< The current scan at the map's resolution.
+  std::vector<internal::PreparedScanCell> match_scan; ///< Its cells that constrain x, y (not horizontal).
   std::vector<internal::PreparedScanCell> scan;       ///< The current scan at the coarse level (when used).
   std::vector<internal::ParticleFit> fits;       ///< Per particle, of the current scan.
 };

@@ -36,7 +36,16 @@ bool is_converged(const Eigen::Matrix3d& cov, const StatusConfig& c) {
   return largest_xy_std(cov) < c.converged_position_std && std::sqrt(cov(2, 2)) < c.converged_yaw_std;
 }
 
-/// Share of the scan cells with an inlier match at the map's resolution for the estimate (weighted mean).
+/// The cells that constrain x, y: all but the horizontal ones, unless fewer than 10 would remain.
+std::vector<ScanCell> informative_cells(const std::vector<ScanCell>& cells) {
+  std::vector<ScanCell> out;
+  for (const ScanCell& c : cells) {
+    if (!c.horizontal) out.push_back(c);
+  }
+  return out.size() >= 10 ? out : cells;
+}
+
+/// Share of the given scan cells with an inlier match at the map's resolution for the estimate (weighted mean).
 double estimate_match(const Pose2& estimate, const std::vector<internal::PreparedScanCell>& fine_scan,
                       const internal::MeasurementModel& fine) {
   const std::uint32_t inliers = fine.score(estimate.x, estimate.y, estimate.yaw, fine_scan).inliers;
@@ -71,6 +80,7 @@ LocalizationResult NdtMcl::update(const Eigen::Ref<const Eigen::Matrix3Xf>& poin
     return estimate();
   }
   s.fine_scan = internal::prepare_scan(cells, s.attitude);
+  s.match_scan = internal::prepare_scan(informative_cells(cells), s.attitude);
   if (s.used_coarse) {
     ScanNdtStats coarse_stats;
     s.scan = internal::prepare_scan(coarse_scan_builder_.build(points_vehicle, config_.measurement.max_scan_cells, &coarse_stats),
@@ -81,13 +91,17 @@ LocalizationResult NdtMcl::update(const Eigen::Ref<const Eigen::Matrix3Xf>& poin
   Pose2 mean;
   Eigen::Matrix3d cov;
   internal::weighted_estimate(s.particles, &mean, &cov);
-  s.match_fraction = estimate_match(mean, s.fine_scan, s.fine);
+  s.match_fraction = estimate_match(mean, s.match_scan, s.fine);
   const bool good = s.match_fraction >= config_.status.min_match_fraction;
   std::string why;
   const bool converged = is_converged(cov, config_.status);
   s.converged_bad_updates = (converged && !good) ? s.converged_bad_updates + 1 : 0;
   s.tracker.on_update(good, converged, &why);
-  s.message = why + " (match " + percent(s.match_fraction) + " of " + std::to_string(s.fine_scan.size()) + " cells" +
+  if (good && converged) {
+    s.last_good = mean;
+    s.has_last_good = true;
+  }
+  s.message = why + " (match " + percent(s.match_fraction) + " of " + std::to_string(s.match_scan.size()) + " cells" +
               (s.used_coarse ? "; scored on " + std::to_string(s.scan.size()) + " coarse cells)" : ")");
   if (map_->resident_cells() == 0) {
     s.message += "; no map cells within " + std::to_string(static_cast<int>(map_->config().load_radius)) +
@@ -171,10 +185,11 @@ void NdtMcl::recover() {
   State& s = *state_;
   const StatusConfig& c = config_.status;
   const bool entering = s.tracker.lost_updates() <= 1;
-  if (entering) s.recovery_round = 0;
   Pose2 centre;
   Eigen::Matrix3d cov;
   internal::weighted_estimate(s.particles, &centre, &cov);
+  if (entering) s.recovery_round = 0;
+  const Pose2 anchor = s.has_last_good ? s.last_good : centre;
   // Converged, yet the scans keep not matching there (at the map's resolution).
   const bool wrong_mode = s.converged_bad_updates >= c.lost_after_bad_updates;
   const bool stalled = s.updates - s.last_reseed_update >= c.recovery_interval &&
@@ -191,9 +206,9 @@ void NdtMcl::recover() {
     const double f = c.recovery_fraction;  // slots where ⌊(i+1)·f⌋ steps up: spread evenly
     if (std::floor(static_cast<double>(i + 1) * f) == std::floor(static_cast<double>(i) * f)) continue;
     internal::StreamRng rng(config_.seed, internal::RngPurpose::kRecovery, i, s.reseedings);
-    p.x[i] = centre.x + rng.uniform(-r, r);
-    p.y[i] = centre.y + rng.uniform(-r, r);
-    p.yaw[i] = wrap_angle(centre.yaw + rng.uniform(-yaw_half, yaw_half));
+    p.x[i] = anchor.x + rng.uniform(-r, r);
+    p.y[i] = anchor.y + rng.uniform(-r, r);
+    p.yaw[i] = wrap_angle(anchor.yaw + rng.uniform(-yaw_half, yaw_half));
     ++reseeded;
   }
   p.set_uniform_weights();

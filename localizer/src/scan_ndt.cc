@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include <Eigen/Eigenvalues>
+
 #include "steadymap/formats/ndt_cell.h"
 
 namespace steadymap {
@@ -58,7 +60,10 @@ bool ScanNdtBuilder::to_gaussian(const Accumulator& a, ScanCell* c) const {
   sum_sq << a.sum_sq[0], a.sum_sq[1], a.sum_sq[2], a.sum_sq[1], a.sum_sq[3], a.sum_sq[4], a.sum_sq[2], a.sum_sq[4], a.sum_sq[5];
   c->cov_vehicle = (sum_sq - sum * sum.transpose() / a.n) / static_cast<double>(a.n - 1);
   c->mean_vehicle = cell_center(a.cell, voxel_size_) + sum / a.n;
-  return regularize_covariance(&c->cov_vehicle, min_eigen_ratio_);
+  if (!regularize_covariance(&c->cov_vehicle, min_eigen_ratio_)) return false;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(c->cov_vehicle);
+  c->horizontal = std::abs(eig.eigenvectors()(2, 0)) > 0.9;  // eigenvalues ascending: column 0 is the normal
+  return true;
 }
 
 const std::vector<ScanCell>& ScanNdtBuilder::build(const Eigen::Ref<const Eigen::Matrix3Xf>& points_vehicle,

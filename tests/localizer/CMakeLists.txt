@@ -25,3 +25,18 @@ add_test(NAME localizer_consumer_install
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_install -DCXX=${CMAKE_CXX_COMPILER}
           -DLAUNCHER=${STEADYMAP_CCACHE} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_install.cmake)
 set_tests_properties(localizer_consumer_install PROPERTIES TIMEOUT 300)
+
+# `steadymap localize` end to end on the tiny preset (about 45 s): needs the whole pipeline.
+set(localize_cli_modules converters simulator mapper inspectors)
+set(localize_cli_ok TRUE)
+foreach(m ${localize_cli_modules})
+  if(NOT m IN_LIST STEADYMAP_ENABLED_MODULES)
+    set(localize_cli_ok FALSE)
+  endif()
+endforeach()
+if(localize_cli_ok AND TARGET steadymap)
+  add_test(NAME localizer_localize_cli
+    COMMAND ${CMAKE_COMMAND} -DSTEADYMAP=$<TARGET_FILE:steadymap> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/localize_cli
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/localize_cli.cmake)
+  set_tests_properties(localizer_localize_cli PROPERTIES TIMEOUT 600)
+endif()

@@ -167,6 +167,8 @@ TEST(MapBuild, StaticMapKeepsSemiStaticOutAndBaselineKeepsTheParkedCars) {
     unexplained += cell.n > t.static_labelled_static + t.nonstatic_labelled_static;
     nonstatic_s += t.nonstatic_in_static_map();
   }
+  std::printf("parked-car cells in the baseline %zu of %zu; non-static cells: baseline %zu, static %zu; label noise %.3f\n",
+              parked_in_baseline, parked, nonstatic_b, nonstatic_s, noise);
   EXPECT_GT(noise, 0.01);  // the preset's label noise (vehicle edges labelled building, ...)
   EXPECT_LT(noise, 0.3);
   ASSERT_GT(nonstatic_b, 300u);

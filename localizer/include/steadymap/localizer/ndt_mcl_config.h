@@ -87,16 +87,18 @@ struct StatusConfig {
   double converged_position_std = 1.5;  ///< √λmax of the xy covariance below this: converged [m].
   double converged_yaw_std = 0.15;      ///< Yaw standard deviation below this: converged [rad].
   /// A good update: the estimate (weighted mean) has an inlier (l < inlier_mahalanobis) map match
-  /// at the map's resolution for at least this share of the scan cells.
+  /// at the map's resolution for at least this share of the scan cells that constrain x, y (the
+  /// horizontal ones, e.g. the road, match anywhere and are left out).
   double min_match_fraction = 0.5;
   std::size_t lost_after_bad_updates = 8;   ///< Consecutive bad updates while tracking → lost.
   std::size_t recovered_after_good_updates = 3;  ///< Consecutive good, converged updates while lost → tracking.
   std::size_t max_initialising_updates = 400;    ///< Not converged after this many updates → lost.
   /// Recovery (expanding re-seeding): on becoming lost, and again whenever the lost cloud has
-  /// converged on a place where the scans do not match (lost_after_bad_updates such updates) or has searched recovery_interval updates
-  /// without contracting to half its spread, this share of the particles is re-drawn uniformly in a square of half side r
-  /// around the estimate (which the odometry keeps moving), yaw within ±π·r/recovery_radius_max of
-  /// the estimate's; r starts at recovery_radius_initial and grows by recovery_radius_growth each
+  /// converged on a place where the scans do not match (lost_after_bad_updates such updates) or
+  /// has searched recovery_interval updates without contracting to half its spread, this share of the particles is re-drawn uniformly in a
+  /// square of half side r around the estimate of the last good, converged update moved on by the
+  /// odometry since (the cloud's mean if there was none), yaw within ±π·r/recovery_radius_max of
+  /// its yaw; r starts at recovery_radius_initial and grows by recovery_radius_growth each
   /// time, up to recovery_radius_max. Between re-seedings the cloud searches as when initialising.
   double recovery_fraction = 0.8;
   std::size_t recovery_interval = 40;    ///< Updates of search before a re-seeding for lack of progress.

@@ -17,6 +17,9 @@ struct ScanCell {
   Eigen::Vector3d mean_vehicle = Eigen::Vector3d::Zero();  ///< [m, vehicle frame].
   Eigen::Matrix3d cov_vehicle = Eigen::Matrix3d::Zero();   ///< Regularised covariance [m², vehicle frame].
   std::uint32_t n = 0;                                     ///< Points in the cell.
+  /// A horizontal plane (the flattest axis within ~25° of the vehicle's z, e.g. the road): it
+  /// matches the map at any xy offset, so it says nothing about x, y.
+  bool horizontal = false;
 };
 
 /// Counts of one build, so that nothing is dropped silently.

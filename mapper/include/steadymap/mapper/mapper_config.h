@@ -10,15 +10,15 @@
 namespace steadymap {
 
 struct MapperConfig {
-  NdtOmConfig map;              ///< Voxels, submaps, occupancy, Gaussians, threads (2 by default).
+  /// Voxels, submaps, occupancy, Gaussians, traversal threads. The build already keeps two cores
+  /// busy (one thread reads, partitions and deskews scans, one builds the map), so num_threads = 1
+  /// by default; 2 splits the ray traversal too (a gain only with cores to spare).
+  NdtOmConfig map;
   PartitionConfig partition;    ///< f_d for mapping. Default: semantic filter when labels exist, no dynamic filter (the paper's maps).
   std::string label_table;      ///< Label table file; empty = the built-in SemanticKITTI table.
   bool deskew = true;           ///< Place each point with the pose at its own time (azimuth within the sweep).
   double scan_period = 0.05;    ///< Sweep duration used for deskewing [s] (HDL-32E at 20 Hz).
-  MapperConfig() {
-    partition.dynamic_filter = false;
-    map.num_threads = 2;  // the CLI uses both cores by default
-  }
+  MapperConfig() { partition.dynamic_filter = false; }
   std::string validate() const;
 };
 

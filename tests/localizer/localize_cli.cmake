@@ -1,0 +1,46 @@
+# ctest driver of `steadymap localize` on the simulator's tiny preset: a map of day 0 (δm = S),
+# then day 1 localised from the paper's start (uniform ±20 m, [0, 2π)) with two methods.
+# Bound: ATE RMSE after convergence < 0.5 m. Measured with seeds 1-8 on the first 300 scans:
+# 0.16-0.29 m (converged after 1.2-2.5 s); 0.5 m is under one 0.6 m map cell, and about twice
+# the worst seed.
+# Arguments: -DSTEADYMAP= -DWORK=
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+function(run step)
+  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY ${WORK} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${step} failed (${rc}):\n${out}\n${err}")
+  endif()
+  message(STATUS "${step}:\n${out}")
+  set(last_output "${out}" PARENT_SCOPE)
+endfunction()
+run("simulate" ${STEADYMAP} simulate --preset tiny --out ${WORK}/sim --quiet)
+file(GLOB traversals LIST_DIRECTORIES true ${WORK}/sim/*-radar-oxford-10k)
+list(SORT traversals)
+list(GET traversals 0 day0)
+list(GET traversals 1 day1)
+run("build" ${STEADYMAP} build --traversal ${day0} --map-type static --poses truth --max-scans 400 -q -o ${WORK}/static.h5)
+foreach(method combined baseline)
+  run("localize ${method}" ${STEADYMAP} localize --map ${WORK}/static.h5 --traversal ${day1} --method ${method}
+      --reference ${day1}/truth/poses_velodyne.tum --max-scans 300 -q -o ${WORK}/${method}.tum --log ${WORK}/${method}.csv)
+  if(NOT last_output MATCHES "wrote [^\n]*: 300 poses")
+    message(FATAL_ERROR "localize ${method}: expected 300 poses")
+  endif()
+  if(NOT last_output MATCHES "converged yes after [0-9.]+ s, ATE RMSE from then on ([0-9.]+) m")
+    message(FATAL_ERROR "localize ${method}: did not converge")
+  endif()
+  if(CMAKE_MATCH_1 GREATER_EQUAL 0.5)
+    message(FATAL_ERROR "localize ${method}: ATE RMSE after convergence ${CMAKE_MATCH_1} m, expected < 0.5 m")
+  endif()
+  file(STRINGS ${WORK}/${method}.tum rows)
+  list(LENGTH rows n)
+  if(NOT n EQUAL 300)
+    message(FATAL_ERROR "${method}.tum: expected 300 rows, found ${n}")
+  endif()
+endforeach()
+# Bad input gives exit status 2 and a one-line reason.
+execute_process(COMMAND ${STEADYMAP} localize --map ${WORK}/static.h5 --traversal ${day1} --method fancy -o x.tum
+                RESULT_VARIABLE rc ERROR_VARIABLE err WORKING_DIRECTORY ${WORK})
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--method: expected baseline, filtered, static or combined")
+  message(FATAL_ERROR "bad --method: expected exit 2 and a reason, got ${rc}: ${err}")
+endif()
