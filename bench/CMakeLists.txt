@@ -7,3 +7,21 @@ if(TARGET steadymap_mapper AND TARGET steadymap_converters)
   target_compile_definitions(bench_mapping PRIVATE STEADYMAP_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
   steadymap_target_options(bench_mapping)
 endif()
+
+# ---- bench_localization (localizer engineer) --------------------------------------------------
+# NDT-MCL update time and real-time factor for 250/500/1000 particles, and pcl::NDT on the same
+# toy-world drive (tests/localizer/toy_world.cc). PCL only in bench_localization_pcl.cc.
+if(TARGET steadymap_localizer)
+  add_executable(bench_localization bench_localization.cc bench_localization_pcl.cc
+                                    ${PROJECT_SOURCE_DIR}/tests/localizer/toy_world.cc)
+  target_link_libraries(bench_localization PRIVATE steadymap::localizer ${PCL_COMMON_LIBRARIES}
+                        ${PCL_FILTERS_LIBRARIES} ${PCL_REGISTRATION_LIBRARIES} ${PCL_KDTREE_LIBRARIES}
+                        ${PCL_SEARCH_LIBRARIES} Threads::Threads)
+  target_include_directories(bench_localization PRIVATE ${PROJECT_SOURCE_DIR}/tests/localizer)
+  target_include_directories(bench_localization SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_compile_definitions(bench_localization PRIVATE ${PCL_DEFINITIONS})
+  # GCC 12 reports Eigen's JacobiSVD inlined from pcl/registration/impl/ndt.hpp as maybe-uninitialized.
+  set_source_files_properties(bench_localization_pcl.cc PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+  steadymap_target_options(bench_localization)
+endif()
+# ---- end bench_localization -------------------------------------------------------------------

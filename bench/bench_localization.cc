@@ -6,7 +6,7 @@
 // Input: the toy world of tests/localizer/toy_world.h (a 191 m loop through a small town, scans
 // simulated with RobotCar-like density), unless --map/--scans say otherwise in a later version.
 //   bench_localization [--particles 250,500,1000] [--threads 2] [--azimuths 1800] [--scans N]
-//                      [--rate 20] [--pcl 0|1] [--json FILE]
+//                      [--rate 20] [--max-cells 250] [--pcl 0|1] [--json FILE]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -36,6 +36,7 @@ struct Options {
   double rate_hz = 20.0;   ///< Scan rate for the real-time factor (Velodyne HDL-32E: 20 Hz).
   std::string json;
   bool pcl = true;         ///< --pcl 0 skips the PCL comparison.
+  std::size_t max_cells = 250;  ///< NdtMclConfig::measurement.max_scan_cells.
 };
 
 Options parse(int argc, char** argv) {
@@ -52,6 +53,7 @@ Options parse(int argc, char** argv) {
     else if (key == "--rate") o.rate_hz = std::stod(value);
     else if (key == "--json") o.json = value;
     else if (key == "--pcl") o.pcl = value != "0";
+    else if (key == "--max-cells") o.max_cells = std::stoul(value);
     else {
       std::fprintf(stderr, "bench_localization: unknown option %s\n", key.c_str());
       std::exit(2);
@@ -93,14 +95,17 @@ double ate_rmse(const std::vector<Pose2>& est, const std::vector<Eigen::Isometry
 
 Row run_mcl(const std::string& archive, const std::vector<Eigen::Isometry3d>& drive,
             const std::vector<Eigen::Isometry3d>& odometry, const std::vector<std::vector<Eigen::Vector3f>>& scans,
-            std::size_t particles, std::size_t threads) {
+            std::size_t particles, const Options& o) {
   steadymap::NdtMclConfig config;
+  config.measurement.max_scan_cells = o.max_cells;
+  const std::size_t threads = o.threads;
   config.num_particles = particles;
   config.num_threads = threads;
   steadymap::NdtMcl mcl(config, archive);
   mcl.initialize_gaussian(drive[0], steadymap::GaussianInit{0.3, 0.03});
   Row row;
-  row.method = "ndt-mcl " + std::to_string(particles) + " particles, " + std::to_string(threads) + " threads";
+  row.method = "ndt-mcl " + std::to_string(particles) + " particles, " + std::to_string(threads) + " threads, " +
+               std::to_string(o.max_cells) + " cells";
   std::vector<Pose2> est;
   for (std::size_t k = 0; k < scans.size(); ++k) {
     const auto w0 = std::chrono::steady_clock::now();
@@ -172,18 +177,18 @@ int main(int argc, char** argv) {
               static_cast<double>(points) / scans.size(), 1e3 / o.rate_hz);
 
   std::vector<Row> rows;
-  for (std::size_t n : o.particles) rows.push_back(run_mcl(archive, drive, odometry, scans, n, o.threads));
+  for (std::size_t n : o.particles) rows.push_back(run_mcl(archive, drive, odometry, scans, n, o));
   if (o.pcl) rows.push_back(run_pcl(archive, drive, odometry, scans));
 
   const double period_ms = 1e3 / o.rate_hz;
-  std::printf("%-48s %9s %9s %9s %9s %8s %8s\n", "method", "mean ms", "p95 ms", "cpu ms", "RT factor", "ATE m", "lost");
+  std::printf("%-56s %9s %9s %9s %9s %8s %8s\n", "method", "mean ms", "p95 ms", "cpu ms", "RT factor", "ATE m", "lost");
   std::ostringstream json;
   json << "[\n";
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];
     const double mean = r.timing.mean(r.timing.wall_ms), p95 = r.timing.percentile(r.timing.wall_ms, 0.95);
     const double cpu = r.timing.mean(r.timing.cpu_ms);
-    std::printf("%-48s %9.3f %9.3f %9.3f %9.1f %8.3f %8zu\n", r.method.c_str(), mean, p95, cpu, period_ms / mean, r.ate,
+    std::printf("%-56s %9.3f %9.3f %9.3f %9.1f %8.3f %8zu\n", r.method.c_str(), mean, p95, cpu, period_ms / mean, r.ate,
                 r.lost);
     json << "  {\"method\": \"" << r.method << "\", \"mean_ms\": " << mean << ", \"p95_ms\": " << p95
          << ", \"cpu_ms\": " << cpu << ", \"real_time_factor\": " << period_ms / mean << ", \"ate_rmse_m\": " << r.ate
