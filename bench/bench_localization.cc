@@ -6,7 +6,7 @@
 // Input: the toy world of tests/localizer/toy_world.h (a 191 m loop through a small town, scans
 // simulated with RobotCar-like density), unless --map/--scans say otherwise in a later version.
 //   bench_localization [--particles 250,500,1000] [--threads 2] [--azimuths 1800] [--scans N]
-//                      [--rate 20] [--max-cells 250] [--pcl 0|1] [--json FILE]
+//                      [--rate 20] [--max-cells 150] [--pcl 0|1] [--json FILE]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -36,7 +36,7 @@ struct Options {
   double rate_hz = 20.0;   ///< Scan rate for the real-time factor (Velodyne HDL-32E: 20 Hz).
   std::string json;
   bool pcl = true;         ///< --pcl 0 skips the PCL comparison.
-  std::size_t max_cells = 250;  ///< NdtMclConfig::measurement.max_scan_cells.
+  std::size_t max_cells = 150;  ///< NdtMclConfig::measurement.max_scan_cells.
 };
 
 Options parse(int argc, char** argv) {

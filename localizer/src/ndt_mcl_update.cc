@@ -88,14 +88,22 @@ LocalizationResult NdtMcl::update(const Eigen::Ref<const Eigen::Matrix3Xf>& poin
   }
   const MapPrepareStats map_stats = map_->prepare(particle_box(s.particles));
   score_particles(s.used_coarse ? s.scan : s.fine_scan);
+  update_status(map_stats);
+  resample_if_needed();
+  if (s.tracker.status() == LocalizationStatus::kLost) recover();
+  return estimate();
+}
+
+void NdtMcl::update_status(const MapPrepareStats& map_stats) {
+  State& s = *state_;
   Pose2 mean;
   Eigen::Matrix3d cov;
   internal::weighted_estimate(s.particles, &mean, &cov);
   s.match_fraction = estimate_match(mean, s.match_scan, s.fine);
   const bool good = s.match_fraction >= config_.status.min_match_fraction;
-  std::string why;
   const bool converged = is_converged(cov, config_.status);
   s.converged_bad_updates = (converged && !good) ? s.converged_bad_updates + 1 : 0;
+  std::string why;
   s.tracker.on_update(good, converged, &why);
   if (good && converged) {
     s.last_good = mean;
@@ -111,9 +119,6 @@ LocalizationResult NdtMcl::update(const Eigen::Ref<const Eigen::Matrix3Xf>& poin
     s.message += "; " + std::to_string(map_stats.wanted) + " submaps in reach, cache holds " +
                  std::to_string(map_->config().max_cached_submaps);
   }
-  resample_if_needed();
-  if (s.tracker.status() == LocalizationStatus::kLost) recover();
-  return estimate();
 }
 
 // The coarse level while the cloud is spread out in position (initialising or lost, and the xy

@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <string>
+
+#include <unistd.h>
 
 #include "measurement_model.h"
 #include "steadymap/formats/archive.h"
@@ -14,7 +18,7 @@ namespace {
 /// A map with one occupied cell around p = (6.3, 0.3, −1.5) (a vertical wall patch facing x).
 struct OneCellMap {
   OneCellMap() {
-    const auto dir = test::scratch_dir("localizer_one_cell_map");
+    const auto dir = test::scratch_dir("localizer_one_cell_map_" + std::to_string(::getpid()));  // parallel ctest processes
     path = (dir / "one.h5").string();
     ArchiveMetadata m;
     const CellKey key = cell_key_of({6.3, 0.3, -1.5}, m.voxel_size);
@@ -30,6 +34,7 @@ struct OneCellMap {
     write_archive(path, m, {Submap{m.tiling.tile_of_cell(key, m.voxel_size), {key}, {cell}}});
     view = std::make_unique<NdtMapView>(path);
     view->prepare(Eigen::AlignedBox2d(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1)));
+    std::filesystem::remove_all(dir);  // the view holds what it needs in memory
   }
   std::string path;
   Eigen::Vector3d mean_offset, mean_world;

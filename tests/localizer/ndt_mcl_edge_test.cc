@@ -74,7 +74,7 @@ TEST(NdtMclEdges, OdometryGapsAreReportedAndEndInLostNotInACrash) {
   EXPECT_TRUE(contains(mcl.estimate().message, "odometry gap")) << mcl.estimate().message;
   // The vehicle did not actually move: the scans stop matching and the filter says so.
   LocalizationStatus status = LocalizationStatus::kTracking;
-  for (int k = 0; k < 12 && status != LocalizationStatus::kLost; ++k) status = mcl.update(s.scans[9]).status;
+  for (int k = 0; k < 30 && status != LocalizationStatus::kLost; ++k) status = mcl.update(s.scans[9]).status;
   EXPECT_EQ(status, LocalizationStatus::kLost);
 }
 

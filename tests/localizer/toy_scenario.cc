@@ -1,16 +1,36 @@
 #include "toy_scenario.h"
 
 #include <cmath>
+#include <filesystem>
+#include <string>
+#include <system_error>
+
+#include <unistd.h>
 
 #include "test_util.h"
 
 namespace steadymap::test {
 
+namespace {
+
+/// A scratch folder for this process, removed when the process ends (ctest runs the tests of
+/// this binary as parallel processes, so each needs its own).
+struct ProcessScratch {
+  std::filesystem::path dir = scratch_dir("localizer_toy_world_" + std::to_string(::getpid()));
+  ~ProcessScratch() {
+    std::error_code ignored;
+    std::filesystem::remove_all(dir, ignored);
+  }
+};
+
+}  // namespace
+
 const ToyScenario& toy_scenario() {
+  static const ProcessScratch scratch;
   static const ToyScenario scenario = [] {
     ToyScenario s;
     s.world = make_toy_world();
-    s.archive = (scratch_dir("localizer_toy_world") / "toy.h5").string();
+    s.archive = (scratch.dir / "toy.h5").string();
     write_toy_archive(s.world, s.archive);
     s.drive = toy_drive(s.world);
     s.odometry = drifting_odometry(s.drive);

@@ -70,6 +70,7 @@ class NdtMcl {
   struct State;
   void finish_initialisation(const Eigen::Isometry3d& T_world_vehicle);
   void score_particles(const std::vector<internal::PreparedScanCell>& scan);
+  void update_status(const MapPrepareStats& map_stats);
   void resample_if_needed();
   void roughen();
   void recover();

@@ -50,7 +50,7 @@ struct MeasurementConfig {
   double inlier_mahalanobis = 9.0;  ///< A pair with l below this counts as an inlier (status: match fraction).
   std::uint32_t scan_min_points = 5;  ///< Scan cells with fewer points get no Gaussian.
   double scan_min_eigen_ratio = 0.01; ///< Eigenvalue floor ratio of scan cell covariances.
-  std::size_t max_scan_cells = 250;   ///< Subsample the scan NDT to at most this many cells (0: all).
+  std::size_t max_scan_cells = 150;   ///< Subsample the scan NDT to at most this many cells (0: all).
   /// When the cloud's yaw standard deviation is below this, every particle rotates the scan
   /// covariances by the cloud's mean yaw (the means still by its own), so that (Σ_map + R·C·Rᵀ)⁻¹
   /// is computed once per map cell hit instead of once per particle [rad]; 0: always exact.
@@ -89,8 +89,8 @@ struct StatusConfig {
   /// A good update: the estimate (weighted mean) has an inlier (l < inlier_mahalanobis) map match
   /// at the map's resolution for at least this share of the scan cells that constrain x, y (the
   /// horizontal ones, e.g. the road, match anywhere and are left out).
-  double min_match_fraction = 0.5;
-  std::size_t lost_after_bad_updates = 8;   ///< Consecutive bad updates while tracking → lost.
+  double min_match_fraction = 0.3;
+  std::size_t lost_after_bad_updates = 20;  ///< Consecutive bad updates while tracking → lost (1 s at 20 Hz).
   std::size_t recovered_after_good_updates = 3;  ///< Consecutive good, converged updates while lost → tracking.
   std::size_t max_initialising_updates = 400;    ///< Not converged after this many updates → lost.
   /// Recovery (expanding re-seeding): on becoming lost, and again whenever the lost cloud has
