@@ -13,6 +13,7 @@ add_library(steadymap_converters
   src/point_cloud.cc
   src/radar_odometry.cc
   src/semantickitti.cc
+  src/sweep.cc
   src/text_reader.cc
   src/timestamps.cc
   src/traversal.cc

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "steadymap/converters/extrinsics.h"
+#include "steadymap/converters/sweep.h"
 #include "steadymap/converters/ins_poses.h"
 #include "steadymap/converters/traversal.h"
 #include "steadymap/formats/atomic_file.h"
@@ -44,9 +45,11 @@ WorldFrame world_of(const ArchiveMetadata& m, const std::string& path) {
 struct Odometry {
   Trajectory T_world_ins;
   Eigen::Isometry3d T_ins_velo = Eigen::Isometry3d::Identity();
+  /// T_world_velo at t, clamped to the INS time span.
   Eigen::Isometry3d at(Timestamp t) const {
+    const auto& p = T_world_ins.poses();
     Eigen::Isometry3d T;
-    T_world_ins.at(t, &T);
+    T_world_ins.at(std::clamp(t, p.front().stamp_us, p.back().stamp_us), &T);
     return T * T_ins_velo;
   }
   /// True when the INS samples around [a, b] leave a hole longer than kGapUs.
@@ -108,6 +111,25 @@ std::vector<Timestamp> usable_stamps(const Traversal& t, const Odometry& odo, st
   return out;
 }
 
+/// The points of a scan in the sensor frame at the scan stamp (motion compensated with the
+/// odometry when the mapper config says deskew, as the map was built).
+class SweepCompensator {
+ public:
+  explicit SweepCompensator(const MapperConfig& mapper) : mapper_(mapper) {}
+  const std::vector<Eigen::Vector3f>& apply(const VelodyneScan& scan, const Odometry& odometry) {
+    if (!mapper_.deskew) return scan.points_sensor;
+    timing_.compute(scan, mapper_.scan_period);
+    const Eigen::Isometry3d T_velo_world = odometry.at(scan.stamp_us).inverse();
+    deskew_sweep(scan, timing_, [&](Timestamp t) { return T_velo_world * odometry.at(t); }, &points_);
+    return points_;
+  }
+
+ private:
+  const MapperConfig& mapper_;
+  SweepTiming timing_;
+  std::vector<Eigen::Vector3f> points_;
+};
+
 /// The method's points of one scan (sensor frame).
 class PointSelector {
  public:
@@ -117,15 +139,16 @@ class PointSelector {
       partitioner_ = std::make_unique<Partitioner>(partition_for(method, mapper), table);
     }
   }
-  const std::vector<Eigen::Vector3f>& select(const Traversal& t, const VelodyneScan& scan, const Eigen::Isometry3d& T_world_velo) {
-    if (!partitioner_) return scan.points_sensor;
+  /// points_velo: the scan's points (deskewed, file order) in the Velodyne frame at its stamp.
+  const std::vector<Eigen::Vector3f>& select(const Traversal& t, const VelodyneScan& scan, const std::vector<Eigen::Vector3f>& points_velo,
+                                             const Eigen::Isometry3d& T_world_velo) {
+    if (!partitioner_) return points_velo;
     if (partitioner_->config().semantic_filter) labels_ = t.read_scan_labels(scan.stamp_us, scan.size());
-    const PartitionScan ps{scan.stamp_us, &scan.points_sensor, partitioner_->config().semantic_filter ? &labels_ : nullptr,
-                           T_world_velo};
+    const PartitionScan ps{scan.stamp_us, &points_velo, partitioner_->config().semantic_filter ? &labels_ : nullptr, T_world_velo};
     partitioner_->classify(ps, &classes_);
     kept_.clear();
-    for (std::size_t i = 0; i < scan.size(); ++i) {
-      if (keep_.contains(classes_[i])) kept_.push_back(scan.points_sensor[i]);
+    for (std::size_t i = 0; i < points_velo.size(); ++i) {
+      if (keep_.contains(classes_[i])) kept_.push_back(points_velo[i]);
     }
     return kept_;
   }
@@ -214,6 +237,7 @@ LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn&
   const std::vector<Timestamp> stamps = usable_stamps(job.traversal, job.odometry, o.max_scans, &summary.scans_without_odometry);
   require_labels(job.traversal, stamps, o.method);
   PointSelector selector(o.method, job.mapper);
+  SweepCompensator compensator(job.mapper);
   NdtMcl mcl(job.config.mcl, job.map);
   initialise(o, job, stamps.front(), &mcl, &summary);
   const std::vector<std::size_t> order = scan_order(stamps.size(), o.kidnap_at, o.kidnap_skip);
@@ -225,7 +249,7 @@ LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn&
     const std::size_t k = order[i];
     const VelodyneScan scan = job.traversal.read_scan(stamps[k]);
     const Eigen::Isometry3d T_odo = job.odometry.at(stamps[k]);
-    const std::vector<Eigen::Vector3f>& points = selector.select(job.traversal, scan, T_odo);
+    const std::vector<Eigen::Vector3f>& points = selector.select(job.traversal, scan, compensator.apply(scan, job.odometry), T_odo);
     summary.points += scan.size();
     summary.points_kept += points.size();
     const auto f0 = Clock::now();

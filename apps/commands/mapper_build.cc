@@ -13,7 +13,7 @@ namespace {
 
 struct BuildArgs {
   std::vector<std::string> traversals;
-  std::string map_type, classes, poses = "gt", config, extrinsics, output, checkpoint_dir;
+  std::string map_type, classes, poses = "gt", world_traversal, config, extrinsics, output, checkpoint_dir;
   int threads = 0;
   std::uint64_t checkpoint_every = 0, max_scans = 0;
   bool resume = false, quiet = false;
@@ -40,6 +40,7 @@ void add_build_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("build", "Build an NDT-OM map archive from traversals (ground-truth poses, partition f_d, free-space carving)");
   auto a = std::make_shared<BuildArgs>();
   cmd->add_option("--traversal", a->traversals, "Traversal folder (repeatable; the first defines the world frame)")->required();
+  cmd->add_option("--world-from", a->world_traversal, "Traversal whose first INS pose defines the world frame (default: the first --traversal)");
   cmd->add_option("--map-type", a->map_type, "baseline (δm = S,E,D) or static (δm = S, needs labels)");
   cmd->add_option("--classes", a->classes, "δm as letters, e.g. S or S,E (instead of --map-type)");
   cmd->add_option("--poses", a->poses, "gt: converters' aligned radar ground truth (default); truth: simulator truth/poses_velodyne.tum");
@@ -55,6 +56,7 @@ void add_build_command(CLI::App& app) {
   cmd->callback([a, &app] {
     BuildOptions o;
     o.traversals = a->traversals;
+    o.world_traversal = a->world_traversal;
     o.output = a->output;
     o.map_classes = map_classes(*a);
     o.poses = parse_pose_source(a->poses);
@@ -69,6 +71,7 @@ void add_build_command(CLI::App& app) {
     for (const std::string& t : a->traversals) o.command_line += " --traversal " + t;
     o.command_line += " --classes " + o.map_classes.to_string() + " --poses " + a->poses + " -o " + a->output;
     if (!a->config.empty()) o.command_line += " --config " + a->config;
+    if (!a->world_traversal.empty()) o.command_line += " --world-from " + a->world_traversal;
     (void)app;
     const BuildSummary s = build_map(o, a->quiet ? ProgressFn{} : ProgressFn(print_progress));
     std::printf("wrote %s: %zu submaps, %zu cells, δm = %s\n", s.output.c_str(), s.submaps, s.cells, o.map_classes.to_string().c_str());

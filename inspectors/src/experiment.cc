@@ -108,7 +108,8 @@ ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_
       job.id = "map_" + m.name + "_" + type;
       job.kind = JobKind::kMap;
       job.output = (out / "maps" / (m.name + "_" + type + ".h5")).string();
-      job.argv = threads({"build", "--traversal", m.path, "--map-type", type, "-o", job.output});
+      // Every map in the world frame of the data set's first traversal (that of the truth, eq. 3).
+      job.argv = threads({"build", "--traversal", m.path, "--world-from", traversals.front().path, "--map-type", type, "-o", job.output});
       job.argv.insert(job.argv.end(), config.build_args.begin(), config.build_args.end());
       plan.jobs.push_back(job);
     }

@@ -104,7 +104,7 @@ void set_odometry(const BuildOptions& options, const WorldFrame& world, Traversa
 Plan make_plan(const BuildOptions& options) {
   if (options.traversals.empty()) throw InputError("build: expected at least one --traversal");
   Plan plan;
-  const Traversal reference(options.traversals.front());
+  const Traversal reference(options.world_traversal.empty() ? options.traversals.front() : options.world_traversal);
   plan.world = world_frame_of(reference);
   for (const std::string& dir : options.traversals) {
     plan.traversals.emplace_back(dir);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "build_plan.h"
+#include "steadymap/converters/sweep.h"
 #include "steadymap/mapper/ndt_om_builder.h"
 #include "steadymap/mapper/partition.h"
 
@@ -38,7 +39,6 @@ class ScanPreparer {
 
  private:
   Partitioner& partitioner_for(std::size_t traversal);
-  void sweep_fractions(const VelodyneScan& scan);
   template <class PoseFn>
   void sweep_poses(const VelodyneScan& scan, const PoseFn& pose, Eigen::Isometry3d* poses) const;
   /// Points into the world with the map's poses.
@@ -51,7 +51,7 @@ class ScanPreparer {
   std::size_t current_ = ~std::size_t{0};
   std::unique_ptr<Partitioner> partitioner_;
   std::vector<Eigen::Vector3f> p_mid_;     // deskewed points in the mid-sweep sensor frame
-  std::vector<std::uint8_t> fraction_;     // per point: index of its pose in the sweep
+  SweepTiming timing_;                     // per point: its pose in the sweep
   std::vector<DynamicClass> classes_;
 };
 

@@ -89,8 +89,8 @@ struct StatusConfig {
   /// A good update: the estimate (weighted mean) has an inlier (l < inlier_mahalanobis) map match
   /// at the map's resolution for at least this share of the scan cells that constrain x, y (the
   /// horizontal ones, e.g. the road, match anywhere and are left out).
-  double min_match_fraction = 0.3;
-  std::size_t lost_after_bad_updates = 20;  ///< Consecutive bad updates while tracking → lost (1 s at 20 Hz).
+  double min_match_fraction = 0.2;
+  std::size_t lost_after_bad_updates = 30;  ///< Consecutive bad updates while tracking → lost (1.5 s at 20 Hz).
   std::size_t recovered_after_good_updates = 3;  ///< Consecutive good, converged updates while lost → tracking.
   std::size_t max_initialising_updates = 400;    ///< Not converged after this many updates → lost.
   /// Recovery (expanding re-seeding): on becoming lost, and again whenever the lost cloud has
@@ -100,7 +100,7 @@ struct StatusConfig {
   /// odometry since (the cloud's mean if there was none), yaw within ±π·r/recovery_radius_max of
   /// its yaw; r starts at recovery_radius_initial and grows by recovery_radius_growth each
   /// time, up to recovery_radius_max. Between re-seedings the cloud searches as when initialising.
-  double recovery_fraction = 0.8;
+  double recovery_fraction = 0.3;
   std::size_t recovery_interval = 40;    ///< Updates of search before a re-seeding for lack of progress.
   double recovery_radius_initial = 5.0;  ///< [m]
   double recovery_radius_growth = 2.0;

@@ -24,7 +24,10 @@ enum class PoseSource {
 PoseSource parse_pose_source(const std::string& name);
 
 struct BuildOptions {
-  std::vector<std::string> traversals;      ///< Traversal folders; the first defines the world frame.
+  std::vector<std::string> traversals;      ///< Traversal folders; the first defines the world frame,
+  /// unless world_traversal is set: the traversal whose first INS pose defines the world frame W
+  /// (paper eq. 3), so that maps of several traversals of one data set share W with its truth.
+  std::string world_traversal;
   std::string output;                       ///< Archive path (.h5).
   ClassSet map_classes = ClassSet::all();   ///< δm. Anything but S,E,D needs label files for every scan.
   PoseSource poses = PoseSource::kGroundTruth;
