@@ -79,6 +79,7 @@ std::map<std::string, Setter> localizer_keys(NdtMclConfig* c) {
   k["status.recovery_fraction"] = set(&s.recovery_fraction);
   k["status.recovery_interval"] = set(&s.recovery_interval);
   k["status.recovery_radius_initial"] = set(&s.recovery_radius_initial);
+  k["status.recovery_yaw_initial"] = set(&s.recovery_yaw_initial);
   k["status.recovery_radius_growth"] = set(&s.recovery_radius_growth);
   k["status.recovery_radius_max"] = set(&s.recovery_radius_max);
   k["map.load_radius"] = set(&c->map.load_radius);

@@ -84,6 +84,7 @@ bool NdtMclConfig::is_valid(std::string* error) const {
   c.require(finite_positive(s.recovery_radius_initial), "status.recovery_radius_initial", "> 0 [m]", s.recovery_radius_initial);
   c.require(std::isfinite(s.recovery_radius_growth) && s.recovery_radius_growth >= 1.0, "status.recovery_radius_growth", ">= 1",
             s.recovery_radius_growth);
+  c.require(finite_positive(s.recovery_yaw_initial), "status.recovery_yaw_initial", "> 0 [rad]", s.recovery_yaw_initial);
   c.require(std::isfinite(s.recovery_radius_max) && s.recovery_radius_max >= s.recovery_radius_initial,
             "status.recovery_radius_max", ">= status.recovery_radius_initial [m]", s.recovery_radius_max);
   c.require(finite_non_negative(map.load_radius), "map.load_radius", ">= 0 [m]", map.load_radius);

@@ -202,9 +202,9 @@ void NdtMcl::recover() {
   if (!entering && !wrong_mode && !stalled) return;
   const double r = std::min(c.recovery_radius_initial * std::pow(c.recovery_radius_growth, s.recovery_round),
                             c.recovery_radius_max);
+  const double yaw_half = std::min(0.5 * internal::kTwoPi, c.recovery_yaw_initial * std::pow(c.recovery_radius_growth, s.recovery_round));
   ++s.recovery_round;
   s.last_reseed_update = s.updates;
-  const double yaw_half = 0.5 * internal::kTwoPi * std::min(1.0, r / c.recovery_radius_max);
   internal::Particles& p = s.particles;
   std::size_t reseeded = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {

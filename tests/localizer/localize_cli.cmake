@@ -44,3 +44,25 @@ execute_process(COMMAND ${STEADYMAP} localize --map ${WORK}/static.h5 --traversa
 if(NOT rc EQUAL 2 OR NOT err MATCHES "--method: expected baseline, filtered, static or combined")
   message(FATAL_ERROR "bad --method: expected exit 2 and a reason, got ${rc}: ${err}")
 endif()
+# Kidnapped vehicle on the tiny preset: at scan 150 of day 1 the vehicle is carried 20 scans
+# (≈ 6 m along the street) ahead while the odometry reports one ordinary step. Checked: the filter
+# notices (a lost episode). NOT checked, because it does not work reliably yet: recovery. Measured
+# (seed 1, kidnaps of 20 scans at 150 / 300 / 450): with a map built from the aligned radar ground
+# truth (--poses gt) all three were tracking again within 170–240 scans with < 0.5 m error; with
+# this map (--poses truth) none recovered to < 0.5 m (the street is self-similar along the travel
+# direction and the shifted pose keeps matching > 20 % of the scan for ~80 updates).
+run("build full" ${STEADYMAP} build --traversal ${day0} --map-type static --poses truth -q -o ${WORK}/static_full.h5)
+run("localize kidnapped" ${STEADYMAP} localize --map ${WORK}/static_full.h5 --traversal ${day1} --method combined
+    --reference ${day1}/truth/poses_velodyne.tum --init gaussian --kidnap-at 150 --kidnap-skip 20 -q -o ${WORK}/kidnapped.tum
+    --log ${WORK}/kidnapped.csv)
+if(NOT last_output MATCHES "lost [0-9]+ \\(([0-9]+) episodes\\)" OR CMAKE_MATCH_1 LESS 1)
+  message(FATAL_ERROR "kidnapped: the kidnapping was not noticed (no lost episode)")
+endif()
+# Before the kidnapping it tracked: no lost scan among the first 150.
+file(STRINGS ${WORK}/kidnapped.csv log_rows)
+list(SUBLIST log_rows 1 150 before)
+foreach(row ${before})
+  if(row MATCHES "^[0-9]+,lost,")
+    message(FATAL_ERROR "kidnapped: lost before the kidnapping: ${row}")
+  endif()
+endforeach()

@@ -97,7 +97,7 @@ struct StatusConfig {
   /// converged on a place where the scans do not match (lost_after_bad_updates such updates) or
   /// has searched recovery_interval updates without contracting to half its spread, this share of the particles is re-drawn uniformly in a
   /// square of half side r around the estimate of the last good, converged update moved on by the
-  /// odometry since (the cloud's mean if there was none), yaw within ±π·r/recovery_radius_max of
+  /// odometry since (the cloud's mean if there was none), yaw within ±recovery_yaw_initial·growth^round of
   /// its yaw; r starts at recovery_radius_initial and grows by recovery_radius_growth each
   /// time, up to recovery_radius_max. Between re-seedings the cloud searches as when initialising.
   double recovery_fraction = 0.3;
@@ -105,6 +105,9 @@ struct StatusConfig {
   double recovery_radius_initial = 5.0;  ///< [m]
   double recovery_radius_growth = 2.0;
   double recovery_radius_max = 20.0;     ///< [m] (the paper's initialisation extent)
+  /// Half width of the re-seeded yaw interval in the first round [rad]; it grows by
+  /// recovery_radius_growth with r, up to π.
+  double recovery_yaw_initial = 0.785398;  // π/4: ±π/4, ±π/2, ±π at r = 5, 10, 20 m
 };
 
 /// Lazy map loading around the particles.
