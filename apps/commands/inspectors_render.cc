@@ -1,7 +1,9 @@
+#include <cmath>
 #include <iostream>
 #include <memory>
 
 #include "commands.h"
+#include "steadymap/formats/error.h"
 #include "steadymap/inspectors/render.h"
 
 namespace steadymap::cli {
@@ -22,6 +24,10 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--title", args->config.title, "Caption title (default: the map's file name)");
   cmd->add_option("--max-pixels", args->config.max_pixels, "Refuse larger pictures")->capture_default_str();
   cmd->callback([args] {
+    if (!(args->config.resolution >= 0.0) || !std::isfinite(args->config.resolution)) {
+      throw InputError("--resolution: expected metres per pixel > 0 (or 0 for automatic), found " +
+                       std::to_string(args->config.resolution));
+    }
     args->config.color = parse_render_color(args->color);
     const RenderResult r = render_map(args->map, args->png, args->config);
     std::cout << "render: " << r.width << " x " << r.height << " px at " << r.resolution << " m/px, " << r.cells_drawn

@@ -1,7 +1,9 @@
 #include <iostream>
+#include <string>
 #include <thread>
 
 #include "commands.h"
+#include "steadymap/formats/error.h"
 #include "steadymap/simulator/presets.h"
 #include "steadymap/simulator/simulate.h"
 
@@ -23,10 +25,13 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Random seed; the same seed and preset give byte-identical files")->capture_default_str();
   cmd->add_flag("--no-raw-png", o->no_raw_png, "Do not write velodyne_left/<stamp>.png (the raw scans, ~10% of the disk use)");
   cmd->add_flag("--raw-png", o->raw_png, "Write the raw .png scans even where the preset does not (demo)");
-  cmd->add_option("--days", o->days, "Number of days (default: the preset's; first and last day get the mapping traversals)");
+  auto* days_option = cmd->add_option("--days", o->days, "Number of days (default: the preset's; first and last day get the mapping traversals)");
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)");
   cmd->add_flag("--quiet", o->quiet, "No progress lines");
-  cmd->callback([o] {
+  cmd->callback([o, days_option] {
+    if (days_option->count() > 0 && o->days < 1) {
+      throw InputError("--days: expected a number of days >= 1, found " + std::to_string(o->days));
+    }
     sim::SimulationConfig config = sim::preset_config(o->preset);
     config.seed = o->seed;
     if (o->days > 0) sim::set_days(&config, o->days);
