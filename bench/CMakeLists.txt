@@ -10,11 +10,12 @@ endif()
 
 # ---- bench_localization (localizer engineer) --------------------------------------------------
 # NDT-MCL update time and real-time factor for 250/500/1000 particles, and pcl::NDT on the same
-# toy-world drive (tests/localizer/toy_world.cc). PCL only in bench_localization_pcl.cc.
-if(TARGET steadymap_localizer)
-  add_executable(bench_localization bench_localization.cc bench_localization_pcl.cc
-                                    ${PROJECT_SOURCE_DIR}/tests/localizer/toy_world.cc)
-  target_link_libraries(bench_localization PRIVATE steadymap::localizer ${PCL_COMMON_LIBRARIES}
+# scans: the toy-world drive (tests/localizer/toy_world.cc) by default, or with --map a real
+# traversal (bench_localization_real.cc, needs the converters). PCL only in bench_localization_pcl.cc.
+if(TARGET steadymap_localizer AND TARGET steadymap_converters)
+  add_executable(bench_localization bench_localization.cc bench_localization_common.cc bench_localization_real.cc
+                                    bench_localization_pcl.cc ${PROJECT_SOURCE_DIR}/tests/localizer/toy_world.cc)
+  target_link_libraries(bench_localization PRIVATE steadymap::localizer steadymap::converters ${PCL_COMMON_LIBRARIES}
                         ${PCL_FILTERS_LIBRARIES} ${PCL_REGISTRATION_LIBRARIES} ${PCL_KDTREE_LIBRARIES}
                         ${PCL_SEARCH_LIBRARIES} Threads::Threads)
   target_include_directories(bench_localization PRIVATE ${PROJECT_SOURCE_DIR}/tests/localizer)

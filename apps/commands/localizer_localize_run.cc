@@ -25,22 +25,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr Timestamp kGapUs = 500000;  ///< INS samples further apart than this: an odometry gap.
 
-/// The map's world frame, from its georeference (paper eq. 3: the first INS pose of the reference).
-WorldFrame world_of(const ArchiveMetadata& m, const std::string& path) {
-  if (m.georeference.utm_zone.empty()) {
-    throw InputError(located(path, "/frame utm_zone", "expected a georeferenced map (the INS odometry is in UTM), found none"));
-  }
-  WorldFrame w;
-  const Eigen::Vector3d& o = m.georeference.origin_ned;
-  const Eigen::Vector3d& r = m.georeference.origin_rpy;
-  w.T_ned_world = se3_from_xyzrpy(o.x(), o.y(), o.z(), r.x(), r.y(), r.z());
-  w.utm_zone = m.georeference.utm_zone;
-  w.origin_ned = o;
-  w.origin_rpy = r;
-  w.source = "map " + path;
-  return w;
-}
-
 /// INS odometry of the Velodyne: T_world_velo(t) = T_world_ins(t) · T_ins_velo.
 struct Odometry {
   Trajectory T_world_ins;
@@ -192,7 +176,7 @@ struct Job {
     if (o.threads) config.mcl.num_threads = o.threads;
     if (o.seed_given) config.mcl.seed = o.seed;
     map = std::make_shared<NdtMapView>(o.map, config.mcl.map);
-    odometry = read_odometry(traversal, world_of(map->metadata(), o.map), o.extrinsics);
+    odometry = read_odometry(traversal, world_frame_of_map(map->metadata(), o.map), o.extrinsics);
   }
   LocalizeConfig config;
   MapperConfig mapper;

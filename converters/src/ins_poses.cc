@@ -75,4 +75,19 @@ std::vector<StampedPosition> gps_positions(const std::vector<GpsRecord>& fixes, 
   return out;
 }
 
+WorldFrame world_frame_of_map(const ArchiveMetadata& map, const std::string& archive_path) {
+  if (map.georeference.utm_zone.empty()) {
+    throw InputError(located(archive_path, "/frame utm_zone", "expected a georeferenced map (the INS odometry is in UTM), found none"));
+  }
+  WorldFrame w;
+  const Eigen::Vector3d& o = map.georeference.origin_ned;
+  const Eigen::Vector3d& r = map.georeference.origin_rpy;
+  w.T_ned_world = se3_from_xyzrpy(o.x(), o.y(), o.z(), r.x(), r.y(), r.z());
+  w.utm_zone = map.georeference.utm_zone;
+  w.origin_ned = o;
+  w.origin_rpy = r;
+  w.source = "map " + archive_path;
+  return w;
+}
+
 }  // namespace steadymap

@@ -70,7 +70,9 @@ tracker:                    # cluster tracks and motion (cluster_tracker.h, clus
   icp_iterations: 20
   icp_min_inliers: 0.3      # below this matched share, the centroid shift is used
   icp_line_weight: 0        # point-to-line weight (0 = point to point)
-  icp_from_motion: true     # start each registration at the track's motion
+  icp_from_motion: true     # also register from the track's motion when it is significant and the centroid agrees
+  position_noise: 0.03      # least scatter assumed of a registered position (odometry jitter) [m]
+  speed_confidence: 2       # a speed must exceed a start threshold by this many standard errors [1]
   max_points: 200           # points kept per observation for registration
 build:
   deskew: true              # each point placed with the pose at its own time in the sweep

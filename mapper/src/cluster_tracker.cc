@@ -1,6 +1,7 @@
 #include "steadymap/mapper/cluster_tracker.h"
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 
 #include "steadymap/formats/error.h"
@@ -19,6 +20,8 @@ std::string TrackerConfig::validate() const {
   if (!(icp_min_inliers >= 0.0 && icp_min_inliers <= 1.0)) return "tracker.icp_min_inliers must be in [0, 1]";
   if (!(icp_line_weight >= 0.0)) return "tracker.icp_line_weight must be >= 0";
   if (max_points < 3) return "tracker.max_points must be >= 3";
+  if (!(position_noise >= 0.0)) return "tracker.position_noise must be >= 0";
+  if (!(speed_confidence >= 0.0)) return "tracker.speed_confidence must be >= 0";
   if (!(moving_speed > 0.0)) return "tracker.moving_speed must be > 0";
   if (!(stop_speed >= 0.0 && stop_speed <= moving_speed)) return "tracker.stop_speed must be in [0, moving_speed]";
   if (!(small_extent >= 0.0)) return "tracker.small_extent must be >= 0";
@@ -37,9 +40,17 @@ void ClusterTracker::restore(std::vector<Track> tracks, std::uint64_t next_id, T
 
 namespace {
 
-/// Least-squares slope of values over times (seconds relative to any origin).
+/// Least-squares line through values over times (seconds relative to any origin): its slope and
+/// the standard error of the slope, from the residual scatter about the line, at least noise_floor
+/// per coordinate [same unit as the values].
 template <class V>
-V fit_velocity(const std::vector<double>& t, const std::vector<V>& v) {
+struct SlopeFit {
+  V slope = V::Zero();
+  double sigma = 0.0;
+};
+
+template <class V>
+SlopeFit<V> fit_slope(const std::vector<double>& t, const std::vector<V>& v, double noise_floor) {
   const std::size_t n = t.size();
   double t_mean = 0.0;
   V v_mean = V::Zero();
@@ -52,7 +63,22 @@ V fit_velocity(const std::vector<double>& t, const std::vector<V>& v) {
     stt += (t[i] - t_mean) * (t[i] - t_mean);
     stv += (t[i] - t_mean) * (v[i] - v_mean);
   }
-  return stt > 0.0 ? V(stv / stt) : V::Zero();
+  SlopeFit<V> f;
+  if (!(stt > 0.0)) return f;
+  f.slope = stv / stt;
+  double rss = 0.0;
+  for (std::size_t i = 0; i < n; ++i) rss += (v[i] - v_mean - f.slope * (t[i] - t_mean)).squaredNorm();
+  const double scatter = n > 2 ? std::sqrt(rss / (static_cast<double>(V::RowsAtCompileTime) * (n - 2))) : 0.0;
+  f.sigma = std::max(noise_floor, scatter) / std::sqrt(stt);
+  return f;
+}
+
+/// Times of a track's observations relative to `now` [s].
+std::vector<double> relative_times(const std::vector<Timestamp>& stamps_us, Timestamp now) {
+  std::vector<double> times;
+  times.reserve(stamps_us.size());
+  for (Timestamp s : stamps_us) times.push_back((s - now) * 1e-6);
+  return times;
 }
 
 template <class T>
@@ -72,10 +98,7 @@ void ClusterTracker::observe(Track* t, Timestamp stamp_us, const TrackedCluster&
   Eigen::Vector2d reg = c.centroid_world.head<2>();
   if (!t->stamps_us.empty() && can_move && !t->last_points.empty()) {
     const double dt = (stamp_us - t->stamps_us.back()) * 1e-6;
-    const Eigen::Vector2d initial =
-        config_.icp_from_motion && t->velocity_valid ? Eigen::Vector2d(t->motion * dt) : Eigen::Vector2d::Zero();
-    const Registration r = register_translation(t->last_points, points, initial, config_.icp_radius_start,
-                                                config_.icp_radius_end, config_.icp_iterations, config_.icp_line_weight);
+    const Registration r = register_motion(*t, points, dt);
     const Eigen::Vector2d shift = r.inlier_fraction >= config_.icp_min_inliers
                                       ? r.shift
                                       : Eigen::Vector2d((c.centroid_world - t->positions.back()).head<2>());
@@ -92,11 +115,11 @@ void ClusterTracker::observe(Track* t, Timestamp stamp_us, const TrackedCluster&
   drop_front(&t->stamps_us, drop);
   drop_front(&t->positions, drop);
   drop_front(&t->registered, drop);
-  std::vector<double> times;
-  for (Timestamp s : t->stamps_us) times.push_back((s - stamp_us) * 1e-6);
+  const std::vector<double> times = relative_times(t->stamps_us, stamp_us);
   t->velocity_valid = -times.front() >= config_.min_velocity_span;
-  t->velocity = t->velocity_valid ? fit_velocity(times, t->positions) : Eigen::Vector3d::Zero();
-  t->motion = t->velocity_valid ? fit_velocity(times, t->registered) : Eigen::Vector2d::Zero();
+  t->velocity = t->velocity_valid ? fit_slope(times, t->positions, 0.0).slope : Eigen::Vector3d::Zero();
+  const SlopeFit<Eigen::Vector2d> motion = fit_slope(times, t->registered, config_.position_noise);
+  t->motion = t->velocity_valid ? motion.slope : Eigen::Vector2d::Zero();
   t->speed = t->motion.norm();
   t->extent = c.extent;
   if (c.labelled) {
@@ -112,8 +135,32 @@ void ClusterTracker::observe(Track* t, Timestamp stamp_us, const TrackedCluster&
   if (t->moving) {
     t->moving = t->speed >= (small ? config_.stop_speed_small : config_.stop_speed);
   } else {
-    t->moving = t->speed > (small ? config_.moving_speed_small : config_.moving_speed);
+    // Starts moving only when the speed is significantly above the threshold: a velocity from few
+    // or scattered positions (the odometry jitters by centimetres per scan, sparse clusters register
+    // poorly) is uncertain.
+    const double lower = t->speed - config_.speed_confidence * motion.sigma;
+    t->moving = lower > (small ? config_.moving_speed_small : config_.moving_speed);
   }
+}
+
+Registration ClusterTracker::register_motion(const Track& t, const std::vector<Eigen::Vector2f>& points, double dt) const {
+  // Where points slide along a side, the registration keeps its start: starting from the track's
+  // own motion would feed that motion back into itself (a parked car seen from a stopped vehicle
+  // drifts to metres per second). So a track not (yet) moving starts from its motion only when
+  // that is significant and its centroid, which has no such feedback, moves nearer to that motion
+  // than to standing still. A moving track keeps its motion as the start (constant velocity).
+  const Eigen::Vector2d centroid_velocity = t.velocity.head<2>();
+  const bool motion_start = config_.icp_from_motion && t.velocity_valid &&
+                            (t.moving || (motion_is_significant(t) && centroid_velocity.dot(t.motion) > 0.5 * t.motion.squaredNorm()));
+  const Eigen::Vector2d initial = motion_start ? Eigen::Vector2d(t.motion * dt) : Eigen::Vector2d::Zero();
+  return register_translation(t.last_points, points, initial, config_.icp_radius_start, config_.icp_radius_end,
+                              config_.icp_iterations, config_.icp_line_weight);
+}
+
+bool ClusterTracker::motion_is_significant(const Track& t) const {
+  if (!t.velocity_valid || t.stamps_us.size() < 2) return false;
+  const SlopeFit<Eigen::Vector2d> f = fit_slope(relative_times(t.stamps_us, t.stamps_us.back()), t.registered, config_.position_noise);
+  return t.speed > config_.speed_confidence * f.sigma;
 }
 
 std::vector<std::uint8_t> ClusterTracker::update(Timestamp stamp_us, const std::vector<TrackedCluster>& clusters) {
@@ -142,6 +189,7 @@ std::vector<std::uint8_t> ClusterTracker::update(Timestamp stamp_us, const std::
     track_of[c] = static_cast<std::int64_t>(t);
   }
   std::vector<std::uint8_t> moving(clusters.size(), 0);
+  last_track_ids_.assign(clusters.size(), 0);
   for (std::size_t c = 0; c < clusters.size(); ++c) {
     if (track_of[c] < 0) {
       Track fresh;
@@ -153,6 +201,7 @@ std::vector<std::uint8_t> ClusterTracker::update(Timestamp stamp_us, const std::
     Track& tr = tracks_[static_cast<std::size_t>(track_of[c])];
     observe(&tr, stamp_us, clusters[c]);
     moving[c] = tr.moving ? 1 : 0;
+    last_track_ids_[c] = tr.id;
   }
   const Timestamp max_unseen = static_cast<Timestamp>(config_.max_unseen * 1e6);
   tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),

@@ -43,9 +43,35 @@ std::vector<Range> read_ranges(const YAML::Node& root, const char* key, DynamicC
   return out;
 }
 
+/// What a node holds, for error messages.
+std::string found_text(const YAML::Node& node) {
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a map";
+  return "nothing";
+}
+
+/// root[key] as a scalar string; InputError naming the file and key when it is a list, a map or empty.
+std::string scalar_field(const YAML::Node& root, const char* key, const std::string& source, const std::string& expected) {
+  const YAML::Node node = root[key];
+  if (!node.IsScalar()) throw InputError(located(source, key, "expected " + expected + ", found " + found_text(node)));
+  return node.Scalar();
+}
+
+/// root[key] as an integer; InputError naming the file and key otherwise (yaml-cpp's conversion
+/// exceptions never escape).
+long integer_field(const YAML::Node& root, const char* key, const std::string& source, const std::string& expected) {
+  const YAML::Node node = root[key];
+  try {
+    if (node.IsScalar()) return node.as<long>();
+  } catch (const YAML::Exception&) {
+  }
+  throw InputError(located(source, key, "expected " + expected + ", found " + found_text(node)));
+}
+
 DynamicClass class_field(const YAML::Node& root, const char* key, const std::string& source) {
   if (!root[key]) return DynamicClass::kSemiStatic;
-  return parse_dynamic_class_name(root[key].as<std::string>(), source + ": " + key);
+  return parse_dynamic_class_name(scalar_field(root, key, source, "static, semi_static or dynamic"), source + ": " + key);
 }
 
 }  // namespace
@@ -80,11 +106,14 @@ LabelTable LabelTable::parse(const std::string& yaml_text, const std::string& so
   } catch (const YAML::Exception& e) {
     throw InputError(located(source, "line " + std::to_string(e.mark.line + 1), "not valid YAML: " + e.msg));
   }
-  if (!root.IsMap() || !root["format"] || root["format"].as<std::string>() != "steadymap-label-table") {
+  if (!root.IsMap() || !root["format"].IsScalar() || root["format"].Scalar() != "steadymap-label-table") {
     throw InputError(located(source, "format", "expected 'format: steadymap-label-table'"));
   }
-  if (!root["version"] || root["version"].as<int>() != 1) throw InputError(located(source, "version", "expected 1"));
-  LabelTable t(class_field(root, "other", source), root["name"] ? root["name"].as<std::string>() : source);
+  if (const long version = integer_field(root, "version", source, "version 1"); version != 1) {
+    throw InputError(located(source, "version", "expected version 1, found " + std::to_string(version)));
+  }
+  const std::string name = root["name"] ? scalar_field(root, "name", source, "a name") : source;
+  LabelTable t(class_field(root, "other", source), name);
   t.set_range(0, 1, class_field(root, "unlabelled", source));
   std::vector<Range> ranges;
   for (auto [key, cls] : {std::pair{"static", DynamicClass::kStatic}, std::pair{"semi_static", DynamicClass::kSemiStatic},

@@ -65,6 +65,37 @@ TEST(LabelTable, MalformedFilesNameTheProblem) {
   expect_error("format: steadymap-label-table\nversion: 2\n", "version");
 }
 
+// A scalar that is no integer, or a list or map where a scalar belongs, is an InputError naming the
+// file and the key, never a yaml-cpp exception (fuzz findings in tests/fuzz/findings/label_table/).
+TEST(LabelTable, WrongValueTypesAreInputErrors) {
+  const std::string format = "format: steadymap-label-table\n";
+  const std::string head = format + "version: 1\n";
+  expect_error(format + "version: x\n", "version");
+  expect_error(format + "version: x\n", "found 'x'");
+  expect_error(format + "version:\n", "found nothing");
+  expect_error(format + "version: 1.5\n", "version");
+  expect_error(format + "version: [1]\n", "found a list");
+  expect_error("format: [steadymap-label-table]\nversion: 1\n", "format");
+  expect_error(head + "name: {a: 1}\n", "name");
+  expect_error(head + "other: [static]\n", "other");
+  expect_error(head + "unlabelled: {a: b}\n", "unlabelled");
+  expect_error(head + "static: [[a, 99]]\n", "two integers");
+}
+
+TEST(LabelTable, FuzzFindingsAreInputErrors) {
+  const std::string dir = std::string(STEADYMAP_SOURCE_DIR) + "/tests/fuzz/findings/label_table/";
+  for (const char* name : {"crash-358c64c62748205970b24112ff521b3092d9e167", "crash-minimal-version-not-int.yaml",
+                           "crash-yaml-bad-conversion-version.yaml"}) {
+    try {
+      LabelTable::load(dir + name);
+      ADD_FAILURE() << "no error for " << name;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("version"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(LabelTable, MissingFileIsAnError) { EXPECT_THROW(LabelTable::load("/nonexistent/labels.yaml"), InputError); }
 
 }  // namespace

@@ -176,6 +176,49 @@ TEST(ClusterTracker, AClusterGrowingOutOfOcclusionDoesNotMove) {
   EXPECT_EQ(moving, (std::vector<std::uint8_t>{0}));
 }
 
+TEST(ClusterTracker, AStaleMotionDoesNotFeedItselfWhereTheSidesSlide) {
+  // A parked car whose track believes it moves at 2 m/s along x (three registered positions 50 ms
+  // apart) while its centroid stands still. Only its long sides are seen, so a registration
+  // started from that motion would keep it (they slide along themselves): the start must be no
+  // motion, because the centroid disagrees. The motion then decays to rest and never counts.
+  const TrackedCluster car = box(10.0, 14.5, 0.0, false, false);
+  Track stale;
+  stale.id = 1;
+  stale.stamps_us = {900000, 950000, 1000000};
+  stale.positions.assign(3, car.centroid_world);
+  stale.registered = {{-0.1, 0.0}, {0.0, 0.0}, {0.1, 0.0}};
+  for (auto& r : stale.registered) r += car.centroid_world.head<2>();
+  stale.last_points = car.points_xy;
+  stale.motion = {2.0, 0.0};
+  stale.speed = 2.0;
+  stale.extent = car.extent;
+  stale.velocity_valid = true;
+  stale.labelled = true;
+  stale.observations = 3;
+  ClusterTracker tracker;
+  tracker.restore({stale}, 2, 1000000);
+  for (int k = 1; k <= 30; ++k) {
+    EXPECT_EQ(tracker.update(1000000 + 50000 * k, {car}), (std::vector<std::uint8_t>{0})) << "scan " << k;
+  }
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_NEAR(tracker.tracks()[0].speed, 0.0, 1e-6);
+}
+
+TEST(ClusterTracker, OdometryJitterDoesNotMakeAPersonMove) {
+  // A standing person placed with an odometry that jitters by 3 cm per scan: over the first three
+  // scans the points move 6 cm in 0.1 s (0.6 m/s, above moving_speed_small), but a velocity from
+  // so short a history has a standard error of 0.42 m/s (position_noise / √Σ(t − t̄)²), so it is
+  // not significant. Later fits see the scatter about the line and stay at rest.
+  ClusterTracker tracker;
+  const double jitter[] = {0.0, 0.03, 0.06, 0.03, 0.0, 0.03, 0.06, 0.03, 0.0, 0.03, 0.06, 0.03};
+  for (int k = 0; k < 12; ++k) {
+    const TrackedCluster person = box(5.0 + jitter[k], 5.5 + jitter[k], 0.0, true, true);
+    EXPECT_EQ(tracker.update(50000 * (k + 1), {person}), (std::vector<std::uint8_t>{0})) << "scan " << k;
+  }
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_LT(tracker.tracks()[0].speed, 0.3);
+}
+
 TEST(ClusterTracker, ANonMovableClusterNeverMoves) {
   ClusterTracker tracker;
   std::vector<std::uint8_t> moving;

@@ -9,6 +9,7 @@
 
 #include "steadymap/converters/gps.h"
 #include "steadymap/converters/ins.h"
+#include "steadymap/formats/archive.h"
 #include "steadymap/formats/pose.h"
 
 namespace steadymap {
@@ -28,6 +29,10 @@ WorldFrame world_frame_from_ins(const InsLog& reference);
 /// World frame for traversals without ins.csv: origin at the first GPS fix's position, axes
 /// parallel to NED (yaw 0, level). Throws InputError on an empty log.
 WorldFrame world_frame_from_gps(const std::vector<GpsRecord>& reference, const std::string& source = "gps.csv");
+
+/// The world frame a map archive was built in, from its georeference (`/frame`). Throws
+/// InputError naming `archive_path` when the map has none (it was built without INS or GPS).
+WorldFrame world_frame_of_map(const ArchiveMetadata& map, const std::string& archive_path);
 
 /// T_world_ins(t) = inv(T_ned_world) · se3(northing, easting, down, roll, pitch, yaw) over the
 /// GOOD rows only (the log's not_good count says how many were left out). Throws InputError

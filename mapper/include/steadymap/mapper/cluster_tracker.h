@@ -9,8 +9,13 @@
 // comes from its points: each observation's points are registered onto the next ones
 // (cluster_motion.h) and the shifts are chained into a registered path, whose least-squares
 // velocity over the last velocity_window gives the speed. A movable track becomes moving when that
-// speed exceeds moving_speed, and stops being moving below stop_speed (hysteresis). The centroid
-// velocity only predicts where to look for the track in the next scan.
+// speed exceeds moving_speed by speed_confidence standard errors of the fit (the scatter of the
+// path about the line, at least position_noise: the odometry jitters by centimetres per scan), and
+// stops being moving below stop_speed (hysteresis). Each registration starts from no motion, or
+// from the track's motion when the track is moving, or when that motion is significant and the
+// centroid velocity (which cannot feed back on itself) agrees with it; otherwise a registration
+// that slides along an object's sides keeps its start and a false motion sustains itself. The
+// centroid velocity also predicts where to look for the track in the next scan.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -18,6 +23,7 @@
 #include <Eigen/Core>
 
 #include "steadymap/formats/pose.h"
+#include "steadymap/mapper/cluster_motion.h"
 
 namespace steadymap {
 
@@ -37,7 +43,9 @@ struct TrackerConfig {
   int icp_iterations = 20;          ///< Point-to-point ICP converges slowly where points slide along a side.
   double icp_min_inliers = 0.3;     ///< Below this share of matched points the centroid shift is used instead.
   double icp_line_weight = 0.0;     ///< Point-to-line weight of the registration (0 = point to point; see cluster_motion.h).
-  bool icp_from_motion = true;      ///< Start the registration at the track's motion (else at no motion).
+  bool icp_from_motion = true;      ///< Start the registration at the track's motion when moving, or significant and the centroid agrees (else at no motion).
+  double position_noise = 0.03;     ///< Least scatter assumed of a registered position (odometry jitter) [m].
+  double speed_confidence = 2.0;    ///< Standard errors by which a speed must exceed a threshold to start moving [1].
   int max_points = 200;             ///< Points kept per observation for registration (evenly subsampled).
   std::string validate() const;
 };
@@ -75,6 +83,8 @@ class ClusterTracker {
   /// moving, movable object. Stamps must increase.
   std::vector<std::uint8_t> update(Timestamp stamp_us, const std::vector<TrackedCluster>& clusters);
   const std::vector<Track>& tracks() const { return tracks_; }
+  /// Per cluster of the last update: the id of its track (in tracks(); for scoring and debugging).
+  const std::vector<std::uint64_t>& last_track_ids() const { return last_track_ids_; }
   /// Checkpoint state.
   std::uint64_t next_id() const { return next_id_; }
   Timestamp last_stamp() const { return last_stamp_; }
@@ -82,8 +92,14 @@ class ClusterTracker {
 
  private:
   void observe(Track* track, Timestamp stamp_us, const TrackedCluster& cluster) const;
+  /// Whether the track's registered motion differs from standing still by more than
+  /// speed_confidence standard errors.
+  bool motion_is_significant(const Track& track) const;
+  /// Shift of the track's last points onto `points` (see the header comment for the start).
+  Registration register_motion(const Track& track, const std::vector<Eigen::Vector2f>& points, double dt) const;
   TrackerConfig config_;
   std::vector<Track> tracks_;
+  std::vector<std::uint64_t> last_track_ids_;
   std::uint64_t next_id_ = 1;
   Timestamp last_stamp_ = 0;
 };

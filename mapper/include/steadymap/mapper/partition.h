@@ -64,6 +64,11 @@ class DynamicFilter {
   void process(const PartitionScan& scan, std::vector<std::uint8_t>* moving, DynamicFilterStats* stats = nullptr);
   const ClusterTracker& tracker() const { return tracker_; }
   ClusterTracker& tracker() { return tracker_; }
+  /// Of the last processed scan (for scoring and debugging): per point its cluster (−1 = none),
+  /// the ground segmentation, and the clusters.
+  const std::vector<std::int32_t>& cluster_of() const { return cluster_of_; }
+  const GroundResult& ground() const { return ground_; }
+  const std::vector<Cluster>& clusters() const { return clusters_; }
 
  private:
   DynamicFilterConfig config_;
