@@ -89,6 +89,9 @@ void add_localize_command(CLI::App& app) {
   cmd->add_option("--reference", o.reference, "Reference trajectory (TUM) for the initial pose and the ATE");
   cmd->add_option("--init", o.init, "uniform (±extent, [0, 2π): the paper) or gaussian (σ 1 m, 0.1 rad)")->capture_default_str();
   cmd->add_option("--init-extent", o.init_extent, "Half side of the uniform initialisation [m]")->capture_default_str();
+  cmd->add_option("--init-yaw-extent", o.init_yaw_extent,
+                  "Half width of the uniform yaw interval around the initial yaw [rad] (π: all of [0, 2π), the paper)")
+      ->capture_default_str();
   cmd->add_option("--extrinsics", o.extrinsics, "Extrinsics folder; default <traversal>/extrinsics, else the SDK values");
   cmd->add_option("--max-scans", o.max_scans, "Localise at most N scans (0 = all)");
   cmd->add_option("--log", o.log, "CSV with one line per scan: status, estimate, spread, match, filter time, message");
@@ -99,6 +102,9 @@ void add_localize_command(CLI::App& app) {
   cmd->callback([args, seed] {
 #if STEADYMAP_LOCALIZE_AVAILABLE
     args->options.method = parse_localize_method(args->method);
+    if (!(args->options.init_yaw_extent > 0.0)) {
+      throw InputError("--init-yaw-extent: expected a half width > 0 [rad], found " + std::to_string(args->options.init_yaw_extent));
+    }
     args->options.seed_given = seed->count() > 0;
     const LocalizeSummary summary = run_localize(args->options, args->options.quiet ? LocalizeProgressFn{} : progress_printer());
     print_summary(args->options, summary);

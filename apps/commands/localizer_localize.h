@@ -48,6 +48,9 @@ struct LocalizeOptions {
   bool seed_given = false;
   std::string init = "uniform";  ///< "uniform" (±init_extent, [0, 2π): the paper) or "gaussian".
   double init_extent = 20.0;     ///< [m]
+  /// Half width of the uniform yaw interval around the initial pose's yaw [rad]; π (default):
+  /// all of [0, 2π), as in the paper.
+  double init_yaw_extent = 3.141592653589793;
   std::uint64_t max_scans = 0;   ///< 0: all.
   std::string log;               ///< Optional CSV, one line per scan (status, spread, match, time, message).
   std::uint64_t kidnap_at = 0;   ///< Test aid: at this scan index the vehicle is carried ahead ...

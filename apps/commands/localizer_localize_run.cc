@@ -23,6 +23,7 @@ namespace steadymap::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr double kPi = 3.141592653589793;
 constexpr Timestamp kGapUs = 500000;  ///< INS samples further apart than this: an odometry gap.
 
 /// INS odometry of the Velodyne: T_world_velo(t) = T_world_ins(t) · T_ins_velo.
@@ -185,13 +186,24 @@ struct Job {
   Odometry odometry;
 };
 
+/// ±init_extent around T0 in xy; yaw all of [0, 2π) or ±init_yaw_extent around T0's yaw.
+UniformInit uniform_init(const LocalizeOptions& o, const Eigen::Isometry3d& T0) {
+  UniformInit u{o.init_extent};
+  if (o.init_yaw_extent < kPi) {
+    const double yaw0 = std::atan2(T0.linear()(1, 0), T0.linear()(0, 0));
+    u.yaw_min = yaw0 - o.init_yaw_extent;
+    u.yaw_max = yaw0 + o.init_yaw_extent;
+  }
+  return u;
+}
+
 /// The paper's start: around the known initial pose (the reference's, else the INS').
 void initialise(const LocalizeOptions& o, const Job& job, Timestamp first, NdtMcl* mcl, LocalizeSummary* summary) {
   Eigen::Isometry3d T0 = job.odometry.at(first);
   summary->init_pose_source = "INS";
   if (!o.reference.empty() && read_tum(o.reference).at(first, &T0)) summary->init_pose_source = "reference " + o.reference;
   if (o.init == "gaussian") mcl->initialize_gaussian(T0);
-  else if (o.init == "uniform") mcl->initialize_uniform(T0, UniformInit{o.init_extent});
+  else if (o.init == "uniform") mcl->initialize_uniform(T0, uniform_init(o, T0));
   else throw InputError("--init: expected uniform or gaussian, found '" + o.init + "'");
 }
 
