@@ -1,6 +1,7 @@
 #include "steadymap/converters/ground_truth.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "steadymap/formats/error.h"
 
@@ -65,6 +66,27 @@ std::vector<StampedPosition> odometry_positions(const Traversal& traversal, Odom
   return gps_positions(traversal.read_gps(), world, traversal.gps_path());
 }
 
+Trajectory with_ins_elevation(const Trajectory& T_world_radar_planar, const Trajectory& T_world_ins,
+                              const Eigen::Isometry3d& T_ins_radar) {
+  const auto& ins = T_world_ins.poses();
+  if (ins.empty()) return T_world_radar_planar;
+  std::vector<StampedPose> out;
+  out.reserve(T_world_radar_planar.poses().size());
+  for (const StampedPose& p : T_world_radar_planar.poses()) {
+    Eigen::Isometry3d T_world_ins_t;
+    T_world_ins.at(std::clamp(p.stamp_us, ins.front().stamp_us, ins.back().stamp_us), &T_world_ins_t);
+    const Eigen::Isometry3d T_ins_based = T_world_ins_t * T_ins_radar;
+    const Eigen::Matrix3d& R = T_ins_based.linear();  // R = Rz(yaw) · Ry(pitch) · Rx(roll)
+    const double roll = std::atan2(R(2, 1), R(2, 2));
+    const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+    const Eigen::Matrix3d& G = p.T_world_body.linear();
+    const double yaw = std::atan2(G(1, 0), G(0, 0));
+    const Eigen::Vector3d& t = p.T_world_body.translation();
+    out.push_back({p.stamp_us, se3_from_xyzrpy(t.x(), t.y(), T_ins_based.translation().z(), roll, pitch, yaw)});
+  }
+  return Trajectory(std::move(out), "ground truth with INS elevation");
+}
+
 GroundTruthResult align_ground_truth(const Traversal& traversal, const Traversal& reference,
                                      const GroundTruthOptions& options) {
   GroundTruthResult r;
@@ -78,6 +100,9 @@ GroundTruthResult align_ground_truth(const Traversal& traversal, const Traversal
   const Trajectory T_G_radar = chain_radar_odometry(traversal.read_radar_odometry());
   r.alignment = fit_se2_ceres(match_pairs(T_G_radar, odometry, options.alignment), options.alignment);
   r.T_world_radar = aligned_radar_trajectory(T_G_radar, r.alignment);
+  if (r.odometry == OdometrySource::kIns) {
+    r.T_world_radar = with_ins_elevation(r.T_world_radar, ins_trajectory(traversal.read_ins(), r.world), r.extrinsics.T_ins_radar());
+  }
   if (traversal.has_velodyne()) {
     r.T_world_velo = velodyne_trajectory(r.T_world_radar, r.extrinsics.T_radar_velo(), traversal.velodyne_stamps());
   }

@@ -78,10 +78,13 @@ void set_poses(const BuildOptions& options, const Traversal& reference, Traversa
   const AlignmentOptions alignment_options;
   const AlignmentResult alignment = fit_se2_ceres(match_pairs(T_G_radar, odometry, alignment_options), alignment_options);
   p->T_world_body = aligned_radar_trajectory(T_G_radar, alignment);
+  if (source == OdometrySource::kIns) {
+    p->T_world_body = with_ins_elevation(p->T_world_body, ins_trajectory(t.read_ins(), world), extrinsics.T_ins_radar());
+  }
   p->T_body_velo = extrinsics.T_radar_velo();
   char rmse[64];
   std::snprintf(rmse, sizeof rmse, "%.3f", alignment.rmse_m);
-  p->poses_used = std::string("gt: align-gt (radar ground truth, SE(2), aligned to ") + to_string(source) +
+  p->poses_used = std::string("gt: align-gt (radar ground truth, SE(2)") + (source == OdometrySource::kIns ? " with INS z, roll, pitch" : "") + ", aligned to " + to_string(source) +
                   " odometry, RMSE " + rmse + " m over " + std::to_string(alignment.num_pairs) + " pairs; extrinsics " +
                   extrinsics.source + ")";
 }

@@ -114,5 +114,32 @@ TEST(GroundTruth, ReferenceTraversalDefinesTheWorld) {
   EXPECT_NEAR(r.alignment.T_world_G.x, expected.translation().x(), 2e-3);
 }
 
+// The planar ground truth keeps its x, y, yaw and takes z, roll, pitch from the INS (here: a road
+// climbing at 0.1 rad, the radar mounted 0.3 m above the INS and pitched 0.05 rad).
+TEST(GroundTruth, InsElevationLiftsThePlanarGroundTruth) {
+  std::vector<StampedPose> planar, ins;
+  for (int k = 0; k <= 10; ++k) {
+    const double x = 2.0 * k;
+    planar.push_back({1000000 * k, se3_from_xyzrpy(x + 0.4, 0.1 * k, 0.0, 0.0, 0.0, 0.02 * k)});
+    ins.push_back({1000000 * k, se3_from_xyzrpy(x, 0.0, -0.2 * k, 0.01, 0.1, 0.0)});
+  }
+  const Eigen::Isometry3d T_ins_radar = se3_from_xyzrpy(0.0, 0.0, -0.3, 0.0, 0.05, 0.0);
+  const Trajectory lifted = with_ins_elevation(Trajectory(planar), Trajectory(ins), T_ins_radar);
+  ASSERT_EQ(lifted.poses().size(), planar.size());
+  for (std::size_t k = 0; k < planar.size(); ++k) {
+    const Eigen::Isometry3d& T = lifted.poses()[k].T_world_body;
+    const Eigen::Isometry3d expected_attitude = ins[k].T_world_body * T_ins_radar;
+    EXPECT_NEAR(T.translation().x(), planar[k].T_world_body.translation().x(), 1e-12);
+    EXPECT_NEAR(T.translation().y(), planar[k].T_world_body.translation().y(), 1e-12);
+    EXPECT_NEAR(T.translation().z(), expected_attitude.translation().z(), 1e-12);
+    const Eigen::Matrix3d& R = T.linear();
+    EXPECT_NEAR(std::atan2(R(1, 0), R(0, 0)), 0.02 * static_cast<double>(k), 1e-9);  // yaw: the ground truth's
+    const Eigen::Matrix3d& A = expected_attitude.linear();  // pitch ≈ 0.15 (INS 0.1 + mount 0.05), roll ≈ 0.01
+    EXPECT_NEAR(std::asin(-R(2, 0)), std::asin(-A(2, 0)), 1e-9);
+    EXPECT_NEAR(std::atan2(R(2, 1), R(2, 2)), std::atan2(A(2, 1), A(2, 2)), 1e-9);
+    EXPECT_NEAR(std::asin(-R(2, 0)), 0.15, 1e-4);
+  }
+}
+
 }  // namespace
 }  // namespace steadymap

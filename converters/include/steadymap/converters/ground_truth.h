@@ -47,7 +47,14 @@ WorldFrame world_frame_of(const Traversal& reference);
 std::vector<StampedPosition> odometry_positions(const Traversal& traversal, OdometrySource source,
                                                 const WorldFrame& world, const Extrinsics& extrinsics,
                                                 std::size_t* not_good);
-/// Runs the whole pipeline. Throws InputError on missing or bad files, too few pairs, or scan
+/// The planar ground truth made 3-D with the INS: x, y and yaw from T_world_radar_planar (SE(2):
+/// z, roll, pitch are 0 in gt/radar_odometry.csv), z, roll and pitch from T_world_ins(t) ·
+/// T_ins_radar at the same stamp (clamped to the INS span). Without this a map built on a road
+/// that climbs puts its cells at the wrong height for a localiser that takes z from the INS.
+Trajectory with_ins_elevation(const Trajectory& T_world_radar_planar, const Trajectory& T_world_ins,
+                              const Eigen::Isometry3d& T_ins_radar);
+
+/// Runs the whole pipeline (with_ins_elevation when the odometry is the INS). Throws InputError on missing or bad files, too few pairs, or scan
 /// stamps outside the ground truth.
 GroundTruthResult align_ground_truth(const Traversal& traversal, const Traversal& reference,
                                      const GroundTruthOptions& options);
