@@ -2,7 +2,7 @@
 # mapping traversal (day 0) × map types (baseline, static) × methods (baseline, combined) × the
 # day-1 traversal. Checks: every file is produced, every run converged with ATE RMSE < 2 m, and
 # static map + combined is not worse than baseline map + baseline by more than 0.1 m.
-# Measured (seed 1): baseline/baseline 0.89 m, static/combined 0.53 m (full-run ATE, the first
+# Measured (seed 1, commit 7cd9701): baseline/baseline 0.49 m, static/combined 0.46 m (full-run ATE, the first
 # 2–3 s of convergence from the ±20 m start included); 0.1 m is about a sixth of a map cell.
 # Arguments: -DSTEADYMAP= -DWORK= -DPYTHON=
 file(REMOVE_RECURSE ${WORK})
