@@ -31,3 +31,9 @@ target_include_directories(steadymap_simulator PUBLIC
 target_link_libraries(steadymap_simulator PUBLIC steadymap::formats Threads::Threads
                                           PRIVATE PNG::PNG nlohmann_json::nlohmann_json)
 steadymap_target_options(steadymap_simulator)
+
+# Developer tool (not a test): `sim_tool render DIR OUT.png` draws a simulated traversal from above,
+# `sim_tool bench PRESET` times the simulator.
+add_executable(sim_tool tools/sim_tool.cc)
+target_link_libraries(sim_tool PRIVATE steadymap::simulator PNG::PNG)
+steadymap_target_options(sim_tool)

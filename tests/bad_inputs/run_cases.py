@@ -98,7 +98,9 @@ def main():
             print(f"    {p}")
         failed += bool(problems)
     print(f"{len(cases) - failed} of {len(cases)} bad-input cases passed")
-    return 1 if failed or not cases else 0
+    assert cases, f"no case of {opts.cases} applies to this build"
+    assert failed == 0, f"{failed} of {len(cases)} bad-input cases failed (see above)"
+    return 0
 
 
 if __name__ == "__main__":

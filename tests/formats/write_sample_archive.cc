@@ -1,5 +1,6 @@
 // Writes the sample archive and, beside it, the raw points of every cell (one "submap cell x y z"
-// line per point) so that an independent reader (h5py) can recompute the statistics.
+// line per point) so that an independent reader (h5py) can recompute the statistics. Before it
+// writes the points it checks that the archive reads back with the known submaps and cells.
 #include <cstdio>
 #include <string>
 
@@ -13,6 +14,19 @@ int main(int argc, char** argv) {
   const std::string dir = argv[1];
   const auto sample = steadymap::testing::make_sample_archive();
   steadymap::write_archive(dir + "/sample.h5", sample.metadata, sample.submaps);
+  const steadymap::ArchiveReader reader(dir + "/sample.h5");
+  if (reader.index().size() != sample.submaps.size()) {
+    std::fprintf(stderr, "sample.h5: expected %zu submaps, found %zu\n", sample.submaps.size(), reader.index().size());
+    return 1;
+  }
+  for (const auto& submap : sample.submaps) {
+    const std::size_t cells = reader.load_submap(submap.key).keys.size();
+    if (cells != submap.keys.size()) {
+      std::fprintf(stderr, "sample.h5 %s: expected %zu cells, found %zu\n", steadymap::submap_group_name(submap.key).c_str(),
+                   submap.keys.size(), cells);
+      return 1;
+    }
+  }
   FILE* f = std::fopen((dir + "/sample_points.txt").c_str(), "w");
   if (!f) return 1;
   for (std::size_t s = 0; s < sample.submaps.size(); ++s) {

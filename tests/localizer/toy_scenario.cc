@@ -5,6 +5,7 @@
 #include <string>
 #include <system_error>
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include "test_util.h"
@@ -62,4 +63,22 @@ double rmse(const std::vector<RunStep>& steps, std::size_t from) {
   return std::sqrt(sum / static_cast<double>(steps.size() - from));
 }
 
+}  // namespace steadymap::test
+
+namespace steadymap::test {
+namespace {
+
+// Known answers of the fixture the localizer tests stand on: 4 × 40 m straights and 4 quarter
+// turns of radius 5 m = 191.42 m, a pose every 0.5 m → 383 poses; the odometry is 2 % long.
+TEST(ToyScenario, DriveOdometryAndScansAreTheDocumentedOnes) {
+  const ToyScenario& s = toy_scenario();
+  ASSERT_EQ(s.drive.size(), 383u);
+  ASSERT_EQ(s.odometry.size(), 382u);
+  ASSERT_EQ(s.scans.size(), 383u);
+  EXPECT_NEAR((s.drive.front().translation() - Eigen::Vector3d(21.0, 26.0, -s.world.sensor_height)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(s.odometry[0].translation().norm(), 0.5 * 1.02, 1e-9);  // a straight: 0.5 m × (1 + 2 %)
+  for (const auto& scan : s.scans) EXPECT_GT(scan.size(), 1000u);
+}
+
+}  // namespace
 }  // namespace steadymap::test

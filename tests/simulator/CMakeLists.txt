@@ -1,7 +1,3 @@
-add_executable(sim_tool sim_tool.cc)
-target_link_libraries(sim_tool PRIVATE steadymap::simulator PNG::PNG)
-steadymap_target_options(sim_tool)
-
 steadymap_add_test(simulator_tests
   SOURCES geometry_test.cc traffic_test.cc determinism_test.cc
   LIBS steadymap::simulator)

@@ -1,4 +1,4 @@
-// Test-only helper for looking at simulated data:
+// Developer tool for looking at simulated data (built with the simulator, not a test):
 //   sim_tool render <traversal dir> <out.png> [metres per pixel] [scan stride] [x y half-size]
 //       top-down picture of the traversal's points in the world frame (truth poses), coloured by
 //       true class: ground grey by kind, buildings brown, vegetation green, poles/signs white,
