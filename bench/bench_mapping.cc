@@ -16,6 +16,7 @@
 
 #include "build_plan.h"
 #include "scan_preparer.h"
+#include "steadymap/mapper/map_build.h"
 #include "steadymap/mapper/ndt_om_builder.h"
 #include "steadymap/mapper/partition.h"
 
@@ -35,15 +36,6 @@ double cpu_seconds() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
-double peak_rss_mb() {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  }
-  return 0.0;
 }
 
 /// Scans placed exactly as `steadymap build` places them (ground-truth poses, deskewed); with

@@ -26,15 +26,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double peak_rss_mb() {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  }
-  return 0.0;
-}
-
 /// Removes "<output>.tmp-<pid>-<n>" files left by a killed build whose process is gone.
 void remove_stale_temporaries(const std::string& output) {
   const fs::path out(output);
@@ -164,6 +155,15 @@ BuildSummary summarize(const Run& run, const build::Plan& plan, std::uint64_t fi
 }
 
 }  // namespace
+
+double peak_rss_mb() {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  }
+  return 0.0;
+}
 
 BuildSummary build_map(const BuildOptions& options, const ProgressFn& progress) {
   check_options(options);
