@@ -1,14 +1,19 @@
 // steadymap: one executable, git-style subcommands. Each subcommand only parses its arguments and
 // calls a library; any bad input surfaces here as one line on stderr and a non-zero exit status.
+#include <csignal>
+#include <filesystem>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
 #include "commands/commands.h"
+#include "steadymap/formats/archive.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/version.h"
 
 int main(int argc, char** argv) {
+  steadymap::skip_hdf5_exit_cleanup();  // a failed archive write must end in its error, not a crash
+  std::signal(SIGXFSZ, SIG_IGN);         // over the file-size limit: a write error (EFBIG), not a kill
   CLI::App app{"steadymap: lidar maps of what does not move (NDT-OM) and NDT-MCL localisation in them"};
   app.set_version_flag("--version", steadymap::writer_version_string());
   app.require_subcommand(1);
@@ -41,6 +46,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const steadymap::InputError& e) {
+    std::cerr << "steadymap: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {  // names the path and the system's reason
     std::cerr << "steadymap: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -49,7 +49,7 @@ void add_build_command(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "Ray-traversal threads, 1 or 2 (the map does not depend on it; reading and mapping already run on two threads)");
   cmd->add_option("--checkpoint-every", a->checkpoint_every, "Write a checkpoint every N scans (0 = never)");
   cmd->add_option("--checkpoint-dir", a->checkpoint_dir, "Checkpoint folder; default <output>.checkpoint");
-  cmd->add_flag("--resume", a->resume, "Continue a killed build from its checkpoint");
+  cmd->add_flag("--resume", a->resume, "Continue a killed build from its checkpoint (without one: start from the first scan)");
   cmd->add_option("--max-scans", a->max_scans, "Use at most N scans per traversal (0 = all)");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress display");
   cmd->add_option("-o,--output", a->output, "Output archive (.h5)")->required();

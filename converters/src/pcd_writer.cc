@@ -1,4 +1,12 @@
-// The only translation unit that includes PCL: binary PCD through pcl::io.
+// The only translation unit that includes PCL: binary PCD with PCL's own header.
+// PCL's savePCDFileBinary loses the cause of a failed write (errno is overwritten before it throws),
+// so the header comes from PCL and the points go through a checked stream that names the cause.
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <vector>
+
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
 
@@ -10,22 +18,24 @@ namespace steadymap {
 
 void write_pcd(const std::string& path, const PointCloud& cloud) {
   if (cloud.intensity.size() != cloud.size()) throw InputError(located(path, "", "expected one intensity per point"));
-  pcl::PointCloud<pcl::PointXYZI> out;
-  out.resize(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    pcl::PointXYZI& p = out[i];
-    p.x = cloud.points[i].x();
-    p.y = cloud.points[i].y();
-    p.z = cloud.points[i].z();
-    p.intensity = cloud.intensity[i];
+  if (cloud.size() == 0) throw InputError(located(path, "", "expected at least one point to write"));
+  if (cloud.size() >= static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+    throw InputError(located(path, "", "expected fewer than 2^31 points for a PCD file"));
   }
-  out.width = static_cast<std::uint32_t>(cloud.size());
-  out.height = 1;
-  out.is_dense = true;
-  write_atomically(path, [&](const std::string& tmp) {
-    if (cloud.size() == 0) throw InputError(located(path, "", "expected at least one point to write"));
-    if (pcl::io::savePCDFileBinary(tmp, out) != 0)
-      throw InputError(located(path, "", "PCL could not write the PCD file"));
+  const pcl::PointCloud<pcl::PointXYZI> fields_only;  // the header takes its fields and default viewpoint
+  const std::string header =
+      pcl::PCDWriter::generateHeader<pcl::PointXYZI>(fields_only, static_cast<int>(cloud.size())) + "DATA binary\n";
+  // Binary PCD rows are the fields without padding: x y z intensity, 4 float32 each.
+  std::vector<float> rows(4 * cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    rows[4 * i + 0] = static_cast<float>(cloud.points[i].x());
+    rows[4 * i + 1] = static_cast<float>(cloud.points[i].y());
+    rows[4 * i + 2] = static_cast<float>(cloud.points[i].z());
+    rows[4 * i + 3] = cloud.intensity[i];
+  }
+  write_text_atomically(path, [&](std::ostream& out) {
+    out << header;
+    out.write(reinterpret_cast<const char*>(rows.data()), static_cast<std::streamsize>(rows.size() * sizeof(float)));
   });
 }
 

@@ -1,7 +1,9 @@
 #include "steadymap/formats/archive.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <set>
 
 #include "hdf5_util.h"
@@ -151,10 +153,12 @@ ArchiveWriter::ArchiveWriter(const std::string& path, const ArchiveMetadata& met
   impl_->metadata = metadata;
   Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
   H5Pset_link_creation_order(fcpl.get(), 0);
+  errno = 0;
   impl_->file = Handle(H5Fcreate(impl_->tmp_path.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT));
   if (!impl_->file.valid()) {
-    throw InputError(located(path, "", "cannot create the archive's temporary file " + impl_->tmp_path +
-                                          " (does the folder exist and is it writable?)"));
+    const std::string why = system_reason("does the folder exist and is it writable?");
+    std::remove(impl_->tmp_path.c_str());  // HDF5 may have created it before failing
+    throw InputError(located(path, "", "cannot create the archive's temporary file " + impl_->tmp_path + " (" + why + ")"));
   }
   const Where w{path};
   write_metadata(w, impl_->file.get(), metadata);
@@ -235,7 +239,11 @@ void ArchiveWriter::commit() {
     h5::write_dataset(w, index.get(), "cell_count", H5T_NATIVE_UINT64, H5T_STD_U64LE, counts.data(), m, 0);
   }
   impl_->submaps_group.reset();
-  if (H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL) < 0) throw InputError(located(impl_->path, "", "cannot flush (disk full?)"));
+  errno = 0;
+  if (H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL) < 0) {
+    const std::string why = system_reason("disk full or I/O error?");
+    throw InputError(located(impl_->path, "", "cannot write the archive's temporary file " + impl_->tmp_path + " (" + why + ")"));
+  }
   impl_->file.reset();
   // The file is complete and closed: rename it into place.
   write_atomically(impl_->path, [&](const std::string& tmp) {
@@ -252,6 +260,8 @@ void write_archive(const std::string& path, const ArchiveMetadata& metadata, std
   for (Submap& s : submaps) writer.add_submap(std::move(s));
   writer.commit();
 }
+
+void skip_hdf5_exit_cleanup() { H5dont_atexit(); }
 
 // ---------------------------------------------------------------------------------------------
 struct ArchiveReader::Impl {

@@ -1,5 +1,8 @@
 #include "steadymap/formats/error.h"
 
+#include <cerrno>
+#include <cstring>
+
 namespace steadymap {
 
 std::string located(const std::string& file, const std::string& where, const std::string& what) {
@@ -7,5 +10,7 @@ std::string located(const std::string& file, const std::string& where, const std
   if (!where.empty()) out += ": " + where;
   return out + ": " + what;
 }
+
+std::string system_reason(const std::string& fallback) { return errno != 0 ? std::strerror(errno) : fallback; }
 
 }  // namespace steadymap

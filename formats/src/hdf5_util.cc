@@ -1,6 +1,7 @@
 #include "hdf5_util.h"
 
 #include <algorithm>
+#include <cerrno>
 
 #include "steadymap/formats/error.h"
 
@@ -98,8 +99,9 @@ void write_dataset(const Where& w, hid_t parent, const std::string& name, hid_t 
   }
   Handle ds(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT));
   if (!ds.valid()) fail(w, name, "cannot create dataset");
+  errno = 0;
   if (rows > 0 && H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) {
-    fail(w, name, "cannot write dataset (disk full or permission denied?)");
+    fail(w, name, "cannot write dataset (" + system_reason("disk full or I/O error?") + ")");
   }
 }
 

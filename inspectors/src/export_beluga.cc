@@ -1,4 +1,5 @@
 // beluga's NDT HDF5 layout (see export.h): flat datasets, appended to one submap at a time.
+#include <cerrno>
 #include <cstdio>
 #include <functional>
 #include <numeric>
@@ -97,8 +98,9 @@ ExportStats export_beluga(const std::string& map_path, const std::string& out_pa
   ExportStats stats;
   write_atomically(out_path, [&](const std::string& tmp) {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    errno = 0;
     const h5io::Id file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-    if (!file.valid()) throw InputError(located(out_path, "", "cannot create HDF5 file"));
+    if (!file.valid()) throw InputError(located(out_path, "", "cannot create HDF5 file: " + system_reason("HDF5 gave no reason")));
     write_scalar_double(out_path, file.get(), "resolution", m.voxel_size);
     h5io::AppendableDataset cells(out_path, file.get(), "cells", H5T_STD_I32LE, H5T_NATIVE_INT32, {3});
     h5io::AppendableDataset means(out_path, file.get(), "means", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {3});
@@ -132,7 +134,10 @@ ExportStats export_beluga(const std::string& map_path, const std::string& out_pa
       stats.occupied += rows;
     }
     write_provenance(out_path, file.get(), map_path, m);
-    if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0) throw InputError(located(out_path, "", "cannot flush (disk full?)"));
+    errno = 0;
+    if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0) {
+      throw InputError(located(out_path, "", "cannot write the HDF5 file: " + system_reason("disk full or I/O error?")));
+    }
   });
   return stats;
 }

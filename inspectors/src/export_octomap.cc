@@ -54,8 +54,10 @@ ExportStats export_octomap(const std::string& map_path, const std::string& out_p
   write_atomically(out_path, [&](const std::string& tmp) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(located(out_path, "", std::string("cannot create output file: ") + std::strerror(errno)));
-    if (!tree.writeBinary(out)) throw InputError(located(out_path, "", "octomap::OcTree::writeBinary failed"));
-    out.flush();
+    errno = 0;
+    if (!tree.writeBinary(out) || !out.flush()) {
+      throw InputError(located(out_path, "", "octomap::OcTree::writeBinary failed: " + system_reason("octomap gave no reason")));
+    }
     if (!out) throw InputError(located(out_path, "", std::string("write failed: ") + std::strerror(errno)));
   });
   return stats;

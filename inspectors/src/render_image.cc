@@ -2,6 +2,7 @@
 #include <png.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 
@@ -55,8 +56,9 @@ void write_png(const Image& image, const std::string& path) {
     png.width = static_cast<png_uint_32>(image.width());
     png.height = static_cast<png_uint_32>(image.height());
     png.format = PNG_FORMAT_RGB;
+    errno = 0;
     if (!png_image_write_to_file(&png, tmp.c_str(), 0, image.bytes().data(), image.width() * 3, nullptr)) {
-      const std::string why = png.message;
+      const std::string why = std::string(png.message) + " (" + system_reason("libpng gave no reason") + ")";
       png_image_free(&png);
       throw InputError(located(path, "", "cannot write PNG: " + why));
     }

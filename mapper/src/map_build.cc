@@ -150,7 +150,6 @@ BuildSummary summarize(const Run& run, const build::Plan& plan, std::uint64_t fi
   summary.scans_per_second =
       (plan.total_scans - first) / std::max(1e-9, std::chrono::duration<double>(Clock::now() - run_start).count());
   summary.peak_rss_mb = peak_rss_mb();
-  summary.resumed = run.options.resume;
   return summary;
 }
 
@@ -181,11 +180,11 @@ BuildSummary build_map(const BuildOptions& options, const ProgressFn& progress) 
   run.builder = std::make_unique<NdtOmBuilder>(mc);
   build::ScanPreparer preparer(plan, config, table);
   std::uint64_t first = 0;
-  if (options.resume) {
-    if (!fs::exists(run.dir + "/state.bin")) throw InputError(located(run.dir, "", "--resume: no checkpoint here (state.bin missing)"));
-    first = run.resume(print, &preparer, plan);
-    remove_stale_temporaries(options.output);
-  }
+  // --resume without a checkpoint (killed before the first one) starts from the first scan, so a
+  // scheduler can always pass --resume.
+  const bool from_checkpoint = options.resume && fs::exists(run.dir + "/state.bin");
+  if (from_checkpoint) first = run.resume(print, &preparer, plan);
+  remove_stale_temporaries(options.output);  // of killed builds of this output (their process is gone)
   if (options.checkpoint_every) fs::create_directories(run.dir);
 
   // Producer thread: read, partition, deskew; this thread: the map.
@@ -214,7 +213,9 @@ BuildSummary build_map(const BuildOptions& options, const ProgressFn& progress) 
   for (const TileKey& t : run.builder->tiles()) run.stream(run.builder->take_submap(t));
   run.writer->commit();
   if (options.checkpoint_every || options.resume) fs::remove_all(run.dir);
-  return summarize(run, plan, first, start, run_start);
+  BuildSummary summary = summarize(run, plan, first, start, run_start);
+  summary.resumed = from_checkpoint;
+  return summary;
 }
 
 }  // namespace steadymap

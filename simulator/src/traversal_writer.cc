@@ -142,13 +142,21 @@ TraversalSummary write_traversal(const Traversal& trav, const SimulationConfig& 
     world->origin = nav.first_ins;
     world->reference_traversal = trav.spec().name;
   }
-  write_file(staging + "/gps/ins.csv", nav.ins_csv);
-  write_file(staging + "/gps/gps.csv", nav.gps_csv);
-  write_file(staging + "/gt/radar_odometry.csv", nav.radar_odometry_csv);
-  write_file(staging + "/radar.timestamps", nav.radar_timestamps);
-  write_extrinsics(staging + "/extrinsics");
-  const std::vector<std::size_t> points = write_scans(trav, config, staging, progress);
-  write_truth_files(trav, config, staging, *world, points);
+  std::vector<std::size_t> points;
+  try {
+    write_file(staging + "/gps/ins.csv", nav.ins_csv);
+    write_file(staging + "/gps/gps.csv", nav.gps_csv);
+    write_file(staging + "/gt/radar_odometry.csv", nav.radar_odometry_csv);
+    write_file(staging + "/radar.timestamps", nav.radar_timestamps);
+    write_extrinsics(staging + "/extrinsics");
+    points = write_scans(trav, config, staging, progress);
+    write_truth_files(trav, config, staging, *world, points);
+  } catch (...) {
+    // A write error (disk full, ...) leaves no half traversal behind; a killed run leaves the
+    // .partial folder, which the next run removes.
+    fs::remove_all(staging, ec);
+    throw;
+  }
   fs::remove_all(dir, ec);
   fs::rename(staging, dir, ec);
   if (ec) throw InputError(located(dir, "", "cannot rename the finished traversal into place: " + ec.message()));

@@ -3,3 +3,16 @@ add_test(NAME e2e_experiment_tiny
   COMMAND ${CMAKE_COMMAND} -DSTEADYMAP=$<TARGET_FILE:steadymap> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/experiment_tiny
           -DPYTHON=/usr/bin/python3 -P ${CMAKE_CURRENT_SOURCE_DIR}/experiment_tiny.cmake)
 set_tests_properties(e2e_experiment_tiny PROPERTIES TIMEOUT 600 LABELS e2e)
+
+# Crash safety and output errors (issue 9 §3) on one simulated tiny data set, written once.
+set(TINY_DATA ${CMAKE_CURRENT_BINARY_DIR}/tiny_data)
+add_test(NAME e2e_tiny_data
+  COMMAND /bin/sh -c "rm -rf '${TINY_DATA}' && '$<TARGET_FILE:steadymap>' simulate --preset tiny --out '${TINY_DATA}' --quiet")
+set_tests_properties(e2e_tiny_data PROPERTIES FIXTURES_SETUP tiny_data LABELS e2e)
+add_test(NAME e2e_output_errors
+  COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/output_errors.py --steadymap $<TARGET_FILE:steadymap>
+          --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/output_errors)
+add_test(NAME e2e_kill_resume
+  COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.py --steadymap $<TARGET_FILE:steadymap>
+          --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
+set_tests_properties(e2e_output_errors e2e_kill_resume PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 600 LABELS e2e)

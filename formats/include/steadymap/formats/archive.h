@@ -136,4 +136,10 @@ class ArchiveReader {
 /// Convenience: writes a whole map (submaps in any order).
 void write_archive(const std::string& path, const ArchiveMetadata& metadata, std::vector<Submap> submaps);
 
+/// For programs that write archives: call first in main(), before any HDF5 use. HDF5 (1.10 to at
+/// least 1.14) keeps a file whose close failed (disk full, I/O error) in its id table and crashes
+/// closing it again in its atexit handler; skipping that handler turns the crash into the clean
+/// error the writer already reported. Every archive is closed explicitly, so nothing is lost.
+void skip_hdf5_exit_cleanup();
+
 }  // namespace steadymap

@@ -15,4 +15,9 @@ class InputError : public std::runtime_error {
 /// "<file>: <where>: <what>" — the shape of every InputError message.
 std::string located(const std::string& file, const std::string& where, const std::string& what);
 
+/// The system's reason for the last failed call, strerror(errno), or `fallback` when errno is 0.
+/// Libraries (HDF5, libpng, octomap) report a failed write without a reason; set errno = 0 before
+/// the call and this names it ("No space left on device", "Read-only file system", ...).
+std::string system_reason(const std::string& fallback);
+
 }  // namespace steadymap

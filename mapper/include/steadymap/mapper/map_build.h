@@ -35,7 +35,7 @@ struct BuildOptions {
   MapperConfig config;
   std::string checkpoint_dir;               ///< Empty: "<output>.checkpoint".
   std::uint64_t checkpoint_every = 0;       ///< Scans between checkpoints; 0 = none.
-  bool resume = false;                      ///< Continue from the checkpoint folder.
+  bool resume = false;                      ///< Continue from the checkpoint folder (none yet: start at scan 0).
   std::uint64_t max_scans = 0;              ///< Stop after this many scans per traversal (0 = all); for tests.
   std::string command_line;                 ///< Recorded in the archive's provenance.
 };
@@ -59,7 +59,7 @@ struct BuildSummary {
   double scans_per_second = 0.0;
   double peak_rss_mb = 0.0;             ///< VmHWM of the process.
   std::string poses_used;               ///< Which pose source, in words.
-  bool resumed = false;
+  bool resumed = false;                 ///< Continued from a checkpoint.
 };
 
 using ProgressFn = std::function<void(const BuildProgress&)>;
