@@ -12,8 +12,10 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${SAN_BUILD:-$root/build-asan}
 jobs=${SAN_JOBS:-$(nproc)}
 start=$(date +%s)
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTEADYMAP_SANITIZE=ON -DSTEADYMAP_BUILD_BENCH=OFF \
-  -DSTEADYMAP_MODULES="converters;inspectors"
+# -O1 -g1 (line tables): ASan's recommended optimisation, readable stack traces, and about half the
+# compile time of RelWithDebInfo.
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Sanitize "-DCMAKE_CXX_FLAGS_SANITIZE=-O1 -g1" "-DCMAKE_C_FLAGS_SANITIZE=-O1 -g1" \
+  -DSTEADYMAP_SANITIZE=ON -DSTEADYMAP_BUILD_BENCH=OFF -DSTEADYMAP_MODULES="converters;inspectors"
 cmake --build "$build" -j"$jobs"
 built=$(date +%s)
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1

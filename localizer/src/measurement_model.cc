@@ -92,7 +92,7 @@ void MeasurementModel::rotate_covariance(const PreparedScanCell& p, double c, do
   out[5] = p.czz;
 }
 
-void MeasurementModel::account(double best_l, std::size_t i, BlockState* b) const {
+inline void MeasurementModel::account(double best_l, std::size_t i, BlockState* b) const {
   if (best_l < config_.inlier_mahalanobis) ++b->inliers[i];
   b->loglik[i] += -0.5 * std::min(best_l, config_.loglik_max_mahalanobis);
 }
@@ -174,22 +174,29 @@ inline void MeasurementModel::add_pair(double l, std::size_t i, BlockState* b, d
 
 void MeasurementModel::score_cell_containing(const PreparedScanCell& p, const double* x, const double* y, std::size_t n,
                                              const double* c_shared, BlockState* b) const {
-  constexpr double kLimit = detail::kPackLimit - 2;
+  // Cell indices are taken in the packed key's offset form u = k + kPackLimit, which is positive
+  // inside the packable range, so that floor is a plain truncation and the key needs no further offset.
+  constexpr double kOffset = detail::kPackLimit;
+  constexpr double kLow = 2.0, kHigh = 2.0 * detail::kPackLimit - 2.0;  // keys stay packable
   const MapGaussian* g[kBlock];
   double dx[kBlock], dy[kBlock];
-  const double tz = p.az * inv_voxel_;
-  const bool z_ok = std::abs(tz) < kLimit;
-  const std::int32_t kz = z_ok ? detail::fast_floor(tz) : 0;
-  const double dz = (kz + 0.5) * voxel_ - p.az;
+  const double uz_real = p.az * inv_voxel_ + kOffset;
+  if (!(uz_real > kLow && uz_real < kHigh)) {
+    for (std::size_t i = 0; i < n; ++i) account(std::numeric_limits<double>::infinity(), i, b);
+    return;
+  }
+  // Signed 64-bit: x86-64 converts int64 ↔ double in one instruction, unsigned in several.
+  const auto uz = static_cast<std::int64_t>(uz_real);
+  const double dz = (static_cast<double>(uz) - kOffset + 0.5) * voxel_ - p.az;
   for (std::size_t i = 0; i < n; ++i) {  // lookups
     const double qx = b->c[i] * p.ax - b->s[i] * p.ay + x[i], qy = b->s[i] * p.ax + b->c[i] * p.ay + y[i];
-    const double tx = qx * inv_voxel_, ty = qy * inv_voxel_;
+    const double ux_real = qx * inv_voxel_ + kOffset, uy_real = qy * inv_voxel_ + kOffset;
     g[i] = nullptr;
-    if (!(z_ok && std::abs(tx) < kLimit && std::abs(ty) < kLimit)) continue;
-    const CellKey k{detail::fast_floor(tx), detail::fast_floor(ty), kz};
-    g[i] = table_.find(detail::pack(k));
-    dx[i] = (k.x + 0.5) * voxel_ - qx;  // cell centre − q; the cell mean offset is added below
-    dy[i] = (k.y + 0.5) * voxel_ - qy;
+    if (!(ux_real > kLow && ux_real < kHigh && uy_real > kLow && uy_real < kHigh)) continue;
+    const auto ux = static_cast<std::int64_t>(ux_real), uy = static_cast<std::int64_t>(uy_real);
+    g[i] = table_.find(static_cast<std::uint64_t>((ux << 42) | (uy << 21) | uz));  // detail::pack of the cell key
+    dx[i] = (static_cast<double>(ux) - kOffset + 0.5) * voxel_ - qx;  // cell centre − q; the mean offset is added below
+    dy[i] = (static_cast<double>(uy) - kOffset + 0.5) * voxel_ - qy;
   }
   // With c_shared, M⁻¹ depends on the map cell only: a few recent ones are kept (a converged
   // cloud sends each scan cell into one to four map cells).
