@@ -78,7 +78,8 @@ void add_build_command(CLI::App& app) {
     std::printf("scans %llu (%llu outside the poses' time span, not used), points %llu, fused %llu\n",
                 static_cast<unsigned long long>(s.scans), static_cast<unsigned long long>(s.scans_without_pose),
                 static_cast<unsigned long long>(s.points), static_cast<unsigned long long>(s.points_fused));
-    std::printf("time %.1f s, %.1f scans/s%s, peak RSS %.0f MB\n", s.seconds, s.scans_per_second, s.resumed ? " (resumed)" : "",
+    std::printf("time %.1f s, %.1f scans/s%s, peak RSS %.0f MB\n", s.seconds, s.scans_per_second,
+                s.resumed ? " (resumed)" : a->resume ? " (--resume: no checkpoint was there, built from the first scan)" : "",
                 s.peak_rss_mb);
     std::printf("poses %s", s.poses_used.c_str());
   });

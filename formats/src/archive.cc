@@ -144,6 +144,13 @@ struct ArchiveWriter::Impl {
   std::vector<SubmapInfo> index;
   std::set<TileKey> written;
   bool committed = false;
+
+  /// Closes and deletes the temporary file of an archive that will not be committed.
+  void discard() {
+    submaps_group.reset();
+    file.reset();
+    std::remove(tmp_path.c_str());
+  }
 };
 
 ArchiveWriter::ArchiveWriter(const std::string& path, const ArchiveMetadata& metadata) : impl_(new Impl) {
@@ -161,16 +168,17 @@ ArchiveWriter::ArchiveWriter(const std::string& path, const ArchiveMetadata& met
     throw InputError(located(path, "", "cannot create the archive's temporary file " + impl_->tmp_path + " (" + why + ")"));
   }
   const Where w{path};
-  write_metadata(w, impl_->file.get(), metadata);
-  impl_->submaps_group = h5::create_group(w, impl_->file.get(), "submaps");
+  try {
+    write_metadata(w, impl_->file.get(), metadata);
+    impl_->submaps_group = h5::create_group(w, impl_->file.get(), "submaps");
+  } catch (...) {  // a throwing constructor runs no destructor: discard the temporary here
+    impl_->discard();
+    throw;
+  }
 }
 
 ArchiveWriter::~ArchiveWriter() {
-  if (impl_ && !impl_->committed) {
-    impl_->submaps_group.reset();
-    impl_->file.reset();
-    std::remove(impl_->tmp_path.c_str());
-  }
+  if (impl_ && !impl_->committed) impl_->discard();
 }
 
 void ArchiveWriter::add_submap(Submap submap) {
@@ -244,10 +252,17 @@ void ArchiveWriter::commit() {
     const std::string why = system_reason("disk full or I/O error?");
     throw InputError(located(impl_->path, "", "cannot write the archive's temporary file " + impl_->tmp_path + " (" + why + ")"));
   }
-  impl_->file.reset();
+  errno = 0;
+  if (impl_->file.close() < 0) {
+    throw InputError(located(impl_->path, "", "cannot close the archive's temporary file " + impl_->tmp_path + " (" +
+                                                  system_reason("disk full or I/O error?") + ")"));
+  }
   // The file is complete and closed: rename it into place.
   write_atomically(impl_->path, [&](const std::string& tmp) {
-    if (std::rename(impl_->tmp_path.c_str(), tmp.c_str()) != 0) throw InputError(located(impl_->path, "", "cannot stage archive"));
+    if (std::rename(impl_->tmp_path.c_str(), tmp.c_str()) != 0) {
+      throw InputError(located(impl_->path, "", "cannot stage the archive's temporary file " + impl_->tmp_path + ": " +
+                                                    std::strerror(errno)));
+    }
     impl_->tmp_path = tmp;
   });
   impl_->committed = true;

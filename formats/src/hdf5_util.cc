@@ -36,19 +36,23 @@ hsize_t chunk_rows(std::uint64_t rows, std::uint64_t cols, std::size_t element_s
 
 }  // namespace
 
-void Handle::reset() {
-  if (id_ < 0) return;
+void Handle::reset() { (void)close(); }
+
+herr_t Handle::close() {
+  if (id_ < 0) return 0;
+  herr_t status = 0;
   switch (H5Iget_type(id_)) {
-    case H5I_FILE: H5Fclose(id_); break;
-    case H5I_GROUP: H5Gclose(id_); break;
-    case H5I_DATASET: H5Dclose(id_); break;
-    case H5I_DATASPACE: H5Sclose(id_); break;
-    case H5I_DATATYPE: H5Tclose(id_); break;
-    case H5I_ATTR: H5Aclose(id_); break;
-    case H5I_GENPROP_LST: H5Pclose(id_); break;
+    case H5I_FILE: status = H5Fclose(id_); break;
+    case H5I_GROUP: status = H5Gclose(id_); break;
+    case H5I_DATASET: status = H5Dclose(id_); break;
+    case H5I_DATASPACE: status = H5Sclose(id_); break;
+    case H5I_DATATYPE: status = H5Tclose(id_); break;
+    case H5I_ATTR: status = H5Aclose(id_); break;
+    case H5I_GENPROP_LST: status = H5Pclose(id_); break;
     default: break;
   }
   id_ = H5I_INVALID_HID;
+  return status;
 }
 
 void silence_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
@@ -100,7 +104,8 @@ void write_dataset(const Where& w, hid_t parent, const std::string& name, hid_t 
   Handle ds(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT));
   if (!ds.valid()) fail(w, name, "cannot create dataset");
   errno = 0;
-  if (rows > 0 && H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) {
+  // H5Dclose writes the chunks still in the cache: its failure loses data as surely as H5Dwrite's.
+  if ((rows > 0 && H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) || ds.close() < 0) {
     fail(w, name, "cannot write dataset (" + system_reason("disk full or I/O error?") + ")");
   }
 }

@@ -25,6 +25,8 @@ class Handle {
   hid_t get() const { return id_; }
   bool valid() const { return id_ >= 0; }
   void reset();
+  /// Closes now and returns HDF5's status (negative: the close failed, e.g. a write of cached data).
+  herr_t close();
 
  private:
   hid_t id_ = H5I_INVALID_HID;

@@ -58,7 +58,6 @@ ExportStats export_octomap(const std::string& map_path, const std::string& out_p
     if (!tree.writeBinary(out) || !out.flush()) {
       throw InputError(located(out_path, "", "octomap::OcTree::writeBinary failed: " + system_reason("octomap gave no reason")));
     }
-    if (!out) throw InputError(located(out_path, "", std::string("write failed: ") + std::strerror(errno)));
   });
   return stats;
 }

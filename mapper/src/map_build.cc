@@ -40,6 +40,19 @@ void remove_stale_temporaries(const std::string& output) {
   }
 }
 
+/// Removes a finished build's checkpoint: only the files a checkpoint consists of (and their
+/// temporaries), then the folder if that left it empty, so a --checkpoint-dir naming some other
+/// folder loses nothing else.
+void remove_checkpoint(const std::string& dir) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const bool ours = name.rfind("state.bin", 0) == 0 || (name.rfind("submap_", 0) == 0 && name.find(".bin") != std::string::npos);
+    if (ours && e.is_regular_file(ec)) fs::remove(e.path(), ec);
+  }
+  fs::remove(dir, ec);  // fails, harmlessly, when other files remain
+}
+
 void check_options(const BuildOptions& o) {
   if (o.output.empty()) throw InputError("build: expected an output archive (-o MAP.h5)");
   if (std::string e = o.config.validate(); !e.empty()) throw InputError("build config: " + e);
@@ -212,7 +225,7 @@ BuildSummary build_map(const BuildOptions& options, const ProgressFn& progress) 
   join.finish();  // rethrows a producer error
   for (const TileKey& t : run.builder->tiles()) run.stream(run.builder->take_submap(t));
   run.writer->commit();
-  if (options.checkpoint_every || options.resume) fs::remove_all(run.dir);
+  if (options.checkpoint_every || options.resume) remove_checkpoint(run.dir);
   BuildSummary summary = summarize(run, plan, first, start, run_start);
   summary.resumed = from_checkpoint;
   return summary;

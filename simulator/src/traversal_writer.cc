@@ -133,10 +133,6 @@ TraversalSummary write_traversal(const Traversal& trav, const SimulationConfig& 
   const std::string staging = dir + ".partial";
   std::error_code ec;
   fs::remove_all(staging, ec);
-  for (const char* sub : {"velodyne_left", "velodyne_left_labels", "gps", "gt", "extrinsics", "truth/velodyne_left"}) {
-    fs::create_directories(staging + "/" + sub, ec);
-    if (ec) throw InputError(located(staging + "/" + sub, "", "cannot create folder: " + ec.message()));
-  }
   const NavFiles nav = make_nav_files(trav, config.nav, stream_seed(config.seed, kNavStream, static_cast<std::uint64_t>(trav.spec().index)));
   if (define_world) {
     world->origin = nav.first_ins;
@@ -144,6 +140,10 @@ TraversalSummary write_traversal(const Traversal& trav, const SimulationConfig& 
   }
   std::vector<std::size_t> points;
   try {
+    for (const char* sub : {"velodyne_left", "velodyne_left_labels", "gps", "gt", "extrinsics", "truth/velodyne_left"}) {
+      fs::create_directories(staging + "/" + sub, ec);
+      if (ec) throw InputError(located(staging + "/" + sub, "", "cannot create folder: " + ec.message()));
+    }
     write_file(staging + "/gps/ins.csv", nav.ins_csv);
     write_file(staging + "/gps/gps.csv", nav.gps_csv);
     write_file(staging + "/gt/radar_odometry.csv", nav.radar_odometry_csv);

@@ -4,8 +4,8 @@
 Usage: kill_resume.py --steadymap BIN --data TINY_DATA --work DIR [--seed S] [--kills K]
 
 build:      an uninterrupted build is the reference. Then K runs of the same build (the first fresh,
-            the others with --resume, so a resumed build is killed too) are SIGKILLed after a random
-            fraction of the reference's wall time. After each kill the destination must be absent or
+            the others with --resume, so a resumed build is killed too) are SIGKILLed once their
+            checkpoint exists, after a further random fraction of the reference's wall time. After each kill the destination must be absent or
             equal, cell by cell, to the reference (`steadymap diff`, exit 0). A last --resume run must
             then write an archive equal to the reference (from the checkpoint, or from the first scan
             when a kill came before the first checkpoint or after the build had finished).
@@ -40,12 +40,15 @@ def timed_run(argv):
     return time.monotonic() - start
 
 
-def kill_after(argv, seconds):
-    """Starts argv in its own process group and SIGKILLs the group after `seconds`; True if it was killed."""
+def kill_after(argv, seconds, after_file=None):
+    """Starts argv in its own process group and SIGKILLs the group `seconds` after `after_file`
+    exists (after the start without one); True if it was killed, False if it finished first."""
     proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    while after_file and not os.path.exists(after_file) and proc.poll() is None:
+        time.sleep(0.01)
     try:
         proc.wait(timeout=seconds)
-        return False  # finished first
+        return False
     except subprocess.TimeoutExpired:
         os.killpg(proc.pid, signal.SIGKILL)
         proc.wait()
@@ -63,26 +66,35 @@ def check_build(opts, rng, work, traversal):
             "--checkpoint-every", "40"]
     seconds = timed_run(base + ["-o", ref])
     problems = []
+    checkpoint_state = out + ".checkpoint/state.bin"
     for k in range(opts.kills):
-        delay = rng.uniform(0.1, 0.95) * seconds
-        killed = kill_after(base + (["--resume"] if k > 0 else []) + ["-o", out], delay)
+        delay = rng.uniform(0.02, 0.18) * seconds  # four kills stay within one build time
+        killed = kill_after(base + (["--resume"] if k > 0 else []) + ["-o", out], delay, after_file=checkpoint_state)
         state = "absent"
         if os.path.exists(out):
             same = run([opts.steadymap, "diff", ref, out]).returncode
             state = "equal to the reference" if same == 0 else f"DIFFERENT (diff exit {same})"
             if same != 0:
                 problems.append(f"build kill {k}: the destination holds an archive that differs from the reference")
-        print(f"  build kill {k}: after {delay:.2f} s ({'killed' if killed else 'finished first'}), destination {state}")
+        print(f"  build kill {k}: {delay:.2f} s after its checkpoint ({'killed' if killed else 'finished first'}), "
+              f"destination {state}")
         if not killed:
-            break
+            problems.append(f"build kill {k}: the build finished before the kill; the test did not test a resume")
+            return problems
     proc = run(base + ["--resume", "-o", out])
     if proc.returncode != 0:
         problems.append(f"build: the resumed run failed ({proc.returncode}): {proc.stderr.strip()}")
-    else:
-        same = run([opts.steadymap, "diff", ref, out])
-        print(f"  build resumed: {proc.stdout.strip().splitlines()[-2] if proc.stdout.strip() else ''}; diff exit {same.returncode}")
-        if same.returncode != 0:
-            problems.append(f"build: the resumed archive differs from the uninterrupted one:\n{same.stdout}")
+        return problems
+    timing = [line for line in proc.stdout.splitlines() if line.startswith("time ")]
+    same = run([opts.steadymap, "diff", ref, out])
+    print(f"  build resumed: {timing[0] if timing else '?'}; diff exit {same.returncode}")
+    if not timing or "(resumed)" not in timing[0]:
+        problems.append("build: the last run did not continue from the checkpoint")
+    if same.returncode != 0:
+        problems.append(f"build: the resumed archive differs from the uninterrupted one:\n{same.stdout}")
+    left = [n for n in os.listdir(work) if ".tmp-" in n or n.endswith(".checkpoint") and n.startswith("killed")]
+    if left:
+        problems.append(f"build: left behind after the resumed build: {left}")
     return problems
 
 
@@ -137,7 +149,6 @@ def check_experiment(opts, rng, work):
         delay = rng.uniform(0.05, 0.95) * seconds
         killed = kill_after(base + ["--out", out], delay)
         bad = invalid_files(opts, out)
-        done = len([n for n in os.listdir(os.path.join(out, "runs"))]) if os.path.isdir(os.path.join(out, "runs")) else 0
         print(f"  experiment kill {k}: after {delay:.2f} s ({'killed' if killed else 'finished first'}), "
               f"{len(bad)} incomplete files at destinations")
         problems += [f"experiment kill {k}: {b}" for b in bad]

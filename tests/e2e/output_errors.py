@@ -10,6 +10,9 @@ Three kinds of broken destination, each a fresh folder:
   fsize      RLIMIT_FSIZE of 1 KiB (setrlimit, no mount)  -> "File too large"
 The two tmpfs kinds need mount(2) (root in CI and here); without it they are reported as skipped and
 the test still fails unless the fsize kind, which needs no privilege, passed for every command.
+The mounts are made in a private mount namespace (the script re-runs itself under `unshare -m`
+when it can), so a killed test leaves no mount behind. Empty folders a command created before its
+first write failed (simulate's and experiment's output folders) are not counted as output.
 """
 import argparse
 import os
@@ -26,13 +29,29 @@ def files_under(folder):
     return sorted(out)
 
 
+def in_private_mount_namespace():
+    """Re-executes this script under `unshare -m --propagation private` once, when unshare works."""
+    if os.environ.get("STEADYMAP_TEST_UNSHARED") == "1" or not shutil.which("unshare"):
+        return
+    if subprocess.run(["unshare", "-m", "true"], capture_output=True).returncode != 0:
+        return
+    os.environ["STEADYMAP_TEST_UNSHARED"] = "1"
+    os.execvp("unshare", ["unshare", "-m", "--propagation", "private", sys.executable, "-s"] + sys.argv)
+
+
+def umount(folder):
+    r = subprocess.run(["umount", folder], capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"umount {folder} failed: {r.stderr.strip()}")
+
+
 def mount_tmpfs(folder, size, read_only=False):
     os.makedirs(folder, exist_ok=True)
     r = subprocess.run(["mount", "-t", "tmpfs", "-o", f"size={size}", "tmpfs", folder], capture_output=True, text=True)
     if r.returncode != 0:
         return False
     if read_only and subprocess.run(["mount", "-o", "remount,ro", folder], capture_output=True).returncode != 0:
-        subprocess.run(["umount", folder])
+        umount(folder)
         return False
     return True
 
@@ -42,6 +61,8 @@ def fill(folder):
     filler = os.path.join(folder, "filler")
     subprocess.run(["dd", "if=/dev/zero", f"of={filler}", "bs=4096"], capture_output=True)
     subprocess.run(["dd", "if=/dev/zero", f"of={filler}", "bs=1", "oflag=append", "conv=notrunc"], capture_output=True)
+    if os.statvfs(folder).f_bavail != 0:
+        sys.exit(f"could not fill {folder}: {os.statvfs(folder).f_bavail} blocks still free")
 
 
 def commands(data, traversals, map_h5, config, dest):
@@ -70,7 +91,7 @@ def check(name, kind, argv, dest, before, want, limit_fsize=False):
             resource.setrlimit(resource.RLIMIT_FSIZE, (1024, 1024))
 
     try:
-        proc = subprocess.run(argv, capture_output=True, text=True, errors="replace", timeout=300, preexec_fn=preexec)
+        proc = subprocess.run(argv, capture_output=True, text=True, errors="replace", timeout=120, preexec_fn=preexec)
     except subprocess.TimeoutExpired:
         return f"{kind} {name}: timed out"
     said = (proc.stdout + proc.stderr).strip().splitlines()
@@ -80,6 +101,8 @@ def check(name, kind, argv, dest, before, want, limit_fsize=False):
         problems.append(f"exit status {proc.returncode}, expected 2")
     if want not in proc.stderr:
         problems.append(f"message lacks '{want}'")
+    if dest not in proc.stderr:
+        problems.append(f"message does not name the destination folder {dest}")
     left = [f for f in files_under(dest) if f not in before]
     if left:
         problems.append(f"left behind: {left}")
@@ -93,9 +116,11 @@ def main():
     ap.add_argument("--data", required=True)
     ap.add_argument("--work", required=True)
     opts = ap.parse_args()
+    in_private_mount_namespace()
     work = os.path.abspath(opts.work)
-    for sub in ("full", "ro"):
-        subprocess.run(["umount", os.path.join(work, sub)], capture_output=True)
+    for sub in ("full", "ro"):  # left by a run outside a private namespace
+        if os.path.ismount(os.path.join(work, sub)):
+            umount(os.path.join(work, sub))
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     traversals = sorted(os.path.join(opts.data, d) for d in os.listdir(opts.data)
@@ -133,7 +158,7 @@ def main():
                     passed[kind] = passed.get(kind, 0) + 1
         finally:
             if kind != "fsize":
-                subprocess.run(["umount", dest])
+                umount(dest)
     n = len(commands(opts.data, traversals, "", "", ""))
     print(f"passed: {passed} of {n} commands per kind; skipped kinds: {skipped or 'none'}")
     if failures:
