@@ -12,9 +12,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include "steadymap/formats/error.h"
+#include "steadymap/formats/yaml_key.h"
 
 namespace steadymap::cli {
 namespace {
+
 
 using Setter = std::function<void(const YAML::Node&)>;
 
@@ -92,7 +94,7 @@ std::map<std::string, Setter> localizer_keys(NdtMclConfig* c) {
 void apply(const YAML::Node& node, const std::string& prefix, const std::map<std::string, Setter>& keys,
            const std::string& file) {
   for (const auto& entry : node) {
-    const std::string key = (prefix.empty() ? "" : prefix + ".") + entry.first.as<std::string>();
+    const std::string key = (prefix.empty() ? "" : prefix + ".") + yaml_key_text(entry.first, file);
     if (entry.second.IsMap()) {
       apply(entry.second, key, keys, file);
       continue;
@@ -126,7 +128,7 @@ LocalizeConfig load_localize_config(const std::string& path) {
   if (!root.IsMap()) throw InputError(located(path, "top level", "expected a map of sections"));
   YAML::Node rest(YAML::NodeType::Map);
   for (const auto& section : root) {
-    const std::string name = section.first.as<std::string>();
+    const std::string name = yaml_key_text(section.first, path);
     if (name != "localizer") {
       rest[name] = section.second;
       continue;

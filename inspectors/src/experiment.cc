@@ -9,6 +9,7 @@
 
 #include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/error.h"
+#include "steadymap/formats/yaml_key.h"
 
 namespace steadymap {
 namespace fs = std::filesystem;
@@ -39,7 +40,7 @@ ExperimentConfig read_experiment_config(const std::string& path, bool require_da
   if (!root.IsMap()) throw InputError(located(path, "", "expected a YAML mapping of experiment settings"));
   static const char* kKeys[] = {"data_dir", "map_types", "methods", "particles", "seed", "threads_per_job", "build_args", "localize_args"};
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = yaml_key_text(kv.first, path);
     bool known = false;
     for (const char* k : kKeys) known |= key == k;
     if (!known) throw InputError(located(path, "key '" + key + "'", "unknown setting (known: data_dir, map_types, methods, particles, seed, threads_per_job, build_args, localize_args)"));

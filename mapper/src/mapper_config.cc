@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "steadymap/formats/error.h"
+#include "steadymap/formats/yaml_key.h"
 
 namespace steadymap {
 namespace {
@@ -103,10 +104,10 @@ MapperConfig parse_mapper_config(const std::string& yaml_text, const std::string
   for (const Field& f : all) known.insert(f.key);
   // Structure first (non-const operator[] would turn a sequence into a map).
   for (const auto& section : root) {
-    const std::string s = section.first.as<std::string>();
+    const std::string s = yaml_key_text(section.first, source);
     if (!section.second.IsMap()) throw InputError(located(source, s, "expected a map of keys"));
     for (const auto& key : section.second) {
-      const std::string k = s + "." + key.first.as<std::string>();
+      const std::string k = s + "." + yaml_key_text(key.first, source);
       if (!known.count(k)) throw InputError(located(source, k, "unknown key (see mapper/config/build_default.yaml)"));
     }
   }

@@ -1,0 +1,2 @@
+map:
+  [voxel_size]: 0.6

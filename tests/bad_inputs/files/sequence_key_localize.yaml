@@ -1,0 +1,2 @@
+localizer:
+  {particles: 1}: 500
