@@ -49,6 +49,22 @@ if(EXISTS ${label_table_src})
   endforeach()
 endif()
 
+# The config files of build and localize (the localize loader lives in apps/ and is compiled in).
+if("mapper" IN_LIST STEADYMAP_ENABLED_MODULES)
+  steadymap_add_fuzz(mapper_config LIBS steadymap::mapper)
+  if("localizer" IN_LIST STEADYMAP_ENABLED_MODULES)
+    steadymap_add_fuzz(localize_config SOURCES ${PROJECT_SOURCE_DIR}/apps/commands/localizer_localize_config.cc
+                       LIBS steadymap::mapper steadymap::localizer yaml-cpp)
+    foreach(t fuzz_replay_localize_config fuzz_localize_config)
+      if(TARGET ${t})
+        target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+        # The loader is compiled only where the localize command is available.
+        target_compile_definitions(${t} PRIVATE STEADYMAP_WITH_CONVERTERS STEADYMAP_WITH_MAPPER STEADYMAP_WITH_INSPECTORS)
+      endif()
+    endforeach()
+  endif()
+endif()
+
 # Limits (issue 9 §5): absurd sizes refused early, with a message.
 steadymap_add_test(fuzz_limits_tests SOURCES limits_test.cc LIBS steadymap::converters)
 target_include_directories(fuzz_limits_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})

@@ -1,0 +1,2 @@
+ground:
+  cell_size: 2.0
