@@ -45,6 +45,7 @@ std::vector<Range> read_ranges(const YAML::Node& root, const char* key, DynamicC
 
 /// What a node holds, for error messages.
 std::string found_text(const YAML::Node& node) {
+  if (!node) return "nothing";  // a missing key of a const node: any other query would throw InvalidNode
   if (node.IsScalar()) return "'" + node.Scalar() + "'";
   if (node.IsSequence()) return "a list";
   if (node.IsMap()) return "a map";
@@ -54,7 +55,7 @@ std::string found_text(const YAML::Node& node) {
 /// root[key] as a scalar string; InputError naming the file and key when it is a list, a map or empty.
 std::string scalar_field(const YAML::Node& root, const char* key, const std::string& source, const std::string& expected) {
   const YAML::Node node = root[key];
-  if (!node.IsScalar()) throw InputError(located(source, key, "expected " + expected + ", found " + found_text(node)));
+  if (!node || !node.IsScalar()) throw InputError(located(source, key, "expected " + expected + ", found " + found_text(node)));
   return node.Scalar();
 }
 
@@ -63,7 +64,7 @@ std::string scalar_field(const YAML::Node& root, const char* key, const std::str
 long integer_field(const YAML::Node& root, const char* key, const std::string& source, const std::string& expected) {
   const YAML::Node node = root[key];
   try {
-    if (node.IsScalar()) return node.as<long>();
+    if (node && node.IsScalar()) return node.as<long>();
   } catch (const YAML::Exception&) {
   }
   throw InputError(located(source, key, "expected " + expected + ", found " + found_text(node)));
