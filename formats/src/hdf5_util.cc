@@ -233,7 +233,11 @@ std::vector<std::string> read_string_list(const Where& w, hid_t parent, const st
   }
   Handle space(H5Dget_space(ds.get()));
   const hssize_t n = H5Sget_simple_extent_npoints(space.get());
-  std::vector<char*> ptrs(std::max<hssize_t>(n, 0), nullptr);
+  constexpr hssize_t kMaxStrings = 1 << 20;  // names of traversals and the like: a few per archive
+  if (n < 0 || n > kMaxStrings) {
+    fail(w, path, "expected at most " + std::to_string(kMaxStrings) + " strings, found a dataset claiming " + std::to_string(n));
+  }
+  std::vector<char*> ptrs(static_cast<std::size_t>(n), nullptr);
   Handle mem(H5Tcopy(H5T_C_S1));
   H5Tset_size(mem.get(), H5T_VARIABLE);
   H5Tset_cset(mem.get(), H5T_CSET_UTF8);
