@@ -180,9 +180,7 @@ def main():
     traversal = sorted(os.path.join(opts.data, d) for d in os.listdir(opts.data)
                        if os.path.isdir(os.path.join(opts.data, d)))[0]
     problems = check_build(opts, rng, opts.work, traversal) + check_experiment(opts, rng, opts.work)
-    if problems:
-        print("FAILED:\n" + "\n".join(problems))
-        return 1
+    assert not problems, "FAILED:\n" + "\n".join(problems)
     return 0
 
 

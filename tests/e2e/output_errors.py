@@ -161,12 +161,8 @@ def main():
                 umount(dest)
     n = len(commands(opts.data, traversals, "", "", ""))
     print(f"passed: {passed} of {n} commands per kind; skipped kinds: {skipped or 'none'}")
-    if failures:
-        print("FAILED:\n" + "\n".join(failures))
-        return 1
-    if passed.get("fsize", 0) != n:
-        print("FAILED: the fsize kind must pass for every command")
-        return 1
+    assert not failures, "FAILED:\n" + "\n".join(failures)
+    assert passed.get("fsize", 0) == n, "FAILED: the fsize kind must pass for every command"
     return 0
 
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "formats/sample_archive.h"
+#include "known_answer.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -15,17 +16,15 @@ int main(int argc, char** argv) {
   const auto sample = steadymap::testing::make_sample_archive();
   steadymap::write_archive(dir + "/sample.h5", sample.metadata, sample.submaps);
   const steadymap::ArchiveReader reader(dir + "/sample.h5");
-  if (reader.index().size() != sample.submaps.size()) {
-    std::fprintf(stderr, "sample.h5: expected %zu submaps, found %zu\n", sample.submaps.size(), reader.index().size());
-    return 1;
-  }
+  using steadymap::test::assert_known_answer;
+  assert_known_answer(reader.index().size() == sample.submaps.size(),
+                      "sample.h5: " + std::to_string(sample.submaps.size()) + " submaps, found " +
+                          std::to_string(reader.index().size()));
   for (const auto& submap : sample.submaps) {
     const std::size_t cells = reader.load_submap(submap.key).keys.size();
-    if (cells != submap.keys.size()) {
-      std::fprintf(stderr, "sample.h5 %s: expected %zu cells, found %zu\n", steadymap::submap_group_name(submap.key).c_str(),
-                   submap.keys.size(), cells);
-      return 1;
-    }
+    assert_known_answer(cells == submap.keys.size(), "sample.h5 " + steadymap::submap_group_name(submap.key) + ": " +
+                                                         std::to_string(submap.keys.size()) + " cells, found " +
+                                                         std::to_string(cells));
   }
   FILE* f = std::fopen((dir + "/sample_points.txt").c_str(), "w");
   if (!f) return 1;

@@ -1,5 +1,7 @@
 #include "toy_world.h"
 
+#include "../known_answer.h"
+
 #include <cmath>
 #include <limits>
 #include <map>
@@ -183,10 +185,8 @@ std::vector<Eigen::Isometry3d> toy_drive(const ToyWorld& world, double step) {
   }
   // Known answer: four straights and four quarter turns close the loop at the start pose.
   const double gap = std::hypot(x - 21.0, y - 26.0), yaw_gap = std::abs(wrap_angle(yaw - M_PI / 2.0));
-  if (gap > 1e-6 || yaw_gap > 1e-9) {
-    throw std::logic_error("toy_drive: expected the loop to close at (21, 26, π/2), found it " + std::to_string(gap) +
-                           " m and " + std::to_string(yaw_gap) + " rad away");
-  }
+  assert_known_answer(gap <= 1e-6 && yaw_gap <= 1e-9, "toy_drive: the loop closes at (21, 26, π/2); it ends " +
+                                                          std::to_string(gap) + " m and " + std::to_string(yaw_gap) + " rad away");
   return poses;
 }
 
