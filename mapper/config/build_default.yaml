@@ -30,7 +30,7 @@ partition:                  # the partition f_d (mapper/include/steadymap/mapper
   semantic_filter: true     # classes from the labels (only where every scan has a label file)
   dynamic_filter: false     # mapping default off, as in the paper; partition-score always runs it
   label_table: ""           # label -> class YAML; "" = built-in SemanticKITTI (config/labels_semantickitti.yaml)
-  movable_fraction: 0.5     # a cluster is movable when this share of its points has a movable label
+  movable_fraction: 0.5     # a cluster is movable when this share of its body points (seed heights) has a movable label
   unlabelled_movable: true  # without labels every cluster may be a moving object
 ground:                     # ground removal (ground_segmentation.h)
   sectors: 360              # azimuth sectors
@@ -44,16 +44,16 @@ ground:                     # ground removal (ground_segmentation.h)
   step_tolerance: 0.08      # step between consecutive ground bins, on top of the slope [m]
   ground_threshold: 0.2     # points less than this above the ground line are ground [m]
 cluster:                    # clustering (clustering.h)
-  cell_size: 0.5            # horizontal grid; touching cells connect [m]
+  cell_size: 0.4            # horizontal grid; touching cells connect [m]
   min_height: 0.25          # lowest seed point above the ground [m]
   max_height: 2.5           # highest seed point [m]
   column_height: 4.5        # higher points join their cell's cluster up to this [m]
   max_range: 60             # horizontal range of clustering [m]
-  min_points: 5             # smaller clusters are dropped ...
+  min_points: 2             # smaller clusters are dropped ...
   max_extent: 14            # longer clusters are not objects [m]
   join_distance: 1          # ... unless a movable cluster is this close: they join it [m]
   foot_cell_size: 0.25      # low points join the cluster occupying their fine cell [m]
-  foot_depth: 2.5           # ... down to this below the ground line [m]
+  foot_depth: 2.5           # ... down to this below the ground line [m]; movable-labelled ones also their movable cell_size cell
 tracker:                    # cluster tracks and motion (cluster_tracker.h, cluster_motion.h)
   gate: 1.5                 # association gate around a track's prediction [m]
   max_unseen: 0.35          # tracks unseen this long are dropped [s]
@@ -74,6 +74,9 @@ tracker:                    # cluster tracks and motion (cluster_tracker.h, clus
   position_noise: 0.03      # least scatter assumed of a registered position (odometry jitter) [m]
   speed_confidence: 2       # a speed must exceed a start threshold by this many standard errors [1]
   max_points: 200           # points kept per observation for registration
+  label_motion_share: 0.01  # a movable track whose velocity_window (or last observation) has at least this share of motion-labelled points [1] ...
+  label_motion_points: 2    # ... and at least this many (moving-car etc.: label class dynamic) is moving at any speed (0 = never)
+  label_still_points: 100   # once motion labels were seen, a window of this many labelled points without one is not moving (0 = never)
 build:
   deskew: true              # each point placed with the pose at its own time in the sweep
   scan_period: 0.05         # sweep duration [s] (20 Hz)

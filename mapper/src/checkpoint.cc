@@ -47,11 +47,12 @@ void serialize(A& a, Eigen::Vector2f& v, unsigned) {
 template <class A>
 void serialize(A& a, steadymap::Track& t, unsigned) {
   a& t.id& t.stamps_us& t.positions& t.registered& t.last_points& t.velocity& t.motion& t.speed& t.extent& t.velocity_valid;
-  a& t.movable& t.labelled& t.moving& t.observations;
+  a& t.movable& t.labelled& t.moving& t.observations& t.point_counts& t.motion_labels;
 }
 template <class A>
 void serialize(A& a, steadymap::CheckpointState& s, unsigned) {
   a& s.fingerprint& s.next_scan& s.counters& s.submaps& s.tracks& s.next_track_id& s.tracker_last_stamp& s.tracker_traversal;
+  a& s.tracker_motion_labels_seen;
   a& s.streamed;
   a& s.scans_used& s.scans_without_pose;
 }
@@ -62,7 +63,7 @@ namespace steadymap {
 namespace {
 
 constexpr const char* kMagic = "steadymap-checkpoint";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;  // 2: tracks' label counts
 
 template <class T>
 void save_file(const std::string& path, const T& value) {

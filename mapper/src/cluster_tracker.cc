@@ -22,6 +22,9 @@ std::string TrackerConfig::validate() const {
   if (max_points < 3) return "tracker.max_points must be >= 3";
   if (!(position_noise >= 0.0)) return "tracker.position_noise must be >= 0";
   if (!(speed_confidence >= 0.0)) return "tracker.speed_confidence must be >= 0";
+  if (!(label_motion_share >= 0.0 && label_motion_share <= 1.0)) return "tracker.label_motion_share must be in [0, 1]";
+  if (label_motion_points < 0) return "tracker.label_motion_points must be >= 0";
+  if (label_still_points < 0) return "tracker.label_still_points must be >= 0";
   if (!(moving_speed > 0.0)) return "tracker.moving_speed must be > 0";
   if (!(stop_speed >= 0.0 && stop_speed <= moving_speed)) return "tracker.stop_speed must be in [0, moving_speed]";
   if (!(small_extent >= 0.0)) return "tracker.small_extent must be >= 0";
@@ -32,7 +35,8 @@ std::string TrackerConfig::validate() const {
 
 ClusterTracker::ClusterTracker(const TrackerConfig& config) : config_(config) {}
 
-void ClusterTracker::restore(std::vector<Track> tracks, std::uint64_t next_id, Timestamp last_stamp) {
+void ClusterTracker::restore(std::vector<Track> tracks, std::uint64_t next_id, Timestamp last_stamp, bool motion_labels_seen) {
+  motion_labels_seen_ = motion_labels_seen;
   tracks_ = std::move(tracks);
   next_id_ = next_id;
   last_stamp_ = last_stamp;
@@ -105,6 +109,8 @@ void ClusterTracker::observe(Track* t, Timestamp stamp_us, const TrackedCluster&
     reg = t->registered.back() + shift;
   }
   t->stamps_us.push_back(stamp_us);
+  t->point_counts.push_back(c.labelled ? static_cast<std::uint32_t>(c.points_xy.size()) : 0u);
+  t->motion_labels.push_back(c.motion_labels);
   t->positions.push_back(c.centroid_world);
   t->registered.push_back(reg);
   t->last_points = std::move(points);
@@ -115,6 +121,8 @@ void ClusterTracker::observe(Track* t, Timestamp stamp_us, const TrackedCluster&
   drop_front(&t->stamps_us, drop);
   drop_front(&t->positions, drop);
   drop_front(&t->registered, drop);
+  drop_front(&t->point_counts, drop);
+  drop_front(&t->motion_labels, drop);
   const std::vector<double> times = relative_times(t->stamps_us, stamp_us);
   t->velocity_valid = -times.front() >= config_.min_velocity_span;
   t->velocity = t->velocity_valid ? fit_slope(times, t->positions, 0.0).slope : Eigen::Vector3d::Zero();
@@ -126,8 +134,13 @@ void ClusterTracker::observe(Track* t, Timestamp stamp_us, const TrackedCluster&
     t->movable = c.movable;
     t->labelled = true;
   }
+  const LabelEvidence evidence = label_evidence(*t, c);
   const bool may_move = t->movable && t->velocity_valid && t->observations >= static_cast<std::uint32_t>(config_.min_observations);
-  if (!may_move) {
+  if (t->movable && evidence == LabelEvidence::kMoving) {
+    t->moving = true;
+    return;
+  }
+  if (!may_move || evidence == LabelEvidence::kStill) {
     t->moving = false;
     return;
   }
@@ -141,6 +154,23 @@ void ClusterTracker::observe(Track* t, Timestamp stamp_us, const TrackedCluster&
     const double lower = t->speed - config_.speed_confidence * motion.sigma;
     t->moving = lower > (small ? config_.moving_speed_small : config_.moving_speed);
   }
+}
+
+ClusterTracker::LabelEvidence ClusterTracker::label_evidence(const Track& t, const TrackedCluster& c) const {
+  std::uint64_t labelled = 0, motion = 0;
+  for (std::size_t i = 0; i < t.point_counts.size(); ++i) labelled += t.point_counts[i], motion += t.motion_labels[i];
+  const auto enough = [&](std::uint64_t m, std::uint64_t n) {
+    return config_.label_motion_points > 0 && m >= static_cast<std::uint64_t>(config_.label_motion_points) && m >= config_.label_motion_share * n;
+  };
+  // The window, or this observation alone: a moving car that has just parted from the parked
+  // cars it was clustered with has a window diluted by their points.
+  if (enough(motion, labelled) || enough(c.motion_labels, t.point_counts.back())) return LabelEvidence::kMoving;
+  // Absence of motion labels is evidence only from a labeller known to give them.
+  if (motion_labels_seen_ && config_.label_still_points > 0 && motion == 0 &&
+      labelled >= static_cast<std::uint64_t>(config_.label_still_points)) {
+    return LabelEvidence::kStill;
+  }
+  return LabelEvidence::kNone;
 }
 
 Registration ClusterTracker::register_motion(const Track& t, const std::vector<Eigen::Vector2f>& points, double dt) const {
@@ -188,6 +218,7 @@ std::vector<std::uint8_t> ClusterTracker::update(Timestamp stamp_us, const std::
     track_used[t] = 1;
     track_of[c] = static_cast<std::int64_t>(t);
   }
+  for (const TrackedCluster& c : clusters) motion_labels_seen_ = motion_labels_seen_ || (c.labelled && c.motion_labels > 0);
   std::vector<std::uint8_t> moving(clusters.size(), 0);
   last_track_ids_.assign(clusters.size(), 0);
   for (std::size_t c = 0; c < clusters.size(); ++c) {

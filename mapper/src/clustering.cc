@@ -172,6 +172,12 @@ void cluster_points(const std::vector<Eigen::Vector3f>& p_level, const std::vect
         if (k != FlatIndex::kNotFound) cell_of[i] = static_cast<std::int32_t>(k);
       } else if (h < c.min_height && h >= -c.foot_depth) {
         cell_of[i] = foot_of(p_level[i], group);
+        // A movable-labelled low point (a wheel, a bumper, beside the fine cells of the body
+        // above it) may join the movable cell it lies in: its label vouches for it.
+        if (cell_of[i] < 0 && group == 1 && (*movable)[i]) {
+          const std::uint32_t k = cells.find(grid_key(p_level[i], inv, 1));
+          if (k != FlatIndex::kNotFound) cell_of[i] = static_cast<std::int32_t>(k);
+        }
       }
     }
   }

@@ -32,13 +32,20 @@ void sector_ground_line(const Bin* bins, int n_bins, const GroundConfig& c, floa
       last_r = r, last_h = h, have = true;
     }
   }
-  // Interpolate between anchors (flat before the first and after the last; the prior without any).
+  // Interpolate between anchors (flat after the last; the prior without any). Before the first,
+  // from the prior under the sensor: a far first anchor (the near ground hidden by a vehicle
+  // following close) must not lift the ground line over that vehicle.
   if (anchors.empty()) {
     for (int b = 0; b < n_bins; ++b) ground_up[b] = static_cast<float>(prior);
     return;
   }
+  const Bin& first = bins[anchors.front()];
+  for (int b = 0; b < anchors.front(); ++b) {
+    const double f = std::clamp((b + 0.5) * c.bin_length / std::max(1e-6, double(first.range)), 0.0, 1.0);
+    ground_up[b] = static_cast<float>(prior + f * (first.lowest_up - prior));
+  }
   std::size_t a = 0;
-  for (int b = 0; b < n_bins; ++b) {
+  for (int b = anchors.front(); b < n_bins; ++b) {
     while (a + 1 < anchors.size() && anchors[a + 1] <= b) ++a;
     const Bin& lo = bins[anchors[a]];
     if (b <= anchors[a] || a + 1 == anchors.size()) {

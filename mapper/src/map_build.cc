@@ -95,6 +95,7 @@ struct Run {
     s.tracks = ps.snapshot.tracks;
     s.next_track_id = ps.snapshot.next_id;
     s.tracker_last_stamp = ps.snapshot.last_stamp;
+    s.tracker_motion_labels_seen = ps.snapshot.motion_labels_seen;
     s.streamed = streamed;
     s.scans_used = scans_used;
     s.tracker_traversal = ps.snapshot.traversal;
@@ -118,7 +119,7 @@ struct Run {
     scans_used = s.scans_used;
     const std::size_t tracker_traversal = s.tracker_traversal;
     if (s.next_scan < plan.total_scans && plan.locate(s.next_scan).first == tracker_traversal) {
-      preparer->restore({tracker_traversal, s.tracks, s.next_track_id, s.tracker_last_stamp});
+      preparer->restore({tracker_traversal, s.tracks, s.next_track_id, s.tracker_last_stamp, s.tracker_motion_labels_seen});
     }
     return s.next_scan;
   }

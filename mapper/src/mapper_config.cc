@@ -77,6 +77,9 @@ std::vector<Field> fields(MapperConfig& c) {
       scalar("tracker.icp_min_inliers", &d.tracker.icp_min_inliers), scalar("tracker.icp_line_weight", &d.tracker.icp_line_weight),
       scalar("tracker.icp_from_motion", &d.tracker.icp_from_motion), scalar("tracker.max_points", &d.tracker.max_points),
       scalar("tracker.position_noise", &d.tracker.position_noise), scalar("tracker.speed_confidence", &d.tracker.speed_confidence),
+      scalar("tracker.label_motion_share", &d.tracker.label_motion_share),
+      scalar("tracker.label_motion_points", &d.tracker.label_motion_points),
+      scalar("tracker.label_still_points", &d.tracker.label_still_points),
       scalar("build.deskew", &c.deskew), scalar("build.scan_period", &c.scan_period),
   };
 }

@@ -17,6 +17,22 @@ std::string PartitionConfig::validate() const { return dynamic.validate(); }
 DynamicFilter::DynamicFilter(const DynamicFilterConfig& config, const LabelTable& table)
     : config_(config), table_(table), tracker_(config.tracker) {}
 
+std::vector<DynamicFilter::LabelVotes> DynamicFilter::count_label_votes(const std::vector<std::uint32_t>& labels) const {
+  std::vector<LabelVotes> votes(clusters_.size());
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (cluster_of_[i] < 0) continue;
+    LabelVotes& v = votes[cluster_of_[i]];
+    v.motion += table_.class_of(labels[i]) == DynamicClass::kDynamic ? 1 : 0;
+    // Only the body (seed heights) votes on movability: the ground under a person's feet or the
+    // canopy over him joins his cluster but must not outvote him.
+    const float h = ground_.height_above_ground[i];
+    if (!(h >= config_.cluster.min_height && h <= config_.cluster.max_height)) continue;
+    ++v.body;
+    v.movable += movable_[i];
+  }
+  return votes;
+}
+
 void DynamicFilter::process(const PartitionScan& scan, std::vector<std::uint8_t>* moving, DynamicFilterStats* stats) {
   const std::vector<Eigen::Vector3f>& p = *scan.points_sensor;
   const Eigen::Matrix3f R = scan.T_world_sensor.linear().cast<float>();
@@ -29,20 +45,14 @@ void DynamicFilter::process(const PartitionScan& scan, std::vector<std::uint8_t>
   }
   cluster_points(level_, ground_.height_above_ground, scan.labels ? &movable_ : nullptr, config_.cluster, &cluster_of_, &clusters_);
 
-  // Movability of each cluster from its labels.
-  std::vector<std::uint32_t> movable_votes(clusters_.size(), 0);
-  if (scan.labels) {
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (cluster_of_[i] >= 0 && movable_[i]) ++movable_votes[cluster_of_[i]];
-    }
-  }
+  const std::vector<LabelVotes> votes = scan.labels ? count_label_votes(*scan.labels) : std::vector<LabelVotes>(clusters_.size());
   std::vector<TrackedCluster> tracked(clusters_.size());
   for (std::size_t k = 0; k < clusters_.size(); ++k) {
     tracked[k].centroid_world = scan.T_world_sensor.translation() + clusters_[k].centroid_level;
     tracked[k].extent = (clusters_[k].max_xy - clusters_[k].min_xy).maxCoeff();
     tracked[k].labelled = scan.labels != nullptr;
-    tracked[k].movable = scan.labels ? movable_votes[k] >= config_.movable_fraction * clusters_[k].points
-                                     : config_.unlabelled_movable;
+    tracked[k].movable = scan.labels ? votes[k].movable >= config_.movable_fraction * votes[k].body : config_.unlabelled_movable;
+    tracked[k].motion_labels = votes[k].motion;
   }
   const Eigen::Vector2f origin_xy = scan.T_world_sensor.translation().head<2>().cast<float>();
   for (std::size_t i = 0; i < p.size(); ++i) {

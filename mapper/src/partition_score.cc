@@ -4,13 +4,17 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <unordered_map>
 
 #include "build_plan.h"
 #include "scan_preparer.h"
 #include "steadymap/formats/error.h"
+#include "steadymap/mapper/partition.h"
 
 namespace steadymap {
 namespace {
+
+unsigned long long u(std::uint64_t v) { return static_cast<unsigned long long>(v); }
 
 double ratio(std::uint64_t a, std::uint64_t b) { return b ? static_cast<double>(a) / b : 0.0; }
 
@@ -38,6 +42,41 @@ void finish(PartitionScore* s) {
   s->static_kept_by_semantic = ratio(s->static_labelled_static, s->truth_static);
   s->combined_static_kept_rate = ratio(s->combined_static_kept, s->truth_static);
   s->combined_nonstatic_removed_rate = ratio(s->combined_nonstatic_removed, s->truth_semi_static + s->truth_dynamic);
+}
+
+
+/// Where the dynamic filter lost the truth-dynamic points it kept, and which static points it removed.
+void tally_misses(const DynamicFilter& filter, const std::vector<std::uint8_t>& truth, const std::vector<DynamicClass>& classes,
+                  double cluster_range, PartitionMisses* m) {
+  const std::vector<std::int32_t>& cluster_of = filter.cluster_of();
+  const GroundResult& ground = filter.ground();
+  const std::vector<Eigen::Vector3f>& level = filter.level_points();
+  std::unordered_map<std::uint64_t, const Track*> track_by_id;
+  for (const Track& t : filter.tracker().tracks()) track_by_id[t.id] = &t;
+  const std::vector<std::uint64_t>& track_ids = filter.tracker().last_track_ids();
+  std::vector<std::uint8_t> holds_dynamic(filter.clusters().size(), 0);
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (cluster_of[i] >= 0 && truth[i] == 2) holds_dynamic[cluster_of[i]] = 1;
+  }
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const bool removed = classes[i] == DynamicClass::kDynamic;
+    const std::int32_t k = cluster_of[i];
+    if (truth[i] != 2) {
+      if (removed) ++(holds_dynamic[k] ? m->static_removed_beside_dynamic : m->static_removed_false_track);
+      continue;
+    }
+    if (removed) continue;
+    if (k >= 0) {
+      const Track* t = track_by_id.at(track_ids[k]);
+      ++(t->movable ? m->not_moving : m->not_movable);
+    } else if (!std::isfinite(ground.height_above_ground[i])) {
+      ++m->no_ground_estimate;
+    } else if (level[i].head<2>().norm() > cluster_range) {
+      ++m->beyond_cluster_range;
+    } else {
+      ++(ground.is_ground[i] ? m->ground : m->unclustered);
+    }
+  }
 }
 
 }  // namespace
@@ -88,6 +127,7 @@ PartitionScore score_partition(const PartitionScoreOptions& o) {
           s.combined_nonstatic_removed += !kept_static_map;
       }
     }
+    tally_misses(*preparer.dynamic_filter(), truth, ps.scan.classes, bo.config.partition.dynamic.cluster.max_range, &s.misses);
     s.points += n;
     ++s.scans;
     s.partition_ms_mean += ps.partition_ms;
@@ -105,13 +145,18 @@ std::string partition_score_to_text(const PartitionScore& s) {
                 "dynamic filter:  SA %.4f  DA %.4f  AA %.4f   (semi-static counts as static)\n"
                 "semantic filter: semi-static recall %.4f, static points labelled static %.4f\n"
                 "combined (S):    static kept %.4f, semi-static + dynamic removed %.4f\n"
+                "dynamic kept:    no ground estimate %llu, beyond cluster range %llu, ground %llu, unclustered %llu,\n"
+                "                 not movable %llu, not moving %llu\n"
+                "static removed:  false tracks %llu, beside dynamic points %llu\n"
                 "partition time:  %.2f ms per scan on average, %.2f ms at most\n"
                 "poses: %s\n",
                 static_cast<unsigned long long>(s.scans), static_cast<unsigned long long>(s.points),
                 static_cast<unsigned long long>(s.truth_static), static_cast<unsigned long long>(s.truth_semi_static),
                 static_cast<unsigned long long>(s.truth_dynamic), s.SA, s.DA, s.AA, s.semi_static_recall,
-                s.static_kept_by_semantic, s.combined_static_kept_rate, s.combined_nonstatic_removed_rate, s.partition_ms_mean,
-                s.partition_ms_max, s.poses_used.c_str());
+                s.static_kept_by_semantic, s.combined_static_kept_rate, s.combined_nonstatic_removed_rate,
+                u(s.misses.no_ground_estimate), u(s.misses.beyond_cluster_range), u(s.misses.ground), u(s.misses.unclustered),
+                u(s.misses.not_movable), u(s.misses.not_moving), u(s.misses.static_removed_false_track),
+                u(s.misses.static_removed_beside_dynamic), s.partition_ms_mean, s.partition_ms_max, s.poses_used.c_str());
   return buf;
 }
 
@@ -121,12 +166,16 @@ std::string partition_score_to_json(const PartitionScore& s) {
                 "{\"scans\": %llu, \"points\": %llu, \"truth_static\": %llu, \"truth_semi_static\": %llu, \"truth_dynamic\": %llu, "
                 "\"SA\": %.6f, \"DA\": %.6f, \"AA\": %.6f, \"semi_static_recall\": %.6f, \"static_kept_by_semantic\": %.6f, "
                 "\"combined_static_kept\": %.6f, \"combined_nonstatic_removed\": %.6f, \"partition_ms_mean\": %.3f, "
-                "\"partition_ms_max\": %.3f}",
+                "\"partition_ms_max\": %.3f, \"dynamic_kept\": {\"no_ground_estimate\": %llu, \"beyond_cluster_range\": %llu, "
+                "\"ground\": %llu, \"unclustered\": %llu, \"not_movable\": %llu, \"not_moving\": %llu}, "
+                "\"static_removed\": {\"false_track\": %llu, \"beside_dynamic\": %llu}}",
                 static_cast<unsigned long long>(s.scans), static_cast<unsigned long long>(s.points),
                 static_cast<unsigned long long>(s.truth_static), static_cast<unsigned long long>(s.truth_semi_static),
                 static_cast<unsigned long long>(s.truth_dynamic), s.SA, s.DA, s.AA, s.semi_static_recall,
                 s.static_kept_by_semantic, s.combined_static_kept_rate, s.combined_nonstatic_removed_rate, s.partition_ms_mean,
-                s.partition_ms_max);
+                s.partition_ms_max, u(s.misses.no_ground_estimate), u(s.misses.beyond_cluster_range), u(s.misses.ground),
+                u(s.misses.unclustered), u(s.misses.not_movable), u(s.misses.not_moving), u(s.misses.static_removed_false_track),
+                u(s.misses.static_removed_beside_dynamic));
   return buf;
 }
 

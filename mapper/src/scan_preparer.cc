@@ -20,7 +20,7 @@ Partitioner& ScanPreparer::partitioner_for(std::size_t traversal) {
 }
 
 void ScanPreparer::restore(const TrackerSnapshot& snap) {
-  partitioner_for(snap.traversal).dynamic_filter().tracker().restore(snap.tracks, snap.next_id, snap.last_stamp);
+  partitioner_for(snap.traversal).dynamic_filter().tracker().restore(snap.tracks, snap.next_id, snap.last_stamp, snap.motion_labels_seen);
 }
 
 template <class PoseFn>
@@ -75,7 +75,7 @@ void ScanPreparer::prepare(std::uint64_t global, bool snapshot, PreparedScan* ou
   out->has_snapshot = snapshot;
   if (snapshot) {
     const ClusterTracker& tr = partition.dynamic_filter().tracker();
-    out->snapshot = {ti, tr.tracks(), tr.next_id(), tr.last_stamp()};
+    out->snapshot = {ti, tr.tracks(), tr.next_id(), tr.last_stamp(), tr.motion_labels_seen()};
   }
 }
 

@@ -16,6 +16,7 @@ struct TrackerSnapshot {
   std::vector<Track> tracks;
   std::uint64_t next_id = 1;
   Timestamp last_stamp = 0;
+  bool motion_labels_seen = false;
 };
 
 struct PreparedScan {
@@ -36,6 +37,8 @@ class ScanPreparer {
   void prepare(std::uint64_t global, bool snapshot, PreparedScan* out);
   /// Continues the dynamic filter of traversal snap.traversal from a checkpoint.
   void restore(const TrackerSnapshot& snap);
+  /// The dynamic filter after the last prepared scan (nullptr before the first; for scoring).
+  const DynamicFilter* dynamic_filter() const { return partitioner_ ? &partitioner_->dynamic_filter() : nullptr; }
 
  private:
   Partitioner& partitioner_for(std::size_t traversal);

@@ -39,7 +39,10 @@ CheckpointState sample_state() {
   t.extent = 4.4;
   t.velocity_valid = t.moving = true;
   t.observations = 2;
+  t.point_counts = {120, 131};
+  t.motion_labels = {0, 4};
   s.tracks = {t};
+  s.tracker_motion_labels_seen = true;
   s.next_track_id = 78;
   s.tracker_last_stamp = 51000;
   s.tracker_traversal = 1;
@@ -66,6 +69,9 @@ TEST(Checkpoint, StateRoundTripIsExact) {
   EXPECT_EQ(r.tracks[0].last_points[1], s.tracks[0].last_points[1]);
   EXPECT_EQ(r.tracks[0].extent, 4.4);
   EXPECT_TRUE(r.tracks[0].moving);
+  EXPECT_EQ(r.tracks[0].point_counts, (std::vector<std::uint32_t>{120, 131}));
+  EXPECT_EQ(r.tracks[0].motion_labels, (std::vector<std::uint32_t>{0, 4}));
+  EXPECT_TRUE(r.tracker_motion_labels_seen);
   EXPECT_EQ(r.next_track_id, 78u);
   EXPECT_EQ(r.tracker_traversal, 1u);
   EXPECT_EQ(r.streamed, s.streamed);

@@ -18,6 +18,7 @@ struct World {
     Eigen::Vector3d size;    // length x, width y, height
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
     std::uint32_t label = 10;
+    int motion_label_every = 0;  // every n-th point is labelled 252 (moving-car) instead; 0 = none
   };
   std::vector<Object> objects;
   static double ground_z(double x) { return 1.9 - 0.05 * x; }
@@ -35,6 +36,7 @@ struct World {
     }
     for (const Object& o : objects) {
       const Eigen::Vector3d c = o.centre + o.velocity * t;
+      int n = 0;
       for (double u = -0.5; u <= 0.5; u += 0.05) {
         for (double v = 0.0; v <= 1.0; v += 0.1) {
           const double h = 0.3 + v * (o.size.z() - 0.3);  // body from 0.3 m above the ground
@@ -44,7 +46,8 @@ struct World {
             for (Eigen::Vector3d p : {along, across}) {
               p.z() = ground_z(p.x()) - h;
               pts->emplace_back((p - sensor).cast<float>());
-              labels->push_back(o.label);
+              const bool motion = o.motion_label_every > 0 && ++n % o.motion_label_every == 0;
+              labels->push_back(motion ? 252u : o.label);
             }
           }
         }
@@ -74,6 +77,26 @@ TEST(GroundSegmentation, FollowsASlopeAndKeepsObjectsAbove) {
   }
   EXPECT_EQ(ground_ok, ground_n);  // the slope rises 3 m over 60 m: all of it is ground
   EXPECT_EQ(object_ok, object_n);  // the car body starts 0.3 m above the ground
+}
+
+TEST(GroundSegmentation, AFarFirstGroundBinDoesNotLiftTheGroundOverANearCar) {
+  // One azimuth: a car right behind hides the near ground (its rear face at 6 m, 0.3–1.5 m above
+  // the road); the first ground seen is 40–60 m out on a road rising 4 %. Before that first
+  // ground bin the line runs up from the prior under the sensor, so the car stays above it
+  // (held flat at the far bin's height, it would bury the car).
+  const auto road_up = [](double r) { return -1.9 + 0.04 * r; };
+  std::vector<Eigen::Vector3f> pts;
+  for (double h = 0.3; h <= 1.5; h += 0.1) pts.emplace_back(-6.0, 0.0, -(road_up(6.0) + h));
+  const std::size_t car_points = pts.size();
+  for (double r = 40.0; r < 60.0; r += 0.5) pts.emplace_back(-r, 0.0, -road_up(r));
+  GroundResult g;
+  segment_ground(pts, GroundConfig{}, &g);
+  for (std::size_t i = 0; i < car_points; ++i) {
+    EXPECT_FALSE(g.is_ground[i]) << i;
+    // The line at 6 m: the prior (−1.9) + 6/40 of the rise to the first ground bin (1.6 m).
+    EXPECT_NEAR(g.height_above_ground[i], 0.3 + 0.1 * i, 0.03) << i;
+  }
+  for (std::size_t i = car_points; i < pts.size(); ++i) EXPECT_TRUE(g.is_ground[i]) << i;
 }
 
 TEST(Clustering, SeparatesObjectsAndKeepsASparseCarWhole) {
@@ -133,6 +156,30 @@ TEST(Clustering, LabelsKeepAPersonApartFromTheWallBesideHim) {
   ASSERT_EQ(clusters.size(), 2u);
   EXPECT_NE(of.front(), of.back());
   EXPECT_NEAR(clusters[of.back()].centroid_level.y(), 9.45, 0.05);
+}
+
+TEST(Clustering, MovableLowPointsBesideTheBodyJoinIt) {
+  // A car's side at y = 0.95 (body 0.5–1.5 m above the ground) and, 0.1 m further out, its low
+  // points (0.1 m up: ground removal took them for ground): outside the body's 0.25 m fine cells
+  // but in its 0.4 m cells. Labelled car, they join it; labelled road, they do not.
+  std::vector<Eigen::Vector3f> pts;
+  std::vector<float> hag;
+  std::vector<std::uint8_t> movable;
+  for (double x = 10.05; x < 14.0; x += 0.1) {
+    for (double h = 0.5; h <= 1.5; h += 0.25) pts.emplace_back(x, 0.95, 1.9 - h), hag.push_back(h), movable.push_back(1);
+  }
+  const std::size_t body = pts.size();
+  for (double x = 10.05; x < 14.0; x += 0.1) pts.emplace_back(x, 1.05, 1.8f), hag.push_back(0.1f), movable.push_back(1);
+  const std::size_t low_car = pts.size();
+  for (double x = 10.05; x < 14.0; x += 0.1) pts.emplace_back(x, 1.05, 1.8f), hag.push_back(0.1f), movable.push_back(0);
+  std::vector<std::int32_t> of;
+  std::vector<Cluster> clusters;
+  cluster_points(pts, hag, &movable, ClusterConfig{}, &of, &clusters);
+  ASSERT_EQ(clusters.size(), 1u);
+  EXPECT_EQ(clusters[0].points, low_car);
+  for (std::size_t i = 0; i < low_car; ++i) ASSERT_EQ(of[i], 0) << i;
+  for (std::size_t i = low_car; i < pts.size(); ++i) ASSERT_EQ(of[i], -1) << i;
+  EXPECT_GT(body, 0u);
 }
 
 TEST(ClusterTracker, EstimatesTheSpeedOfAMovingCluster) {
@@ -219,6 +266,39 @@ TEST(ClusterTracker, OdometryJitterDoesNotMakeAPersonMove) {
   EXPECT_LT(tracker.tracks()[0].speed, 0.3);
 }
 
+TEST(ClusterTracker, MotionLabelsMakeASlowStarterMove) {
+  // A car pulling away at 0.6 m/s, under moving_speed: by its speed alone it never moves; with 3
+  // of its ~110 points labelled moving-car (≥ label_motion_points and ≥ 1 %) it moves from its
+  // first observation.
+  ClusterTracker by_labels, by_speed;
+  for (int k = 0; k < 12; ++k) {
+    const double x = 5.0 + 0.6 * 0.05 * k;
+    TrackedCluster car = box(x, x + 4.5, 1.0, true, true);
+    EXPECT_EQ(by_speed.update(50000 * (k + 1), {car}), (std::vector<std::uint8_t>{0})) << "scan " << k;
+    car.motion_labels = 3;
+    EXPECT_EQ(by_labels.update(50000 * (k + 1), {car}), (std::vector<std::uint8_t>{1})) << "scan " << k;
+  }
+  EXPECT_FALSE(by_speed.motion_labels_seen());
+  EXPECT_TRUE(by_labels.motion_labels_seen());
+}
+
+TEST(ClusterTracker, WithoutMotionLabelsFromALabellerThatGivesThemNothingMoves) {
+  // The same 8 m/s car as above (moving by its speed alone), but beside it a car whose points
+  // carry motion labels: the labeller gives them, and the first car's window of ≥ 100 labelled
+  // points has none, so it is not moving (a parked car whose registration slides). The labelled
+  // car is moving.
+  ClusterTracker tracker;
+  std::vector<std::uint8_t> moving;
+  for (int k = 0; k < 12; ++k) {
+    const double x = 5.0 + 8.0 * 0.05 * k;
+    TrackedCluster other = box(30.0 + 0.05 * k, 34.5 + 0.05 * k, -6.0, true, true);
+    other.motion_labels = 5;
+    moving = tracker.update(1000000 + 50000 * k, {box(x, x + 4.5, 1.0, true, true), other});
+    EXPECT_EQ(moving, (std::vector<std::uint8_t>{0, 1})) << "scan " << k;
+  }
+  EXPECT_GT(tracker.tracks()[0].speed, 5.0);  // its registration still sees it go
+}
+
 TEST(ClusterTracker, ANonMovableClusterNeverMoves) {
   ClusterTracker tracker;
   std::vector<std::uint8_t> moving;
@@ -230,7 +310,8 @@ TEST(Partition, MovingCarIsDynamicParkedCarSemiStaticGroundStatic) {
   World w;
   w.objects.push_back({{14, 5, 0}, {4.5, 1.8, 1.5}, {0, 0, 0}, 10});   // parked
   w.objects.push_back({{6, -4, 0}, {4.5, 1.8, 1.5}, {9, 0, 0}, 10});   // moving, labelled "car" (no motion label)
-  w.objects.push_back({{25, 14, 0}, {10.0, 1.0, 3.0}, {0, 0, 0}, 50});  // a building-labelled block
+  // A building-labelled block, sampled at 0.3 m along its length (under cluster.cell_size).
+  w.objects.push_back({{25, 14, 0}, {6.0, 1.0, 3.0}, {0, 0, 0}, 50});
   Partitioner partition(PartitionConfig{});
   std::vector<Eigen::Vector3f> pts;
   std::vector<std::uint32_t> labels;
@@ -268,6 +349,65 @@ TEST(Partition, MovingCarIsDynamicParkedCarSemiStaticGroundStatic) {
   for (std::size_t i = first_object; i < first_object + per_object; ++i) ASSERT_EQ(classes[i], DynamicClass::kSemiStatic);
   for (std::size_t i = first_object + per_object; i < first_object + 2 * per_object; ++i) ASSERT_EQ(classes[i], DynamicClass::kDynamic);
   for (std::size_t i = first_object + 2 * per_object; i < pts.size(); ++i) ASSERT_EQ(classes[i], DynamicClass::kStatic);
+}
+
+TEST(Partition, ASlowStarterWithMotionLabelsIsDynamic) {
+  // A car pulling away at 0.8 m/s (under moving_speed), every 25th point labelled moving-car, and
+  // a parked car: the first is dynamic in every scan, the second semi-static.
+  World w;
+  w.objects.push_back({{12, 5, 0}, {4.5, 1.8, 1.5}, {0, 0, 0}, 10});
+  w.objects.push_back({{10, -4, 0}, {4.5, 1.8, 1.5}, {0.8, 0, 0}, 10, 25});
+  Partitioner partition(PartitionConfig{});
+  std::vector<Eigen::Vector3f> pts;
+  std::vector<std::uint32_t> labels;
+  std::vector<DynamicClass> classes;
+  for (int k = 0; k < 10; ++k) {
+    w.scan(0.05 * k, Eigen::Vector3d::Zero(), &pts, &labels);
+    PartitionScan scan;
+    scan.stamp_us = 1547131046710002 + 50000 * k;
+    scan.points_sensor = &pts;
+    scan.labels = &labels;
+    partition.classify(scan, &classes);
+    const std::size_t per_object = (pts.size() - std::count(labels.begin(), labels.end(), 40u)) / 2;
+    const std::size_t first_object = pts.size() - 2 * per_object;
+    for (std::size_t i = first_object; i < first_object + per_object; ++i) ASSERT_EQ(classes[i], DynamicClass::kSemiStatic) << k;
+    for (std::size_t i = first_object + per_object; i < pts.size(); ++i) ASSERT_EQ(classes[i], DynamicClass::kDynamic) << k;
+  }
+}
+
+TEST(Partition, TheGroundAndCanopyAroundAPersonDoNotOutvoteHim) {
+  // A person (label 30) standing under a canopy (label 70, 3–4 m up) on ground labelled road:
+  // the low ground points in his fine cells and the canopy over him join his cluster and
+  // outnumber him, but only his body votes on movability, so his track is movable.
+  std::vector<Eigen::Vector3f> pts;
+  std::vector<std::uint32_t> labels;
+  for (double x = 7.0; x < 9.0; x += 0.02) {
+    for (double y = -1.0; y < 1.0; y += 0.02) pts.emplace_back(x, y, 1.9f), labels.push_back(40);
+  }
+  for (double x = 8.0; x < 8.4; x += 0.05) {
+    for (double y = 0.0; y < 0.4; y += 0.05) {
+      for (double h = 3.0; h <= 4.0; h += 0.25) pts.emplace_back(x, y, 1.9 - h), labels.push_back(70);
+    }
+  }
+  for (int j = 0; j <= 12; ++j) {
+    for (double d : {0.1, 0.2, 0.3}) pts.emplace_back(8.0 + d, 0.2, 1.9 - (0.5 + 0.1 * j)), labels.push_back(30);
+  }
+  DynamicFilter filter(DynamicFilterConfig{});
+  PartitionScan scan;
+  scan.stamp_us = 1000000;
+  scan.points_sensor = &pts;
+  scan.labels = &labels;
+  std::vector<std::uint8_t> moving;
+  filter.process(scan, &moving);
+  ASSERT_EQ(filter.clusters().size(), 1u);
+  ASSERT_EQ(filter.tracker().tracks().size(), 1u);
+  std::size_t person = 0, others = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (filter.cluster_of()[i] == 0) ++(labels[i] == 30 ? person : others);
+  }
+  EXPECT_EQ(person, 39u);
+  EXPECT_GT(others, 2 * person);
+  EXPECT_TRUE(filter.tracker().tracks()[0].movable);
 }
 
 TEST(Partition, SemanticFilterNeedsLabels) {

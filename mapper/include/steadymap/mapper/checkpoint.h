@@ -27,6 +27,7 @@ struct CheckpointState {
   std::vector<Track> tracks;    ///< Dynamic filter state.
   std::uint64_t next_track_id = 1;
   Timestamp tracker_last_stamp = 0;
+  bool tracker_motion_labels_seen = false;  ///< Whether the labeller was seen to give motion labels.
   std::uint64_t tracker_traversal = 0;  ///< Traversal the tracks belong to.
   std::vector<TileKey> streamed;  ///< Submaps already given to the archive writer, in order.
   std::uint64_t scans_used = 0, scans_without_pose = 0;  ///< Pipeline counters.

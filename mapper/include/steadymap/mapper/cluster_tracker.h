@@ -16,6 +16,13 @@
 // centroid velocity (which cannot feed back on itself) agrees with it; otherwise a registration
 // that slides along an object's sides keeps its start and a false motion sustains itself. The
 // centroid velocity also predicts where to look for the track in the next scan.
+// Labels of motion classes (moving-car etc., LabelTable class dynamic) are evidence on their own:
+// a movable track whose last velocity_window holds at least label_motion_points of them, and at
+// least label_motion_share of its labelled points, is moving at any speed (slow starters, tracks
+// too young for a velocity). Once the labeller has been seen to give them, their absence is
+// evidence too: a window of label_still_points labelled points without one is not moving, however
+// fast its registration says it goes (parked cars whose sides slide, false associations). A
+// labeller without motion classes gives neither.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -47,6 +54,9 @@ struct TrackerConfig {
   double position_noise = 0.03;     ///< Least scatter assumed of a registered position (odometry jitter) [m].
   double speed_confidence = 2.0;    ///< Standard errors by which a speed must exceed a threshold to start moving [1].
   int max_points = 200;             ///< Points kept per observation for registration (evenly subsampled).
+  double label_motion_share = 0.01; ///< A movable track whose window (or last observation) has at least this share of motion-labelled points [1] ...
+  int label_motion_points = 2;      ///< ... and at least this many is moving, whatever its speed (0 = never).
+  int label_still_points = 100;     ///< Once motion labels were seen, a window of this many labelled points without one is not moving (0 = never).
   std::string validate() const;
 };
 
@@ -57,6 +67,7 @@ struct TrackedCluster {
   double extent = 0.0;                                       ///< Longest side of its horizontal bounding box [m].
   bool movable = true;        ///< From its labels (or the policy for unlabelled scans).
   bool labelled = false;      ///< Whether labels decided `movable`.
+  std::uint32_t motion_labels = 0;  ///< Points whose label is a motion class (moving-car etc.: LabelTable dynamic).
 };
 
 struct Track {
@@ -65,6 +76,8 @@ struct Track {
   std::vector<Eigen::Vector3d> positions;     ///< Centroids at those times [m, world].
   std::vector<Eigen::Vector2d> registered;    ///< Registered path at those times [m, world xy].
   std::vector<Eigen::Vector2f> last_points;   ///< Points of the last observation (subsampled) [m, world xy].
+  std::vector<std::uint32_t> point_counts;    ///< Labelled points of the observations (0 when unlabelled).
+  std::vector<std::uint32_t> motion_labels;   ///< Motion-labelled points of the observations.
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< Of the centroid [m/s, world]
   Eigen::Vector2d motion = Eigen::Vector2d::Zero();    ///< Of the registered path [m/s, world xy]
   double speed = 0.0;                         ///< |motion| [m/s].
@@ -88,9 +101,13 @@ class ClusterTracker {
   /// Checkpoint state.
   std::uint64_t next_id() const { return next_id_; }
   Timestamp last_stamp() const { return last_stamp_; }
-  void restore(std::vector<Track> tracks, std::uint64_t next_id, Timestamp last_stamp);
+  bool motion_labels_seen() const { return motion_labels_seen_; }
+  void restore(std::vector<Track> tracks, std::uint64_t next_id, Timestamp last_stamp, bool motion_labels_seen = false);
 
  private:
+  enum class LabelEvidence { kNone, kMoving, kStill };
+  /// What the motion labels of the track's window (the observation `c` included) say.
+  LabelEvidence label_evidence(const Track& track, const TrackedCluster& c) const;
   void observe(Track* track, Timestamp stamp_us, const TrackedCluster& cluster) const;
   /// Whether the track's registered motion differs from standing still by more than
   /// speed_confidence standard errors.
@@ -102,6 +119,7 @@ class ClusterTracker {
   std::vector<std::uint64_t> last_track_ids_;
   std::uint64_t next_id_ = 1;
   Timestamp last_stamp_ = 0;
+  bool motion_labels_seen_ = false;  // a labelled cluster had a motion-labelled point
 };
 
 }  // namespace steadymap

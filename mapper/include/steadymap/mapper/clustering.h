@@ -5,7 +5,8 @@
 // one cluster, where a 3D Euclidean clustering with a tolerance under the ring spacing splits it
 // ring by ring. Points up to column_height above the ground join the cluster of their grid cell,
 // and lower points (a car's wheels, a person's feet, which ground removal takes for ground) join
-// the cluster whose object points occupy their foot_cell_size cell. Fragments smaller than
+// the cluster whose object points occupy their foot_cell_size cell, or, when labelled movable, the
+// movable cluster occupying their cell_size cell. Fragments smaller than
 // min_points join a movable cluster within join_distance.
 // O(N) with a flat hash grid; deterministic (clusters numbered by their first point).
 #include <cstdint>
@@ -17,14 +18,14 @@
 namespace steadymap {
 
 struct ClusterConfig {
-  double cell_size = 0.5;       ///< Grid cell edge; cells that touch are connected [m].
+  double cell_size = 0.4;       ///< Grid cell edge; cells that touch are connected [m] (finer parts a moving car from the parked ones beside it).
   double min_height = 0.25;     ///< Lowest clustered point above the ground [m].
   double max_height = 2.5;      ///< Highest point that can seed or connect cells [m].
   double column_height = 4.5;   ///< Points up to this join their cell's cluster [m] (bus and truck tops).
   double foot_cell_size = 0.25; ///< Points below min_height join a cluster holding points in this fine cell [m]; 0 = never.
   double foot_depth = 2.5;      ///< ... if at most this far below the ground line [m] (it may have climbed onto the object).
   double max_range = 60.0;      ///< Horizontal range limit of clustering [m].
-  int min_points = 5;           ///< Smaller clusters are dropped ...
+  int min_points = 2;           ///< Smaller clusters are dropped (distant people are a few points) ...
   double join_distance = 1.0;   ///< ... unless a movable cluster of min_points lies this close: they join it [m].
   double max_extent = 14.0;     ///< Clusters with a longer horizontal bounding-box side are not objects [m].
   std::string validate() const;

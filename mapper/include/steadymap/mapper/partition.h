@@ -4,6 +4,7 @@
 //  - Dynamic filter: ground removal (ground_segmentation.h), clustering of the rest
 //    (clustering.h), cluster centroids placed in the world with the odometry and tracked across
 //    scans (cluster_tracker.h); the points of a moving cluster whose label is movable are dynamic.
+//    Labels of motion classes (moving-car etc.) are motion evidence for the tracker.
 // Class of a point: D if the dynamic filter finds it moving; otherwise the semantic class when the
 // semantic filter is on, else S (without the semantic filter, movability is not estimated).
 // Selection by δ: a point is kept when δ contains its class (ClassSet::contains).
@@ -27,7 +28,7 @@ struct DynamicFilterConfig {
   GroundConfig ground;
   ClusterConfig cluster;
   TrackerConfig tracker;
-  double movable_fraction = 0.5;   ///< A cluster is movable when at least this share of its labelled points is.
+  double movable_fraction = 0.5;   ///< A cluster is movable when at least this share of its body points (seed heights) is.
   bool unlabelled_movable = true;  ///< Without labels every cluster may be a moving object.
   std::string validate() const;
 };
@@ -69,8 +70,17 @@ class DynamicFilter {
   const std::vector<std::int32_t>& cluster_of() const { return cluster_of_; }
   const GroundResult& ground() const { return ground_; }
   const std::vector<Cluster>& clusters() const { return clusters_; }
+  /// The last scan's points in the level frame (sensor origin, world axes, z down) [m].
+  const std::vector<Eigen::Vector3f>& level_points() const { return level_; }
 
  private:
+  struct LabelVotes {
+    std::uint32_t body = 0;     // points at seed heights (cluster.min_height … max_height)
+    std::uint32_t movable = 0;  // … of them with a movable label
+    std::uint32_t motion = 0;   // points with a motion label (class dynamic: moving-car etc.)
+  };
+  /// Per cluster of the last clustering (needs movable_ filled from the same labels).
+  std::vector<LabelVotes> count_label_votes(const std::vector<std::uint32_t>& labels) const;
   DynamicFilterConfig config_;
   LabelTable table_;
   ClusterTracker tracker_;

@@ -22,6 +22,19 @@ struct PartitionScoreOptions {
   std::uint64_t max_scans = 0;  ///< 0 = all
 };
 
+/// Where the dynamic filter kept truth-dynamic points (each point in the first that applies) and
+/// why it removed static ones (truth S or E).
+struct PartitionMisses {
+  std::uint64_t no_ground_estimate = 0;    ///< Beyond ground.max_range.
+  std::uint64_t beyond_cluster_range = 0;  ///< Beyond cluster.max_range.
+  std::uint64_t ground = 0;                ///< Classed ground and in no cluster.
+  std::uint64_t unclustered = 0;           ///< Above the ground in no cluster (too small, too high or too long).
+  std::uint64_t not_movable = 0;           ///< In a cluster its labels call not movable.
+  std::uint64_t not_moving = 0;            ///< In a movable cluster whose track is not moving.
+  std::uint64_t static_removed_false_track = 0;     ///< In a moving cluster without truth-dynamic points.
+  std::uint64_t static_removed_beside_dynamic = 0;  ///< In a moving cluster with truth-dynamic points.
+};
+
 struct PartitionScore {
   std::uint64_t scans = 0, points = 0;
   std::uint64_t truth_static = 0, truth_semi_static = 0, truth_dynamic = 0;
@@ -36,6 +49,7 @@ struct PartitionScore {
   // Combined.
   std::uint64_t combined_static_kept = 0, combined_nonstatic_removed = 0;
   double combined_static_kept_rate = 0, combined_nonstatic_removed_rate = 0;
+  PartitionMisses misses;
   // Time of the dynamic filter per scan [ms].
   double partition_ms_mean = 0, partition_ms_max = 0;
   std::string poses_used;
