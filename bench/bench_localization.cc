@@ -41,8 +41,9 @@ double ate_rmse(const std::vector<Pose2>& est, const std::vector<Eigen::Isometry
 
 Row run_mcl(const std::string& archive, const std::vector<Eigen::Isometry3d>& drive,
             const std::vector<Eigen::Isometry3d>& odometry, const std::vector<std::vector<Eigen::Vector3f>>& scans,
-            std::size_t particles, const Options& o) {
+            std::size_t particles, bool refine, const Options& o) {
   steadymap::NdtMclConfig config;
+  config.refinement.enabled = refine;
   config.measurement.max_scan_cells = o.max_cells;
   const std::size_t threads = o.threads;
   config.num_particles = particles;
@@ -51,7 +52,7 @@ Row run_mcl(const std::string& archive, const std::vector<Eigen::Isometry3d>& dr
   mcl.initialize_gaussian(drive[0], steadymap::GaussianInit{0.3, 0.03});
   Row row;
   row.method = "ndt-mcl " + std::to_string(particles) + " particles, " + std::to_string(threads) + " threads, " +
-               std::to_string(o.max_cells) + " cells";
+               std::to_string(o.max_cells) + " cells" + (refine ? ", refined" : "");
   row.particles = particles;
   std::vector<Pose2> est;
   for (std::size_t k = 0; k < scans.size(); ++k) {
@@ -116,7 +117,9 @@ int run_toy_world(const Options& o) {
               static_cast<double>(points) / scans.size(), 1e3 / o.rate_hz);
 
   std::vector<Row> rows;
-  for (std::size_t n : o.particles) rows.push_back(run_mcl(archive, drive, odometry, scans, n, o));
+  for (std::size_t n : o.particles) {
+    for (std::size_t refine : o.refine) rows.push_back(run_mcl(archive, drive, odometry, scans, n, refine != 0, o));
+  }
   for (double res : o.pcl ? o.pcl_resolutions : std::vector<double>{}) {
     rows.push_back(run_pcl(archive, drive, odometry, scans, res, o));
   }

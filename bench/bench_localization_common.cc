@@ -17,7 +17,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: bench_localization [--particles 250,500,1000] [--threads 2] [--scans N] [--rate 20]\n"
-    "                          [--max-cells 150] [--pcl 0|1] [--pcl-resolution 2.0[,1.0]] [--pcl-leaf 1.0]\n"
+    "                          [--max-cells 150] [--refine 1|0|0,1] [--pcl 0|1] [--pcl-resolution 2.0[,1.0]] [--pcl-leaf 1.0]\n"
     "                          [--json FILE]\n"
     "  toy world (default):    [--azimuths 1800]\n"
     "  real traversal:         --map MAP.h5 --traversal DIR --reference GT.tum [--extrinsics DIR]\n"
@@ -48,6 +48,7 @@ bool apply(Options& o, const std::string& key, const std::string& value) {
   else if (key == "--json") o.json = value;
   else if (key == "--pcl") o.pcl = value != "0";
   else if (key == "--max-cells") o.max_cells = to_size(value);
+  else if (key == "--refine") o.refine = parse_list<std::size_t>(value, to_size);
   else if (key == "--pcl-resolution") o.pcl_resolutions = parse_list<double>(value, to_double);
   else if (key == "--pcl-leaf") o.pcl_leaf = to_double(value);
   else if (key == "--azimuths") o.azimuths = std::stoi(value);

@@ -21,6 +21,7 @@ struct Options {
   std::string json;             ///< Optional JSON file of the rows.
   bool pcl = true;              ///< --pcl 0 skips the PCL comparison.
   std::size_t max_cells = 150;  ///< NdtMclConfig::measurement.max_scan_cells (its default).
+  std::vector<std::size_t> refine{1};  ///< NdtMclConfig::refinement.enabled per run (--refine 0,1: both).
   std::vector<double> pcl_resolutions{2.0};  ///< PCL NDT voxel [m]; Autoware's default is 2.0.
   double pcl_leaf = 1.0;        ///< Voxel-grid leaf of each scan before PCL aligns it [m].
   // Toy world only.

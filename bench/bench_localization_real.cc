@@ -164,8 +164,9 @@ void time_step(Row* row, Step step) {
   row->timing.wall_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - w0).count());
 }
 
-Row run_mcl(const Options& o, const Drive& d, const Trajectory& reference, std::size_t particles) {
+Row run_mcl(const Options& o, const Drive& d, const Trajectory& reference, std::size_t particles, bool refine) {
   NdtMclConfig config;
+  config.refinement.enabled = refine;
   config.num_particles = particles;
   config.num_threads = o.threads;
   config.measurement.max_scan_cells = o.max_cells;
@@ -173,7 +174,7 @@ Row run_mcl(const Options& o, const Drive& d, const Trajectory& reference, std::
   mcl.initialize_gaussian(d.T_world_velo0, GaussianInit{});
   Row row;
   row.method = "ndt-mcl " + std::to_string(particles) + " particles, " + std::to_string(o.threads) + " threads, " +
-               std::to_string(o.max_cells) + " cells";
+               std::to_string(o.max_cells) + " cells" + (refine ? ", refined" : "");
   row.particles = particles;
   std::vector<StampedPose> estimates;
   for (std::size_t k = 0; k < d.stamps.size(); ++k) {
@@ -229,7 +230,9 @@ int run_real_traversal(const Options& o) {
   print_setup(o, traversal, drive, odometry, metadata);
 
   std::vector<Row> rows;
-  for (std::size_t n : o.particles) rows.push_back(run_mcl(o, drive, reference, n));
+  for (std::size_t n : o.particles) {
+    for (std::size_t refine : o.refine) rows.push_back(run_mcl(o, drive, reference, n, refine != 0));
+  }
   if (o.pcl) {
     const std::vector<Eigen::Vector3f> target = map_cell_means(o.map);
     std::printf("PCL target: %zu map cell means\n", target.size());

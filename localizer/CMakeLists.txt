@@ -8,6 +8,7 @@ add_library(steadymap_localizer
   src/ndt_mcl_config.cc
   src/ndt_mcl_update.cc
   src/particles.cc
+  src/pose_refinement.cc
   src/scan_ndt.cc
   src/status_tracker.cc
   src/worker_pool.cc)

@@ -93,6 +93,7 @@ void add_localize_command(CLI::App& app) {
                   "Half width of the uniform yaw interval around the initial yaw [rad] (π: all of [0, 2π), the paper)")
       ->capture_default_str();
   cmd->add_option("--extrinsics", o.extrinsics, "Extrinsics folder; default <traversal>/extrinsics, else the SDK values");
+  cmd->add_option("--start-scan", o.start_scan, "Start at the K-th scan within the INS span (the initial pose is taken there)");
   cmd->add_option("--max-scans", o.max_scans, "Localise at most N scans (0 = all)");
   cmd->add_option("--log", o.log, "CSV with one line per scan: status, estimate, spread, match, filter time, message");
   cmd->add_option("--kidnap-at", o.kidnap_at, "Test aid: at scan K the vehicle is carried ahead by --kidnap-skip scans");

@@ -51,6 +51,7 @@ struct LocalizeOptions {
   /// Half width of the uniform yaw interval around the initial pose's yaw [rad]; π (default):
   /// all of [0, 2π), as in the paper.
   double init_yaw_extent = 3.141592653589793;
+  std::uint64_t start_scan = 0;  ///< Index of the first usable scan localised (the start pose is taken there).
   std::uint64_t max_scans = 0;   ///< 0: all.
   std::string log;               ///< Optional CSV, one line per scan (status, spread, match, time, message).
   std::uint64_t kidnap_at = 0;   ///< Test aid: at this scan index the vehicle is carried ahead ...

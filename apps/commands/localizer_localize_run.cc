@@ -81,16 +81,24 @@ void require_labels(const Traversal& t, const std::vector<Timestamp>& stamps, Lo
   }
 }
 
-/// Scan stamps with odometry, at most max_scans; *skipped counts those outside the INS span.
-std::vector<Timestamp> usable_stamps(const Traversal& t, const Odometry& odo, std::uint64_t max_scans, std::uint64_t* skipped) {
+/// Scan stamps with odometry from the start-th one on, at most max_scans; *skipped counts those
+/// outside the INS span.
+std::vector<Timestamp> usable_stamps(const Traversal& t, const Odometry& odo, std::uint64_t start,
+                                     std::uint64_t max_scans, std::uint64_t* skipped) {
   std::vector<Timestamp> out;
+  std::uint64_t usable = 0;
   for (Timestamp s : t.velodyne_stamps()) {
     if (!odo.T_world_ins.covers(s)) {
       ++*skipped;
       continue;
     }
+    if (usable++ < start) continue;
     if (max_scans && out.size() >= max_scans) break;
     out.push_back(s);
+  }
+  if (out.empty() && usable > 0) {
+    throw InputError("--start-scan: expected less than the " + std::to_string(usable) +
+                     " scans within the INS time span, found " + std::to_string(start));
   }
   if (out.empty()) throw InputError(located(t.dir(), "velodyne_left.timestamps", "no scan lies within the INS time span"));
   return out;
@@ -230,7 +238,8 @@ LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn&
   const auto start = Clock::now();
   Job job(o);
   LocalizeSummary summary;
-  const std::vector<Timestamp> stamps = usable_stamps(job.traversal, job.odometry, o.max_scans, &summary.scans_without_odometry);
+  const std::vector<Timestamp> stamps = usable_stamps(job.traversal, job.odometry, o.start_scan, o.max_scans,
+                                                     &summary.scans_without_odometry);
   require_labels(job.traversal, stamps, o.method);
   PointSelector selector(o.method, job.mapper);
   SweepCompensator compensator(job.mapper);

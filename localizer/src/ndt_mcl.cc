@@ -81,6 +81,7 @@ void NdtMcl::finish_initialisation(const Eigen::Isometry3d& T_world_vehicle) {
   s.updates = 0;
   s.resampled = false;
   s.has_last_good = false;
+  s.has_refined = false;
   ++s.initialisations;
 }
 
@@ -95,6 +96,7 @@ void NdtMcl::predict(const Eigen::Isometry3d& T_prev_curr) {
     s.message = "odometry increment is not finite: prediction ignored";
     return;
   }
+  s.has_refined = false;
   internal::Particles& p = s.particles;
   for (std::size_t i = 0; i < p.size(); ++i) {
     internal::StreamRng rng(config_.seed, internal::RngPurpose::kMotion, i, s.predictions);
@@ -122,7 +124,9 @@ LocalizationResult NdtMcl::estimate() const {
   r.updates = s.updates;
   r.resampled = s.resampled;
   if (r.status == LocalizationStatus::kUninitialized) return r;
-  internal::weighted_estimate(s.particles, &r.pose, &r.covariance);
+  internal::weighted_estimate(s.particles, &r.particle_mean, &r.covariance);
+  r.refined = s.has_refined;
+  r.pose = s.has_refined ? s.refined : r.particle_mean;
   r.T_world_vehicle = se3_from_xyzrpy(r.pose.x, r.pose.y, s.attitude.z, s.attitude.roll, s.attitude.pitch, r.pose.yaw);
   return r;
 }

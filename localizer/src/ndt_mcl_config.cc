@@ -87,6 +87,19 @@ bool NdtMclConfig::is_valid(std::string* error) const {
   c.require(finite_positive(s.recovery_yaw_initial), "status.recovery_yaw_initial", "> 0 [rad]", s.recovery_yaw_initial);
   c.require(std::isfinite(s.recovery_radius_max) && s.recovery_radius_max >= s.recovery_radius_initial,
             "status.recovery_radius_max", ">= status.recovery_radius_initial [m]", s.recovery_radius_max);
+  const RefinementConfig& f = refinement;
+  c.require(f.max_iterations >= 1 && f.max_iterations <= 100, "refinement.max_iterations", "1..100",
+            static_cast<double>(f.max_iterations));
+  c.require(finite_non_negative(f.min_step_xy), "refinement.min_step_xy", ">= 0 [m]", f.min_step_xy);
+  c.require(finite_non_negative(f.min_step_yaw), "refinement.min_step_yaw", ">= 0 [rad]", f.min_step_yaw);
+  c.require(finite_non_negative(f.max_correction_xy), "refinement.max_correction_xy", ">= 0 [m]", f.max_correction_xy);
+  c.require(finite_non_negative(f.max_correction_yaw), "refinement.max_correction_yaw", ">= 0 [rad]", f.max_correction_yaw);
+  c.require(finite_positive(f.prior_min_std_xy), "refinement.prior_min_std_xy", "> 0 [m]", f.prior_min_std_xy);
+  c.require(finite_positive(f.prior_min_std_yaw), "refinement.prior_min_std_yaw", "> 0 [rad]", f.prior_min_std_yaw);
+  c.require(finite_positive(f.max_mahalanobis), "refinement.max_mahalanobis", "> 0", f.max_mahalanobis);
+  c.require(f.scan_merge_factor >= 1 && f.scan_merge_factor <= 16, "refinement.scan_merge_factor", "1..16",
+            f.scan_merge_factor);
+  c.require(f.scan_min_points >= 1, "refinement.scan_min_points", ">= 1", static_cast<double>(f.scan_min_points));
   c.require(finite_non_negative(map.load_radius), "map.load_radius", ">= 0 [m]", map.load_radius);
   c.require(map.max_cached_submaps >= 1, "map.max_cached_submaps", ">= 1", static_cast<double>(map.max_cached_submaps));
   return c.ok();

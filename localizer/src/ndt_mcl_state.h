@@ -45,10 +45,15 @@ struct NdtMcl::State {
   double spread_after_reseed = 0.0;    ///< √λmax of the cloud's xy covariance right after it [m].
   std::size_t converged_bad_updates = 0;  ///< Consecutive converged updates that did not match.
   bool used_coarse = false;  ///< The last update scored at the coarse level.
+  bool last_update_good = false;  ///< The last update's scan matched at the estimate (StatusConfig::min_match_fraction).
+  /// The refined estimate of the last update (RefinementConfig), valid until the next predict().
+  Pose2 refined;
+  bool has_refined = false;
 
   std::vector<internal::PreparedScanCell> fine_scan;  ///< The current scan at the map's resolution.
   std::vector<internal::PreparedScanCell> match_scan; ///< Its cells that constrain x, y (not horizontal).
   std::vector<internal::PreparedScanCell> scan;       ///< The current scan at the coarse level (when used).
+  std::vector<Eigen::Vector3d> refinement_points;  ///< The current scan's voxel means for the refinement.
   std::vector<internal::ParticleFit> fits;       ///< Per particle, of the current scan.
 };
 

@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "ndt_mcl_state.h"
+#include "pose_refinement.h"
 #include "rng.h"
 
 namespace steadymap {
@@ -69,6 +70,7 @@ LocalizationResult NdtMcl::update(const std::vector<Eigen::Vector3f>& points_veh
 LocalizationResult NdtMcl::update(const Eigen::Ref<const Eigen::Matrix3Xf>& points_vehicle) {
   State& s = *state_;
   s.resampled = false;
+  s.has_refined = false;
   if (s.tracker.status() == LocalizationStatus::kUninitialized) {
     s.message = "update before initialisation: ignored";
     return estimate();
@@ -91,7 +93,47 @@ LocalizationResult NdtMcl::update(const Eigen::Ref<const Eigen::Matrix3Xf>& poin
   update_status(map_stats);
   resample_if_needed();
   if (s.tracker.status() == LocalizationStatus::kLost) recover();
+  refine_estimate();
   return estimate();
+}
+
+void NdtMcl::refine_estimate() {
+  State& s = *state_;
+  s.has_refined = false;
+  const RefinementConfig& c = config_.refinement;
+  // Only where the scan matches at the estimate: a fit to a scan that does not (a kidnapping, an
+  // unmapped street) would hold the cloud in place while the filter should notice.
+  if (!c.enabled || s.tracker.status() != LocalizationStatus::kTracking || !s.last_update_good) return;
+  Pose2 mean;
+  Eigen::Matrix3d cov;
+  internal::weighted_estimate(s.particles, &mean, &cov);
+  // The fine scan builder still holds this scan's voxels (the coarse level, when used, has its own builder).
+  s.refinement_points = internal::prepare_points(scan_builder_.merged_means(c.scan_merge_factor, c.scan_min_points), s.attitude,
+                                                 c.max_points);
+  const internal::RefinedPose r = internal::refine_pose(mean, cov, s.refinement_points, s.fine_scan, *map_,
+                                                        config_.measurement, c, s.fine, &s.pool);
+  s.refined = r.pose;
+  s.has_refined = r.accepted;
+  if (r.accepted && c.shift_particles) {
+    // Rigidly about the mean: the cloud keeps its shape, its mean becomes the refined pose.
+    internal::Particles& p = s.particles;
+    const double dyaw = wrap_angle(r.pose.yaw - mean.yaw), cy = std::cos(dyaw), sy = std::sin(dyaw);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double dx = p.x[i] - mean.x, dy = p.y[i] - mean.y;
+      p.x[i] = r.pose.x + cy * dx - sy * dy;
+      p.y[i] = r.pose.y + sy * dx + cy * dy;
+      p.yaw[i] = wrap_angle(p.yaw[i] + dyaw);
+    }
+  }
+  char buf[128];
+  if (r.accepted) {
+    std::snprintf(buf, sizeof buf, "; refined by %.3f m, %.2f deg (%zu iterations, %zu pairs)",
+                  std::hypot(r.pose.x - mean.x, r.pose.y - mean.y), wrap_angle(r.pose.yaw - mean.yaw) * 57.29577951308232,
+                  r.iterations, r.pairs);
+  } else {
+    std::snprintf(buf, sizeof buf, "; refinement rejected (%s)", r.why);
+  }
+  s.message += buf;
 }
 
 void NdtMcl::update_status(const MapPrepareStats& map_stats) {
@@ -101,6 +143,7 @@ void NdtMcl::update_status(const MapPrepareStats& map_stats) {
   internal::weighted_estimate(s.particles, &mean, &cov);
   s.match_fraction = estimate_match(mean, s.match_scan, s.fine);
   const bool good = s.match_fraction >= config_.status.min_match_fraction;
+  s.last_update_good = good;
   const bool converged = is_converged(cov, config_.status);
   s.converged_bad_updates = (converged && !good) ? s.converged_bad_updates + 1 : 0;
   std::string why;

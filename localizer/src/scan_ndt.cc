@@ -91,4 +91,27 @@ const std::vector<ScanCell>& ScanNdtBuilder::build(const Eigen::Ref<const Eigen:
   return cells_;
 }
 
+const std::vector<Eigen::Vector3d>& ScanNdtBuilder::merged_means(int factor, std::uint32_t min_points) {
+  const auto floor_div = [factor](std::int32_t v) { return v >= 0 ? v / factor : -((-v + factor - 1) / factor); };
+  merged_.clear();
+  merged_index_.reset(accumulators_.size());
+  for (const Accumulator& a : accumulators_) {
+    const CellKey parent{floor_div(a.cell.x), floor_div(a.cell.y), floor_div(a.cell.z)};
+    bool inserted = false;
+    std::uint32_t* slot = merged_index_.find_or_insert(detail::pack(parent), &inserted);
+    if (inserted) {
+      *slot = static_cast<std::uint32_t>(merged_.size());
+      merged_.emplace_back();
+    }
+    MeanAccumulator& m = merged_[*slot];
+    m.sum += Eigen::Vector3d(a.sum[0], a.sum[1], a.sum[2]) + a.n * cell_center(a.cell, voxel_size_);
+    m.n += a.n;
+  }
+  means_.clear();
+  for (const MeanAccumulator& m : merged_) {
+    if (m.n >= min_points) means_.push_back(m.sum / m.n);
+  }
+  return means_;
+}
+
 }  // namespace steadymap

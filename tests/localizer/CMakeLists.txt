@@ -12,6 +12,7 @@ steadymap_add_test(localizer_tests
     ndt_mcl_edge_test.cc
     ndt_mcl_test.cc
     particles_test.cc
+    pose_refinement_test.cc
     scan_ndt_test.cc
     toy_scenario.cc
   LIBS steadymap::localizer localizer_toy_world)

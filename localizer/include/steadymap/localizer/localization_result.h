@@ -28,6 +28,11 @@ struct LocalizationResult {
   /// circular mean for yaw); z, roll and pitch from the odometry.
   Eigen::Isometry3d T_world_vehicle = Eigen::Isometry3d::Identity();
   Pose2 pose;  ///< The planar part of T_world_vehicle (x, y [m], yaw [rad], world frame).
+  /// The particles' weighted mean (circular mean for yaw). `pose` is this unless `refined`.
+  Pose2 particle_mean;
+  /// `pose` is the local refinement of particle_mean against the last scan (RefinementConfig):
+  /// set after an update while tracking; a predict() or a rejected refinement clears it.
+  bool refined = false;
   /// Weighted covariance of (x, y, yaw) [m², m·rad, rad²]; yaw deviations wrapped around the mean.
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   double ess = 0.0;             ///< Effective sample size 1 / Σ w² after the last update.

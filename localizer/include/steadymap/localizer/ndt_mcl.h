@@ -74,6 +74,7 @@ class NdtMcl {
   void resample_if_needed();
   void roughen();
   void recover();
+  void refine_estimate();
   bool use_coarse_level() const;
 
   NdtMclConfig config_;

@@ -110,6 +110,33 @@ struct StatusConfig {
   double recovery_yaw_initial = 0.785398;  // π/4: ±π/4, ±π/2, ±π at r = 5, 10, 20 m
 };
 
+/// Local refinement of the reported estimate while tracking (localizer/src/pose_refinement.h):
+/// starting at the particles' weighted mean, iteratively reweighted least squares on the scan's
+/// D2D pairs at the map's resolution (each pair weighted by exp(−d2·l/2)), with the cloud's
+/// covariance as a prior. The refined pose is reported; the particles are not moved, so the filter
+/// is the paper's NDT-MCL. A correction larger than the limits, or one that lowers the filter's
+/// own score of the scan, is rejected (the mean is reported).
+struct RefinementConfig {
+  bool enabled = true;
+  std::size_t max_iterations = 10;
+  double min_step_xy = 1e-3;          ///< Stop when a step moves less than this [m] ...
+  double min_step_yaw = 1e-4;         ///< ... and turns less than this [rad].
+  double max_correction_xy = 1.0;     ///< Largest accepted distance from the mean [m].
+  double max_correction_yaw = 0.1;    ///< Largest accepted yaw change [rad].
+  double prior_min_std_xy = 0.05;     ///< Added (in quadrature) to the cloud's xy spread in the prior [m].
+  double prior_min_std_yaw = 0.005;   ///< Added to the cloud's yaw spread in the prior [rad].
+  double max_mahalanobis = 25.0;      ///< A point whose best pair has a larger l is left out (5σ) [1].
+  /// The scan for the fit: the point means of cells of scan_merge_factor³ scan voxels (at 0.6 m
+  /// maps: 1.2 m) with at least scan_min_points points, each paired with the map's Gaussians
+  /// (point to distribution, as PCL NDT pairs its voxel-filtered points).
+  int scan_merge_factor = 2;
+  std::uint32_t scan_min_points = 2;
+  std::size_t max_points = 400;  ///< Evenly subsampled to at most this many means (0: all).
+  /// Shift every particle by the accepted correction, so that the cloud follows the fit where its
+  /// own weighting cannot (few scan cells match); false: only the reported estimate is refined.
+  bool shift_particles = true;
+};
+
 /// Lazy map loading around the particles.
 struct MapViewConfig {
   double load_radius = 100.0;            ///< Submaps within this xy distance of the particles are loaded [m].
@@ -128,6 +155,7 @@ struct NdtMclConfig {
   ResamplingConfig resampling;
   RougheningConfig roughening;
   StatusConfig status;
+  RefinementConfig refinement;
   MapViewConfig map;
 
   /// False (and *error set to "<field>: <what is wrong>") when a field is out of range.

@@ -44,6 +44,10 @@ class ScanNdtBuilder {
   /// The returned reference stays valid until the next build().
   const std::vector<ScanCell>& build(const Eigen::Ref<const Eigen::Matrix3Xf>& points_vehicle, std::size_t max_cells,
                                      ScanNdtStats* stats);
+  /// After build(): the point means (vehicle frame) of coarser cells of factor³ of its voxels
+  /// (edge factor · voxel_size), those with ≥ min_points points, ordered by first hit. No
+  /// Gaussians and no second pass over the points. The reference stays valid until the next call.
+  const std::vector<Eigen::Vector3d>& merged_means(int factor, std::uint32_t min_points);
 
  private:
   struct Accumulator {
@@ -63,6 +67,13 @@ class ScanNdtBuilder {
   std::vector<Accumulator> accumulators_;
   std::vector<std::uint32_t> candidates_;  ///< Accumulators with enough points, in key order.
   std::vector<ScanCell> cells_;
+  struct MeanAccumulator {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();  ///< Σ p (vehicle frame)
+    std::uint32_t n = 0;
+  };
+  detail::FlatTable<std::uint32_t> merged_index_;  ///< packed coarse key → position in merged_
+  std::vector<MeanAccumulator> merged_;
+  std::vector<Eigen::Vector3d> means_;
 };
 
 }  // namespace steadymap

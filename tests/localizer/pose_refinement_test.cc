@@ -1,0 +1,110 @@
+// The local refinement of the estimate (pose_refinement.h) on the toy world: from a pose 0.29 m
+// and 0.6° off, the fit of the true scan returns to the true pose; corrections beyond the limits
+// are refused; the result does not depend on the thread count; and in the filter it lowers the
+// tracking error.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "motion_model.h"
+#include "pose_refinement.h"
+#include "steadymap/localizer/ndt_mcl.h"
+#include "toy_scenario.h"
+
+namespace steadymap::internal {
+namespace {
+
+/// Scan k of the toy drive prepared as the filter prepares it, and the map around it.
+struct Fixture {
+  explicit Fixture(std::size_t k) : s(test::toy_scenario()), map(s.archive), truth(to_pose2(s.drive[k])) {
+    const Eigen::Vector3d rpy = roll_pitch_yaw(s.drive[k].rotation());
+    attitude = {s.drive[k].translation().z(), rpy[0], rpy[1]};
+    map.prepare(Eigen::AlignedBox2d(Eigen::Vector2d(truth.x - 1, truth.y - 1), Eigen::Vector2d(truth.x + 1, truth.y + 1)));
+    ScanNdtBuilder builder(map.voxel_size(), config.measurement.scan_min_points, config.measurement.scan_min_eigen_ratio);
+    ScanNdtStats stats;
+    const auto& v = s.scans[k];
+    const Eigen::Map<const Eigen::Matrix3Xf> pts(v.front().data(), 3, static_cast<Eigen::Index>(v.size()));
+    scored = prepare_scan(builder.build(pts, config.measurement.max_scan_cells, &stats), attitude);
+    points = prepare_points(builder.merged_means(config.refinement.scan_merge_factor, config.refinement.scan_min_points),
+                            attitude, config.refinement.max_points);
+  }
+  RefinedPose refine(const Pose2& start, const RefinementConfig& rc, std::size_t threads) const {
+    const MeasurementModel fine(config.measurement, map, false);
+    WorkerPool pool(threads);
+    const Eigen::Matrix3d prior = Eigen::Vector3d(0.3 * 0.3, 0.3 * 0.3, 0.03 * 0.03).asDiagonal();
+    return refine_pose(start, prior, points, scored, map, config.measurement, rc, fine, &pool);
+  }
+  const test::ToyScenario& s;
+  NdtMclConfig config;
+  NdtMapView map;
+  Pose2 truth;
+  SharedAttitude attitude;
+  std::vector<PreparedScanCell> scored;
+  std::vector<Eigen::Vector3d> points;
+};
+
+TEST(PoseRefinement, ReturnsToTheTruePoseFromAnOffsetStart) {
+  const Fixture f(60);
+  ASSERT_EQ(f.points.size(), f.config.refinement.max_points) << "the toy scans have more voxel means than the cap";
+  const Pose2 start{f.truth.x + 0.25, f.truth.y - 0.15, wrap_angle(f.truth.yaw + 0.01)};
+  const RefinedPose r = f.refine(start, f.config.refinement, 2);
+  std::printf("refined in %zu iterations on %zu pairs: error %.4f m, %.5f rad\n", r.iterations, r.pairs,
+              std::hypot(r.pose.x - f.truth.x, r.pose.y - f.truth.y), wrap_angle(r.pose.yaw - f.truth.yaw));
+  ASSERT_TRUE(r.accepted) << r.why;
+  EXPECT_LT(std::hypot(r.pose.x - f.truth.x, r.pose.y - f.truth.y), 0.01);
+  EXPECT_LT(std::abs(wrap_angle(r.pose.yaw - f.truth.yaw)), 0.001);
+  EXPECT_GT(r.pairs, f.points.size() * 9 / 10);
+}
+
+TEST(PoseRefinement, RefusesACorrectionBeyondTheLimits) {
+  const Fixture f(60);
+  RefinementConfig rc = f.config.refinement;
+  rc.max_correction_xy = 0.1;  // the start is 0.36 m off
+  const Pose2 start{f.truth.x + 0.3, f.truth.y - 0.2, f.truth.yaw};
+  const RefinedPose r = f.refine(start, rc, 2);
+  EXPECT_FALSE(r.accepted);
+  EXPECT_STREQ(r.why, "correction beyond the limits");
+  EXPECT_EQ(r.pose.x, start.x);
+  EXPECT_EQ(r.pose.y, start.y);
+}
+
+TEST(PoseRefinement, SameResultForAnyThreadCount) {
+  const Fixture f(120);
+  const Pose2 start{f.truth.x - 0.2, f.truth.y + 0.25, wrap_angle(f.truth.yaw - 0.015)};
+  const RefinedPose one = f.refine(start, f.config.refinement, 1), three = f.refine(start, f.config.refinement, 3);
+  EXPECT_EQ(one.pose.x, three.pose.x);
+  EXPECT_EQ(one.pose.y, three.pose.y);
+  EXPECT_EQ(one.pose.yaw, three.pose.yaw);
+  EXPECT_EQ(one.pairs, three.pairs);
+}
+
+// The whole filter on the toy drive from a Gaussian start, with and without the refinement
+// (seed 1, 500 particles). Measured: ATE RMSE after 10 updates 0.114 m without, 0.009 m with
+// (285 of 383 estimates refined; the others had too few matching scan cells).
+TEST(PoseRefinement, LowersTheTrackingErrorOfTheFilter) {
+  const auto& s = test::toy_scenario();
+  double ate[2] = {0, 0};
+  for (int refine = 0; refine < 2; ++refine) {
+    NdtMclConfig c;
+    c.seed = 1;
+    c.refinement.enabled = refine == 1;
+    NdtMcl mcl(c, s.archive);
+    mcl.initialize_gaussian(s.drive[0], GaussianInit{0.3, 0.03});
+    const auto steps = test::run_along_drive(&mcl, 0, s.drive.size());
+    ate[refine] = test::rmse(steps, 10);
+    std::size_t refined = 0;
+    for (const auto& st : steps) refined += st.result.refined;
+    std::printf("refinement %s: ATE RMSE %.4f m, %zu of %zu estimates refined\n", refine ? "on" : "off", ate[refine],
+                refined, steps.size());
+    if (refine == 0) {
+      EXPECT_EQ(refined, 0u);
+    } else {
+      EXPECT_GT(refined, steps.size() * 2 / 3);  // not while the scans match poorly (the drive's sparse stretches)
+    }
+  }
+  EXPECT_LT(ate[1], 0.5 * ate[0]);
+  EXPECT_LT(ate[1], 0.05);
+}
+
+}  // namespace
+}  // namespace steadymap::internal
