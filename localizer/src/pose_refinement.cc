@@ -12,6 +12,7 @@ namespace steadymap::internal {
 namespace {
 
 constexpr std::size_t kBlock = 128;  ///< Points per partial sum (fixed: the reduction order).
+constexpr std::size_t kParallelPoints = 2000;  ///< From this many points on, the blocks run on the pool.
 
 /// Σ over a block of w·JᵀM⁻¹J (upper triangle 00 01 02 11 12 22) and w·JᵀM⁻¹Δ.
 struct PartialSums {
@@ -125,12 +126,15 @@ RefinedPose refine_pose(const Pose2& start, const Eigen::Matrix3d& prior_covaria
   Pose2 pose = start;
   while (out.iterations < config.max_iterations) {
     std::fill(partial.begin(), partial.end(), PartialSums{});
-    pool->run(blocks, [&](std::size_t b0, std::size_t b1) {
+    const auto add_blocks = [&](std::size_t b0, std::size_t b1) {
       for (std::size_t b = b0; b < b1; ++b) {
         add_pairs(pose, points, b * kBlock, std::min(points.size(), (b + 1) * kBlock), map, measurement.d2,
                   config.max_mahalanobis, &partial[b]);
       }
-    });
+    };
+    // A few hundred points: waking the pool's threads costs more than it saves.
+    if (points.size() >= kParallelPoints) pool->run(blocks, add_blocks);
+    else add_blocks(0, blocks);
     Eigen::Matrix3d H = P_inv;
     Eigen::Vector3d g = P_inv * Eigen::Vector3d(start.x - pose.x, start.y - pose.y, wrap_angle(start.yaw - pose.yaw));
     out.pairs = 0;
