@@ -48,7 +48,12 @@ bool apply(Options& o, const std::string& key, const std::string& value) {
   else if (key == "--json") o.json = value;
   else if (key == "--pcl") o.pcl = value != "0";
   else if (key == "--max-cells") o.max_cells = to_size(value);
-  else if (key == "--refine") o.refine = parse_list<std::size_t>(value, to_size);
+  else if (key == "--refine") {
+    o.refine = parse_list<std::size_t>(value, to_size);
+    for (std::size_t r : o.refine) {
+      if (r > 1) usage_error("--refine: expected 0, 1 or 0,1, found " + value);
+    }
+  }
   else if (key == "--pcl-resolution") o.pcl_resolutions = parse_list<double>(value, to_double);
   else if (key == "--pcl-leaf") o.pcl_leaf = to_double(value);
   else if (key == "--azimuths") o.azimuths = std::stoi(value);

@@ -96,7 +96,7 @@ void add_localize_command(CLI::App& app) {
   cmd->add_option("--start-scan", o.start_scan, "Start at the K-th scan within the INS span (the initial pose is taken there)");
   cmd->add_option("--max-scans", o.max_scans, "Localise at most N scans (0 = all)");
   cmd->add_option("--log", o.log, "CSV with one line per scan: status, estimate, spread, match, filter time, message");
-  cmd->add_option("--kidnap-at", o.kidnap_at, "Test aid: at scan K the vehicle is carried ahead by --kidnap-skip scans");
+  cmd->add_option("--kidnap-at", o.kidnap_at, "Test aid: at scan K (counted from --start-scan) the vehicle is carried ahead by --kidnap-skip scans");
   cmd->add_option("--kidnap-skip", o.kidnap_skip, "Test aid: scans skipped at --kidnap-at (the odometry sees one ordinary step)");
   cmd->add_flag("-q,--quiet", o.quiet, "No progress display");
   cmd->add_option("-o,--output", o.output, "Estimated trajectory (TUM, T_world_velodyne)")->required();

@@ -91,12 +91,12 @@ void NdtMcl::predict(const Eigen::Isometry3d& T_prev_curr) {
     s.message = "prediction before initialisation: ignored";
     return;
   }
+  s.has_refined = false;
   const internal::MotionStep step = internal::prepare_motion(T_prev_curr, s.attitude, config_.motion);
   if (!step.finite) {
     s.message = "odometry increment is not finite: prediction ignored";
     return;
   }
-  s.has_refined = false;
   internal::Particles& p = s.particles;
   for (std::size_t i = 0; i < p.size(); ++i) {
     internal::StreamRng rng(config_.seed, internal::RngPurpose::kMotion, i, s.predictions);

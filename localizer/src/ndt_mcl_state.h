@@ -53,7 +53,6 @@ struct NdtMcl::State {
   std::vector<internal::PreparedScanCell> fine_scan;  ///< The current scan at the map's resolution.
   std::vector<internal::PreparedScanCell> match_scan; ///< Its cells that constrain x, y (not horizontal).
   std::vector<internal::PreparedScanCell> scan;       ///< The current scan at the coarse level (when used).
-  std::vector<Eigen::Vector3d> refinement_points;  ///< The current scan's voxel means for the refinement.
   std::vector<internal::ParticleFit> fits;       ///< Per particle, of the current scan.
 };
 

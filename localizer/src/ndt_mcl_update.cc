@@ -108,9 +108,9 @@ void NdtMcl::refine_estimate() {
   Eigen::Matrix3d cov;
   internal::weighted_estimate(s.particles, &mean, &cov);
   // The fine scan builder still holds this scan's voxels (the coarse level, when used, has its own builder).
-  s.refinement_points = internal::prepare_points(scan_builder_.merged_means(c.scan_merge_factor, c.scan_min_points), s.attitude,
-                                                 c.max_points);
-  const internal::RefinedPose r = internal::refine_pose(mean, cov, s.refinement_points, s.fine_scan, *map_,
+  const std::vector<Eigen::Vector3d> points =
+      internal::prepare_points(scan_builder_.merged_means(c.scan_merge_factor, c.scan_min_points), s.attitude, c.max_points);
+  const internal::RefinedPose r = internal::refine_pose(mean, cov, points, s.fine_scan, *map_,
                                                         config_.measurement, c, s.fine, &s.pool);
   s.refined = r.pose;
   s.has_refined = r.accepted;

@@ -12,7 +12,6 @@ namespace steadymap::internal {
 namespace {
 
 constexpr std::size_t kBlock = 128;  ///< Points per partial sum (fixed: the reduction order).
-constexpr std::size_t kParallelPoints = 2000;  ///< From this many points on, the blocks run on the pool.
 
 /// Σ over a block of w·JᵀM⁻¹J (upper triangle 00 01 02 11 12 22) and w·JᵀM⁻¹Δ.
 struct PartialSums {
@@ -103,7 +102,7 @@ std::vector<Eigen::Vector3d> prepare_points(const std::vector<Eigen::Vector3d>& 
 RefinedPose refine_pose(const Pose2& start, const Eigen::Matrix3d& prior_covariance, const std::vector<Eigen::Vector3d>& points,
                         const std::vector<PreparedScanCell>& scored_scan, const NdtMapView& map,
                         const MeasurementConfig& measurement, const RefinementConfig& config,
-                        const MeasurementModel& score_model, WorkerPool* pool) {
+                        const MeasurementModel& score_model, WorkerPool* pool, std::size_t parallel_from) {
   RefinedPose out;
   out.pose = start;
   if (points.empty()) {
@@ -133,7 +132,7 @@ RefinedPose refine_pose(const Pose2& start, const Eigen::Matrix3d& prior_covaria
       }
     };
     // A few hundred points: waking the pool's threads costs more than it saves.
-    if (points.size() >= kParallelPoints) pool->run(blocks, add_blocks);
+    if (points.size() >= parallel_from) pool->run(blocks, add_blocks);
     else add_blocks(0, blocks);
     Eigen::Matrix3d H = P_inv;
     Eigen::Vector3d g = P_inv * Eigen::Vector3d(start.x - pose.x, start.y - pose.y, wrap_angle(start.yaw - pose.yaw));
@@ -153,6 +152,11 @@ RefinedPose refine_pose(const Pose2& start, const Eigen::Matrix3d& prior_covaria
     pose.y += step.y();
     pose.yaw = wrap_angle(pose.yaw + step.z());
     if (std::hypot(step.x(), step.y()) < config.min_step_xy && std::abs(step.z()) < config.min_step_yaw) break;
+  }
+  if (out.pairs == 0) {
+    out.pose = start;
+    out.why = "no scan point pairs with the map";
+    return out;
   }
   const double shift = std::hypot(pose.x - start.x, pose.y - start.y);
   const double yaw_shift = std::abs(wrap_angle(pose.yaw - start.yaw));

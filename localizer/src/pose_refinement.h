@@ -4,6 +4,7 @@
 // distribution pairs (the scan's voxel means against the map's Gaussians, each pair weighted by
 // the Gaussian kernel exp(−d2·l/2) of the NDT-MCL score), with the particle cloud's covariance as
 // a prior so that directions the scan does not constrain (a straight street) stay at the mean.
+// NdtMcl reports the result and shifts its cloud by the correction (RefinementConfig).
 //
 // Why: the weighted mean of a few hundred particles scored on ~150 scan cells wanders by the
 // cloud's spread (~0.1–0.3 m); a fit of the whole scan started there is centimetre-accurate where
@@ -39,10 +40,11 @@ std::vector<Eigen::Vector3d> prepare_points(const std::vector<Eigen::Vector3d>& 
 /// cloud's covariance of (x, y, ψ) (the config's minimum standard deviations are added);
 /// `points`: from prepare_points; `score_model` judges acceptance on `scored_scan` (the filter's
 /// scan cells). Sums run over fixed blocks of points in order, so the result does not depend on
-/// the pool's thread count.
+/// the pool's thread count; the blocks run on the pool from `parallel_from` points on (below,
+/// waking its threads costs more than it saves), else on the caller's thread.
 RefinedPose refine_pose(const Pose2& start, const Eigen::Matrix3d& prior_covariance, const std::vector<Eigen::Vector3d>& points,
                         const std::vector<PreparedScanCell>& scored_scan, const NdtMapView& map,
                         const MeasurementConfig& measurement, const RefinementConfig& config,
-                        const MeasurementModel& score_model, WorkerPool* pool);
+                        const MeasurementModel& score_model, WorkerPool* pool, std::size_t parallel_from = 2000);
 
 }  // namespace steadymap::internal

@@ -38,6 +38,28 @@ foreach(method combined baseline)
     message(FATAL_ERROR "${method}.tum: expected 300 rows, found ${n}")
   endif()
 endforeach()
+# --start-scan: localisation starts at the K-th scan (stamps from velodyne_left.timestamps, every
+# tiny scan lies within the INS span), and a K beyond the traversal is refused.
+run("localize --start-scan" ${STEADYMAP} localize --map ${WORK}/static.h5 --traversal ${day1} --method baseline
+    --reference ${day1}/truth/poses_velodyne.tum --start-scan 200 --max-scans 20 -q -o ${WORK}/start200.tum)
+if(NOT last_output MATCHES "wrote [^\n]*: 20 poses")
+  message(FATAL_ERROR "localize --start-scan 200 --max-scans 20: expected 20 poses:\n${last_output}")
+endif()
+file(STRINGS ${day1}/velodyne_left.timestamps stamps)
+list(GET stamps 200 stamp200)
+string(REGEX REPLACE " .*" "" stamp200 "${stamp200}")
+file(STRINGS ${WORK}/start200.tum start_rows)
+list(GET start_rows 0 first_row)
+string(REGEX REPLACE " .*" "" first_stamp "${first_row}")
+string(REGEX REPLACE "\\." "" first_digits "${first_stamp}")
+if(NOT first_digits STREQUAL stamp200)
+  message(FATAL_ERROR "--start-scan 200: first estimate at ${first_stamp}, expected scan 200's stamp ${stamp200} (µs)")
+endif()
+execute_process(COMMAND ${STEADYMAP} localize --map ${WORK}/static.h5 --traversal ${day1} --start-scan 100000 -o x.tum
+                RESULT_VARIABLE rc ERROR_VARIABLE err WORKING_DIRECTORY ${WORK})
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--start-scan: expected less than the [0-9]+ scans")
+  message(FATAL_ERROR "--start-scan beyond the traversal: expected exit 2 and a reason, got ${rc}: ${err}")
+endif()
 # Bad input gives exit status 2 and a one-line reason.
 execute_process(COMMAND ${STEADYMAP} localize --map ${WORK}/static.h5 --traversal ${day1} --method fancy -o x.tum
                 RESULT_VARIABLE rc ERROR_VARIABLE err WORKING_DIRECTORY ${WORK})

@@ -28,11 +28,11 @@ struct Fixture {
     points = prepare_points(builder.merged_means(config.refinement.scan_merge_factor, config.refinement.scan_min_points),
                             attitude, config.refinement.max_points);
   }
-  RefinedPose refine(const Pose2& start, const RefinementConfig& rc, std::size_t threads) const {
+  RefinedPose refine(const Pose2& start, const RefinementConfig& rc, std::size_t threads, std::size_t parallel_from = 2000) const {
     const MeasurementModel fine(config.measurement, map, false);
     WorkerPool pool(threads);
     const Eigen::Matrix3d prior = Eigen::Vector3d(0.3 * 0.3, 0.3 * 0.3, 0.03 * 0.03).asDiagonal();
-    return refine_pose(start, prior, points, scored, map, config.measurement, rc, fine, &pool);
+    return refine_pose(start, prior, points, scored, map, config.measurement, rc, fine, &pool, parallel_from);
   }
   const test::ToyScenario& s;
   NdtMclConfig config;
@@ -68,10 +68,36 @@ TEST(PoseRefinement, RefusesACorrectionBeyondTheLimits) {
   EXPECT_EQ(r.pose.y, start.y);
 }
 
+TEST(PoseRefinement, RefusesAYawCorrectionBeyondTheLimit) {
+  const Fixture f(60);
+  RefinementConfig rc = f.config.refinement;
+  rc.max_correction_yaw = 0.005;  // the start is 0.01 rad off
+  const RefinedPose r = f.refine({f.truth.x, f.truth.y, wrap_angle(f.truth.yaw + 0.01)}, rc, 2);
+  EXPECT_FALSE(r.accepted);
+  EXPECT_STREQ(r.why, "correction beyond the limits");
+}
+
+TEST(PoseRefinement, AScanWithoutMapPartnersIsRejected) {
+  const Fixture f(60);
+  const Pose2 start{f.truth.x + 500.0, f.truth.y, f.truth.yaw};  // far outside the prepared map
+  const RefinedPose r = f.refine(start, f.config.refinement, 2);
+  EXPECT_FALSE(r.accepted);
+  EXPECT_EQ(r.pairs, 0u);
+  EXPECT_STREQ(r.why, "no scan point pairs with the map");
+  EXPECT_EQ(r.pose.x, start.x);
+}
+
+// The pool path (parallel_from 0) with 1 and 3 threads and the caller's thread alone agree bit for bit.
 TEST(PoseRefinement, SameResultForAnyThreadCount) {
   const Fixture f(120);
   const Pose2 start{f.truth.x - 0.2, f.truth.y + 0.25, wrap_angle(f.truth.yaw - 0.015)};
-  const RefinedPose one = f.refine(start, f.config.refinement, 1), three = f.refine(start, f.config.refinement, 3);
+  ASSERT_GT(f.points.size(), 128u) << "fewer points than one block: nothing to split";
+  const RefinedPose one = f.refine(start, f.config.refinement, 1, 0), three = f.refine(start, f.config.refinement, 3, 0);
+  const RefinedPose inline_run = f.refine(start, f.config.refinement, 3);
+  EXPECT_TRUE(one.accepted);
+  EXPECT_EQ(one.pose.x, inline_run.pose.x);
+  EXPECT_EQ(one.pose.y, inline_run.pose.y);
+  EXPECT_EQ(one.pose.yaw, inline_run.pose.yaw);
   EXPECT_EQ(one.pose.x, three.pose.x);
   EXPECT_EQ(one.pose.y, three.pose.y);
   EXPECT_EQ(one.pose.yaw, three.pose.yaw);

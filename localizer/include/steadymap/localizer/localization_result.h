@@ -25,13 +25,15 @@ struct LocalizationResult {
   LocalizationStatus status = LocalizationStatus::kUninitialized;
   std::string message;  ///< Why the status is what it is, and what the last step did (one line).
   /// Estimated vehicle pose in the map (world) frame: x, y, yaw from the particles (weighted mean,
-  /// circular mean for yaw); z, roll and pitch from the odometry.
+  /// circular mean for yaw) or, when `refined`, from the refinement (RefinementConfig); z, roll
+  /// and pitch from the odometry.
   Eigen::Isometry3d T_world_vehicle = Eigen::Isometry3d::Identity();
   Pose2 pose;  ///< The planar part of T_world_vehicle (x, y [m], yaw [rad], world frame).
-  /// The particles' weighted mean (circular mean for yaw). `pose` is this unless `refined`.
+  /// The particles' weighted mean (circular mean for yaw). With RefinementConfig::shift_particles
+  /// (the default) the cloud was moved onto the refined pose, so this equals `pose` then.
   Pose2 particle_mean;
-  /// `pose` is the local refinement of particle_mean against the last scan (RefinementConfig):
-  /// set after an update while tracking; a predict() or a rejected refinement clears it.
+  /// `pose` is the local refinement of the update's particle mean against the last scan
+  /// (RefinementConfig): set by an update while tracking and matching; a predict() clears it.
   bool refined = false;
   /// Weighted covariance of (x, y, yaw) [m², m·rad, rad²]; yaw deviations wrapped around the mean.
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();

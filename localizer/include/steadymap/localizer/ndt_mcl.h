@@ -51,7 +51,8 @@ class NdtMcl {
 
   /// Weighs the particles by the scan (points in the vehicle frame, metres, already filtered by
   /// the caller), resamples when the ESS falls below the threshold, updates the status and
-  /// re-seeds while lost. A scan without usable cells leaves the weights unchanged.
+  /// re-seeds while lost; while tracking, refines the estimate against the scan and shifts the
+  /// cloud onto it (RefinementConfig). A scan without usable cells leaves the weights unchanged.
   LocalizationResult update(const Eigen::Ref<const Eigen::Matrix3Xf>& points_vehicle);
   LocalizationResult update(const std::vector<Eigen::Vector3f>& points_vehicle);
 

@@ -110,12 +110,14 @@ struct StatusConfig {
   double recovery_yaw_initial = 0.785398;  // π/4: ±π/4, ±π/2, ±π at r = 5, 10, 20 m
 };
 
-/// Local refinement of the reported estimate while tracking (localizer/src/pose_refinement.h):
-/// starting at the particles' weighted mean, iteratively reweighted least squares on the scan's
-/// D2D pairs at the map's resolution (each pair weighted by exp(−d2·l/2)), with the cloud's
-/// covariance as a prior. The refined pose is reported; the particles are not moved, so the filter
-/// is the paper's NDT-MCL. A correction larger than the limits, or one that lowers the filter's
-/// own score of the scan, is rejected (the mean is reported).
+/// Local refinement of the estimate while tracking and while the scan matches
+/// (localizer/src/pose_refinement.h): starting at the particles' weighted mean, iteratively
+/// reweighted least squares of point-to-distribution pairs (the scan's coarse voxel means against
+/// the map's Gaussians at its resolution, each pair weighted by exp(−d2·l/2)), with the cloud's
+/// covariance as a prior. An accepted fit is the reported pose and, with shift_particles, the
+/// whole cloud is moved rigidly onto it. A fit beyond the correction limits, without pairs, or one
+/// that lowers the filter's own score of the scan (D2D or log-likelihood, as configured) is
+/// rejected and the mean is reported. enabled = false: the paper's plain NDT-MCL.
 struct RefinementConfig {
   bool enabled = true;
   std::size_t max_iterations = 10;
