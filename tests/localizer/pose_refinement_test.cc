@@ -5,10 +5,17 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <map>
+#include <tuple>
+
+#include <unistd.h>
 
 #include "motion_model.h"
 #include "pose_refinement.h"
 #include "steadymap/localizer/ndt_mcl.h"
+#include "steadymap/formats/archive.h"
+#include "test_util.h"
 #include "toy_scenario.h"
 
 namespace steadymap::internal {
@@ -102,6 +109,68 @@ TEST(PoseRefinement, SameResultForAnyThreadCount) {
   EXPECT_EQ(one.pose.y, three.pose.y);
   EXPECT_EQ(one.pose.yaw, three.pose.yaw);
   EXPECT_EQ(one.pairs, three.pairs);
+}
+
+// A corridor: two walls parallel to x (y = 6.1 and 13.9 m, x in [5, 45] m) and nothing else. The
+// scan constrains y and yaw but not x, so from a start 0.5 m ahead and 5 cm aside the fit must
+// return across the corridor and stay where the prior (the cloud) puts it along it.
+// Measured: y back to 0.4 mm, x 1.8 cm from the start.
+TEST(PoseRefinement, DirectionsTheScanDoesNotConstrainStayAtThePrior) {
+  const auto dir = test::scratch_dir("refinement_corridor_" + std::to_string(::getpid()));
+  const std::string path = (dir / "corridor.h5").string();
+  ArchiveMetadata m;
+  std::vector<Eigen::Vector3d> wall_points;
+  for (double wall_y : {6.1, 13.9}) {
+    for (double x = 5.0; x <= 45.0; x += 0.1) {
+      for (double z = -1.0; z <= 2.0; z += 0.1) wall_points.emplace_back(x, wall_y + 0.02 * std::sin(7.0 * x + 3.0 * z), z);
+    }
+  }
+  std::map<std::tuple<int, int, int>, std::pair<CellKey, PointBatch>> cells;
+  for (const Eigen::Vector3d& p : wall_points) {
+    const CellKey k = cell_key_of(p, m.voxel_size);
+    auto it = cells.try_emplace({k.x, k.y, k.z}, k, PointBatch(cell_center(k, m.voxel_size))).first;
+    it->second.second.add(p);
+  }
+  Submap submap{TileKey{0, 0, 0}, {}, {}};
+  for (auto& [key, entry] : cells) {
+    NdtCell cell;
+    merge_statistics(&cell, entry.second.n(), entry.second.mean_offset(), entry.second.scatter());
+    cell.log_odds = 5.0f;
+    ASSERT_EQ(m.tiling.tile_of_cell(entry.first, m.voxel_size), submap.key);
+    submap.keys.push_back(entry.first);
+    submap.cells.push_back(cell);
+  }
+  write_archive(path, m, {submap});
+  NdtMapView map(path);
+  map.prepare(Eigen::AlignedBox2d(Eigen::Vector2d(20, 5), Eigen::Vector2d(30, 15)));
+  std::filesystem::remove_all(dir);
+  // The scan from (25, 10, yaw 0): the walls within 15 m along x, in the vehicle frame.
+  const Pose2 truth{25.0, 10.0, 0.0};
+  std::vector<Eigen::Vector3f> scan;
+  for (const Eigen::Vector3d& p : wall_points) {
+    if (std::abs(p.x() - truth.x) <= 15.0) scan.emplace_back((p - Eigen::Vector3d(truth.x, truth.y, 0.0)).cast<float>());
+  }
+  const NdtMclConfig config;
+  ScanNdtBuilder builder(map.voxel_size(), config.measurement.scan_min_points, config.measurement.scan_min_eigen_ratio);
+  ScanNdtStats stats;
+  const Eigen::Map<const Eigen::Matrix3Xf> pts(scan.front().data(), 3, static_cast<Eigen::Index>(scan.size()));
+  const SharedAttitude level{0.0, 0.0, 0.0};
+  const auto scored = prepare_scan(builder.build(pts, config.measurement.max_scan_cells, &stats), level);
+  const auto points = prepare_points(builder.merged_means(config.refinement.scan_merge_factor, config.refinement.scan_min_points),
+                                     level, config.refinement.max_points);
+  const MeasurementModel fine(config.measurement, map, false);
+  WorkerPool pool(1);
+  const Eigen::Matrix3d prior = Eigen::Vector3d(0.3 * 0.3, 0.3 * 0.3, 0.03 * 0.03).asDiagonal();
+  const Pose2 start{truth.x + 0.5, truth.y + 0.05, 0.0};
+  const RefinedPose r = refine_pose(start, prior, points, scored, map, config.measurement, config.refinement, fine, &pool);
+  std::printf("corridor: %zu points, %zu pairs: x %+.4f (start %+.1f), y %+.4f, yaw %+.5f\n", points.size(), r.pairs,
+              r.pose.x - truth.x, start.x - truth.x, r.pose.y - truth.y, r.pose.yaw);
+  ASSERT_TRUE(r.accepted) << r.why;
+  EXPECT_NEAR(r.pose.y, truth.y, 0.01);       // across the corridor: back to the truth
+  // Along it: where the prior put it, up to the pull of the cells' own extent along the wall
+  // (NDT's discretisation; measured 1.8 cm), not back at the truth 0.5 m away.
+  EXPECT_NEAR(r.pose.x, start.x, 0.03);
+  EXPECT_NEAR(r.pose.yaw, truth.yaw, 0.001);
 }
 
 // The whole filter on the toy drive from a Gaussian start, with and without the refinement
