@@ -1,6 +1,6 @@
 #include "measurement_model.h"
 
-#include "fast_exp.h"
+#include "score_math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,23 +9,6 @@
 
 namespace steadymap::internal {
 namespace {
-
-/// M⁻¹ of a symmetric positive definite M (upper triangle m, same layout) by the adjugate.
-inline void inverse_sym(const double* m, double* inv) {
-  const double a00 = m[3] * m[5] - m[4] * m[4];
-  const double a01 = m[2] * m[4] - m[1] * m[5];
-  const double a02 = m[1] * m[4] - m[2] * m[3];
-  const double a11 = m[0] * m[5] - m[2] * m[2];
-  const double a12 = m[1] * m[2] - m[0] * m[4];
-  const double a22 = m[0] * m[3] - m[1] * m[1];
-  const double r = 1.0 / (m[0] * a00 + m[1] * a01 + m[2] * a02);
-  inv[0] = a00 * r, inv[1] = a01 * r, inv[2] = a02 * r, inv[3] = a11 * r, inv[4] = a12 * r, inv[5] = a22 * r;
-}
-
-/// dᵀ·M⁻¹·d given M⁻¹ (upper triangle).
-inline double quadratic(const double* inv, double dx, double dy, double dz) {
-  return inv[0] * dx * dx + inv[3] * dy * dy + inv[5] * dz * dz + 2.0 * (inv[1] * dx * dy + inv[2] * dx * dz + inv[4] * dy * dz);
-}
 
 /// Δᵀ M⁻¹ Δ for symmetric positive definite M (upper triangle m).
 inline double mahalanobis_sq(const double* m, const Eigen::Vector3d& d) {

@@ -6,7 +6,7 @@
 
 #include <Eigen/Cholesky>
 
-#include "fast_exp.h"
+#include "score_math.h"
 
 namespace steadymap::internal {
 namespace {
@@ -19,19 +19,6 @@ struct PartialSums {
   double g[3] = {0, 0, 0};
   std::size_t pairs = 0;
 };
-
-/// M⁻¹ of a symmetric positive definite 3×3 (upper triangle, float storage) by the adjugate;
-/// false when it is not invertible.
-inline bool inverse_sym(const std::array<float, 6>& m, double* inv) {
-  const double m0 = m[0], m1 = m[1], m2 = m[2], m3 = m[3], m4 = m[4], m5 = m[5];
-  const double a00 = m3 * m5 - m4 * m4, a01 = m2 * m4 - m1 * m5, a02 = m1 * m4 - m2 * m3;
-  const double a11 = m0 * m5 - m2 * m2, a12 = m1 * m2 - m0 * m4, a22 = m0 * m3 - m1 * m1;
-  const double det = m0 * a00 + m1 * a01 + m2 * a02;
-  if (!(det > 0.0)) return false;
-  const double r = 1.0 / det;
-  inv[0] = a00 * r, inv[1] = a01 * r, inv[2] = a02 * r, inv[3] = a11 * r, inv[4] = a12 * r, inv[5] = a22 * r;
-  return true;
-}
 
 /// The pairs of points [begin, end): each point with the map cell that holds it at `pose`, or
 /// with the best (lowest l) of that cell's face neighbours when it has none: a point near a cell
@@ -56,10 +43,9 @@ void add_pairs(const Pose2& pose, const std::vector<Eigen::Vector3d>& points, st
       const MapGaussian* g = map.table(false).find(detail::pack(k));
       if (!g) continue;
       double inv[6];
-      if (!inverse_sym(g->cov, inv)) continue;
+      if (!(inverse_sym(g->cov.data(), inv) > 0.0)) continue;
       const Eigen::Vector3d d = cell_center(k, voxel) + Eigen::Vector3d(g->mean[0], g->mean[1], g->mean[2]) - q;
-      const double l = inv[0] * d.x() * d.x() + inv[3] * d.y() * d.y() + inv[5] * d.z() * d.z() +
-                       2.0 * (inv[1] * d.x() * d.y() + inv[2] * d.x() * d.z() + inv[4] * d.y() * d.z());
+      const double l = quadratic(inv, d.x(), d.y(), d.z());
       if (l < best_l) {
         best_l = l;
         best_delta = d;
