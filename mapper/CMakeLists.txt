@@ -30,7 +30,7 @@ if(TARGET steadymap_converters)
     src/partition_score.cc
     src/scan_preparer.cc
     src/tile_schedule.cc)
-  target_link_libraries(steadymap_mapper PRIVATE steadymap::converters)
+  target_link_libraries(steadymap_mapper PRIVATE steadymap::converters nlohmann_json::nlohmann_json)
   target_compile_definitions(steadymap_mapper PUBLIC STEADYMAP_MAPPER_PIPELINE)
 endif()
 steadymap_target_options(steadymap_mapper)

@@ -6,6 +6,8 @@
 #include <iterator>
 #include <unordered_map>
 
+#include <nlohmann/json.hpp>
+
 #include "build_plan.h"
 #include "scan_preparer.h"
 #include "steadymap/formats/error.h"
@@ -139,7 +141,8 @@ PartitionScore score_partition(const PartitionScoreOptions& o) {
 }
 
 std::string partition_score_to_text(const PartitionScore& s) {
-  char buf[2048];
+  // Fixed lines through a buffer; the poses description (paths, any length) appended as a string.
+  char buf[1536];
   std::snprintf(buf, sizeof buf,
                 "scans %llu, points %llu (truth: static %llu, semi-static %llu, dynamic %llu)\n"
                 "dynamic filter:  SA %.4f  DA %.4f  AA %.4f   (semi-static counts as static)\n"
@@ -148,35 +151,28 @@ std::string partition_score_to_text(const PartitionScore& s) {
                 "dynamic kept:    no ground estimate %llu, beyond cluster range %llu, ground %llu, unclustered %llu,\n"
                 "                 not movable %llu, not moving %llu\n"
                 "static removed:  false tracks %llu, beside dynamic points %llu\n"
-                "partition time:  %.2f ms per scan on average, %.2f ms at most\n"
-                "poses: %s\n",
-                static_cast<unsigned long long>(s.scans), static_cast<unsigned long long>(s.points),
-                static_cast<unsigned long long>(s.truth_static), static_cast<unsigned long long>(s.truth_semi_static),
-                static_cast<unsigned long long>(s.truth_dynamic), s.SA, s.DA, s.AA, s.semi_static_recall,
-                s.static_kept_by_semantic, s.combined_static_kept_rate, s.combined_nonstatic_removed_rate,
+                "partition time:  %.2f ms per scan on average, %.2f ms at most\n",
+                u(s.scans), u(s.points), u(s.truth_static), u(s.truth_semi_static), u(s.truth_dynamic), s.SA, s.DA, s.AA,
+                s.semi_static_recall, s.static_kept_by_semantic, s.combined_static_kept_rate, s.combined_nonstatic_removed_rate,
                 u(s.misses.no_ground_estimate), u(s.misses.beyond_cluster_range), u(s.misses.ground), u(s.misses.unclustered),
                 u(s.misses.not_movable), u(s.misses.not_moving), u(s.misses.static_removed_false_track),
-                u(s.misses.static_removed_beside_dynamic), s.partition_ms_mean, s.partition_ms_max, s.poses_used.c_str());
-  return buf;
+                u(s.misses.static_removed_beside_dynamic), s.partition_ms_mean, s.partition_ms_max);
+  return std::string(buf) + "poses: " + s.poses_used + "\n";
 }
 
 std::string partition_score_to_json(const PartitionScore& s) {
-  char buf[2048];
-  std::snprintf(buf, sizeof buf,
-                "{\"scans\": %llu, \"points\": %llu, \"truth_static\": %llu, \"truth_semi_static\": %llu, \"truth_dynamic\": %llu, "
-                "\"SA\": %.6f, \"DA\": %.6f, \"AA\": %.6f, \"semi_static_recall\": %.6f, \"static_kept_by_semantic\": %.6f, "
-                "\"combined_static_kept\": %.6f, \"combined_nonstatic_removed\": %.6f, \"partition_ms_mean\": %.3f, "
-                "\"partition_ms_max\": %.3f, \"dynamic_kept\": {\"no_ground_estimate\": %llu, \"beyond_cluster_range\": %llu, "
-                "\"ground\": %llu, \"unclustered\": %llu, \"not_movable\": %llu, \"not_moving\": %llu}, "
-                "\"static_removed\": {\"false_track\": %llu, \"beside_dynamic\": %llu}}",
-                static_cast<unsigned long long>(s.scans), static_cast<unsigned long long>(s.points),
-                static_cast<unsigned long long>(s.truth_static), static_cast<unsigned long long>(s.truth_semi_static),
-                static_cast<unsigned long long>(s.truth_dynamic), s.SA, s.DA, s.AA, s.semi_static_recall,
-                s.static_kept_by_semantic, s.combined_static_kept_rate, s.combined_nonstatic_removed_rate, s.partition_ms_mean,
-                s.partition_ms_max, u(s.misses.no_ground_estimate), u(s.misses.beyond_cluster_range), u(s.misses.ground),
-                u(s.misses.unclustered), u(s.misses.not_movable), u(s.misses.not_moving), u(s.misses.static_removed_false_track),
-                u(s.misses.static_removed_beside_dynamic));
-  return buf;
+  const PartitionMisses& m = s.misses;
+  const nlohmann::json j = {
+      {"scans", s.scans}, {"points", s.points}, {"truth_static", s.truth_static},
+      {"truth_semi_static", s.truth_semi_static}, {"truth_dynamic", s.truth_dynamic}, {"SA", s.SA}, {"DA", s.DA},
+      {"AA", s.AA}, {"semi_static_recall", s.semi_static_recall}, {"static_kept_by_semantic", s.static_kept_by_semantic},
+      {"combined_static_kept", s.combined_static_kept_rate}, {"combined_nonstatic_removed", s.combined_nonstatic_removed_rate},
+      {"partition_ms_mean", s.partition_ms_mean}, {"partition_ms_max", s.partition_ms_max},
+      {"dynamic_kept", {{"no_ground_estimate", m.no_ground_estimate}, {"beyond_cluster_range", m.beyond_cluster_range},
+                        {"ground", m.ground}, {"unclustered", m.unclustered}, {"not_movable", m.not_movable},
+                        {"not_moving", m.not_moving}}},
+      {"static_removed", {{"false_track", m.static_removed_false_track}, {"beside_dynamic", m.static_removed_beside_dynamic}}}};
+  return j.dump();
 }
 
 }  // namespace steadymap
