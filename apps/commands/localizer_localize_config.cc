@@ -34,6 +34,7 @@ void add_axis(std::map<std::string, Setter>* keys, const std::string& name, Moti
 std::map<std::string, Setter> localizer_keys(NdtMclConfig* c) {
   std::map<std::string, Setter> k;
   k["num_particles"] = set(&c->num_particles);
+  k["search_particles"] = set(&c->search_particles);
   k["seed"] = set(&c->seed);
   k["num_threads"] = set(&c->num_threads);
   add_axis(&k, "x", &c->motion.x);
@@ -61,6 +62,7 @@ std::map<std::string, Setter> localizer_keys(NdtMclConfig* c) {
   k["measurement.scan_min_eigen_ratio"] = set(&m.scan_min_eigen_ratio);
   k["measurement.max_scan_cells"] = set(&m.max_scan_cells);
   k["measurement.coarse_until_converged"] = set(&m.coarse_until_converged);
+  k["measurement.coarse_min_position_std"] = set(&m.coarse_min_position_std);
   k["measurement.shared_rotation_max_yaw_std"] = set(&m.shared_rotation_max_yaw_std);
   k["resampling.ess_fraction"] = set(&c->resampling.ess_fraction);
   RougheningConfig& r = c->roughening;
@@ -75,6 +77,7 @@ std::map<std::string, Setter> localizer_keys(NdtMclConfig* c) {
   k["status.converged_position_std"] = set(&s.converged_position_std);
   k["status.converged_yaw_std"] = set(&s.converged_yaw_std);
   k["status.min_match_fraction"] = set(&s.min_match_fraction);
+  k["status.accept_match_fraction"] = set(&s.accept_match_fraction);
   k["status.lost_after_bad_updates"] = set(&s.lost_after_bad_updates);
   k["status.recovered_after_good_updates"] = set(&s.recovered_after_good_updates);
   k["status.max_initialising_updates"] = set(&s.max_initialising_updates);
@@ -91,6 +94,8 @@ std::map<std::string, Setter> localizer_keys(NdtMclConfig* c) {
   k["refinement.min_step_yaw"] = set(&f.min_step_yaw);
   k["refinement.max_correction_xy"] = set(&f.max_correction_xy);
   k["refinement.max_correction_yaw"] = set(&f.max_correction_yaw);
+  k["refinement.prior_std_z"] = set(&f.prior_std_z);
+  k["refinement.max_correction_z"] = set(&f.max_correction_z);
   k["refinement.prior_min_std_xy"] = set(&f.prior_min_std_xy);
   k["refinement.prior_min_std_yaw"] = set(&f.prior_min_std_yaw);
   k["refinement.max_mahalanobis"] = set(&f.max_mahalanobis);

@@ -44,8 +44,9 @@ NdtMcl::~NdtMcl() = default;
 void NdtMcl::initialize_uniform(const Eigen::Isometry3d& T_world_vehicle, const UniformInit& init) {
   State& s = *state_;
   const Pose2 centre = to_pose2(T_world_vehicle);
-  s.particles.resize(config_.num_particles);
-  for (std::size_t i = 0; i < config_.num_particles; ++i) {
+  const std::size_t n = internal::search_particle_count(config_);
+  s.particles.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
     internal::StreamRng rng(config_.seed, internal::RngPurpose::kInit, i, s.initialisations);
     s.particles.x[i] = centre.x + rng.uniform(-init.half_extent, init.half_extent);
     s.particles.y[i] = centre.y + rng.uniform(-init.half_extent, init.half_extent);
@@ -75,7 +76,7 @@ void NdtMcl::finish_initialisation(const Eigen::Isometry3d& T_world_vehicle) {
   s.attitude = {T_world_vehicle.translation().z(), rpy[0], rpy[1]};
   s.particles.set_uniform_weights();
   s.tracker.reset(LocalizationStatus::kInitializing);
-  s.ess = static_cast<double>(config_.num_particles);
+  s.ess = static_cast<double>(s.particles.size());
   s.match_fraction = 0.0;
   s.scan_cells = 0;
   s.updates = 0;

@@ -42,6 +42,7 @@ void check_axis(Checker* c, const MotionAxisNoise& a, const char* trans, const c
 bool NdtMclConfig::is_valid(std::string* error) const {
   Checker c(error);
   c.require(num_particles >= 1, "num_particles", ">= 1", static_cast<double>(num_particles));
+  c.require(search_particles <= 1000000, "search_particles", "<= 1000000", static_cast<double>(search_particles));
   c.require(num_threads >= 1 && num_threads <= 256, "num_threads", "1..256", static_cast<double>(num_threads));
   check_axis(&c, motion.x, "motion.x.trans_coeff", "motion.x.yaw_coeff", "motion.x.offset");
   check_axis(&c, motion.y, "motion.y.trans_coeff", "motion.y.yaw_coeff", "motion.y.offset");
@@ -56,6 +57,8 @@ bool NdtMclConfig::is_valid(std::string* error) const {
   c.require(finite_positive(m.inlier_mahalanobis), "measurement.inlier_mahalanobis", "> 0", m.inlier_mahalanobis);
   c.require(finite_non_negative(m.shared_rotation_max_yaw_std), "measurement.shared_rotation_max_yaw_std", ">= 0 [rad]",
             m.shared_rotation_max_yaw_std);
+  c.require(finite_non_negative(m.coarse_min_position_std), "measurement.coarse_min_position_std", ">= 0 [m]",
+            m.coarse_min_position_std);
   c.require(m.scan_min_points >= 3, "measurement.scan_min_points", ">= 3", m.scan_min_points);
   c.require(m.scan_min_eigen_ratio > 0.0 && m.scan_min_eigen_ratio <= 1.0, "measurement.scan_min_eigen_ratio", "in (0, 1]",
             m.scan_min_eigen_ratio);
@@ -74,6 +77,8 @@ bool NdtMclConfig::is_valid(std::string* error) const {
   c.require(finite_positive(s.converged_yaw_std), "status.converged_yaw_std", "> 0 [rad]", s.converged_yaw_std);
   c.require(s.min_match_fraction >= 0.0 && s.min_match_fraction <= 1.0, "status.min_match_fraction", "in [0, 1]",
             s.min_match_fraction);
+  c.require(s.accept_match_fraction >= s.min_match_fraction && s.accept_match_fraction <= 1.0,
+            "status.accept_match_fraction", "in [status.min_match_fraction, 1]", s.accept_match_fraction);
   c.require(s.lost_after_bad_updates >= 1, "status.lost_after_bad_updates", ">= 1", static_cast<double>(s.lost_after_bad_updates));
   c.require(s.recovered_after_good_updates >= 1, "status.recovered_after_good_updates", ">= 1",
             static_cast<double>(s.recovered_after_good_updates));
@@ -94,6 +99,8 @@ bool NdtMclConfig::is_valid(std::string* error) const {
   c.require(finite_non_negative(f.min_step_yaw), "refinement.min_step_yaw", ">= 0 [rad]", f.min_step_yaw);
   c.require(finite_non_negative(f.max_correction_xy), "refinement.max_correction_xy", ">= 0 [m]", f.max_correction_xy);
   c.require(finite_non_negative(f.max_correction_yaw), "refinement.max_correction_yaw", ">= 0 [rad]", f.max_correction_yaw);
+  c.require(finite_positive(f.prior_std_z), "refinement.prior_std_z", "> 0 [m]", f.prior_std_z);
+  c.require(finite_non_negative(f.max_correction_z), "refinement.max_correction_z", ">= 0 [m]", f.max_correction_z);
   c.require(finite_positive(f.prior_min_std_xy), "refinement.prior_min_std_xy", "> 0 [m]", f.prior_min_std_xy);
   c.require(finite_positive(f.prior_min_std_yaw), "refinement.prior_min_std_yaw", "> 0 [rad]", f.prior_min_std_yaw);
   c.require(finite_positive(f.max_mahalanobis), "refinement.max_mahalanobis", "> 0", f.max_mahalanobis);

@@ -1,6 +1,7 @@
 #pragma once
 // The private state of NdtMcl, shared by ndt_mcl.cc (set-up, prediction, estimate) and
 // ndt_mcl_update.cc (measurement update, resampling, recovery).
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -13,6 +14,12 @@
 #include "worker_pool.h"
 
 namespace steadymap {
+namespace internal {
+
+/// Particles of a search (uniform initialisation, recovery re-seeding): see NdtMclConfig::search_particles.
+inline std::size_t search_particle_count(const NdtMclConfig& c) { return std::max(c.num_particles, c.search_particles); }
+
+}  // namespace internal
 
 struct NdtMcl::State {
   State(const NdtMclConfig& config, const NdtMapView& map)
@@ -45,7 +52,6 @@ struct NdtMcl::State {
   double spread_after_reseed = 0.0;    ///< √λmax of the cloud's xy covariance right after it [m].
   std::size_t converged_bad_updates = 0;  ///< Consecutive converged updates that did not match.
   bool used_coarse = false;  ///< The last update scored at the coarse level.
-  bool last_update_good = false;  ///< The last update's scan matched at the estimate (StatusConfig::min_match_fraction).
   /// The refined estimate of the last update (RefinementConfig), valid until the next predict().
   Pose2 refined;
   bool has_refined = false;

@@ -90,23 +90,33 @@ LocalizationResult NdtMcl::update(const Eigen::Ref<const Eigen::Matrix3Xf>& poin
   }
   const MapPrepareStats map_stats = map_->prepare(particle_box(s.particles));
   score_particles(s.used_coarse ? s.scan : s.fine_scan);
+  // The fit first, so that the status judges the scan's match at the refined pose: a search's
+  // converged cloud is still ~0.1 m and ~1° off, which at 30 m range loses half the matches.
+  const std::string refinement = refine_estimate();
   update_status(map_stats);
+  s.message += refinement;
   resample_if_needed();
   if (s.tracker.status() == LocalizationStatus::kLost) recover();
-  refine_estimate();
   return estimate();
 }
 
-void NdtMcl::refine_estimate() {
+std::string NdtMcl::refine_estimate() {
   State& s = *state_;
   s.has_refined = false;
   const RefinementConfig& c = config_.refinement;
-  // Only where the scan matches at the estimate: a fit to a scan that does not (a kidnapping, an
-  // unmapped street) would hold the cloud in place while the filter should notice.
-  if (!c.enabled || s.tracker.status() != LocalizationStatus::kTracking || !s.last_update_good) return;
+  if (!c.enabled) return "";
   Pose2 mean;
   Eigen::Matrix3d cov;
   internal::weighted_estimate(s.particles, &mean, &cov);
+  // While tracking, only where the scan matches at the mean: a fit to scans that do not (a
+  // kidnapping, an unmapped street) would hold the cloud in place while the filter should notice.
+  // While searching, once the cloud has converged: the fitted pose is the hypothesis to be judged.
+  const LocalizationStatus status = s.tracker.status();
+  const bool tracking = status == LocalizationStatus::kTracking &&
+                        estimate_match(mean, s.match_scan, s.fine) >= config_.status.min_match_fraction;
+  const bool searching = (status == LocalizationStatus::kInitializing || status == LocalizationStatus::kLost) &&
+                         is_converged(cov, config_.status);
+  if (!tracking && !searching) return "";
   // The fine scan builder still holds this scan's voxels (the coarse level, when used, has its own builder).
   const std::vector<Eigen::Vector3d> points =
       internal::prepare_points(scan_builder_.merged_means(c.scan_merge_factor, c.scan_min_points), s.attitude, c.max_points);
@@ -114,6 +124,12 @@ void NdtMcl::refine_estimate() {
                                                         config_.measurement, c, s.fine, &s.pool);
   s.refined = r.pose;
   s.has_refined = r.accepted;
+  if (r.accepted) {  // the vehicle's z: the attitude and this scan's cells (judged next) follow the fit
+    s.attitude.z += r.dz;
+    for (auto* scan : {&s.fine_scan, &s.match_scan}) {
+      for (internal::PreparedScanCell& cell : *scan) cell.az += r.dz;
+    }
+  }
   if (r.accepted && c.shift_particles) {
     // Rigidly about the mean: the cloud keeps its shape, its mean becomes the refined pose.
     internal::Particles& p = s.particles;
@@ -127,13 +143,13 @@ void NdtMcl::refine_estimate() {
   }
   char buf[128];
   if (r.accepted) {
-    std::snprintf(buf, sizeof buf, "; refined by %.3f m, %.2f deg (%zu iterations, %zu pairs)",
+    std::snprintf(buf, sizeof buf, "; refined by %.3f m, %.2f deg, z %+.3f m (%zu iterations, %zu pairs)",
                   std::hypot(r.pose.x - mean.x, r.pose.y - mean.y), wrap_angle(r.pose.yaw - mean.yaw) * 57.29577951308232,
-                  r.iterations, r.pairs);
+                  r.dz, r.iterations, r.pairs);
   } else {
     std::snprintf(buf, sizeof buf, "; refinement rejected (%s)", r.why);
   }
-  s.message += buf;
+  return buf;
 }
 
 void NdtMcl::update_status(const MapPrepareStats& map_stats) {
@@ -143,12 +159,12 @@ void NdtMcl::update_status(const MapPrepareStats& map_stats) {
   internal::weighted_estimate(s.particles, &mean, &cov);
   s.match_fraction = estimate_match(mean, s.match_scan, s.fine);
   const bool good = s.match_fraction >= config_.status.min_match_fraction;
-  s.last_update_good = good;
   const bool converged = is_converged(cov, config_.status);
-  s.converged_bad_updates = (converged && !good) ? s.converged_bad_updates + 1 : 0;
+  const bool acceptable = s.match_fraction >= config_.status.accept_match_fraction;
+  s.converged_bad_updates = (converged && !acceptable) ? s.converged_bad_updates + 1 : 0;
   std::string why;
-  s.tracker.on_update(good, converged, &why);
-  if (good && converged) {
+  s.tracker.on_update(s.match_fraction, converged, &why);
+  if (good && converged && s.tracker.status() == LocalizationStatus::kTracking) {  // not a lost cloud's wrong mode
     s.last_good = mean;
     s.has_last_good = true;
   }
@@ -175,7 +191,7 @@ bool NdtMcl::use_coarse_level() const {
   Pose2 mean;
   Eigen::Matrix3d cov;
   internal::weighted_estimate(s.particles, &mean, &cov);
-  return largest_xy_std(cov) >= config_.status.converged_position_std;
+  return largest_xy_std(cov) >= config_.measurement.coarse_min_position_std;
 }
 
 void NdtMcl::score_particles(const std::vector<internal::PreparedScanCell>& scan) {
@@ -202,9 +218,12 @@ void NdtMcl::resample_if_needed() {
   State& s = *state_;
   const LocalizationStatus status = s.tracker.status();
   const bool searching = status == LocalizationStatus::kLost || status == LocalizationStatus::kInitializing;
-  if (!searching && s.ess >= config_.resampling.ess_fraction * static_cast<double>(s.particles.size())) return;
+  // A search's larger cloud shrinks to num_particles at the first update after it converged.
+  const bool shrink = !searching && s.particles.size() > config_.num_particles;
+  if (!searching && !shrink && s.ess >= config_.resampling.ess_fraction * static_cast<double>(s.particles.size())) return;
   internal::StreamRng rng(config_.seed, internal::RngPurpose::kResample, 0, s.resamplings);
-  internal::apply_resampling(internal::systematic_resample(s.particles.w, rng.uniform()), &s.particles);
+  const std::size_t count = searching ? s.particles.size() : config_.num_particles;
+  internal::apply_resampling(internal::systematic_resample(s.particles.w, rng.uniform(), count), &s.particles);
   s.resampled = true;
   if (searching && s.used_coarse) roughen();
   ++s.resamplings;
@@ -240,8 +259,10 @@ void NdtMcl::recover() {
   const Pose2 anchor = s.has_last_good ? s.last_good : centre;
   // Converged, yet the scans keep not matching there (at the map's resolution).
   const bool wrong_mode = s.converged_bad_updates >= c.lost_after_bad_updates;
+  // Searched for recovery_interval updates and what it found is not accepted (spread out, or
+  // converged where the scan does not match).
   const bool stalled = s.updates - s.last_reseed_update >= c.recovery_interval &&
-                       largest_xy_std(cov) > 0.5 * s.spread_after_reseed;  // searched, without contracting
+                       !(is_converged(cov, c) && s.match_fraction >= c.accept_match_fraction);
   if (!entering && !wrong_mode && !stalled) return;
   const double r = std::min(c.recovery_radius_initial * std::pow(c.recovery_radius_growth, s.recovery_round),
                             c.recovery_radius_max);
@@ -249,6 +270,11 @@ void NdtMcl::recover() {
   ++s.recovery_round;
   s.last_reseed_update = s.updates;
   internal::Particles& p = s.particles;
+  const std::size_t search_n = internal::search_particle_count(config_);
+  if (p.size() < search_n) {  // grow to a search's size by copies, in proportion to the weights
+    internal::StreamRng rng(config_.seed, internal::RngPurpose::kResample, 0, s.resamplings++);
+    internal::apply_resampling(internal::systematic_resample(p.w, rng.uniform(), search_n), &p);
+  }
   std::size_t reseeded = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double f = c.recovery_fraction;  // slots where ⌊(i+1)·f⌋ steps up: spread evenly
@@ -260,6 +286,7 @@ void NdtMcl::recover() {
     ++reseeded;
   }
   p.set_uniform_weights();
+  s.has_refined = false;  // the cloud is no longer the one that was fitted
   internal::weighted_estimate(s.particles, &centre, &cov);
   s.spread_after_reseed = largest_xy_std(cov);
   ++s.reseedings;

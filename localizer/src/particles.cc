@@ -45,12 +45,17 @@ double normalise_weights(Particles* p) {
 }
 
 std::vector<std::size_t> systematic_resample(const std::vector<double>& w, double u0) {
+  return systematic_resample(w, u0, w.size());
+}
+
+std::vector<std::size_t> systematic_resample(const std::vector<double>& w, double u0, std::size_t count) {
   const std::size_t n = w.size();
-  std::vector<std::size_t> parents(n);
-  double cumulative = w.empty() ? 0.0 : w[0];
+  if (n == 0) return {};  // nothing to copy from
+  std::vector<std::size_t> parents(count);
+  double cumulative = w[0];
   std::size_t j = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double u = (u0 + static_cast<double>(i)) / static_cast<double>(n);
+  for (std::size_t i = 0; i < count; ++i) {
+    const double u = (u0 + static_cast<double>(i)) / static_cast<double>(count);
     while (cumulative <= u && j + 1 < n) cumulative += w[++j];  // smallest j with Σ_{≤j} w > u
     parents[i] = j;
   }

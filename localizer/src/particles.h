@@ -27,6 +27,8 @@ double normalise_weights(Particles* p);
 /// Systematic (low-variance) resampling: parents[i] = the particle that slot i copies, for the
 /// comb u0/N + i/N with u0 ∈ [0, 1). parents is sorted ascending.
 std::vector<std::size_t> systematic_resample(const std::vector<double>& w, double u0);
+/// The same with a comb of `count` teeth u0/count + i/count: resizes the set to count particles.
+std::vector<std::size_t> systematic_resample(const std::vector<double>& w, double u0, std::size_t count);
 
 /// Copies particles per parents (slot i ← parents[i]) and sets uniform weights.
 void apply_resampling(const std::vector<std::size_t>& parents, Particles* p);

@@ -1,5 +1,6 @@
 #pragma once
-// Local refinement of the filter's estimate: the pose (x, y, ψ) near the particles' weighted mean
+// Local refinement of the filter's estimate: the pose (x, y, ψ) near the particles' weighted mean,
+// and the vehicle's z (which the odometry carries and which drifts with it),
 // that best explains the current scan, by iteratively reweighted least squares on point-to-
 // distribution pairs (the scan's voxel means against the map's Gaussians, each pair weighted by
 // the Gaussian kernel exp(−d2·l/2) of the NDT-MCL score), with the particle cloud's covariance as
@@ -24,6 +25,7 @@ namespace steadymap::internal {
 
 struct RefinedPose {
   Pose2 pose;             ///< The refined pose, or the start when not accepted.
+  double dz = 0.0;        ///< Correction of the vehicle's z (from the odometry) when accepted [m].
   bool accepted = false;  ///< Within the allowed correction and not worse in the filter's own score.
   std::size_t iterations = 0;
   std::size_t pairs = 0;  ///< Scan–map pairs of the last iteration.

@@ -7,13 +7,15 @@ void StatusTracker::reset(LocalizationStatus status) {
   initialising_updates_ = bad_updates_ = good_updates_ = lost_updates_ = 0;
 }
 
-LocalizationStatus StatusTracker::on_update(bool good, bool converged, std::string* why) {
+LocalizationStatus StatusTracker::on_update(double match_fraction, bool converged, std::string* why) {
+  const bool good = match_fraction >= config_.min_match_fraction;
+  const bool accepted = converged && match_fraction >= config_.accept_match_fraction;
   switch (status_) {
     case LocalizationStatus::kUninitialized:
       *why = "not initialised";
       break;
     case LocalizationStatus::kInitializing:
-      if (good && converged) {
+      if (accepted) {
         status_ = LocalizationStatus::kTracking;
         *why = "converged after " + std::to_string(initialising_updates_ + 1) + " updates";
       } else if (++initialising_updates_ >= config_.max_initialising_updates) {
@@ -21,7 +23,8 @@ LocalizationStatus StatusTracker::on_update(bool good, bool converged, std::stri
         lost_updates_ = 1;
         *why = "not converged after " + std::to_string(initialising_updates_) + " updates: re-seeding";
       } else {
-        *why = good ? "matching, particles not converged yet" : "particles not converged yet";
+        *why = !converged ? (good ? "matching, particles not converged yet" : "particles not converged yet")
+                          : "converged where the scan does not match well enough yet";
       }
       break;
     case LocalizationStatus::kTracking:
@@ -36,7 +39,7 @@ LocalizationStatus StatusTracker::on_update(bool good, bool converged, std::stri
       }
       break;
     case LocalizationStatus::kLost:
-      good_updates_ = (good && converged) ? good_updates_ + 1 : 0;
+      good_updates_ = accepted ? good_updates_ + 1 : 0;
       if (good_updates_ >= config_.recovered_after_good_updates) {
         status_ = LocalizationStatus::kTracking;
         *why = "recovered after " + std::to_string(lost_updates_) + " lost updates";

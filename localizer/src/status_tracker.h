@@ -1,10 +1,11 @@
 #pragma once
 // The filter's health as a small state machine:
-//   initializing ──good & converged──▶ tracking ──lost_after_bad_updates bad──▶ lost
+//   initializing ──accepted──▶ tracking ──lost_after_bad_updates bad──▶ lost
 //   initializing ──max_initialising_updates without converging──▶ lost
-//   lost ──recovered_after_good_updates good & converged──▶ tracking
-// "good" = the best particle matches at least min_match_fraction of the scan cells;
-// "converged" = the particle spread is below the configured position and yaw bounds.
+//   lost ──recovered_after_good_updates accepted──▶ tracking
+// "bad" = the estimate matches less than min_match_fraction of the scan cells;
+// "accepted" = converged (the particle spread is below the configured position and yaw bounds)
+// and the estimate matches at least accept_match_fraction of them.
 #include <cstddef>
 #include <string>
 
@@ -18,8 +19,8 @@ class StatusTracker {
   explicit StatusTracker(const StatusConfig& config) : config_(config) {}
   /// Starts over (after an initialisation).
   void reset(LocalizationStatus status);
-  /// Accounts one weight-changing update; *why explains the status.
-  LocalizationStatus on_update(bool good, bool converged, std::string* why);
+  /// Accounts one weight-changing update with the estimate's match fraction; *why explains the status.
+  LocalizationStatus on_update(double match_fraction, bool converged, std::string* why);
   LocalizationStatus status() const { return status_; }
   /// Consecutive updates spent lost so far (drives the recovery radius); 0 unless lost.
   std::size_t lost_updates() const { return lost_updates_; }

@@ -68,11 +68,13 @@ if(NOT rc EQUAL 2 OR NOT err MATCHES "--method: expected baseline, filtered, sta
 endif()
 # Kidnapped vehicle on the tiny preset: at scan 150 of day 1 the vehicle is carried 20 scans
 # (≈ 6 m along the street) ahead while the odometry reports one ordinary step. Checked: the filter
-# notices (a lost episode). NOT checked, because it does not work yet: recovery. Measured
-# (2026-12-14, seed 1, kidnaps of 20 scans at 150 / 300 / 450, maps from --poses truth and --poses
-# gt, with and without the refinement of the estimate): lost 30–160 scans after the kidnapping, and
-# none of the six recovered to < 0.5 m (the street is self-similar along the travel direction; a
-# fresh uniform start at 7 places of this traversal converges at only 4).
+# notices (a lost episode). NOT checked, because it does not work reliably yet: recovery.
+# Measured (2026-12-14, seed 1, kidnaps of 20 scans at 150 / 300 / 450, map from --poses truth):
+# 150 and 450 are lost 33 and 80 scans later and not recovered (the lost cloud converges on a
+# wrong place, or with a wrong yaw drifts away along the street); 300 comes back within 0.5 m
+# 173 scans later without having been declared lost. A fresh uniform start at 7 places of this
+# traversal converges at all 7 (last-quarter ATE 0.03–0.05 m), so the search itself works; the
+# recovery's re-seeding around the odometry-propagated estimate is what fails.
 run("build full" ${STEADYMAP} build --traversal ${day0} --map-type static --poses truth -q -o ${WORK}/static_full.h5)
 run("localize kidnapped" ${STEADYMAP} localize --map ${WORK}/static_full.h5 --traversal ${day1} --method combined
     --reference ${day1}/truth/poses_velodyne.tum --init gaussian --kidnap-at 150 --kidnap-skip 20 -q -o ${WORK}/kidnapped.tum

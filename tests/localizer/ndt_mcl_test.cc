@@ -56,6 +56,10 @@ TEST(NdtMcl, ConvergesFromUniformInitialisationAndTracksTheDrive) {
               max_error, max_yaw);
   EXPECT_LT(ate, 0.20);
   EXPECT_LT(max_error, 0.5);
+  // The search ran with search_particles; tracking brought the cloud back to num_particles.
+  EXPECT_EQ(steps[0].result.num_particles, toy_config().search_particles);
+  EXPECT_EQ(steps[converged].result.num_particles, toy_config().num_particles);
+  EXPECT_EQ(steps.back().result.num_particles, toy_config().num_particles);
   EXPECT_LT(max_yaw, 0.04);
   EXPECT_EQ(tracking, steps.size() - from);
 }

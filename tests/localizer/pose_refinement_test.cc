@@ -63,6 +63,22 @@ TEST(PoseRefinement, ReturnsToTheTruePoseFromAnOffsetStart) {
   EXPECT_GT(r.pairs, f.points.size() * 9 / 10);
 }
 
+// The odometry's z is 0.2 m too high, in the toy world, whose map holds walls only: a wall does
+// not tell the height (its cells' z spread is cut by the cell), so the fit leaves z alone instead
+// of pulling it to the cell centres, and still finds x, y. (Where the map has ground, z is
+// corrected: the kidnapping on the tiny preset in localize_cli.cmake recovers by it.)
+TEST(PoseRefinement, LeavesTheHeightAloneWhereTheMapHasNoGround) {
+  Fixture f(60);
+  for (Eigen::Vector3d& p : f.points) p.z() += 0.2;
+  for (PreparedScanCell& c : f.scored) c.az += 0.2;
+  const Pose2 start{f.truth.x + 0.1, f.truth.y - 0.1, f.truth.yaw};
+  const RefinedPose r = f.refine(start, f.config.refinement, 2);
+  std::printf("z correction %.4f m, error %.4f m\n", r.dz, std::hypot(r.pose.x - f.truth.x, r.pose.y - f.truth.y));
+  ASSERT_TRUE(r.accepted) << r.why;
+  EXPECT_EQ(r.dz, 0.0);
+  EXPECT_LT(std::hypot(r.pose.x - f.truth.x, r.pose.y - f.truth.y), 0.02);
+}
+
 TEST(PoseRefinement, RefusesACorrectionBeyondTheLimits) {
   const Fixture f(60);
   RefinementConfig rc = f.config.refinement;

@@ -75,7 +75,7 @@ class NdtMcl {
   void resample_if_needed();
   void roughen();
   void recover();
-  void refine_estimate();
+  std::string refine_estimate();  ///< Returns the status message's part about the fit.
   bool use_coarse_level() const;
 
   NdtMclConfig config_;

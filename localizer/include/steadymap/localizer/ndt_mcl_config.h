@@ -55,11 +55,15 @@ struct MeasurementConfig {
   /// covariances by the cloud's mean yaw (the means still by its own), so that (Σ_map + R·C·Rᵀ)⁻¹
   /// is computed once per map cell hit instead of once per particle [rad]; 0: always exact.
   double shared_rotation_max_yaw_std = 0.02;
-  /// While initialising or lost and the cloud's xy spread is at least converged_position_std, score
+  /// While initialising or lost and the cloud's xy spread is at least coarse_min_position_std, score
   /// scan and map at the map view's coarse level (wider basin, fewer cells); otherwise at the
   /// map's resolution.
   /// false: always the map's resolution (the paper's NDT-MCL).
   bool coarse_until_converged = true;
+  /// The coarse level is used while the cloud's xy spread (√λmax) is at least this; below it the
+  /// coarse cells (4 × 0.6 m = 2.4 m at the default maps) no longer tell the particles apart, so
+  /// the search goes on at the map's resolution [m].
+  double coarse_min_position_std = 2.5;
 };
 
 /// Effective-sample-size triggered systematic resampling.
@@ -90,6 +94,10 @@ struct StatusConfig {
   /// at the map's resolution for at least this share of the scan cells that constrain x, y (the
   /// horizontal ones, e.g. the road, match anywhere and are left out).
   double min_match_fraction = 0.2;
+  /// A search (initialising, lost) ends only where the estimate matches at least this share: at
+  /// the true pose 60–100 % of the cells match, at the wrong places a self-similar street offers
+  /// (1–10 m along it) 20–50 %, which would pass min_match_fraction.
+  double accept_match_fraction = 0.5;
   std::size_t lost_after_bad_updates = 30;  ///< Consecutive bad updates while tracking → lost (1.5 s at 20 Hz).
   std::size_t recovered_after_good_updates = 3;  ///< Consecutive good, converged updates while lost → tracking.
   std::size_t max_initialising_updates = 400;    ///< Not converged after this many updates → lost.
@@ -101,7 +109,7 @@ struct StatusConfig {
   /// its yaw; r starts at recovery_radius_initial and grows by recovery_radius_growth each
   /// time, up to recovery_radius_max. Between re-seedings the cloud searches as when initialising.
   double recovery_fraction = 0.3;
-  std::size_t recovery_interval = 40;    ///< Updates of search before a re-seeding for lack of progress.
+  std::size_t recovery_interval = 150;   ///< Updates of search (7.5 s at 20 Hz) before a re-seeding when none was accepted.
   double recovery_radius_initial = 5.0;  ///< [m]
   double recovery_radius_growth = 2.0;
   double recovery_radius_max = 20.0;     ///< [m] (the paper's initialisation extent)
@@ -125,6 +133,11 @@ struct RefinementConfig {
   double min_step_yaw = 1e-4;         ///< ... and turns less than this [rad].
   double max_correction_xy = 1.0;     ///< Largest accepted distance from the mean [m].
   double max_correction_yaw = 0.1;    ///< Largest accepted yaw change [rad].
+  /// The fit also corrects the vehicle's z, which the odometry integrates (and which a
+  /// kidnapping, a GPS jump or INS drift leaves wrong): its prior standard deviation around the
+  /// odometry's z [m] and the largest accepted change per update [m].
+  double prior_std_z = 0.5;
+  double max_correction_z = 0.5;
   double prior_min_std_xy = 0.05;     ///< Added (in quadrature) to the cloud's xy spread in the prior [m].
   double prior_min_std_yaw = 0.005;   ///< Added to the cloud's yaw spread in the prior [rad].
   double max_mahalanobis = 25.0;      ///< A point whose best pair has a larger l is left out (5σ) [1].
@@ -149,7 +162,12 @@ struct MapViewConfig {
 };
 
 struct NdtMclConfig {
-  std::size_t num_particles = 500;  ///< Particles (the paper's references use 100–500).
+  std::size_t num_particles = 500;  ///< Particles while tracking (the paper's references use 100–500).
+  /// Particles while searching: a uniform initialisation draws max(num_particles, search_particles),
+  /// and so does each recovery re-seeding; once tracking, the next resampling brings the cloud back
+  /// to num_particles. A ±20 m × 2π search with 500 particles leaves no particle in the ~1 m,
+  /// ~10° basin of the true pose, and its wrong modes 1–3 m along self-similar streets win.
+  std::size_t search_particles = 5000;
   std::uint64_t seed = 1;           ///< Seed of every random stream (one stream per particle).
   std::size_t num_threads = 2;      ///< Worker threads for scoring; results do not depend on it.
   MotionModelConfig motion;
