@@ -83,6 +83,10 @@ void NdtMcl::finish_initialisation(const Eigen::Isometry3d& T_world_vehicle) {
   s.resampled = false;
   s.has_last_good = false;
   s.has_refined = false;
+  s.last_reseed_update = 0;
+  s.recovery_round = 0;
+  s.converged_bad_updates = 0;
+  s.used_coarse = false;
   ++s.initialisations;
 }
 

@@ -57,8 +57,8 @@ bool NdtMclConfig::is_valid(std::string* error) const {
   c.require(finite_positive(m.inlier_mahalanobis), "measurement.inlier_mahalanobis", "> 0", m.inlier_mahalanobis);
   c.require(finite_non_negative(m.shared_rotation_max_yaw_std), "measurement.shared_rotation_max_yaw_std", ">= 0 [rad]",
             m.shared_rotation_max_yaw_std);
-  c.require(finite_non_negative(m.coarse_min_position_std), "measurement.coarse_min_position_std", ">= 0 [m]",
-            m.coarse_min_position_std);
+  c.require(std::isfinite(m.coarse_min_position_std) && m.coarse_min_position_std >= status.converged_position_std,
+            "measurement.coarse_min_position_std", ">= status.converged_position_std [m]", m.coarse_min_position_std);
   c.require(m.scan_min_points >= 3, "measurement.scan_min_points", ">= 3", m.scan_min_points);
   c.require(m.scan_min_eigen_ratio > 0.0 && m.scan_min_eigen_ratio <= 1.0, "measurement.scan_min_eigen_ratio", "in (0, 1]",
             m.scan_min_eigen_ratio);

@@ -32,7 +32,7 @@ struct NdtMcl::State {
   internal::MeasurementModel fine, coarse;  ///< The map's resolution and its coarse level.
   internal::StatusTracker tracker;
   internal::Particles particles;
-  internal::SharedAttitude attitude;  ///< z, roll, pitch from the odometry.
+  internal::SharedAttitude attitude;  ///< z, roll, pitch from the odometry (z with the refinement's corrections).
 
   // Counters that index the random streams: each event draws from its own stream.
   std::uint64_t initialisations = 0, predictions = 0, resamplings = 0, reseedings = 0;
@@ -43,14 +43,13 @@ struct NdtMcl::State {
   std::size_t scan_cells = 0;
   std::size_t updates = 0;
   bool resampled = false;
-  /// The estimate after the last good, converged update, moved on by the odometry since: where
+  /// The estimate of the last accepted (converged, accept_match_fraction) tracking update, moved on by the odometry since: where
   /// recovery re-seeds (the odometry-propagated estimate).
   Pose2 last_good;
   bool has_last_good = false;
   std::size_t last_reseed_update = 0;  ///< Value of `updates` at the last recovery re-seeding.
   double recovery_round = 0;           ///< Re-seedings since the filter became lost.
-  double spread_after_reseed = 0.0;    ///< √λmax of the cloud's xy covariance right after it [m].
-  std::size_t converged_bad_updates = 0;  ///< Consecutive converged updates that did not match.
+  std::size_t converged_bad_updates = 0;  ///< Consecutive converged updates below accept_match_fraction.
   bool used_coarse = false;  ///< The last update scored at the coarse level.
   /// The refined estimate of the last update (RefinementConfig), valid until the next predict().
   Pose2 refined;

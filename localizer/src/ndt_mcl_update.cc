@@ -124,8 +124,10 @@ std::string NdtMcl::refine_estimate() {
                                                         config_.measurement, c, s.fine, &s.pool);
   s.refined = r.pose;
   s.has_refined = r.accepted;
-  if (r.accepted) {  // the vehicle's z: the attitude and this scan's cells (judged next) follow the fit
-    s.attitude.z += r.dz;
+  if (r.accepted) {
+    // The vehicle's z: this scan's cells (judged next) follow the fit; the attitude keeps it only
+    // while tracking, so that a search's fits on wrong places cannot walk z away.
+    if (status == LocalizationStatus::kTracking) s.attitude.z += r.dz;
     for (auto* scan : {&s.fine_scan, &s.match_scan}) {
       for (internal::PreparedScanCell& cell : *scan) cell.az += r.dz;
     }
@@ -157,15 +159,17 @@ void NdtMcl::update_status(const MapPrepareStats& map_stats) {
   Pose2 mean;
   Eigen::Matrix3d cov;
   internal::weighted_estimate(s.particles, &mean, &cov);
-  s.match_fraction = estimate_match(mean, s.match_scan, s.fine);
-  const bool good = s.match_fraction >= config_.status.min_match_fraction;
+  const Pose2 estimate = s.has_refined ? s.refined : mean;  // the reported pose (the same when the cloud was shifted)
+  s.match_fraction = estimate_match(estimate, s.match_scan, s.fine);
   const bool converged = is_converged(cov, config_.status);
   const bool acceptable = s.match_fraction >= config_.status.accept_match_fraction;
   s.converged_bad_updates = (converged && !acceptable) ? s.converged_bad_updates + 1 : 0;
   std::string why;
   s.tracker.on_update(s.match_fraction, converged, &why);
-  if (good && converged && s.tracker.status() == LocalizationStatus::kTracking) {  // not a lost cloud's wrong mode
-    s.last_good = mean;
+  // The anchor of a re-seeding: only a pose the search would accept, not a lost cloud's wrong mode
+  // nor a kidnapped one that still matches a little (its yaw, propagated, would carry it away).
+  if (acceptable && converged && s.tracker.status() == LocalizationStatus::kTracking) {
+    s.last_good = estimate;
     s.has_last_good = true;
   }
   s.message = why + " (match " + percent(s.match_fraction) + " of " + std::to_string(s.match_scan.size()) + " cells" +
@@ -181,7 +185,7 @@ void NdtMcl::update_status(const MapPrepareStats& map_stats) {
 }
 
 // The coarse level while the cloud is spread out in position (initialising or lost, and the xy
-// spread above converged_position_std); the map's resolution once it has contracted, so that it
+// spread at least coarse_min_position_std); the map's resolution once it has contracted, so that it
 // can refine there (yaw included) and be judged there.
 bool NdtMcl::use_coarse_level() const {
   const State& s = *state_;
@@ -224,6 +228,7 @@ void NdtMcl::resample_if_needed() {
   internal::StreamRng rng(config_.seed, internal::RngPurpose::kResample, 0, s.resamplings);
   const std::size_t count = searching ? s.particles.size() : config_.num_particles;
   internal::apply_resampling(internal::systematic_resample(s.particles.w, rng.uniform(), count), &s.particles);
+  s.ess = std::min(s.ess, static_cast<double>(count));  // the update's ESS, bounded by the new cloud's size
   s.resampled = true;
   if (searching && s.used_coarse) roughen();
   ++s.resamplings;
@@ -286,12 +291,11 @@ void NdtMcl::recover() {
     ++reseeded;
   }
   p.set_uniform_weights();
+  s.ess = static_cast<double>(p.size());
   s.has_refined = false;  // the cloud is no longer the one that was fitted
-  internal::weighted_estimate(s.particles, &centre, &cov);
-  s.spread_after_reseed = largest_xy_std(cov);
   ++s.reseedings;
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "; re-seeded %zu particles within ±%.1f m", reseeded, r);
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "; re-seeded %zu particles within ±%.1f m of (%.1f, %.1f)", reseeded, r, anchor.x, anchor.y);
   s.message += buf;
 }
 

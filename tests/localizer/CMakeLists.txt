@@ -14,6 +14,7 @@ steadymap_add_test(localizer_tests
     particles_test.cc
     pose_refinement_test.cc
     scan_ndt_test.cc
+    status_tracker_test.cc
     toy_scenario.cc
   LIBS steadymap::localizer localizer_toy_world)
 # White-box tests of the private pieces (motion model, measurement model, particles, random streams).

@@ -28,10 +28,11 @@ NdtMclConfig toy_config(std::size_t threads = 2) {
   return c;
 }
 
-// The paper's start: uniform in ±20 m and [0, 2π) around the known first pose. With seed 1 the
-// filter converges after 40 updates (20 m of driving). Measured over seeds 1–12: with 500
-// particles 10 converged within 18–46 updates (2 took 144 and 214); with 1000 all 12 within
-// 22–36. ATE after convergence 0.11–0.13 m for every seed that converged.
+// The paper's start: uniform in ±20 m and [0, 2π) around the known first pose, searched with
+// search_particles (5000) and tracked with 500. With seed 1 the filter tracks from update 27.
+// Measured over seeds 1–12 (2026-12-14): all 12 tracking within 21–27 updates, ATE from 10
+// updates later 0.008–0.011 m. (With 500 search particles, before: 10 of 12 within 18–46
+// updates, 2 took 144 and 214.)
 TEST(NdtMcl, ConvergesFromUniformInitialisationAndTracksTheDrive) {
   const auto& s = toy_scenario();
   NdtMcl mcl(toy_config(), s.archive);
@@ -97,8 +98,9 @@ TEST(NdtMcl, SameSeedGivesTheSameTrajectoryForAnyThreadCount) {
 
 // Tracking from a Gaussian start, then at scan 30 the vehicle is carried 10 m ahead (20 scans)
 // without odometry: the scans stop matching, the filter reports lost, re-seeds around its
-// odometry-propagated estimate (±5 m, then ±10 m) and finds the vehicle again. Over seeds 1–12
-// (500 particles) it was lost at scan 59 (30 bad updates) and tracking again at 111.
+// odometry-propagated estimate (±5 m, then ±10 m) and finds the vehicle again. Measured over
+// seeds 1–12 (2026-12-14): lost at 59 (30 bad updates) for all; 10 tracking again at 111–121
+// within 0.01 m; seeds 5 and 7 accepted a wrong place 8.8 m off at update 85.
 TEST(NdtMcl, KidnappedVehicleIsDetectedAndRecovered) {
   const auto& s = toy_scenario();
   NdtMcl mcl(toy_config(), s.archive);

@@ -31,6 +31,14 @@ TEST(Particles, AllWeightsInvalidBecomeUniform) {
   for (double w : p.w) EXPECT_DOUBLE_EQ(w, 0.25);
 }
 
+TEST(Particles, SystematicResamplingToAnotherCount) {
+  // Shrink: a comb of 2 teeth at 0.25, 0.75 over the cumulative weights 0.1, 0.3, 1.0.
+  EXPECT_EQ(systematic_resample({0.1, 0.2, 0.7}, 0.5, 2), (std::vector<std::size_t>{1, 2}));
+  // Grow: 6 teeth at (0.5 + i) / 6 = 0.083, 0.25, 0.417, 0.583, 0.75, 0.917.
+  EXPECT_EQ(systematic_resample({0.1, 0.2, 0.7}, 0.5, 6), (std::vector<std::size_t>{0, 1, 2, 2, 2, 2}));
+  EXPECT_TRUE(systematic_resample({}, 0.5, 4).empty());
+}
+
 TEST(Particles, SystematicResamplingPicksTheCombTeeth) {
   // Comb at (0.5 + i) / 3 = 0.167, 0.5, 0.833 over the cumulative weights 0.1, 0.3, 1.0.
   EXPECT_EQ(systematic_resample({0.1, 0.2, 0.7}, 0.5), (std::vector<std::size_t>{1, 2, 2}));

@@ -17,19 +17,22 @@
 #include "steadymap/formats/archive.h"
 #include "test_util.h"
 #include "toy_scenario.h"
+#include "toy_world.h"
 
 namespace steadymap::internal {
 namespace {
 
 /// Scan k of the toy drive prepared as the filter prepares it, and the map around it.
 struct Fixture {
-  explicit Fixture(std::size_t k) : s(test::toy_scenario()), map(s.archive), truth(to_pose2(s.drive[k])) {
-    const Eigen::Vector3d rpy = roll_pitch_yaw(s.drive[k].rotation());
-    attitude = {s.drive[k].translation().z(), rpy[0], rpy[1]};
+  explicit Fixture(std::size_t k) : Fixture(test::toy_scenario().archive, test::toy_scenario().drive[k], test::toy_scenario().scans[k]) {}
+  /// Scan `v` taken at T_world_vehicle, in the map `archive`.
+  Fixture(const std::string& archive, const Eigen::Isometry3d& T_world_vehicle, const std::vector<Eigen::Vector3f>& v)
+      : map(archive), truth(to_pose2(T_world_vehicle)) {
+    const Eigen::Vector3d rpy = roll_pitch_yaw(T_world_vehicle.rotation());
+    attitude = {T_world_vehicle.translation().z(), rpy[0], rpy[1]};
     map.prepare(Eigen::AlignedBox2d(Eigen::Vector2d(truth.x - 1, truth.y - 1), Eigen::Vector2d(truth.x + 1, truth.y + 1)));
     ScanNdtBuilder builder(map.voxel_size(), config.measurement.scan_min_points, config.measurement.scan_min_eigen_ratio);
     ScanNdtStats stats;
-    const auto& v = s.scans[k];
     const Eigen::Map<const Eigen::Matrix3Xf> pts(v.front().data(), 3, static_cast<Eigen::Index>(v.size()));
     scored = prepare_scan(builder.build(pts, config.measurement.max_scan_cells, &stats), attitude);
     points = prepare_points(builder.merged_means(config.refinement.scan_merge_factor, config.refinement.scan_min_points),
@@ -41,7 +44,6 @@ struct Fixture {
     const Eigen::Matrix3d prior = Eigen::Vector3d(0.3 * 0.3, 0.3 * 0.3, 0.03 * 0.03).asDiagonal();
     return refine_pose(start, prior, points, scored, map, config.measurement, rc, fine, &pool, parallel_from);
   }
-  const test::ToyScenario& s;
   NdtMclConfig config;
   NdtMapView map;
   Pose2 truth;
@@ -65,8 +67,7 @@ TEST(PoseRefinement, ReturnsToTheTruePoseFromAnOffsetStart) {
 
 // The odometry's z is 0.2 m too high, in the toy world, whose map holds walls only: a wall does
 // not tell the height (its cells' z spread is cut by the cell), so the fit leaves z alone instead
-// of pulling it to the cell centres, and still finds x, y. (Where the map has ground, z is
-// corrected: the kidnapping on the tiny preset in localize_cli.cmake recovers by it.)
+// of pulling it to the cell centres, and still finds x, y.
 TEST(PoseRefinement, LeavesTheHeightAloneWhereTheMapHasNoGround) {
   Fixture f(60);
   for (Eigen::Vector3d& p : f.points) p.z() += 0.2;
@@ -77,6 +78,37 @@ TEST(PoseRefinement, LeavesTheHeightAloneWhereTheMapHasNoGround) {
   ASSERT_TRUE(r.accepted) << r.why;
   EXPECT_EQ(r.dz, 0.0);
   EXPECT_LT(std::hypot(r.pose.x - f.truth.x, r.pose.y - f.truth.y), 0.02);
+}
+
+// The same with a flat ground in the map and in the scan: the fit takes the height from it.
+TEST(PoseRefinement, CorrectsTheHeightFromTheGround) {
+  test::ToyWorld world = test::make_toy_world();
+  world.ground = true;
+  const std::filesystem::path dir = test::scratch_dir("pose_refinement_ground_" + std::to_string(::getpid()));
+  const std::string archive = (dir / "ground.h5").string();
+  test::write_toy_archive(world, archive);
+  const Eigen::Isometry3d T = test::toy_scenario().drive[60];
+  Fixture f(archive, T, test::simulate_scan(world, T, 7));
+  for (Eigen::Vector3d& p : f.points) p.z() += 0.2;  // the odometry's z 0.2 m too low (z down)
+  for (PreparedScanCell& c : f.scored) c.az += 0.2;
+  const Pose2 start{f.truth.x + 0.1, f.truth.y - 0.1, f.truth.yaw};
+  const RefinedPose r = f.refine(start, f.config.refinement, 2);
+  std::printf("z correction %.4f m, error %.4f m\n", r.dz, std::hypot(r.pose.x - f.truth.x, r.pose.y - f.truth.y));
+  ASSERT_TRUE(r.accepted) << r.why;
+  EXPECT_NEAR(r.dz, -0.2, 0.02);
+  EXPECT_LT(std::hypot(r.pose.x - f.truth.x, r.pose.y - f.truth.y), 0.02);
+  // The pool's blocks give the same bits for 1 and 3 threads, z included.
+  const RefinedPose one = f.refine(start, f.config.refinement, 1, 0), three = f.refine(start, f.config.refinement, 3, 0);
+  EXPECT_EQ(one.dz, three.dz);
+  EXPECT_EQ(one.pose.x, three.pose.x);
+  EXPECT_EQ(one.pose.yaw, three.pose.yaw);
+  // Without the error, nothing to correct.
+  const Fixture level(archive, T, test::simulate_scan(world, T, 7));
+  const RefinedPose r0 = level.refine(start, level.config.refinement, 2);
+  ASSERT_TRUE(r0.accepted) << r0.why;
+  EXPECT_LT(std::abs(r0.dz), 0.01);
+  std::error_code ignored;
+  std::filesystem::remove_all(dir, ignored);
 }
 
 TEST(PoseRefinement, RefusesACorrectionBeyondTheLimits) {

@@ -77,6 +77,13 @@ ArchiveMetadata write_toy_archive(const ToyWorld& world, const std::string& path
       }
     }
   }
+  if (world.ground) {  // 0.15 m grid over the walls' extent and 5 m around it, σ = 1 cm about z = 0
+    Eigen::AlignedBox2d box;
+    for (const Wall& wall : world.walls) box.extend(wall.a).extend(wall.b);
+    for (double x = box.min().x() - 5.0; x < box.max().x() + 5.0; x += 0.15) {
+      for (double y = box.min().y() - 5.0; y < box.max().y() + 5.0; y += 0.15) add_point({x, y, 0.5 * noise(rng)});
+    }
+  }
   ArchiveMetadata m;
   m.voxel_size = v;
   m.tiling.size = {world.tile_size, world.tile_size, 20.0};
@@ -136,7 +143,11 @@ std::vector<Eigen::Vector3f> simulate_scan(const ToyWorld& world, const Eigen::I
         if (z < -world.wall_height || z > 0.0) continue;
         t_hit = t;
       }
-      if (std::isfinite(t_hit)) points.push_back((d_v * (t_hit + noise(rng))).cast<float>());
+      if (std::isfinite(t_hit)) {
+        points.push_back((d_v * (t_hit + noise(rng))).cast<float>());
+      } else if (world.ground && d.z() > 1e-9 && t_max < max_range) {
+        points.push_back((d_v * (t_max + noise(rng))).cast<float>());
+      }
     }
   }
   return points;

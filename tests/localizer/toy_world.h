@@ -27,6 +27,7 @@ struct ToyWorld {
   double sensor_height = 1.8;  ///< Lidar above the ground [m]; vehicle z = −sensor_height.
   double voxel_size = 0.6;     ///< [m]
   double tile_size = 40.0;     ///< Submap side in x and y [m] (small, so the map has 3 × 3 submaps).
+  bool ground = false;         ///< Also a flat ground (z = 0) in the map and in the scans.
 };
 
 /// The default world (deterministic), spanning about [−5, 97] m in x and y.

@@ -1,7 +1,8 @@
 #pragma once
 // NDT-MCL (Saarinen et al. 2013) on an NDT-OM archive, as used by the paper (§V): a particle filter
-// over the planar state (x, y, ψ) in the map (world) frame; z, roll and pitch come from the
-// odometry. Use:
+// over the planar state (x, y, ψ) in the map (world) frame; roll and pitch come from the
+// odometry, and so does z, corrected while tracking by the refinement's fit to flat map cells.
+// Use:
 //
 //   auto map = std::make_shared<steadymap::NdtMapView>("map.h5");
 //   steadymap::NdtMcl mcl(config, map);
@@ -39,9 +40,11 @@ class NdtMcl {
   NdtMcl& operator=(const NdtMcl&) = delete;
 
   /// Particles uniform in x, y ∈ ±half_extent around T_world_vehicle's position and yaw in
-  /// [yaw_min, yaw_max); z, roll, pitch taken from T_world_vehicle (world frame).
+  /// [yaw_min, yaw_max), max(num_particles, search_particles) of them (a search); z, roll, pitch
+  /// taken from T_world_vehicle (world frame).
   void initialize_uniform(const Eigen::Isometry3d& T_world_vehicle, const UniformInit& init = {});
-  /// Particles Gaussian around T_world_vehicle (world frame); z, roll, pitch taken from it.
+  /// num_particles particles Gaussian around T_world_vehicle (world frame); z, roll, pitch taken
+  /// from it. The filter still starts initialising: it tracks once the pose is accepted.
   void initialize_gaussian(const Eigen::Isometry3d& T_world_vehicle, const GaussianInit& init = {});
 
   /// Moves every particle by the odometry increment T_prev_curr (pose of the current vehicle frame
@@ -50,9 +53,10 @@ class NdtMcl {
   void predict(const Eigen::Isometry3d& T_prev_curr);
 
   /// Weighs the particles by the scan (points in the vehicle frame, metres, already filtered by
-  /// the caller), resamples when the ESS falls below the threshold, updates the status and
-  /// re-seeds while lost; while tracking, refines the estimate against the scan and shifts the
-  /// cloud onto it (RefinementConfig). A scan without usable cells leaves the weights unchanged.
+  /// the caller), refines the estimate against the scan and shifts the cloud onto it
+  /// (RefinementConfig: while tracking, or once a search has converged), judges the status at
+  /// that pose, resamples when the ESS falls below the threshold (every update while searching)
+  /// and re-seeds while lost. A scan without usable cells leaves the weights unchanged.
   LocalizationResult update(const Eigen::Ref<const Eigen::Matrix3Xf>& points_vehicle);
   LocalizationResult update(const std::vector<Eigen::Vector3f>& points_vehicle);
 

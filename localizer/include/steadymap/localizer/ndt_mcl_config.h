@@ -99,15 +99,16 @@ struct StatusConfig {
   /// (1–10 m along it) 20–50 %, which would pass min_match_fraction.
   double accept_match_fraction = 0.5;
   std::size_t lost_after_bad_updates = 30;  ///< Consecutive bad updates while tracking → lost (1.5 s at 20 Hz).
-  std::size_t recovered_after_good_updates = 3;  ///< Consecutive good, converged updates while lost → tracking.
+  std::size_t recovered_after_good_updates = 3;  ///< Consecutive accepted updates while lost → tracking.
   std::size_t max_initialising_updates = 400;    ///< Not converged after this many updates → lost.
   /// Recovery (expanding re-seeding): on becoming lost, and again whenever the lost cloud has
-  /// converged on a place where the scans do not match (lost_after_bad_updates such updates) or
-  /// has searched recovery_interval updates without contracting to half its spread, this share of the particles is re-drawn uniformly in a
-  /// square of half side r around the estimate of the last good, converged update moved on by the
-  /// odometry since (the cloud's mean if there was none), yaw within ±recovery_yaw_initial·growth^round of
-  /// its yaw; r starts at recovery_radius_initial and grows by recovery_radius_growth each
-  /// time, up to recovery_radius_max. Between re-seedings the cloud searches as when initialising.
+  /// converged on a place that is not accepted (lost_after_bad_updates such updates) or has
+  /// searched recovery_interval updates without an accepted pose, the cloud grows to
+  /// search_particles (copies by weight) and this share of it is re-drawn uniformly in a square of
+  /// half side r around the last accepted tracking estimate moved on by the odometry since (the
+  /// cloud's mean if there was none), yaw within ±recovery_yaw_initial·growth^round of its yaw; r
+  /// starts at recovery_radius_initial and grows by recovery_radius_growth each time, up to
+  /// recovery_radius_max. Between re-seedings the cloud searches as when initialising.
   double recovery_fraction = 0.3;
   std::size_t recovery_interval = 150;   ///< Updates of search (7.5 s at 20 Hz) before a re-seeding when none was accepted.
   double recovery_radius_initial = 5.0;  ///< [m]
@@ -118,8 +119,10 @@ struct StatusConfig {
   double recovery_yaw_initial = 0.785398;  // π/4: ±π/4, ±π/2, ±π at r = 5, 10, 20 m
 };
 
-/// Local refinement of the estimate while tracking and while the scan matches
-/// (localizer/src/pose_refinement.h): starting at the particles' weighted mean, iteratively
+/// Local refinement of the estimate (localizer/src/pose_refinement.h), after the particles are
+/// scored and before the status is judged: while tracking where the scan matches at the mean
+/// (min_match_fraction), and during a search once the cloud has converged (the fitted pose is
+/// then the hypothesis judged against accept_match_fraction). Starting at the particles' weighted mean, iteratively
 /// reweighted least squares of point-to-distribution pairs (the scan's coarse voxel means against
 /// the map's Gaussians at its resolution, each pair weighted by exp(−d2·l/2)), with the cloud's
 /// covariance as a prior. An accepted fit is the reported pose and, with shift_particles, the
@@ -134,8 +137,10 @@ struct RefinementConfig {
   double max_correction_xy = 1.0;     ///< Largest accepted distance from the mean [m].
   double max_correction_yaw = 0.1;    ///< Largest accepted yaw change [rad].
   /// The fit also corrects the vehicle's z, which the odometry integrates (and which a
-  /// kidnapping, a GPS jump or INS drift leaves wrong): its prior standard deviation around the
-  /// odometry's z [m] and the largest accepted change per update [m].
+  /// kidnapping, a GPS jump or INS drift leaves wrong), from flat map cells only (ground, roofs;
+  /// a wall cell's z spread is cut by the cell): its prior standard deviation around the current
+  /// z [m] and the largest accepted change per update [m]. The correction is kept (added to the
+  /// vehicle's z) only while tracking; during a search it serves only the judgement of that update.
   double prior_std_z = 0.5;
   double max_correction_z = 0.5;
   double prior_min_std_xy = 0.05;     ///< Added (in quadrature) to the cloud's xy spread in the prior [m].
