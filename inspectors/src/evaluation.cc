@@ -61,6 +61,9 @@ EvaluationResult evaluate_trajectory(const Trajectory& estimate, const Trajector
   for (double e : r.errors) sum += e, r.ate_max = std::max(r.ate_max, e);
   r.ate_mean = sum / static_cast<double>(r.errors.size());
   r.ate_rmse = rmse(r.errors);
+  std::vector<double> xy;
+  for (std::size_t i = 0; i < est.size(); ++i) xy.push_back((est[i].translation() - ref[i].translation()).head<2>().norm());
+  r.ate_xy_rmse = rmse(xy);
 
   std::vector<double> rpe, rpe_yaw;
   for (std::size_t i = 0; i + 1 < est.size(); ++i) {
@@ -84,6 +87,7 @@ std::string evaluation_to_json(const EvaluationResult& r) {
   nlohmann::json j = {{"estimates", r.estimates},          {"associated", r.associated},
                       {"ate_rmse", r.ate_rmse},            {"ate_mean", r.ate_mean},
                       {"ate_max", r.ate_max},              {"ate_rmse_converged", r.ate_rmse_converged},
+                      {"ate_xy_rmse", r.ate_xy_rmse},
                       {"rpe_rmse", r.rpe_rmse},            {"rpe_yaw_rmse", r.rpe_yaw_rmse},
                       {"converged", r.converged},          {"convergence_time", r.convergence_time}};
   return j.dump(2);
@@ -92,9 +96,9 @@ std::string evaluation_to_json(const EvaluationResult& r) {
 std::string evaluation_to_text(const EvaluationResult& r) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "associated %zu of %zu estimates\nATE RMSE %.4f m (mean %.4f, max %.4f)\nRPE RMSE %.4f m, %.5f rad\n"
-                "converged %s%s\n",
-                r.associated, r.estimates, r.ate_rmse, r.ate_mean, r.ate_max, r.rpe_rmse, r.rpe_yaw_rmse,
+                "associated %zu of %zu estimates\nATE RMSE %.4f m (mean %.4f, max %.4f)\nATE xy RMSE %.4f m\n"
+                "RPE RMSE %.4f m, %.5f rad\nconverged %s%s\n",
+                r.associated, r.estimates, r.ate_rmse, r.ate_mean, r.ate_max, r.ate_xy_rmse, r.rpe_rmse, r.rpe_yaw_rmse,
                 r.converged ? "yes" : "no",
                 r.converged ? (" after " + std::to_string(r.convergence_time) + " s; ATE RMSE from then " +
                                std::to_string(r.ate_rmse_converged) + " m")

@@ -54,6 +54,7 @@ struct NdtMcl::State {
   /// The refined estimate of the last update (RefinementConfig), valid until the next predict().
   Pose2 refined;
   bool has_refined = false;
+  double pending_dz = 0.0;  ///< The refinement's height correction of this update, until the status is judged [m].
 
   std::vector<internal::PreparedScanCell> fine_scan;  ///< The current scan at the map's resolution.
   std::vector<internal::PreparedScanCell> match_scan; ///< Its cells that constrain x, y (not horizontal).

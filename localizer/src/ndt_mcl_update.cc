@@ -124,10 +124,10 @@ std::string NdtMcl::refine_estimate() {
                                                         config_.measurement, c, s.fine, &s.pool);
   s.refined = r.pose;
   s.has_refined = r.accepted;
+  s.pending_dz = r.accepted ? r.dz : 0.0;
   if (r.accepted) {
-    // The vehicle's z: this scan's cells (judged next) follow the fit; the attitude keeps it only
-    // while tracking, so that a search's fits on wrong places cannot walk z away.
-    if (status == LocalizationStatus::kTracking) s.attitude.z += r.dz;
+    // The vehicle's z: this scan's cells (judged next) follow the fit; the attitude keeps it when
+    // the status is judged (update_status).
     for (auto* scan : {&s.fine_scan, &s.match_scan}) {
       for (internal::PreparedScanCell& cell : *scan) cell.az += r.dz;
     }
@@ -161,6 +161,10 @@ void NdtMcl::update_status(const MapPrepareStats& map_stats) {
   internal::weighted_estimate(s.particles, &mean, &cov);
   const Pose2 estimate = s.has_refined ? s.refined : mean;  // the reported pose (the same when the cloud was shifted)
   s.match_fraction = estimate_match(estimate, s.match_scan, s.fine);
+  // The fit's height correction is kept only while tracking: during a search, the fits on wrong
+  // places would walk z away with them (measured: fewer kidnappings recovered on tiny).
+  if (s.tracker.status() == LocalizationStatus::kTracking) s.attitude.z += s.pending_dz;
+  s.pending_dz = 0.0;
   const bool converged = is_converged(cov, config_.status);
   const bool acceptable = s.match_fraction >= config_.status.accept_match_fraction;
   s.converged_bad_updates = (converged && !acceptable) ? s.converged_bad_updates + 1 : 0;

@@ -167,11 +167,12 @@ RefinedPose refine_pose(const Pose2& start, const Eigen::Matrix3d& prior_covaria
   }
   const double shift = std::hypot(pose.x - start.x, pose.y - start.y);
   const double yaw_shift = std::abs(wrap_angle(pose.yaw - start.yaw));
-  if (!(shift <= config.max_correction_xy && yaw_shift <= config.max_correction_yaw &&
-        std::abs(dz) <= config.max_correction_z)) {
+  if (!(shift <= config.max_correction_xy && yaw_shift <= config.max_correction_yaw)) {
     out.why = "correction beyond the limits";
     return out;
   }
+  // A larger height error (the odometry's z after a long search) is corrected over several updates.
+  dz = std::clamp(dz, -config.max_correction_z, config.max_correction_z);
   // Not worse than the start in the filter's own score (its scan cells, containing map cells).
   std::vector<PreparedScanCell> lifted = scored_scan;
   for (PreparedScanCell& c : lifted) c.az += dz;

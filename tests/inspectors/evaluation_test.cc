@@ -24,6 +24,7 @@ TEST(Evaluation, HandComputedAteAndRpe) {
   EXPECT_NEAR(r.ate_rmse, std::sqrt(1.0 / 3.0), 1e-9);
   EXPECT_NEAR(r.ate_mean, 1.0 / 3.0, 1e-9);
   EXPECT_NEAR(r.ate_max, 1.0, 1e-9);
+  EXPECT_NEAR(r.ate_xy_rmse, r.ate_rmse, 1e-12);  // a planar trajectory
   // Consecutive pairs: reference moves (1, 0) each time, the estimate (1, −1) then (1, 0).
   EXPECT_NEAR(r.rpe_rmse, std::sqrt(0.5), 1e-9);
   EXPECT_NEAR(r.rpe_yaw_rmse, 0.0, 1e-9);
@@ -46,6 +47,17 @@ TEST(Evaluation, NeverConvergedWhenErrorStaysLarge) {
   const EvaluationResult r = evaluate_trajectory(estimate, reference);
   EXPECT_FALSE(r.converged);
   EXPECT_NEAR(r.ate_rmse, 5.0, 1e-9);
+}
+
+TEST(Evaluation, HorizontalAteLeavesTheHeightOut) {
+  const Trajectory reference({at(0, 0, 0), at(1, 1, 0)});
+  Eigen::Isometry3d T0 = to_isometry(Pose2{0.3, 0.4, 0}), T1 = to_isometry(Pose2{1.0, 0.0, 0});
+  T0.translation().z() = 2.0;  // 0.5 m off in xy and 2 m in z
+  T1.translation().z() = -1.0;  // exact in xy, 1 m in z
+  const EvaluationResult r = evaluate_trajectory(Trajectory({{0, T0}, {1000000, T1}}), reference);
+  EXPECT_NEAR(r.ate_xy_rmse, std::sqrt(0.25 / 2), 1e-9);
+  EXPECT_NEAR(r.ate_rmse, std::sqrt((0.25 + 4.0 + 1.0) / 2), 1e-9);
+  EXPECT_NE(evaluation_to_text(r).find("ATE xy RMSE 0.3536 m"), std::string::npos) << evaluation_to_text(r);
 }
 
 TEST(Evaluation, NothingAssociatedIsAnError) {

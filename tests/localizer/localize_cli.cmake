@@ -66,27 +66,42 @@ execute_process(COMMAND ${STEADYMAP} localize --map ${WORK}/static.h5 --traversa
 if(NOT rc EQUAL 2 OR NOT err MATCHES "--method: expected baseline, filtered, static or combined")
   message(FATAL_ERROR "bad --method: expected exit 2 and a reason, got ${rc}: ${err}")
 endif()
-# Kidnapped vehicle on the tiny preset: at scan 150 of day 1 the vehicle is carried 20 scans
-# (≈ 6 m along the street) ahead while the odometry reports one ordinary step. Checked: the filter
-# notices (a lost episode). NOT checked, because it does not work reliably yet: recovery.
-# Measured (2026-12-14, seed 1, kidnaps of 20 scans at 150 / 300 / 450, map from --poses truth):
-# 150 and 450 are lost 33 and 80 scans later and not recovered (the lost cloud converges on a
-# wrong place, or with a wrong yaw drifts away along the street); 300 comes back within 0.5 m
-# 173 scans later without having been declared lost. A fresh uniform start at 7 places of this
-# traversal converges at all 7 (last-quarter ATE 0.03–0.05 m), so the search itself works; the
-# recovery's re-seeding around the odometry-propagated estimate is what fails.
+# Kidnapped vehicle on the tiny preset: at scan 450 of day 1 the vehicle is carried 20 scans
+# (≈ 6 m along the street, 0.1 m down) ahead while the odometry reports one ordinary step.
+# Checked: the filter notices (a lost episode), searches, and recovers: it ends tracking, and its
+# last 20 estimates are within 0.3 m (xy RMSE) of the truth. Measured (2026-12-14, seed 1, map from
+# --poses truth): lost at scan 514, back within 0.5 m from scan 629, final xy error 0.06 m; z is
+# then 1.0 m off (the odometry's z drifted while lost, beyond the refinement's z basin). A
+# kidnapping at 300 comes back too (at 478, without being declared lost); one at 150 does not (it
+# lands on the stretch of scans 200–330, where the static map is sparse: the lost cloud settles
+# 7–10 m off along the street or drifts away with a wrong yaw). The README says so.
 run("build full" ${STEADYMAP} build --traversal ${day0} --map-type static --poses truth -q -o ${WORK}/static_full.h5)
 run("localize kidnapped" ${STEADYMAP} localize --map ${WORK}/static_full.h5 --traversal ${day1} --method combined
-    --reference ${day1}/truth/poses_velodyne.tum --init gaussian --kidnap-at 150 --kidnap-skip 20 -q -o ${WORK}/kidnapped.tum
+    --reference ${day1}/truth/poses_velodyne.tum --init gaussian --kidnap-at 450 --kidnap-skip 20 -q -o ${WORK}/kidnapped.tum
     --log ${WORK}/kidnapped.csv)
 if(NOT last_output MATCHES "lost [0-9]+ \\(([0-9]+) episodes\\)" OR CMAKE_MATCH_1 LESS 1)
   message(FATAL_ERROR "kidnapped: the kidnapping was not noticed (no lost episode)")
 endif()
-# Before the kidnapping it tracked: no lost scan among the first 150.
+if(NOT last_output MATCHES "final status tracking")
+  message(FATAL_ERROR "kidnapped: not recovered (final status is not tracking): ${last_output}")
+endif()
+# Before the kidnapping it tracked: no lost scan among the first 450.
 file(STRINGS ${WORK}/kidnapped.csv log_rows)
-list(SUBLIST log_rows 1 150 before)
+list(SUBLIST log_rows 1 450 before)
 foreach(row ${before})
   if(row MATCHES "^[0-9]+,lost,")
     message(FATAL_ERROR "kidnapped: lost before the kidnapping: ${row}")
   endif()
 endforeach()
+# After it: the last 20 estimates against the truth.
+file(STRINGS ${WORK}/kidnapped.tum poses)
+list(LENGTH poses n_poses)
+math(EXPR tail_begin "${n_poses} - 20")
+list(SUBLIST poses ${tail_begin} 20 tail)
+list(JOIN tail "\n" tail_text)
+file(WRITE ${WORK}/kidnapped_tail.tum "${tail_text}\n")
+run("evaluate kidnapped tail" ${STEADYMAP} evaluate --estimate ${WORK}/kidnapped_tail.tum
+    --reference ${day1}/truth/poses_velodyne.tum)
+if(NOT last_output MATCHES "ATE xy RMSE ([0-9.]+) m" OR NOT CMAKE_MATCH_1 LESS 0.3)
+  message(FATAL_ERROR "kidnapped: the last 20 estimates are not within 0.3 m of the truth: ${last_output}")
+endif()

@@ -139,8 +139,9 @@ struct RefinementConfig {
   /// The fit also corrects the vehicle's z, which the odometry integrates (and which a
   /// kidnapping, a GPS jump or INS drift leaves wrong), from flat map cells only (ground, roofs;
   /// a wall cell's z spread is cut by the cell): its prior standard deviation around the current
-  /// z [m] and the largest accepted change per update [m]. The correction is kept (added to the
-  /// vehicle's z) only while tracking; during a search it serves only the judgement of that update.
+  /// z [m] and the largest change per update [m] (a larger one is applied in steps). The
+  /// correction is kept (added to the vehicle's z) only while tracking; during a search it serves
+  /// the judgement of that update.
   double prior_std_z = 0.5;
   double max_correction_z = 0.5;
   double prior_min_std_xy = 0.05;     ///< Added (in quadrature) to the cloud's xy spread in the prior [m].
