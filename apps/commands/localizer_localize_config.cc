@@ -78,6 +78,8 @@ std::map<std::string, Setter> localizer_keys(NdtMclConfig* c) {
   k["status.converged_yaw_std"] = set(&s.converged_yaw_std);
   k["status.min_match_fraction"] = set(&s.min_match_fraction);
   k["status.accept_match_fraction"] = set(&s.accept_match_fraction);
+  k["status.relative_match_fraction"] = set(&s.relative_match_fraction);
+  k["status.match_level_updates"] = set(&s.match_level_updates);
   k["status.lost_after_bad_updates"] = set(&s.lost_after_bad_updates);
   k["status.recovered_after_good_updates"] = set(&s.recovered_after_good_updates);
   k["status.max_initialising_updates"] = set(&s.max_initialising_updates);
@@ -96,6 +98,8 @@ std::map<std::string, Setter> localizer_keys(NdtMclConfig* c) {
   k["refinement.max_correction_yaw"] = set(&f.max_correction_yaw);
   k["refinement.prior_std_z"] = set(&f.prior_std_z);
   k["refinement.max_correction_z"] = set(&f.max_correction_z);
+  k["refinement.ground_height_while_lost"] = set(&f.ground_height_while_lost);
+  k["refinement.ground_search_z"] = set(&f.ground_search_z);
   k["refinement.prior_min_std_xy"] = set(&f.prior_min_std_xy);
   k["refinement.prior_min_std_yaw"] = set(&f.prior_min_std_yaw);
   k["refinement.max_mahalanobis"] = set(&f.max_mahalanobis);

@@ -79,6 +79,9 @@ bool NdtMclConfig::is_valid(std::string* error) const {
             s.min_match_fraction);
   c.require(s.accept_match_fraction >= s.min_match_fraction && s.accept_match_fraction <= 1.0,
             "status.accept_match_fraction", "in [status.min_match_fraction, 1]", s.accept_match_fraction);
+  c.require(s.relative_match_fraction >= 0.0 && s.relative_match_fraction <= 1.0, "status.relative_match_fraction",
+            "in [0, 1]", s.relative_match_fraction);
+  c.require(s.match_level_updates >= 1, "status.match_level_updates", ">= 1", static_cast<double>(s.match_level_updates));
   c.require(s.lost_after_bad_updates >= 1, "status.lost_after_bad_updates", ">= 1", static_cast<double>(s.lost_after_bad_updates));
   c.require(s.recovered_after_good_updates >= 1, "status.recovered_after_good_updates", ">= 1",
             static_cast<double>(s.recovered_after_good_updates));
@@ -101,6 +104,7 @@ bool NdtMclConfig::is_valid(std::string* error) const {
   c.require(finite_non_negative(f.max_correction_yaw), "refinement.max_correction_yaw", ">= 0 [rad]", f.max_correction_yaw);
   c.require(finite_positive(f.prior_std_z), "refinement.prior_std_z", "> 0 [m]", f.prior_std_z);
   c.require(finite_non_negative(f.max_correction_z), "refinement.max_correction_z", ">= 0 [m]", f.max_correction_z);
+  c.require(finite_positive(f.ground_search_z), "refinement.ground_search_z", "> 0 [m]", f.ground_search_z);
   c.require(finite_positive(f.prior_min_std_xy), "refinement.prior_min_std_xy", "> 0 [m]", f.prior_min_std_xy);
   c.require(finite_positive(f.prior_min_std_yaw), "refinement.prior_min_std_yaw", "> 0 [rad]", f.prior_min_std_yaw);
   c.require(finite_positive(f.max_mahalanobis), "refinement.max_mahalanobis", "> 0", f.max_mahalanobis);

@@ -81,6 +81,8 @@ LocalizationResult NdtMcl::update(const Eigen::Ref<const Eigen::Matrix3Xf>& poin
     s.message = describe_unusable_scan(scan_stats_, config_.measurement.scan_min_points);
     return estimate();
   }
+  const MapPrepareStats map_stats = map_->prepare(particle_box(s.particles));
+  const std::string ground = follow_ground(cells);
   s.fine_scan = internal::prepare_scan(cells, s.attitude);
   s.match_scan = internal::prepare_scan(informative_cells(cells), s.attitude);
   if (s.used_coarse) {
@@ -88,16 +90,39 @@ LocalizationResult NdtMcl::update(const Eigen::Ref<const Eigen::Matrix3Xf>& poin
     s.scan = internal::prepare_scan(coarse_scan_builder_.build(points_vehicle, config_.measurement.max_scan_cells, &coarse_stats),
                                     s.attitude);
   }
-  const MapPrepareStats map_stats = map_->prepare(particle_box(s.particles));
   score_particles(s.used_coarse ? s.scan : s.fine_scan);
   // The fit first, so that the status judges the scan's match at the refined pose: a search's
   // converged cloud is still ~0.1 m and ~1° off, which at 30 m range loses half the matches.
   const std::string refinement = refine_estimate();
   update_status(map_stats);
-  s.message += refinement;
+  s.message += ground + refinement;
   resample_if_needed();
   if (s.tracker.status() == LocalizationStatus::kLost) recover();
   return estimate();
+}
+
+std::string NdtMcl::follow_ground(const std::vector<ScanCell>& cells) {
+  State& s = *state_;
+  const RefinementConfig& c = config_.refinement;
+  const LocalizationStatus status = s.tracker.status();
+  // Only while lost: an initialisation takes z from the given pose, and following the ground under
+  // a cloud spread over ±20 m adds noise to a z that is right.
+  if (!c.ground_height_while_lost || status != LocalizationStatus::kLost) return "";
+  std::vector<ScanCell> horizontal;
+  for (const ScanCell& cell : cells) {
+    if (cell.horizontal) horizontal.push_back(cell);
+  }
+  Pose2 mean;
+  Eigen::Matrix3d cov;
+  internal::weighted_estimate(s.particles, &mean, &cov);
+  const double dz = internal::ground_height_offset(mean, internal::prepare_scan(horizontal, s.attitude), *map_,
+                                                   c.ground_search_z);
+  if (!std::isfinite(dz)) return "";
+  const double step = std::clamp(dz, -c.max_correction_z, c.max_correction_z);
+  s.attitude.z += step;
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "; ground z %+.3f m", step);
+  return buf;
 }
 
 std::string NdtMcl::refine_estimate() {

@@ -21,6 +21,8 @@ struct PartialSums {
   std::size_t pairs = 0;
 };
 
+bool is_flat(const MapGaussian& g) { return g.cov[5] < kFlatRatio * std::min(g.cov[0], g.cov[3]); }
+
 /// The pairs of points [begin, end): each point with the map cell that holds it at `pose`, or
 /// with the best (lowest l) of that cell's face neighbours when it has none: a point near a cell
 /// border still finds its surface, and far pairs drop out by max_mahalanobis.
@@ -54,7 +56,7 @@ void add_pairs(const Pose2& pose, double dz, const std::vector<Eigen::Vector3d>&
         std::copy(inv, inv + 6, best_inv);
         // Only a flat cell (the ground, a roof) tells the height: a wall cell's z spread is cut
         // by the cell's own 0.6 m extent, which would pull z to the cell centres.
-        best_flat = g->cov[5] < kFlatRatio * std::min(g->cov[0], g->cov[3]);
+        best_flat = is_flat(*g);
       }
       if (j == 0) break;  // the containing cell is occupied: its own surface
     }
@@ -186,6 +188,33 @@ RefinedPose refine_pose(const Pose2& start, const Eigen::Matrix3d& prior_covaria
   out.dz = dz;
   out.accepted = true;
   return out;
+}
+
+double ground_height_offset(const Pose2& pose, const std::vector<PreparedScanCell>& ground_cells, const NdtMapView& map,
+                            double search_z, std::size_t min_pairs) {
+  const double voxel = map.voxel_size(), inv_voxel = 1.0 / voxel;
+  constexpr double kLimit = detail::kPackLimit - 2;
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  const int reach = static_cast<int>(std::ceil(search_z * inv_voxel));
+  std::vector<double> offsets;
+  for (const PreparedScanCell& cell : ground_cells) {
+    const double qx = c * cell.ax - s * cell.ay + pose.x, qy = s * cell.ax + c * cell.ay + pose.y, qz = cell.az;
+    if (!(std::abs(qx * inv_voxel) < kLimit && std::abs(qy * inv_voxel) < kLimit && std::abs(qz * inv_voxel) < kLimit)) continue;
+    const CellKey base{detail::fast_floor(qx * inv_voxel), detail::fast_floor(qy * inv_voxel), detail::fast_floor(qz * inv_voxel)};
+    double best = std::numeric_limits<double>::infinity();
+    for (int dz = -reach; dz <= reach; ++dz) {
+      const CellKey k{base.x, base.y, base.z + dz};
+      const MapGaussian* g = map.table(false).find(detail::pack(k));
+      if (!g || !is_flat(*g)) continue;
+      const double offset = cell_center(k, voxel).z() + g->mean[2] - qz;
+      if (std::abs(offset) <= search_z && std::abs(offset) < std::abs(best)) best = offset;
+    }
+    if (std::isfinite(best)) offsets.push_back(best);
+  }
+  if (offsets.size() < std::max<std::size_t>(min_pairs, 1)) return std::numeric_limits<double>::quiet_NaN();
+  const auto mid = offsets.begin() + static_cast<std::ptrdiff_t>(offsets.size() / 2);
+  std::nth_element(offsets.begin(), mid, offsets.end());
+  return *mid;
 }
 
 }  // namespace steadymap::internal

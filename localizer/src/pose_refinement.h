@@ -49,4 +49,11 @@ RefinedPose refine_pose(const Pose2& start, const Eigen::Matrix3d& prior_covaria
                         const MeasurementConfig& measurement, const RefinementConfig& config,
                         const MeasurementModel& score_model, WorkerPool* pool, std::size_t parallel_from = 2000);
 
+/// The vehicle's height error from the ground alone, for a search (whose x, y are metres off, on
+/// ground that is locally flat): each horizontal scan cell (prepared, placed at `pose`) is paired
+/// with the flat map cell in its column whose mean is nearest in z, within ±search_z; returns the
+/// median of (map z − scan z) over the pairs, or NaN with fewer than min_pairs of them [m].
+double ground_height_offset(const Pose2& pose, const std::vector<PreparedScanCell>& ground_cells, const NdtMapView& map,
+                            double search_z, std::size_t min_pairs = 10);
+
 }  // namespace steadymap::internal

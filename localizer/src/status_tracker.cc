@@ -1,14 +1,22 @@
 #include "status_tracker.h"
 
+#include <algorithm>
+
 namespace steadymap::internal {
 
 void StatusTracker::reset(LocalizationStatus status) {
   status_ = status;
   initialising_updates_ = bad_updates_ = good_updates_ = lost_updates_ = 0;
+  match_level_ = 0.0;
+}
+
+double StatusTracker::bad_below() const {
+  const double relative = config_.relative_match_fraction * match_level_;
+  return std::max(config_.min_match_fraction, std::min(config_.accept_match_fraction, relative));
 }
 
 LocalizationStatus StatusTracker::on_update(double match_fraction, bool converged, std::string* why) {
-  const bool good = match_fraction >= config_.min_match_fraction;
+  const bool good = match_fraction >= (status_ == LocalizationStatus::kTracking ? bad_below() : config_.min_match_fraction);
   const bool accepted = converged && match_fraction >= config_.accept_match_fraction;
   switch (status_) {
     case LocalizationStatus::kUninitialized:
@@ -29,6 +37,8 @@ LocalizationStatus StatusTracker::on_update(double match_fraction, bool converge
       break;
     case LocalizationStatus::kTracking:
       bad_updates_ = good ? 0 : bad_updates_ + 1;
+      // The level follows the good updates only: a kidnapped filter's low matches do not lower the bar.
+      if (good) match_level_ += (match_fraction - match_level_) / static_cast<double>(config_.match_level_updates);
       if (bad_updates_ >= config_.lost_after_bad_updates) {
         status_ = LocalizationStatus::kLost;
         lost_updates_ = 1;

@@ -70,11 +70,9 @@ endif()
 # (≈ 6 m along the street, 0.1 m down) ahead while the odometry reports one ordinary step.
 # Checked: the filter notices (a lost episode), searches, and recovers: it ends tracking, and its
 # last 20 estimates are within 0.3 m (xy RMSE) of the truth. Measured (2026-12-14, seed 1, map from
-# --poses truth): lost at scan 514, back within 0.5 m from scan 629, final xy error 0.06 m; z is
-# then 1.0 m off (the odometry's z drifted while lost, beyond the refinement's z basin). A
-# kidnapping at 300 comes back too (at 478, without being declared lost); one at 150 does not (it
-# lands on the stretch of scans 200–330, where the static map is sparse: the lost cloud settles
-# 7–10 m off along the street or drifts away with a wrong yaw). The README says so.
+# --poses truth): lost at scan 479, back within 0.5 m from 514, final error 0.03 m. Kidnappings at
+# 150 and 300 recover too (at 531 and 467), and all nine of 150/300/450 × seeds 1–3, and the
+# three in the map from the radar ground truth (README).
 run("build full" ${STEADYMAP} build --traversal ${day0} --map-type static --poses truth -q -o ${WORK}/static_full.h5)
 run("localize kidnapped" ${STEADYMAP} localize --map ${WORK}/static_full.h5 --traversal ${day1} --method combined
     --reference ${day1}/truth/poses_velodyne.tum --init gaussian --kidnap-at 450 --kidnap-skip 20 -q -o ${WORK}/kidnapped.tum

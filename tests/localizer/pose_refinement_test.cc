@@ -107,6 +107,29 @@ TEST(PoseRefinement, CorrectsTheHeightFromTheGround) {
   const RefinedPose r0 = level.refine(start, level.config.refinement, 2);
   ASSERT_TRUE(r0.accepted) << r0.why;
   EXPECT_LT(std::abs(r0.dz), 0.01);
+  // The ground alone (a search's z, x and y metres off): the horizontal scan cells against the
+  // flat map cells in their columns give the height error back.
+  ScanNdtBuilder builder(level.map.voxel_size(), level.config.measurement.scan_min_points,
+                         level.config.measurement.scan_min_eigen_ratio);
+  ScanNdtStats stats;
+  const auto scan = test::simulate_scan(world, T, 7);
+  const Eigen::Map<const Eigen::Matrix3Xf> pts(scan.front().data(), 3, static_cast<Eigen::Index>(scan.size()));
+  std::vector<ScanCell> horizontal;
+  for (const ScanCell& c : builder.build(pts, 0, &stats)) {
+    if (c.horizontal) horizontal.push_back(c);
+  }
+  SharedAttitude high = level.attitude;
+  high.z -= 0.4;  // 0.4 m too high (z down)
+  NdtMapView wide(archive);
+  wide.prepare(Eigen::AlignedBox2d(Eigen::Vector2d(f.truth.x - 30, f.truth.y - 30), Eigen::Vector2d(f.truth.x + 30, f.truth.y + 30)));
+  const Pose2 off{f.truth.x + 3.0, f.truth.y - 2.0, wrap_angle(f.truth.yaw + 0.2)};
+  const double dz = ground_height_offset(off, prepare_scan(horizontal, high), wide, 1.5);
+  std::printf("ground offset %.4f m from %zu horizontal cells\n", dz, horizontal.size());
+  EXPECT_NEAR(dz, 0.4, 0.03);
+  // Without ground in the map there is nothing to pair with.
+  NdtMapView walls(test::toy_scenario().archive);
+  walls.prepare(Eigen::AlignedBox2d(Eigen::Vector2d(f.truth.x - 30, f.truth.y - 30), Eigen::Vector2d(f.truth.x + 30, f.truth.y + 30)));
+  EXPECT_TRUE(std::isnan(ground_height_offset(off, prepare_scan(horizontal, high), walls, 1.5)));
   std::error_code ignored;
   std::filesystem::remove_all(dir, ignored);
 }

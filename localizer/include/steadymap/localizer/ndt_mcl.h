@@ -80,6 +80,7 @@ class NdtMcl {
   void roughen();
   void recover();
   std::string refine_estimate();  ///< Returns the status message's part about the fit.
+  std::string follow_ground(const std::vector<ScanCell>& cells);  ///< A search's z from the ground; message part.
   bool use_coarse_level() const;
 
   NdtMclConfig config_;

@@ -98,6 +98,12 @@ struct StatusConfig {
   /// the true pose 60–100 % of the cells match, at the wrong places a self-similar street offers
   /// (1–10 m along it) 20–50 %, which would pass min_match_fraction.
   double accept_match_fraction = 0.5;
+  /// While tracking, an update is also bad when it matches less than this share of the running
+  /// mean of the good updates' match (over ~match_level_updates), clamped to [min_match_fraction,
+  /// accept_match_fraction]: a kidnapped filter on a self-similar street keeps matching 20–30 %
+  /// where it matched 80–90 %. 0: only min_match_fraction.
+  double relative_match_fraction = 0.5;
+  std::size_t match_level_updates = 50;
   std::size_t lost_after_bad_updates = 30;  ///< Consecutive bad updates while tracking → lost (1.5 s at 20 Hz).
   std::size_t recovered_after_good_updates = 3;  ///< Consecutive accepted updates while lost → tracking.
   std::size_t max_initialising_updates = 400;    ///< Not converged after this many updates → lost.
@@ -144,6 +150,13 @@ struct RefinementConfig {
   /// the judgement of that update.
   double prior_std_z = 0.5;
   double max_correction_z = 0.5;
+  /// While lost, before each update the vehicle's z follows the ground
+  /// under the cloud's mean: the median height offset of the scan's horizontal cells to the flat
+  /// map cells in their columns within ±ground_search_z (localizer/src/pose_refinement.h), at most
+  /// max_correction_z per update. x, y are metres off then, but the ground is locally flat, and
+  /// without it the odometry's z drifts while lost until no scan cell matches.
+  bool ground_height_while_lost = true;
+  double ground_search_z = 1.5;  ///< [m]
   double prior_min_std_xy = 0.05;     ///< Added (in quadrature) to the cloud's xy spread in the prior [m].
   double prior_min_std_yaw = 0.005;   ///< Added to the cloud's yaw spread in the prior [rad].
   double max_mahalanobis = 25.0;      ///< A point whose best pair has a larger l is left out (5σ) [1].
