@@ -99,8 +99,8 @@ TEST(NdtMcl, SameSeedGivesTheSameTrajectoryForAnyThreadCount) {
 // Tracking from a Gaussian start, then at scan 30 the vehicle is carried 10 m ahead (20 scans)
 // without odometry: the scans stop matching, the filter reports lost, re-seeds around its
 // odometry-propagated estimate (±5 m, then ±10 m) and finds the vehicle again. Measured over
-// seeds 1–12 (2026-12-14): lost at 59 (30 bad updates) for all; 10 tracking again at 111–121
-// within 0.01 m; seeds 5 and 7 accepted a wrong place 8.8 m off at update 85.
+// seeds 1–12 (2026-12-14, commit 17d935c): lost at 59 (30 bad updates) for all; 10 tracking
+// again at 111–121 within 0.01 m; seeds 5 and 7 accepted a wrong place 8.8 m off at update 85.
 TEST(NdtMcl, KidnappedVehicleIsDetectedAndRecovered) {
   const auto& s = toy_scenario();
   NdtMcl mcl(toy_config(), s.archive);
