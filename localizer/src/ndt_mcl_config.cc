@@ -104,7 +104,8 @@ bool NdtMclConfig::is_valid(std::string* error) const {
   c.require(finite_non_negative(f.max_correction_yaw), "refinement.max_correction_yaw", ">= 0 [rad]", f.max_correction_yaw);
   c.require(finite_positive(f.prior_std_z), "refinement.prior_std_z", "> 0 [m]", f.prior_std_z);
   c.require(finite_non_negative(f.max_correction_z), "refinement.max_correction_z", ">= 0 [m]", f.max_correction_z);
-  c.require(finite_positive(f.ground_search_z), "refinement.ground_search_z", "> 0 [m]", f.ground_search_z);
+  c.require(finite_positive(f.ground_search_z) && f.ground_search_z <= 10.0, "refinement.ground_search_z", "in (0, 10] [m]",
+            f.ground_search_z);
   c.require(finite_positive(f.prior_min_std_xy), "refinement.prior_min_std_xy", "> 0 [m]", f.prior_min_std_xy);
   c.require(finite_positive(f.prior_min_std_yaw), "refinement.prior_min_std_yaw", "> 0 [rad]", f.prior_min_std_yaw);
   c.require(finite_positive(f.max_mahalanobis), "refinement.max_mahalanobis", "> 0", f.max_mahalanobis);

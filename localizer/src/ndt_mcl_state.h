@@ -32,7 +32,7 @@ struct NdtMcl::State {
   internal::MeasurementModel fine, coarse;  ///< The map's resolution and its coarse level.
   internal::StatusTracker tracker;
   internal::Particles particles;
-  internal::SharedAttitude attitude;  ///< z, roll, pitch from the odometry (z with the refinement's corrections).
+  internal::SharedAttitude attitude;  ///< z, roll, pitch from the odometry (z with the refinement's and the ground's corrections).
 
   // Counters that index the random streams: each event draws from its own stream.
   std::uint64_t initialisations = 0, predictions = 0, resamplings = 0, reseedings = 0;

@@ -119,6 +119,7 @@ std::string NdtMcl::follow_ground(const std::vector<ScanCell>& cells) {
                                                    c.ground_search_z);
   if (!std::isfinite(dz)) return "";
   const double step = std::clamp(dz, -c.max_correction_z, c.max_correction_z);
+  if (step == 0.0) return "";
   s.attitude.z += step;
   char buf[48];
   std::snprintf(buf, sizeof buf, "; ground z %+.3f m", step);

@@ -97,6 +97,12 @@ TEST(PoseRefinement, CorrectsTheHeightFromTheGround) {
   ASSERT_TRUE(r.accepted) << r.why;
   EXPECT_NEAR(r.dz, -0.2, 0.02);
   EXPECT_LT(std::hypot(r.pose.x - f.truth.x, r.pose.y - f.truth.y), 0.02);
+  // A height error beyond max_correction_z is corrected in steps of it.
+  RefinementConfig small = f.config.refinement;
+  small.max_correction_z = 0.05;
+  const RefinedPose step = f.refine(start, small, 2);
+  ASSERT_TRUE(step.accepted) << step.why;
+  EXPECT_EQ(step.dz, -0.05);
   // The pool's blocks give the same bits for 1 and 3 threads, z included.
   const RefinedPose one = f.refine(start, f.config.refinement, 1, 0), three = f.refine(start, f.config.refinement, 3, 0);
   EXPECT_EQ(one.dz, three.dz);

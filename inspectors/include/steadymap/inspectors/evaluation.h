@@ -21,7 +21,7 @@ struct EvaluationResult {
   double ate_rmse = 0;                  ///< RMSE of ‖t_est − t_ref‖ over associated poses [m].
   double ate_mean = 0, ate_max = 0;     ///< [m]
   /// RMSE of the horizontal part ‖(t_est − t_ref)_xy‖ [m]: planar localisers (NDT-MCL) estimate
-  /// x, y and take z from the odometry, so their z error is the odometry's.
+  /// x, y and take z mostly from the odometry, so their z error is largely the odometry's.
   double ate_xy_rmse = 0;
   double ate_rmse_converged = 0;        ///< ATE RMSE from the convergence time on [m].
   double rpe_rmse = 0;                  ///< Translational RPE RMSE between consecutive estimates [m].

@@ -1,7 +1,8 @@
 #pragma once
 // NDT-MCL (Saarinen et al. 2013) on an NDT-OM archive, as used by the paper (§V): a particle filter
 // over the planar state (x, y, ψ) in the map (world) frame; roll and pitch come from the
-// odometry, and so does z, corrected while tracking by the refinement's fit to flat map cells.
+// odometry, and so does z, corrected while tracking by the refinement's fit to flat map cells and
+// while lost by following the ground (RefinementConfig).
 // Use:
 //
 //   auto map = std::make_shared<steadymap::NdtMapView>("map.h5");

@@ -101,7 +101,8 @@ struct StatusConfig {
   /// While tracking, an update is also bad when it matches less than this share of the running
   /// mean of the good updates' match (over ~match_level_updates), clamped to [min_match_fraction,
   /// accept_match_fraction]: a kidnapped filter on a self-similar street keeps matching 20–30 %
-  /// where it matched 80–90 %. 0: only min_match_fraction.
+  /// where it matched 80–90 %. The mean starts at 0 (about 30 good updates at 0.85 lift the bar
+  /// above min_match_fraction). 0: only min_match_fraction.
   double relative_match_fraction = 0.5;
   std::size_t match_level_updates = 50;
   std::size_t lost_after_bad_updates = 30;  ///< Consecutive bad updates while tracking → lost (1.5 s at 20 Hz).
@@ -154,7 +155,8 @@ struct RefinementConfig {
   /// under the cloud's mean: the median height offset of the scan's horizontal cells to the flat
   /// map cells in their columns within ±ground_search_z (localizer/src/pose_refinement.h), at most
   /// max_correction_z per update. x, y are metres off then, but the ground is locally flat, and
-  /// without it the odometry's z drifts while lost until no scan cell matches.
+  /// without it the odometry's z drifts while lost until no scan cell matches. Independent of
+  /// `enabled` (set this false too for the paper's plain NDT-MCL).
   bool ground_height_while_lost = true;
   double ground_search_z = 1.5;  ///< [m]
   double prior_min_std_xy = 0.05;     ///< Added (in quadrature) to the cloud's xy spread in the prior [m].
