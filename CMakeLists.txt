@@ -39,7 +39,7 @@ endif()
 
 # The pipeline, in data-flow order. STEADYMAP_MODULES restricts the build to some modules (and their
 # tests and CLI commands), e.g. -DSTEADYMAP_MODULES="converters;inspectors" for a quick inner loop.
-set(STEADYMAP_ALL_MODULES converters simulator mapper localizer inspectors)
+set(STEADYMAP_ALL_MODULES converters simulator mapper localizer inspectors experiment)
 set(STEADYMAP_MODULES "${STEADYMAP_ALL_MODULES}" CACHE STRING "Modules to build (formats is always built)")
 if(STEADYMAP_LOCALIZER_ONLY)
   set(STEADYMAP_MODULES localizer)

@@ -34,10 +34,12 @@ int main(int argc, char** argv) {
 #ifdef STEADYMAP_WITH_INSPECTORS
   add_inspect_command(app);
   add_evaluate_command(app);
-  add_experiment_command(app);
   add_diff_command(app);
   add_render_command(app);
   add_export_command(app);
+#endif
+#ifdef STEADYMAP_WITH_EXPERIMENT
+  add_experiment_command(app);
 #endif
   try {
     app.parse(argc, argv);

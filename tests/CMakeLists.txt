@@ -32,6 +32,7 @@ endif()
 if("converters" IN_LIST STEADYMAP_ENABLED_MODULES)
   add_subdirectory(fuzz)
 endif()
-if("converters" IN_LIST STEADYMAP_ENABLED_MODULES AND "inspectors" IN_LIST STEADYMAP_ENABLED_MODULES)
+if("converters" IN_LIST STEADYMAP_ENABLED_MODULES AND "inspectors" IN_LIST STEADYMAP_ENABLED_MODULES
+   AND "experiment" IN_LIST STEADYMAP_ENABLED_MODULES)
   add_subdirectory(bad_inputs)
 endif()

@@ -14,7 +14,6 @@ struct ExitCode {
 // inspectors_*.cc
 void add_inspect_command(CLI::App& app);
 void add_evaluate_command(CLI::App& app);
-void add_experiment_command(CLI::App& app);
 void add_diff_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_export_command(CLI::App& app);
@@ -30,5 +29,8 @@ void add_simulate_command(CLI::App& app);
 
 // localizer_*.cc
 void add_localize_command(CLI::App& app);
+
+// experiment_*.cc
+void add_experiment_command(CLI::App& app);
 
 }  // namespace steadymap::cli

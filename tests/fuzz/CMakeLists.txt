@@ -34,8 +34,8 @@ foreach(name velodyne_bin velodyne_png timestamps ins_csv gps_csv radar_odometry
              semantickitti_bin semantickitti_label)
   steadymap_add_fuzz(${name} LIBS steadymap::converters)
 endforeach()
-if("inspectors" IN_LIST STEADYMAP_ENABLED_MODULES)
-  steadymap_add_fuzz(experiment_config LIBS steadymap_inspectors)
+if("experiment" IN_LIST STEADYMAP_ENABLED_MODULES)
+  steadymap_add_fuzz(experiment_config LIBS steadymap::experiment)
 endif()
 # The mapper's label table: its one source file is compiled in (read-only), so the harness does not
 # need the whole mapper module.

@@ -1,4 +1,4 @@
-#include "steadymap/inspectors/experiment.h"
+#include "steadymap/experiment/plan.h"
 
 #include <cstdio>
 #include <filesystem>

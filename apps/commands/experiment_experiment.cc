@@ -5,8 +5,8 @@
 
 #include "commands.h"
 #include "steadymap/formats/error.h"
-#include "steadymap/inspectors/experiment.h"
-#include "steadymap/inspectors/experiment_runner.h"
+#include "steadymap/experiment/plan.h"
+#include "steadymap/experiment/runner.h"
 
 namespace steadymap::cli {
 namespace {

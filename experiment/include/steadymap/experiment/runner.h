@@ -4,7 +4,7 @@
 #include <ostream>
 #include <string>
 
-#include "steadymap/inspectors/experiment.h"
+#include "steadymap/experiment/plan.h"
 
 namespace steadymap {
 

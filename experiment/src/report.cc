@@ -10,7 +10,7 @@
 
 #include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/error.h"
-#include "steadymap/inspectors/experiment.h"
+#include "steadymap/experiment/plan.h"
 
 namespace steadymap {
 namespace fs = std::filesystem;

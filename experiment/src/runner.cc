@@ -1,4 +1,4 @@
-#include "steadymap/inspectors/experiment_runner.h"
+#include "steadymap/experiment/runner.h"
 
 #include <fcntl.h>
 #include <sys/wait.h>

@@ -10,8 +10,8 @@
 
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/tum.h"
-#include "steadymap/inspectors/experiment.h"
-#include "steadymap/inspectors/experiment_runner.h"
+#include "steadymap/experiment/plan.h"
+#include "steadymap/experiment/runner.h"
 #include "test_util.h"
 
 namespace steadymap {
