@@ -5,7 +5,10 @@ if(NOT TARGET steadymap_inspectors)
   message(FATAL_ERROR "the experiment module needs the inspectors module (add it to STEADYMAP_MODULES)")
 endif()
 add_library(steadymap_experiment
+  src/config.cc
   src/plan.cc
+  src/plot.cc
+  src/process.cc
   src/report.cc
   src/runner.cc)
 add_library(steadymap::experiment ALIAS steadymap_experiment)
@@ -13,6 +16,9 @@ target_include_directories(steadymap_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(steadymap_experiment
   PUBLIC steadymap::formats
   PRIVATE steadymap_inspectors nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
-target_compile_definitions(steadymap_experiment PRIVATE
-  STEADYMAP_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_experiment.py")
 steadymap_target_options(steadymap_experiment)
+
+# The plot script is found at run time at <exe_dir>/../share/steadymap/plot_experiment.py (plot.h):
+# in the build tree beside bin/ (copied at configure time, again whenever it changes), and installed.
+configure_file(scripts/plot_experiment.py ${PROJECT_BINARY_DIR}/share/steadymap/plot_experiment.py COPYONLY)
+install(PROGRAMS scripts/plot_experiment.py DESTINATION share/steadymap)

@@ -1,24 +1,13 @@
-#include <unistd.h>
-
-#include <climits>
 #include <iostream>
 
 #include "commands.h"
-#include "steadymap/formats/error.h"
 #include "steadymap/experiment/plan.h"
+#include "steadymap/experiment/process.h"
+#include "steadymap/experiment/report.h"
 #include "steadymap/experiment/runner.h"
+#include "steadymap/formats/error.h"
 
 namespace steadymap::cli {
-namespace {
-
-std::string self_executable() {
-  char buf[PATH_MAX];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) throw InputError("experiment: cannot find the steadymap executable (/proc/self/exe)");
-  return std::string(buf, static_cast<std::size_t>(n));
-}
-
-}  // namespace
 
 void add_experiment_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("experiment",
@@ -58,7 +47,7 @@ void add_experiment_command(CLI::App& app) {
     }
     std::vector<std::string> missing;
     const auto results = collect_results(plan, &missing);
-    std::cout << write_reports(plan, results);
+    std::cout << write_reports(plan, results, std::cerr);
     if (!missing.empty()) std::cout << "\n" << missing.size() << " runs not finished yet\n";
     std::cout << "\nresults: " << args->out << "/results.md, results.csv, fig3_boxplot.png, ate_vs_days.png\n";
   });

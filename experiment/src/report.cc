@@ -1,6 +1,8 @@
+#include "steadymap/experiment/report.h"
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -8,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "steadymap/experiment/plot.h"
 #include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/error.h"
-#include "steadymap/experiment/plan.h"
 
 namespace steadymap {
 namespace fs = std::filesystem;
@@ -142,7 +144,7 @@ std::vector<RunResult> collect_results(const ExperimentPlan& plan, std::vector<s
   return out;
 }
 
-std::string write_reports(const ExperimentPlan& plan, const std::vector<RunResult>& results) {
+std::string write_reports(const ExperimentPlan& plan, const std::vector<RunResult>& results, std::ostream& warnings) {
   const fs::path out(plan.out_dir);
   const std::string csv_path = (out / "results.csv").string();
   write_text_atomically(csv_path, [&](std::ostream& o) {
@@ -161,13 +163,7 @@ std::string write_reports(const ExperimentPlan& plan, const std::vector<RunResul
      << "\nFigures: `fig3_boxplot.png` (ATE per method and map type), `ate_vs_days.png`.\n";
   const std::string text = md.str();
   write_text_atomically((out / "results.md").string(), [&](std::ostream& o) { o << text; });
-  if (!results.empty()) {
-    const std::string command = std::string("/usr/bin/python3 -s ") + STEADYMAP_PLOT_SCRIPT + " '" + csv_path + "' '" +
-                                out.string() + "' > '" + (out / "plot.log").string() + "' 2>&1";
-    if (std::system(command.c_str()) != 0) {
-      throw InputError(located((out / "plot.log").string(), "", "making the figures failed (python3-matplotlib installed?)"));
-    }
-  }
+  if (!results.empty()) make_figures(plot_tools_from_environment(), csv_path, out.string(), warnings);
   return text;
 }
 

@@ -11,6 +11,7 @@
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/tum.h"
 #include "steadymap/experiment/plan.h"
+#include "steadymap/experiment/report.h"
 #include "steadymap/experiment/runner.h"
 #include "test_util.h"
 
@@ -117,7 +118,9 @@ TEST(Experiment, InterruptedExperimentCompletesOnlyTheMissingRuns) {
   results = collect_results(plan, &missing);
   EXPECT_EQ(results.size(), 8u);
 
-  const std::string md = write_reports(plan, results);
+  std::ostringstream warnings;
+  const std::string md = write_reports(plan, results, warnings);
+  EXPECT_EQ(warnings.str(), "");  // the plot script beside the test's bin/ folder, Debian's python3
   EXPECT_NE(md.find("| baseline |"), std::string::npos) << md;
   EXPECT_NE(md.find("| combined |"), std::string::npos);
   EXPECT_NE(md.find("0.9900"), std::string::npos);  // the filter score made it into the report

@@ -1,5 +1,5 @@
-// libFuzzer harness: read_experiment_config (experiment/plan.h), with and without a required data_dir.
-#include "steadymap/experiment/plan.h"
+// libFuzzer harness: read_experiment_config (experiment/config.h), with and without a required data_dir.
+#include "steadymap/experiment/config.h"
 #include "fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
