@@ -1,0 +1,24 @@
+# experiment: the paper's matrix (§V) as a plan of independent jobs, a runner that fork/execs the
+# steadymap executable per job (crash isolation, resume), and the reports (results.csv, results.md,
+# figures through scripts/plot_experiment.py). Evaluation of a run comes from inspectors.
+if(NOT TARGET steadymap_inspectors)
+  message(FATAL_ERROR "the experiment module needs the inspectors module (add it to STEADYMAP_MODULES)")
+endif()
+add_library(steadymap_experiment
+  src/config.cc
+  src/plan.cc
+  src/plot.cc
+  src/process.cc
+  src/report.cc
+  src/runner.cc)
+add_library(steadymap::experiment ALIAS steadymap_experiment)
+target_include_directories(steadymap_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(steadymap_experiment
+  PUBLIC steadymap::formats
+  PRIVATE steadymap_inspectors nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
+steadymap_target_options(steadymap_experiment)
+
+# The plot script is found at run time at <exe_dir>/../share/steadymap/plot_experiment.py (plot.h):
+# in the build tree beside bin/ (copied at configure time, again whenever it changes), and installed.
+configure_file(scripts/plot_experiment.py ${PROJECT_BINARY_DIR}/share/steadymap/plot_experiment.py COPYONLY)
+install(PROGRAMS scripts/plot_experiment.py DESTINATION share/steadymap)

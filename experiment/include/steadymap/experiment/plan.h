@@ -1,0 +1,42 @@
+#pragma once
+// The paper's experiment (§V): mapping traversals × map types × localisation methods × localisation
+// traversals. The plan is a list of independent jobs, each runnable as its own command line
+// (`steadymap experiment --config C --out D --job ID`), so GNU parallel, xargs or a Slurm array can
+// spread them; finished jobs leave a result file and are skipped when the experiment is run again.
+#include <string>
+#include <vector>
+
+#include "steadymap/experiment/config.h"
+
+namespace steadymap {
+
+enum class JobKind { kMap, kScore, kRun };
+
+struct ExperimentJob {
+  std::string id;                  ///< Unique and filesystem-safe, e.g. "run_003".
+  JobKind kind = JobKind::kRun;
+  std::vector<std::string> argv;   ///< The steadymap subcommand line (without the executable).
+  std::string output;              ///< File whose existence means the job is done.
+  bool stdout_is_output = false;   ///< The command prints its result; it is written atomically to `output`.
+  // Runs only:
+  std::string map_traversal, map_type, method, localization_traversal, reference;
+  int days_between = 0;
+};
+
+struct ExperimentPlan {
+  std::string out_dir;
+  std::vector<ExperimentJob> jobs;  ///< Maps first, then filter scores, then localisation runs.
+};
+
+/// Builds the plan for a configuration; output paths under out_dir.
+ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_dir);
+/// Writes plan.json (every job with its command) and plan.txt (one shell line per job, phases in
+/// order: all map jobs must finish before the runs start).
+/// `data_override` (may be empty) is passed on as --data in plan.txt.
+void write_plan_files(const ExperimentPlan& plan, const std::string& config_path, const std::string& data_override,
+                      const std::string& steadymap_exe);
+
+/// True when the job's result file exists.
+bool job_done(const ExperimentJob& job);
+
+}  // namespace steadymap
