@@ -159,8 +159,7 @@ LocalizeConfig load_localize_config(const std::string& path) {
     if (!section.second.IsMap()) throw InputError(located(path, "localizer", "expected a map of keys"));
     apply(section.second, "", localizer_keys(&config.mcl), path);
   }
-  std::string error;
-  if (!config.mcl.is_valid(&error)) throw InputError(located(path, "localizer", error));
+  if (const std::string error = config.mcl.validate(); !error.empty()) throw InputError(located(path, "localizer", error));
   if (rest.size() > 0) {
     YAML::Emitter out;
     out << rest;

@@ -15,8 +15,7 @@ std::shared_ptr<NdtMapView> checked(std::shared_ptr<NdtMapView> map) {
 }
 
 NdtMclConfig validated(const NdtMclConfig& config) {
-  std::string error;
-  if (!config.is_valid(&error)) throw InputError("NdtMclConfig: " + error);
+  if (const std::string error = config.validate(); !error.empty()) throw InputError("NdtMclConfig: " + error);
   return config;
 }
 

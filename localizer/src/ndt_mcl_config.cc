@@ -11,21 +11,17 @@ namespace {
 /// Collects the first violated constraint as "<field>: expected <what>, found <value>".
 class Checker {
  public:
-  explicit Checker(std::string* error) : error_(error) {}
   void require(bool ok, const char* field, const char* expected, double found) {
-    if (ok || failed_) return;
-    failed_ = true;
-    if (error_) {
-      std::ostringstream s;
-      s << field << ": expected " << expected << ", found " << found;
-      *error_ = s.str();
-    }
+    if (ok || !error_.empty()) return;
+    std::ostringstream s;
+    s << field << ": expected " << expected << ", found " << found;
+    error_ = s.str();
   }
-  bool ok() const { return !failed_; }
+  /// Empty when every constraint held.
+  const std::string& error() const { return error_; }
 
  private:
-  std::string* error_;
-  bool failed_ = false;
+  std::string error_;
 };
 
 bool finite_non_negative(double v) { return std::isfinite(v) && v >= 0.0; }
@@ -39,8 +35,8 @@ void check_axis(Checker* c, const MotionAxisNoise& a, const char* trans, const c
 
 }  // namespace
 
-bool NdtMclConfig::is_valid(std::string* error) const {
-  Checker c(error);
+std::string NdtMclConfig::validate() const {
+  Checker c;
   c.require(num_particles >= 1, "num_particles", ">= 1", static_cast<double>(num_particles));
   c.require(search_particles <= 1000000, "search_particles", "<= 1000000", static_cast<double>(search_particles));
   c.require(num_threads >= 1 && num_threads <= 256, "num_threads", "1..256", static_cast<double>(num_threads));
@@ -114,7 +110,7 @@ bool NdtMclConfig::is_valid(std::string* error) const {
   c.require(f.scan_min_points >= 1, "refinement.scan_min_points", ">= 1", static_cast<double>(f.scan_min_points));
   c.require(finite_non_negative(map.load_radius), "map.load_radius", ">= 0 [m]", map.load_radius);
   c.require(map.max_cached_submaps >= 1, "map.max_cached_submaps", ">= 1", static_cast<double>(map.max_cached_submaps));
-  return c.ok();
+  return c.error();
 }
 
 const char* to_string(LocalizationStatus status) {

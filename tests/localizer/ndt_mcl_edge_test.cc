@@ -114,10 +114,8 @@ TEST(NdtMclEdges, InvalidConfigNamesTheField) {
   }
   config = NdtMclConfig{};
   config.resampling.ess_fraction = 1.5;
-  std::string error;
-  EXPECT_FALSE(config.is_valid(&error));
-  EXPECT_EQ(error, "resampling.ess_fraction: expected in [0, 1], found 1.5");
-  EXPECT_TRUE(NdtMclConfig{}.is_valid(&error));
+  EXPECT_EQ(config.validate(), "resampling.ess_fraction: expected in [0, 1], found 1.5");
+  EXPECT_EQ(NdtMclConfig{}.validate(), "");
 }
 
 TEST(NdtMclEdges, MissingArchiveIsAnInputError) {

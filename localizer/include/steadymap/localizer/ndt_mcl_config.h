@@ -1,6 +1,6 @@
 #pragma once
 // Configuration of the NDT-MCL localizer (Saarinen et al. 2013; paper §V, Tables I–II; REFERENCE §4).
-// Every field has a default and a unit. NdtMclConfig::is_valid names the first bad field.
+// Every field has a default and a unit. NdtMclConfig::validate names the first bad field.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -199,8 +199,8 @@ struct NdtMclConfig {
   RefinementConfig refinement;
   MapViewConfig map;
 
-  /// False (and *error set to "<field>: <what is wrong>") when a field is out of range.
-  bool is_valid(std::string* error) const;
+  /// Empty when every field is in range, else "<field>: expected <what>, found <value>" for the first bad one.
+  std::string validate() const;
 };
 
 /// Uniform initialisation: the paper's ±20 m in x, y and [0, 2π) in yaw around a known pose.
