@@ -3,6 +3,7 @@
 add_library(steadymap_localizer
   src/measurement_model.cc
   src/motion_model.cc
+  src/filter_phase.cc
   src/ndt_map_view.cc
   src/ndt_mcl.cc
   src/ndt_mcl_config.cc

@@ -46,7 +46,7 @@ void NdtMcl::initialize_uniform(const Eigen::Isometry3d& T_world_vehicle, const 
   const std::size_t n = internal::search_particle_count(config_);
   s.particles.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    internal::StreamRng rng(config_.seed, internal::RngPurpose::kInit, i, s.initialisations);
+    internal::StreamRng rng(config_.seed, internal::RngPurpose::kInit, i, s.streams.initialisations);
     s.particles.x[i] = centre.x + rng.uniform(-init.half_extent, init.half_extent);
     s.particles.y[i] = centre.y + rng.uniform(-init.half_extent, init.half_extent);
     s.particles.yaw[i] = wrap_angle(rng.uniform(init.yaw_min, init.yaw_max));
@@ -60,7 +60,7 @@ void NdtMcl::initialize_gaussian(const Eigen::Isometry3d& T_world_vehicle, const
   const Pose2 centre = to_pose2(T_world_vehicle);
   s.particles.resize(config_.num_particles);
   for (std::size_t i = 0; i < config_.num_particles; ++i) {
-    internal::StreamRng rng(config_.seed, internal::RngPurpose::kInit, i, s.initialisations);
+    internal::StreamRng rng(config_.seed, internal::RngPurpose::kInit, i, s.streams.initialisations);
     s.particles.x[i] = centre.x + init.sigma_xy * rng.normal();
     s.particles.y[i] = centre.y + init.sigma_xy * rng.normal();
     s.particles.yaw[i] = wrap_angle(centre.yaw + init.sigma_yaw * rng.normal());
@@ -74,28 +74,23 @@ void NdtMcl::finish_initialisation(const Eigen::Isometry3d& T_world_vehicle) {
   const Eigen::Vector3d rpy = internal::roll_pitch_yaw(T_world_vehicle.rotation());
   s.attitude = {T_world_vehicle.translation().z(), rpy[0], rpy[1]};
   s.particles.set_uniform_weights();
-  s.tracker.reset(LocalizationStatus::kInitializing);
+  s.phase.initialise();
   s.ess = static_cast<double>(s.particles.size());
   s.match_fraction = 0.0;
   s.scan_cells = 0;
   s.updates = 0;
   s.resampled = false;
-  s.has_last_good = false;
-  s.has_refined = false;
-  s.last_reseed_update = 0;
-  s.recovery_round = 0;
-  s.converged_bad_updates = 0;
-  s.used_coarse = false;
-  ++s.initialisations;
+  s.scratch.reset();
+  ++s.streams.initialisations;
 }
 
 void NdtMcl::predict(const Eigen::Isometry3d& T_prev_curr) {
   State& s = *state_;
-  if (s.tracker.status() == LocalizationStatus::kUninitialized) {
+  if (s.phase.status() == LocalizationStatus::kUninitialized) {
     s.message = "prediction before initialisation: ignored";
     return;
   }
-  s.has_refined = false;
+  s.scratch.refined.reset();
   const internal::MotionStep step = internal::prepare_motion(T_prev_curr, s.attitude, config_.motion);
   if (!step.finite) {
     s.message = "odometry increment is not finite: prediction ignored";
@@ -103,13 +98,13 @@ void NdtMcl::predict(const Eigen::Isometry3d& T_prev_curr) {
   }
   internal::Particles& p = s.particles;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    internal::StreamRng rng(config_.seed, internal::RngPurpose::kMotion, i, s.predictions);
+    internal::StreamRng rng(config_.seed, internal::RngPurpose::kMotion, i, s.streams.predictions);
     const double nx = step.sigma_x * rng.normal(), ny = step.sigma_y * rng.normal(), nyaw = step.sigma_yaw * rng.normal();
     internal::apply_motion(step, nx, ny, nyaw, &p.x[i], &p.y[i], &p.yaw[i]);
   }
-  if (s.has_last_good) internal::apply_motion(step, 0.0, 0.0, 0.0, &s.last_good.x, &s.last_good.y, &s.last_good.yaw);
+  s.phase.move_anchor(step);
   s.attitude = step.next;
-  ++s.predictions;
+  ++s.streams.predictions;
   if (step.translation > config_.motion.gap_translation) {
     s.message = "odometry gap: increment of " + format_metres(step.translation) + " applied with σ_x = " +
                 format_metres(step.sigma_x);
@@ -119,7 +114,7 @@ void NdtMcl::predict(const Eigen::Isometry3d& T_prev_curr) {
 LocalizationResult NdtMcl::estimate() const {
   const State& s = *state_;
   LocalizationResult r;
-  r.status = s.tracker.status();
+  r.status = s.phase.status();
   r.message = s.message;
   r.num_particles = s.particles.size();
   r.ess = s.ess;
@@ -129,8 +124,8 @@ LocalizationResult NdtMcl::estimate() const {
   r.resampled = s.resampled;
   if (r.status == LocalizationStatus::kUninitialized) return r;
   internal::weighted_estimate(s.particles, &r.particle_mean, &r.covariance);
-  r.refined = s.has_refined;
-  r.pose = s.has_refined ? s.refined : r.particle_mean;
+  r.refined = s.scratch.refined.has_value();
+  r.pose = s.scratch.refined.value_or(r.particle_mean);
   r.T_world_vehicle = se3_from_xyzrpy(r.pose.x, r.pose.y, s.attitude.z, s.attitude.roll, s.attitude.pitch, r.pose.yaw);
   return r;
 }

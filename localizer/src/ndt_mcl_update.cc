@@ -70,12 +70,13 @@ LocalizationResult NdtMcl::update(const std::vector<Eigen::Vector3f>& points_veh
 LocalizationResult NdtMcl::update(const Eigen::Ref<const Eigen::Matrix3Xf>& points_vehicle) {
   State& s = *state_;
   s.resampled = false;
-  s.has_refined = false;
-  if (s.tracker.status() == LocalizationStatus::kUninitialized) {
+  s.scratch.reset();
+  if (s.phase.status() == LocalizationStatus::kUninitialized) {
     s.message = "update before initialisation: ignored";
     return estimate();
   }
-  s.used_coarse = use_coarse_level();
+  internal::UpdateScratch& u = s.scratch;
+  u.used_coarse = use_coarse_level();
   const std::vector<ScanCell>& cells = scan_builder_.build(points_vehicle, config_.measurement.max_scan_cells, &scan_stats_);
   if (cells.empty()) {
     s.message = describe_unusable_scan(scan_stats_, config_.measurement.scan_min_points);
@@ -83,31 +84,30 @@ LocalizationResult NdtMcl::update(const Eigen::Ref<const Eigen::Matrix3Xf>& poin
   }
   const MapPrepareStats map_stats = map_->prepare(particle_box(s.particles));
   const std::string ground = follow_ground(cells);
-  s.fine_scan = internal::prepare_scan(cells, s.attitude);
-  s.match_scan = internal::prepare_scan(informative_cells(cells), s.attitude);
-  if (s.used_coarse) {
+  u.fine_scan = internal::prepare_scan(cells, s.attitude);
+  u.match_scan = internal::prepare_scan(informative_cells(cells), s.attitude);
+  if (u.used_coarse) {
     ScanNdtStats coarse_stats;
-    s.scan = internal::prepare_scan(coarse_scan_builder_.build(points_vehicle, config_.measurement.max_scan_cells, &coarse_stats),
-                                    s.attitude);
+    u.coarse_scan = internal::prepare_scan(
+        coarse_scan_builder_.build(points_vehicle, config_.measurement.max_scan_cells, &coarse_stats), s.attitude);
   }
-  score_particles(s.used_coarse ? s.scan : s.fine_scan);
+  score_particles(u.used_coarse ? u.coarse_scan : u.fine_scan);
   // The fit first, so that the status judges the scan's match at the refined pose: a search's
   // converged cloud is still ~0.1 m and ~1° off, which at 30 m range loses half the matches.
   const std::string refinement = refine_estimate();
   update_status(map_stats);
   s.message += ground + refinement;
   resample_if_needed();
-  if (s.tracker.status() == LocalizationStatus::kLost) recover();
+  if (s.phase.status() == LocalizationStatus::kLost) recover();
   return estimate();
 }
 
 std::string NdtMcl::follow_ground(const std::vector<ScanCell>& cells) {
   State& s = *state_;
   const RefinementConfig& c = config_.refinement;
-  const LocalizationStatus status = s.tracker.status();
   // Only while lost: an initialisation takes z from the given pose, and following the ground under
   // a cloud spread over ±20 m adds noise to a z that is right.
-  if (!c.ground_height_while_lost || status != LocalizationStatus::kLost) return "";
+  if (!c.ground_height_while_lost || s.phase.status() != LocalizationStatus::kLost) return "";
   std::vector<ScanCell> horizontal;
   for (const ScanCell& cell : cells) {
     if (cell.horizontal) horizontal.push_back(cell);
@@ -128,7 +128,8 @@ std::string NdtMcl::follow_ground(const std::vector<ScanCell>& cells) {
 
 std::string NdtMcl::refine_estimate() {
   State& s = *state_;
-  s.has_refined = false;
+  internal::UpdateScratch& u = s.scratch;
+  u.refined.reset();
   const RefinementConfig& c = config_.refinement;
   if (!c.enabled) return "";
   Pose2 mean;
@@ -137,24 +138,21 @@ std::string NdtMcl::refine_estimate() {
   // While tracking, only where the scan matches at the mean: a fit to scans that do not (a
   // kidnapping, an unmapped street) would hold the cloud in place while the filter should notice.
   // While searching, once the cloud has converged: the fitted pose is the hypothesis to be judged.
-  const LocalizationStatus status = s.tracker.status();
-  const bool tracking = status == LocalizationStatus::kTracking &&
-                        estimate_match(mean, s.match_scan, s.fine) >= config_.status.min_match_fraction;
-  const bool searching = (status == LocalizationStatus::kInitializing || status == LocalizationStatus::kLost) &&
-                         is_converged(cov, config_.status);
+  const bool tracking = s.phase.status() == LocalizationStatus::kTracking &&
+                        estimate_match(mean, u.match_scan, s.fine) >= config_.status.min_match_fraction;
+  const bool searching = s.phase.searching() && is_converged(cov, config_.status);
   if (!tracking && !searching) return "";
   // The fine scan builder still holds this scan's voxels (the coarse level, when used, has its own builder).
   const std::vector<Eigen::Vector3d> points =
       internal::prepare_points(scan_builder_.merged_means(c.scan_merge_factor, c.scan_min_points), s.attitude, c.max_points);
-  const internal::RefinedPose r = internal::refine_pose(mean, cov, points, s.fine_scan, *map_,
+  const internal::RefinedPose r = internal::refine_pose(mean, cov, points, u.fine_scan, *map_,
                                                         config_.measurement, c, s.fine, &s.pool);
-  s.refined = r.pose;
-  s.has_refined = r.accepted;
-  s.pending_dz = r.accepted ? r.dz : 0.0;
+  if (r.accepted) u.refined = r.pose;
+  u.pending_dz = r.accepted ? r.dz : 0.0;
   if (r.accepted) {
     // The vehicle's z: this scan's cells (judged next) follow the fit; the attitude keeps it when
     // the status is judged (update_status).
-    for (auto* scan : {&s.fine_scan, &s.match_scan}) {
+    for (auto* scan : {&u.fine_scan, &u.match_scan}) {
       for (internal::PreparedScanCell& cell : *scan) cell.az += r.dz;
     }
   }
@@ -185,25 +183,17 @@ void NdtMcl::update_status(const MapPrepareStats& map_stats) {
   Pose2 mean;
   Eigen::Matrix3d cov;
   internal::weighted_estimate(s.particles, &mean, &cov);
-  const Pose2 estimate = s.has_refined ? s.refined : mean;  // the reported pose (the same when the cloud was shifted)
-  s.match_fraction = estimate_match(estimate, s.match_scan, s.fine);
+  internal::UpdateScratch& u = s.scratch;
+  const Pose2 estimate = u.refined.value_or(mean);  // the reported pose (the same when the cloud was shifted)
+  s.match_fraction = estimate_match(estimate, u.match_scan, s.fine);
   // The fit's height correction is kept only while tracking: during a search, the fits on wrong
   // places would walk z away with them (measured: fewer kidnappings recovered on tiny).
-  if (s.tracker.status() == LocalizationStatus::kTracking) s.attitude.z += s.pending_dz;
-  s.pending_dz = 0.0;
-  const bool converged = is_converged(cov, config_.status);
-  const bool acceptable = s.match_fraction >= config_.status.accept_match_fraction;
-  s.converged_bad_updates = (converged && !acceptable) ? s.converged_bad_updates + 1 : 0;
+  if (s.phase.status() == LocalizationStatus::kTracking) s.attitude.z += u.pending_dz;
+  u.pending_dz = 0.0;
   std::string why;
-  s.tracker.on_update(s.match_fraction, converged, &why);
-  // The anchor of a re-seeding: only a pose the search would accept, not a lost cloud's wrong mode
-  // nor a kidnapped one that still matches a little (its yaw, propagated, would carry it away).
-  if (acceptable && converged && s.tracker.status() == LocalizationStatus::kTracking) {
-    s.last_good = estimate;
-    s.has_last_good = true;
-  }
-  s.message = why + " (match " + percent(s.match_fraction) + " of " + std::to_string(s.match_scan.size()) + " cells" +
-              (s.used_coarse ? "; scored on " + std::to_string(s.scan.size()) + " coarse cells)" : ")");
+  s.phase.on_update(s.match_fraction, is_converged(cov, config_.status), estimate, &why);
+  s.message = why + " (match " + percent(s.match_fraction) + " of " + std::to_string(u.match_scan.size()) + " cells" +
+              (u.used_coarse ? "; scored on " + std::to_string(u.coarse_scan.size()) + " coarse cells)" : ")");
   if (map_->resident_cells() == 0) {
     s.message += "; no map cells within " + std::to_string(static_cast<int>(map_->config().load_radius)) +
                  " m of the particles";
@@ -219,9 +209,8 @@ void NdtMcl::update_status(const MapPrepareStats& map_stats) {
 // can refine there (yaw included) and be judged there.
 bool NdtMcl::use_coarse_level() const {
   const State& s = *state_;
-  const LocalizationStatus status = s.tracker.status();
   if (!config_.measurement.coarse_until_converged || !(map_->coarse_voxel_size() > map_->voxel_size())) return false;
-  if (status != LocalizationStatus::kInitializing && status != LocalizationStatus::kLost) return false;
+  if (!s.phase.searching()) return false;
   Pose2 mean;
   Eigen::Matrix3d cov;
   internal::weighted_estimate(s.particles, &mean, &cov);
@@ -231,8 +220,9 @@ bool NdtMcl::use_coarse_level() const {
 void NdtMcl::score_particles(const std::vector<internal::PreparedScanCell>& scan) {
   State& s = *state_;
   internal::Particles& p = s.particles;
-  s.fits.assign(p.size(), internal::ParticleFit{});
-  const internal::MeasurementModel& model = s.used_coarse ? s.coarse : s.fine;
+  std::vector<internal::ParticleFit>& fits = s.scratch.fits;
+  fits.assign(p.size(), internal::ParticleFit{});
+  const internal::MeasurementModel& model = s.scratch.used_coarse ? s.coarse : s.fine;
   Pose2 mean;
   Eigen::Matrix3d cov;
   internal::weighted_estimate(p, &mean, &cov);
@@ -240,9 +230,9 @@ void NdtMcl::score_particles(const std::vector<internal::PreparedScanCell>& scan
                                     ? mean.yaw
                                     : std::numeric_limits<double>::quiet_NaN();
   s.pool.run(p.size(), [&](std::size_t begin, std::size_t end) {
-    model.score(&p.x[begin], &p.y[begin], &p.yaw[begin], end - begin, scan, &s.fits[begin], covariance_yaw);
+    model.score(&p.x[begin], &p.y[begin], &p.yaw[begin], end - begin, scan, &fits[begin], covariance_yaw);
   });
-  for (std::size_t i = 0; i < p.size(); ++i) p.log_w[i] += s.fits[i].log_weight_increment;  // fixed order
+  for (std::size_t i = 0; i < p.size(); ++i) p.log_w[i] += fits[i].log_weight_increment;  // fixed order
   s.ess = internal::normalise_weights(&p);
   s.scan_cells = scan.size();
   ++s.updates;
@@ -250,18 +240,17 @@ void NdtMcl::score_particles(const std::vector<internal::PreparedScanCell>& scan
 
 void NdtMcl::resample_if_needed() {
   State& s = *state_;
-  const LocalizationStatus status = s.tracker.status();
-  const bool searching = status == LocalizationStatus::kLost || status == LocalizationStatus::kInitializing;
+  const bool searching = s.phase.searching();
   // A search's larger cloud shrinks to num_particles at the first update after it converged.
   const bool shrink = !searching && s.particles.size() > config_.num_particles;
   if (!searching && !shrink && s.ess >= config_.resampling.ess_fraction * static_cast<double>(s.particles.size())) return;
-  internal::StreamRng rng(config_.seed, internal::RngPurpose::kResample, 0, s.resamplings);
+  internal::StreamRng rng(config_.seed, internal::RngPurpose::kResample, 0, s.streams.resamplings);
   const std::size_t count = searching ? s.particles.size() : config_.num_particles;
   internal::apply_resampling(internal::systematic_resample(s.particles.w, rng.uniform(), count), &s.particles);
   s.ess = std::min(s.ess, static_cast<double>(count));  // the update's ESS, bounded by the new cloud's size
   s.resampled = true;
-  if (searching && s.used_coarse) roughen();
-  ++s.resamplings;
+  if (searching && s.scratch.used_coarse) roughen();
+  ++s.streams.resamplings;
 }
 
 void NdtMcl::roughen() {
@@ -275,7 +264,7 @@ void NdtMcl::roughen() {
   const double sigma_xy = std::clamp(c.xy_fraction * largest_xy_std(cov), c.xy_min, c.xy_max);
   const double sigma_yaw = std::clamp(c.yaw_fraction * std::sqrt(cov(2, 2)), c.yaw_min, c.yaw_max);
   for (std::size_t i = 0; i < p.size(); ++i) {
-    internal::StreamRng rng(config_.seed, internal::RngPurpose::kRoughen, i, s.resamplings);
+    internal::StreamRng rng(config_.seed, internal::RngPurpose::kRoughen, i, s.streams.resamplings);
     p.x[i] += sigma_xy * rng.normal();
     p.y[i] += sigma_xy * rng.normal();
     p.yaw[i] = wrap_angle(p.yaw[i] + sigma_yaw * rng.normal());
@@ -286,35 +275,25 @@ void NdtMcl::roughen() {
 void NdtMcl::recover() {
   State& s = *state_;
   const StatusConfig& c = config_.status;
-  const bool entering = s.tracker.lost_updates() <= 1;
   Pose2 centre;
   Eigen::Matrix3d cov;
   internal::weighted_estimate(s.particles, &centre, &cov);
-  if (entering) s.recovery_round = 0;
-  const Pose2 anchor = s.has_last_good ? s.last_good : centre;
-  // Converged, yet the scans keep not matching there (at the map's resolution).
-  const bool wrong_mode = s.converged_bad_updates >= c.lost_after_bad_updates;
-  // Searched for recovery_interval updates and what it found is not accepted (spread out, or
-  // converged where the scan does not match).
-  const bool stalled = s.updates - s.last_reseed_update >= c.recovery_interval &&
-                       !(is_converged(cov, c) && s.match_fraction >= c.accept_match_fraction);
-  if (!entering && !wrong_mode && !stalled) return;
-  const double r = std::min(c.recovery_radius_initial * std::pow(c.recovery_radius_growth, s.recovery_round),
-                            c.recovery_radius_max);
-  const double yaw_half = std::min(0.5 * internal::kTwoPi, c.recovery_yaw_initial * std::pow(c.recovery_radius_growth, s.recovery_round));
-  ++s.recovery_round;
-  s.last_reseed_update = s.updates;
+  const bool accepted = is_converged(cov, c) && s.match_fraction >= c.accept_match_fraction;
+  if (!s.phase.reseed_due(s.updates, accepted)) return;
+  const Pose2 anchor = s.phase.anchor().value_or(centre);
+  const internal::ReseedExtent extent = s.phase.reseed(s.updates);
+  const double r = extent.half_side, yaw_half = extent.yaw_half_width;
   internal::Particles& p = s.particles;
   const std::size_t search_n = internal::search_particle_count(config_);
   if (p.size() < search_n) {  // grow to a search's size by copies, in proportion to the weights
-    internal::StreamRng rng(config_.seed, internal::RngPurpose::kResample, 0, s.resamplings++);
+    internal::StreamRng rng(config_.seed, internal::RngPurpose::kResample, 0, s.streams.resamplings++);
     internal::apply_resampling(internal::systematic_resample(p.w, rng.uniform(), search_n), &p);
   }
   std::size_t reseeded = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double f = c.recovery_fraction;  // slots where ⌊(i+1)·f⌋ steps up: spread evenly
     if (std::floor(static_cast<double>(i + 1) * f) == std::floor(static_cast<double>(i) * f)) continue;
-    internal::StreamRng rng(config_.seed, internal::RngPurpose::kRecovery, i, s.reseedings);
+    internal::StreamRng rng(config_.seed, internal::RngPurpose::kRecovery, i, s.streams.reseedings);
     p.x[i] = anchor.x + rng.uniform(-r, r);
     p.y[i] = anchor.y + rng.uniform(-r, r);
     p.yaw[i] = wrap_angle(anchor.yaw + rng.uniform(-yaw_half, yaw_half));
@@ -322,8 +301,8 @@ void NdtMcl::recover() {
   }
   p.set_uniform_weights();
   s.ess = static_cast<double>(p.size());
-  s.has_refined = false;  // the cloud is no longer the one that was fitted
-  ++s.reseedings;
+  s.scratch.refined.reset();  // the cloud is no longer the one that was fitted
+  ++s.streams.reseedings;
   char buf[160];
   std::snprintf(buf, sizeof buf, "; re-seeded %zu particles within ±%.1f m of (%.1f, %.1f)", reseeded, r, anchor.x, anchor.y);
   s.message += buf;

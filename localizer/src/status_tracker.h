@@ -7,6 +7,7 @@
 // the recent level of good updates, clamped to [min_match_fraction, accept_match_fraction];
 // "accepted" = converged (the particle spread is below the configured position and yaw bounds)
 // and the estimate matches at least accept_match_fraction of them.
+// The rules only: the filter's phase machine (filter_phase.h) adds what the phases remember.
 #include <cstddef>
 #include <string>
 
