@@ -68,12 +68,12 @@ inline void MeasurementModel::account(double best_l, std::size_t i, BlockState* 
 
 void MeasurementModel::match_cell(const Eigen::Vector3d& q, const double* c_rot, double* best_l, double* d2d_sum) const {
   const double tx = q.x() * inv_voxel_, ty = q.y() * inv_voxel_, tz = q.z() * inv_voxel_;
-  constexpr double kLimit = detail::kPackLimit - 2;  // keys of the cell and its neighbours stay packable
+  constexpr double kLimit = kPackLimit - 2;  // keys of the cell and its neighbours stay packable
   if (!(std::abs(tx) < kLimit && std::abs(ty) < kLimit && std::abs(tz) < kLimit)) return;
-  const CellKey base{detail::fast_floor(tx), detail::fast_floor(ty), detail::fast_floor(tz)};
+  const CellKey base{fast_floor(tx), fast_floor(ty), fast_floor(tz)};
   for (const CellKey& o : offsets_) {
     const CellKey k{base.x + o.x, base.y + o.y, base.z + o.z};
-    const MapGaussian* g = table_.find(detail::pack(k));
+    const MapGaussian* g = table_.find(pack_key(k));
     if (!g) continue;
     const Eigen::Vector3d delta = cell_center(k, voxel_) + Eigen::Vector3d(g->mean[0], g->mean[1], g->mean[2]) - q;
     const double m[6] = {g->cov[0] + c_rot[0], g->cov[1] + c_rot[1], g->cov[2] + c_rot[2],
@@ -145,8 +145,8 @@ void MeasurementModel::score_cell_containing(const PreparedScanCell& p, const do
                                              const double* c_shared, BlockState* b) const {
   // Cell indices are taken in the packed key's offset form u = k + kPackLimit, which is positive
   // inside the packable range, so that floor is a plain truncation and the key needs no further offset.
-  constexpr double kOffset = detail::kPackLimit;
-  constexpr double kLow = 2.0, kHigh = 2.0 * detail::kPackLimit - 2.0;  // keys stay packable
+  constexpr double kOffset = kPackLimit;
+  constexpr double kLow = 2.0, kHigh = 2.0 * kPackLimit - 2.0;  // keys stay packable
   const MapGaussian* g[kBlock];
   double dx[kBlock], dy[kBlock];
   const double uz_real = p.az * inv_voxel_ + kOffset;
@@ -163,7 +163,7 @@ void MeasurementModel::score_cell_containing(const PreparedScanCell& p, const do
     g[i] = nullptr;
     if (!(ux_real > kLow && ux_real < kHigh && uy_real > kLow && uy_real < kHigh)) continue;
     const auto ux = static_cast<std::int64_t>(ux_real), uy = static_cast<std::int64_t>(uy_real);
-    g[i] = table_.find(static_cast<std::uint64_t>((ux << 42) | (uy << 21) | uz));  // detail::pack of the cell key
+    g[i] = table_.find(static_cast<std::uint64_t>((ux << 42) | (uy << 21) | uz));  // pack_key of the cell key
     dx[i] = (static_cast<double>(ux) - kOffset + 0.5) * voxel_ - qx;  // cell centre − q; the mean offset is added below
     dy[i] = (static_cast<double>(uy) - kOffset + 0.5) * voxel_ - qy;
   }

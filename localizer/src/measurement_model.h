@@ -73,7 +73,7 @@ class MeasurementModel {
   const NdtMapView& map_;
   double voxel_, inv_voxel_;
   bool d2d_;
-  const detail::FlatTable<MapGaussian>& table_;  ///< Of the level scored; rebuilt in place by prepare().
+  const FlatTable<MapGaussian>& table_;  ///< Of the level scored; rebuilt in place by prepare().
   std::vector<CellKey> offsets_;
 };
 

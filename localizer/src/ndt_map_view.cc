@@ -49,13 +49,13 @@ ResidentSubmap convert_submap(const Submap& submap, const ArchiveMetadata& metad
     Eigen::Vector3d mean;
     Eigen::Matrix3d cov;
     if (!cell_gaussian(cell, metadata.gaussian, &mean, &cov)) continue;  // too few points or degenerate
-    if (!detail::packable(k)) {
+    if (!packable(k)) {
       throw InputError(located(path, "/submaps/" + submap_group_name(submap.key) + " cell " + std::to_string(i),
-                               "expected cell keys within ±" + std::to_string(detail::kPackLimit - 1) +
+                               "expected cell keys within ±" + std::to_string(kPackLimit - 1) +
                                    " per axis, found (" + std::to_string(k.x) + ", " + std::to_string(k.y) +
                                    ", " + std::to_string(k.z) + ")"));
     }
-    r.cells.emplace_back(detail::pack(k), to_map_gaussian(mean, cov));
+    r.cells.emplace_back(pack_key(k), to_map_gaussian(mean, cov));
   }
   return r;
 }
@@ -168,9 +168,9 @@ void NdtMapView::rebuild_coarse_table() {
   for (const auto& [key, cell] : merged) {
     Eigen::Vector3d mean;
     Eigen::Matrix3d cov;
-    if (!detail::packable(key) || !cell_gaussian(cell, impl_->reader.metadata().gaussian, &mean, &cov)) continue;
+    if (!packable(key) || !cell_gaussian(cell, impl_->reader.metadata().gaussian, &mean, &cov)) continue;
     bool inserted = false;
-    *coarse_table_.find_or_insert(detail::pack(key), &inserted) = to_map_gaussian(mean, cov);
+    *coarse_table_.find_or_insert(pack_key(key), &inserted) = to_map_gaussian(mean, cov);
   }
 }
 

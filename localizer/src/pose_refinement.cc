@@ -30,7 +30,7 @@ void add_pairs(const Pose2& pose, double dz, const std::vector<Eigen::Vector3d>&
                const NdtMapView& map, double d2, double max_l, PartialSums* out) {
   static const int kOffsets[7][3] = {{0, 0, 0}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   const double voxel = map.voxel_size(), inv_voxel = 1.0 / voxel;
-  constexpr double kLimit = detail::kPackLimit - 2;  // keys of the cell and its neighbours stay packable
+  constexpr double kLimit = kPackLimit - 2;  // keys of the cell and its neighbours stay packable
   const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
   for (std::size_t i = begin; i < end; ++i) {
     const Eigen::Vector3d& a = points[i];
@@ -38,13 +38,13 @@ void add_pairs(const Pose2& pose, double dz, const std::vector<Eigen::Vector3d>&
     const Eigen::Vector3d q(rx + pose.x, ry + pose.y, a.z() + dz);
     const double tx = q.x() * inv_voxel, ty = q.y() * inv_voxel, tz = q.z() * inv_voxel;
     if (!(std::abs(tx) < kLimit && std::abs(ty) < kLimit && std::abs(tz) < kLimit)) continue;
-    const CellKey base{detail::fast_floor(tx), detail::fast_floor(ty), detail::fast_floor(tz)};
+    const CellKey base{fast_floor(tx), fast_floor(ty), fast_floor(tz)};
     double best_l = std::numeric_limits<double>::infinity(), best_inv[6] = {0, 0, 0, 0, 0, 0};
     bool best_flat = false;
     Eigen::Vector3d best_delta = Eigen::Vector3d::Zero();
     for (int j = 0; j < 7; ++j) {
       const CellKey k{base.x + kOffsets[j][0], base.y + kOffsets[j][1], base.z + kOffsets[j][2]};
-      const MapGaussian* g = map.table(false).find(detail::pack(k));
+      const MapGaussian* g = map.table(false).find(pack_key(k));
       if (!g) continue;
       double inv[6];
       if (!(inverse_sym(g->cov.data(), inv) > 0.0)) continue;
@@ -193,18 +193,18 @@ RefinedPose refine_pose(const Pose2& start, const Eigen::Matrix3d& prior_covaria
 double ground_height_offset(const Pose2& pose, const std::vector<PreparedScanCell>& ground_cells, const NdtMapView& map,
                             double search_z, std::size_t min_pairs) {
   const double voxel = map.voxel_size(), inv_voxel = 1.0 / voxel;
-  constexpr double kLimit = detail::kPackLimit - 2;
+  constexpr double kLimit = kPackLimit - 2;
   const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
   const int reach = static_cast<int>(std::ceil(search_z * inv_voxel));
   std::vector<double> offsets;
   for (const PreparedScanCell& cell : ground_cells) {
     const double qx = c * cell.ax - s * cell.ay + pose.x, qy = s * cell.ax + c * cell.ay + pose.y, qz = cell.az;
     if (!(std::abs(qx * inv_voxel) < kLimit && std::abs(qy * inv_voxel) < kLimit && std::abs(qz * inv_voxel) < kLimit)) continue;
-    const CellKey base{detail::fast_floor(qx * inv_voxel), detail::fast_floor(qy * inv_voxel), detail::fast_floor(qz * inv_voxel)};
+    const CellKey base{fast_floor(qx * inv_voxel), fast_floor(qy * inv_voxel), fast_floor(qz * inv_voxel)};
     double best = std::numeric_limits<double>::infinity();
     for (int dz = -reach; dz <= reach; ++dz) {
       const CellKey k{base.x, base.y, base.z + dz};
-      const MapGaussian* g = map.table(false).find(detail::pack(k));
+      const MapGaussian* g = map.table(false).find(pack_key(k));
       if (!g || !is_flat(*g)) continue;
       const double offset = cell_center(k, voxel).z() + g->mean[2] - qz;
       if (std::abs(offset) <= search_z && std::abs(offset) < std::abs(best)) best = offset;

@@ -17,8 +17,8 @@ void ScanNdtBuilder::accumulate(const Eigen::Ref<const Eigen::Matrix3Xf>& points
   accumulators_.clear();
   index_.reset(static_cast<std::size_t>(points_vehicle.cols()));  // keeps its storage when large enough
   const double inv = 1.0 / voxel_size_;
-  constexpr double kLimit = detail::kPackLimit - 1;
-  std::uint64_t last_key = detail::kEmptyKey;
+  constexpr double kLimit = kPackLimit - 1;
+  std::uint64_t last_key = kEmptyPackedKey;
   std::uint32_t last_slot = 0;
   for (Eigen::Index i = 0; i < points_vehicle.cols(); ++i) {
     const Eigen::Vector3d p = points_vehicle.col(i).cast<double>();
@@ -31,8 +31,8 @@ void ScanNdtBuilder::accumulate(const Eigen::Ref<const Eigen::Matrix3Xf>& points
       ++stats->points_out_of_range;
       continue;
     }
-    const CellKey k{detail::fast_floor(t.x()), detail::fast_floor(t.y()), detail::fast_floor(t.z())};
-    const std::uint64_t packed = detail::pack(k);
+    const CellKey k{fast_floor(t.x()), fast_floor(t.y()), fast_floor(t.z())};
+    const std::uint64_t packed = pack_key(k);
     if (packed != last_key) {  // consecutive points of a ring often share a cell
       bool inserted = false;
       std::uint32_t* slot = index_.find_or_insert(packed, &inserted);
@@ -98,7 +98,7 @@ const std::vector<Eigen::Vector3d>& ScanNdtBuilder::merged_means(int factor, std
   for (const Accumulator& a : accumulators_) {
     const CellKey parent{floor_div(a.cell.x), floor_div(a.cell.y), floor_div(a.cell.z)};
     bool inserted = false;
-    std::uint32_t* slot = merged_index_.find_or_insert(detail::pack(parent), &inserted);
+    std::uint32_t* slot = merged_index_.find_or_insert(pack_key(parent), &inserted);
     if (inserted) {
       *slot = static_cast<std::uint32_t>(merged_.size());
       merged_.emplace_back();

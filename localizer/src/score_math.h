@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "steadymap/localizer/detail/flat_table.h"
+#include "steadymap/formats/flat_table.h"
 
 namespace steadymap::internal {
 
@@ -14,7 +14,7 @@ namespace steadymap::internal {
 inline double exp_non_positive(double x) {
   if (x < -700.0) return 0.0;  // (exp(−700) ≈ 1e−304)
   const double t = x * 1.4426950408889634;  // log2(e)
-  const double n = static_cast<double>(detail::fast_floor(t + 0.5));
+  const double n = static_cast<double>(fast_floor(t + 0.5));
   const double f = (t - n) * 0.6931471805599453;  // back to base e, |f| ≤ ln2 / 2
   const double f2 = f * f;
   const double p = (1.0 + f) + f2 * (0.5 + f * (1.0 / 6.0)) + (f2 * f2) * (1.0 / 24.0 + f * (1.0 / 120.0));

@@ -16,7 +16,7 @@
 #include <Eigen/Geometry>
 
 #include "steadymap/formats/archive.h"
-#include "steadymap/localizer/detail/flat_table.h"
+#include "steadymap/formats/flat_table.h"
 #include "steadymap/localizer/ndt_mcl_config.h"
 
 namespace steadymap {
@@ -55,7 +55,7 @@ class NdtMapView {
 
   /// The Gaussian of the occupied cell with this key, or nullptr.
   const MapGaussian* find(const CellKey& key) const {
-    return detail::packable(key) ? table_.find(detail::pack(key)) : nullptr;
+    return packable(key) ? table_.find(pack_key(key)) : nullptr;
   }
   /// The Gaussian of the occupied cell that holds p (world frame, metres), or nullptr.
   const MapGaussian* find(const Eigen::Vector3d& p_world) const { return find(cell_key_of(p_world, voxel_size_)); }
@@ -65,11 +65,11 @@ class NdtMapView {
   double coarse_voxel_size() const { return coarse_voxel_size_; }
   const MapGaussian* find_coarse(const CellKey& coarse_key) const {
     if (coarse_voxel_size_ == voxel_size_) return find(coarse_key);
-    return detail::packable(coarse_key) ? coarse_table_.find(detail::pack(coarse_key)) : nullptr;
+    return packable(coarse_key) ? coarse_table_.find(pack_key(coarse_key)) : nullptr;
   }
   std::size_t resident_coarse_cells() const { return coarse_table_.size(); }
-  /// The lookup table of a level (keys packed with detail::pack), for tight loops.
-  const detail::FlatTable<MapGaussian>& table(bool coarse) const {
+  /// The lookup table of a level (keys packed with pack_key), for tight loops.
+  const FlatTable<MapGaussian>& table(bool coarse) const {
     return coarse && coarse_voxel_size_ != voxel_size_ ? coarse_table_ : table_;
   }
 
@@ -84,7 +84,7 @@ class NdtMapView {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   double voxel_size_ = 0.0, coarse_voxel_size_ = 0.0;
-  detail::FlatTable<MapGaussian> table_, coarse_table_;
+  FlatTable<MapGaussian> table_, coarse_table_;
 };
 
 }  // namespace steadymap

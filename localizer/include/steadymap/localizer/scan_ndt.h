@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "steadymap/localizer/detail/flat_table.h"
+#include "steadymap/formats/flat_table.h"
 
 namespace steadymap {
 
@@ -63,7 +63,7 @@ class ScanNdtBuilder {
   double voxel_size_;
   std::uint32_t min_points_;
   double min_eigen_ratio_;
-  detail::FlatTable<std::uint32_t> index_;  ///< packed key → position in accumulators_
+  FlatTable<std::uint32_t> index_;  ///< packed key → position in accumulators_
   std::vector<Accumulator> accumulators_;
   std::vector<std::uint32_t> candidates_;  ///< Accumulators with enough points, in key order.
   std::vector<ScanCell> cells_;
@@ -71,7 +71,7 @@ class ScanNdtBuilder {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();  ///< Σ p (vehicle frame)
     std::uint32_t n = 0;
   };
-  detail::FlatTable<std::uint32_t> merged_index_;  ///< packed coarse key → position in merged_
+  FlatTable<std::uint32_t> merged_index_;  ///< packed coarse key → position in merged_
   std::vector<MeanAccumulator> merged_;
   std::vector<Eigen::Vector3d> means_;
 };
