@@ -1,19 +1,16 @@
 # formats: the map archive (HDF5), TUM trajectories and the core types. Eigen + HDF5 only.
 configure_file(src/version.cc.in ${CMAKE_CURRENT_BINARY_DIR}/version.cc @ONLY)
-add_library(steadymap_formats
-  src/archive.cc
-  src/atomic_file.cc
-  src/dynamic_class.cc
-  src/error.cc
-  src/hdf5_util.cc
-  src/ndt_cell.cc
-  src/pose.cc
-  src/tum.cc
-  ${CMAKE_CURRENT_BINARY_DIR}/version.cc)
-add_library(steadymap::formats ALIAS steadymap_formats)
-set_target_properties(steadymap_formats PROPERTIES EXPORT_NAME formats OUTPUT_NAME steadymap_formats)
-target_include_directories(steadymap_formats PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+steadymap_add_library(formats
+  SOURCES
+    src/archive.cc
+    src/atomic_file.cc
+    src/dynamic_class.cc
+    src/error.cc
+    src/hdf5_util.cc
+    src/ndt_cell.cc
+    src/pose.cc
+    src/tum.cc
+    ${CMAKE_CURRENT_BINARY_DIR}/version.cc
+  PUBLIC_LINK Eigen3::Eigen
+  PRIVATE_LINK ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
 target_include_directories(steadymap_formats SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(steadymap_formats PUBLIC Eigen3::Eigen PRIVATE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
-steadymap_target_options(steadymap_formats)
