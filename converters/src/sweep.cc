@@ -38,12 +38,32 @@ Timestamp SweepTiming::pose_stamp(Timestamp scan_stamp_us, int k) const {
   return scan_stamp_us + period_us_ * k / (kSweepPoses - 1);
 }
 
+namespace {
+
+template <typename Scalar>
+void deskew_in(const VelodyneScan& scan, const SweepTiming& timing,
+               const std::function<Eigen::Isometry3d(Timestamp)>& T_ref_sensor_at,
+               std::vector<Eigen::Matrix<Scalar, 3, 1>>* points_ref) {
+  std::array<Eigen::Transform<Scalar, 3, Eigen::Isometry>, SweepTiming::kSweepPoses> poses;
+  for (int k = 0; k < SweepTiming::kSweepPoses; ++k) {
+    poses[k] = T_ref_sensor_at(timing.pose_stamp(scan.stamp_us, k)).template cast<Scalar>();
+  }
+  points_ref->resize(scan.size());
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    (*points_ref)[i] = poses[timing.pose_of(i)] * scan.points_sensor[i].template cast<Scalar>();
+  }
+}
+
+}  // namespace
+
 void deskew_sweep(const VelodyneScan& scan, const SweepTiming& timing,
                   const std::function<Eigen::Isometry3d(Timestamp)>& T_ref_sensor_at, std::vector<Eigen::Vector3f>* points_ref) {
-  std::array<Eigen::Isometry3f, SweepTiming::kSweepPoses> poses;
-  for (int k = 0; k < SweepTiming::kSweepPoses; ++k) poses[k] = T_ref_sensor_at(timing.pose_stamp(scan.stamp_us, k)).cast<float>();
-  points_ref->resize(scan.size());
-  for (std::size_t i = 0; i < scan.size(); ++i) (*points_ref)[i] = poses[timing.pose_of(i)] * scan.points_sensor[i];
+  deskew_in(scan, timing, T_ref_sensor_at, points_ref);
+}
+
+void deskew_sweep(const VelodyneScan& scan, const SweepTiming& timing,
+                  const std::function<Eigen::Isometry3d(Timestamp)>& T_ref_sensor_at, std::vector<Eigen::Vector3d>* points_ref) {
+  deskew_in(scan, timing, T_ref_sensor_at, points_ref);
 }
 
 }  // namespace steadymap

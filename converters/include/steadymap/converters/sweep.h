@@ -36,8 +36,12 @@ class SweepTiming {
 };
 
 /// Points of `scan` in the frame R: p_R = T_R_sensor(t_i) · p_sensor_i, where T_R_sensor(t) is
-/// given at the kSweepPoses stamps of `timing` by `T_ref_sensor_at(stamp_us)`.
+/// given at the kSweepPoses stamps of `timing` by `T_ref_sensor_at(stamp_us)`. In single
+/// precision (poses cast to float): points near the sensor, e.g. the mid-sweep sensor frame.
 void deskew_sweep(const VelodyneScan& scan, const SweepTiming& timing,
                   const std::function<Eigen::Isometry3d(Timestamp)>& T_ref_sensor_at, std::vector<Eigen::Vector3f>* points_ref);
+/// The same in double precision (poses and points): points far from R's origin, e.g. in the world.
+void deskew_sweep(const VelodyneScan& scan, const SweepTiming& timing,
+                  const std::function<Eigen::Isometry3d(Timestamp)>& T_ref_sensor_at, std::vector<Eigen::Vector3d>* points_ref);
 
 }  // namespace steadymap
