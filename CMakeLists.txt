@@ -20,6 +20,7 @@ option(STEADYMAP_LOCALIZER_ONLY "Build only formats + localizer (what embedding 
 include(cmake/Ccache.cmake)
 include(cmake/ProjectWarnings.cmake)
 include(cmake/Sanitizers.cmake)
+include(cmake/Library.cmake)
 
 # Dependencies, all from Debian packages.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -39,15 +40,27 @@ endif()
 
 # The pipeline, in data-flow order. STEADYMAP_MODULES restricts the build to some modules (and their
 # tests and CLI commands), e.g. -DSTEADYMAP_MODULES="converters;inspectors" for a quick inner loop.
-set(STEADYMAP_ALL_MODULES converters simulator mapper localizer inspectors)
+# pipeline/ wires the others together: it is built when the modules it needs are.
+set(STEADYMAP_ALL_MODULES converters simulator mapper localizer inspectors pipeline)
+set(STEADYMAP_MODULE_NEEDS_pipeline converters mapper localizer inspectors)
 set(STEADYMAP_MODULES "${STEADYMAP_ALL_MODULES}" CACHE STRING "Modules to build (formats is always built)")
+# A build folder configured before pipeline/ existed holds the old default: it follows the new one.
+if(STEADYMAP_MODULES STREQUAL "converters;simulator;mapper;localizer;inspectors")
+  set(STEADYMAP_MODULES "${STEADYMAP_ALL_MODULES}" CACHE STRING "Modules to build (formats is always built)" FORCE)
+endif()
 if(STEADYMAP_LOCALIZER_ONLY)
   set(STEADYMAP_MODULES localizer)
 endif()
 add_subdirectory(formats)
 set(STEADYMAP_ENABLED_MODULES "")
 foreach(module ${STEADYMAP_ALL_MODULES})
-  if(module IN_LIST STEADYMAP_MODULES AND EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
+  set(needs_met TRUE)
+  foreach(needed ${STEADYMAP_MODULE_NEEDS_${module}})
+    if(NOT needed IN_LIST STEADYMAP_ENABLED_MODULES)
+      set(needs_met FALSE)
+    endif()
+  endforeach()
+  if(module IN_LIST STEADYMAP_MODULES AND needs_met AND EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
     list(APPEND STEADYMAP_ENABLED_MODULES ${module})
   endif()
@@ -56,6 +69,10 @@ if(NOT STEADYMAP_LOCALIZER_ONLY)
   add_subdirectory(apps)
 endif()
 
+# The toy world (tests/support/) is shared by the localizer tests and bench_localization.
+if((STEADYMAP_BUILD_TESTS OR STEADYMAP_BUILD_BENCH) AND NOT STEADYMAP_LOCALIZER_ONLY)
+  add_subdirectory(tests/support)
+endif()
 if(STEADYMAP_BUILD_TESTS AND NOT STEADYMAP_LOCALIZER_ONLY)
   enable_testing()
   find_package(GTest REQUIRED)

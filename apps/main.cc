@@ -25,11 +25,8 @@ int main(int argc, char** argv) {
 #ifdef STEADYMAP_WITH_SIMULATOR
   add_simulate_command(app);
 #endif
-#ifdef STEADYMAP_WITH_MAPPER
-  add_mapper_commands(app);
-#endif
-#ifdef STEADYMAP_WITH_LOCALIZER
-  add_localize_command(app);
+#ifdef STEADYMAP_WITH_PIPELINE
+  add_pipeline_commands(app);
 #endif
 #ifdef STEADYMAP_WITH_INSPECTORS
   add_inspect_command(app);

@@ -1,8 +1,7 @@
 # Benchmarks (plain harness, not tests): bench_mapping compares the NDT-OM builder with OctoMap.
-if(TARGET steadymap_mapper AND TARGET steadymap_converters)
+if(TARGET steadymap_pipeline)
   add_executable(bench_mapping bench_mapping.cc)
-  target_link_libraries(bench_mapping PRIVATE steadymap::mapper steadymap::converters ${OCTOMAP_LIBRARIES} Threads::Threads)
-  target_include_directories(bench_mapping PRIVATE ${PROJECT_SOURCE_DIR}/mapper/src)
+  target_link_libraries(bench_mapping PRIVATE steadymap::pipeline ${OCTOMAP_LIBRARIES} Threads::Threads)
   target_include_directories(bench_mapping SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
   target_compile_definitions(bench_mapping PRIVATE STEADYMAP_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
   steadymap_target_options(bench_mapping)
@@ -10,15 +9,15 @@ endif()
 
 # ---- bench_localization (localizer engineer) --------------------------------------------------
 # NDT-MCL update time and real-time factor for 250/500/1000 particles, and pcl::NDT on the same
-# scans: the toy-world drive (tests/localizer/toy_world.cc) by default, or with --map a real
-# traversal (bench_localization_real.cc, needs the converters). PCL only in bench_localization_pcl.cc.
-if(TARGET steadymap_localizer AND TARGET steadymap_converters)
+# scans: the toy-world drive (steadymap_test_support, tests/support/toy_world.h) by default, or with
+# --map a real traversal (bench_localization_real.cc: the localize job's sensor trajectory and
+# deskew). PCL only in bench_localization_pcl.cc.
+if(TARGET steadymap_pipeline AND TARGET steadymap_test_support)
   add_executable(bench_localization bench_localization.cc bench_localization_common.cc bench_localization_real.cc
-                                    bench_localization_pcl.cc ${PROJECT_SOURCE_DIR}/tests/localizer/toy_world.cc)
-  target_link_libraries(bench_localization PRIVATE steadymap::localizer steadymap::converters ${PCL_COMMON_LIBRARIES}
+                                    bench_localization_pcl.cc)
+  target_link_libraries(bench_localization PRIVATE steadymap::pipeline steadymap_test_support ${PCL_COMMON_LIBRARIES}
                         ${PCL_FILTERS_LIBRARIES} ${PCL_REGISTRATION_LIBRARIES} ${PCL_KDTREE_LIBRARIES}
                         ${PCL_SEARCH_LIBRARIES} Threads::Threads)
-  target_include_directories(bench_localization PRIVATE ${PROJECT_SOURCE_DIR}/tests/localizer)
   target_include_directories(bench_localization SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   target_compile_definitions(bench_localization PRIVATE ${PCL_DEFINITIONS})
   # GCC 12 reports Eigen's JacobiSVD inlined from pcl/registration/impl/ndt.hpp as maybe-uninitialized.

@@ -4,7 +4,7 @@
 // guess: its time per scan and its ATE on the same drive.
 //
 // Two inputs:
-//  - the toy world of tests/localizer/toy_world.h (a 191 m loop through a small town, scans
+//  - the toy world of tests/support/toy_world.h (a 191 m loop through a small town, scans
 //    simulated with RobotCar-like density), the default:
 //      bench_localization [--particles 250,500,1000] [--threads 2] [--azimuths 1800] [--scans N]
 //                         [--rate 20] [--max-cells 150] [--pcl 0|1] [--json FILE]

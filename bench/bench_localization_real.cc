@@ -1,12 +1,12 @@
 // bench_localization --map MAP.h5 --traversal DIR --reference GT.tum: the localisation benchmark on
-// a real traversal, set up as `steadymap localize` sets it up (apps/commands/localizer_localize_run.cc):
+// a real traversal, set up as `steadymap localize` sets it up (pipeline/src/localize_job.cc):
 //  - world frame: the map's georeference (paper eq. 3);
 //  - odometry T_world_velo(t) = T_world_ins(t) · T_ins_velo from gps/ins.csv (--odometry ins); a
 //    traversal without ins.csv (the RobotCar sample) can use the reference's increments with a
 //    systematic error instead (--odometry reference: translation × (1 + odo_scale_error), yaw +
 //    odo_yaw_bias · dt), the toy world's drifting odometry;
 //  - each sweep motion-compensated with that odometry into the Velodyne frame at its stamp, as the
-//    map builder does (MapperConfig defaults: deskew, 0.05 s sweep);
+//    localize job does (deskew_to_scan_stamp; MapperConfig defaults: deskew, 0.05 s sweep);
 //  - the filter's vehicle frame is the Velodyne frame; all points are used (method baseline);
 //  - NDT-MCL: NdtMclConfig defaults, Gaussian start at the reference's pose at the first scan with
 //    GaussianInit{} (σ 1 m, 0.1 rad: the CLI's --init gaussian).
@@ -25,43 +25,30 @@
 #include <string>
 #include <vector>
 
-#include "steadymap/converters/extrinsics.h"
-#include "steadymap/converters/ins_poses.h"
-#include "steadymap/converters/sweep.h"
 #include "steadymap/converters/traversal.h"
 #include "steadymap/formats/archive.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/tum.h"
 #include "steadymap/localizer/ndt_mcl.h"
+#include "steadymap/pipeline/sensor_trajectory.h"
 
 namespace steadymap::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// Odometry of the Velodyne: T_world_velo(t) = T_world_body(t) · T_body_velo, clamped to the span.
+/// Odometry of the Velodyne, T_world_velo(t) (clamped to its span), and where it comes from.
 struct Odometry {
-  Trajectory T_world_body;
-  Eigen::Isometry3d T_body_velo = Eigen::Isometry3d::Identity();
+  SensorTrajectory T_world_velo;
   std::string source;
-  Eigen::Isometry3d at(Timestamp t) const {
-    const auto& p = T_world_body.poses();
-    Eigen::Isometry3d T;
-    T_world_body.at(std::clamp(t, p.front().stamp_us, p.back().stamp_us), &T);
-    return T * T_body_velo;
-  }
 };
 
-/// The INS odometry in the map's world frame (as read_odometry() in localizer_localize_run.cc).
-Odometry ins_odometry(const Traversal& t, const WorldFrame& world, const std::string& extrinsics_dir) {
+/// The INS odometry in the map's world frame (as the localize job reads it).
+Odometry ins_velo_odometry(const Traversal& t, const WorldFrame& world, const std::string& extrinsics_dir) {
   if (!t.has_ins()) {
     throw InputError(located(t.ins_path(), "", "--odometry ins: expected the INS odometry (gps/ins.csv), found no file"));
   }
-  Odometry o;
-  o.T_world_body = ins_trajectory(t.read_ins(), world);
-  o.T_body_velo = load_extrinsics(t.dir(), extrinsics_dir).T_ins_velo();
-  o.source = "INS " + t.ins_path();
-  return o;
+  return {ins_odometry(t, world, extrinsics_dir), "INS " + t.ins_path()};
 }
 
 /// The reference's own increments with a systematic error (translation × (1 + scale_error), yaw +
@@ -76,18 +63,15 @@ Odometry drifting_reference_odometry(const Trajectory& reference, const Options&
     d.linear() = d.linear() * Eigen::AngleAxisd(opt.odo_yaw_bias * dt_s, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     out.push_back({ref[i].stamp_us, out.back().T_world_body * d});
   }
-  Odometry o;
-  o.T_world_body = Trajectory(std::move(out), "drifting reference");
   char buf[160];
   std::snprintf(buf, sizeof buf, "reference increments, translation x %.3f, yaw %+.4f rad/s (%s)", 1.0 + opt.odo_scale_error,
                 opt.odo_yaw_bias, opt.reference.c_str());
-  o.source = buf;
-  return o;
+  return {SensorTrajectory(Trajectory(std::move(out), "drifting reference"), Eigen::Isometry3d::Identity()), buf};
 }
 
 Odometry odometry_of(const Options& o, const Traversal& t, const WorldFrame& world, const Trajectory& reference) {
   const bool ins = o.odometry == "ins" || (o.odometry == "auto" && t.has_ins());
-  if (ins) return ins_odometry(t, world, o.extrinsics);
+  if (ins) return ins_velo_odometry(t, world, o.extrinsics);
   if (o.odometry == "reference" || o.odometry == "auto") return drifting_reference_odometry(reference, o);
   throw InputError("--odometry: expected auto, ins or reference, found '" + o.odometry + "'");
 }
@@ -108,10 +92,8 @@ struct Drive {
 std::vector<Eigen::Vector3f> deskewed(const VelodyneScan& scan, const Odometry& odometry, const Options& o,
                                       SweepTiming* timing) {
   if (!o.deskew) return scan.points_sensor;
-  timing->compute(scan, o.scan_period_s);
-  const Eigen::Isometry3d T_velo_world = odometry.at(scan.stamp_us).inverse();
   std::vector<Eigen::Vector3f> points;
-  deskew_sweep(scan, *timing, [&](Timestamp t) { return T_velo_world * odometry.at(t); }, &points);
+  deskew_to_scan_stamp(scan, odometry.T_world_velo, o.scan_period_s, timing, &points);
   return points;
 }
 
@@ -119,7 +101,7 @@ Drive read_drive(const Options& o, const Traversal& t, const Odometry& odometry,
   Drive d;
   SweepTiming timing;
   for (Timestamp s : t.velodyne_stamps()) {
-    if (!odometry.T_world_body.covers(s) || !reference.covers(s)) {
+    if (!odometry.T_world_velo.covers(s) || !reference.covers(s)) {
       ++d.skipped;
       continue;
     }
@@ -127,7 +109,7 @@ Drive read_drive(const Options& o, const Traversal& t, const Odometry& odometry,
     const VelodyneScan scan = t.read_scan(s);
     d.stamps.push_back(s);
     d.points_velo.push_back(deskewed(scan, odometry, o, &timing));
-    d.T_world_velo_odo.push_back(odometry.at(s));
+    d.T_world_velo_odo.push_back(odometry.T_world_velo.T_world_sensor(s));
     d.points += scan.size();
   }
   if (d.stamps.empty()) {

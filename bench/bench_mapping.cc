@@ -14,11 +14,11 @@
 
 #include <octomap/octomap.h>
 
-#include "build_plan.h"
-#include "scan_preparer.h"
-#include "steadymap/mapper/map_build.h"
-#include "steadymap/mapper/ndt_om_builder.h"
-#include "steadymap/mapper/partition.h"
+#include "steadymap/ndt_om/ndt_om_builder.h"
+#include "steadymap/partition/partition.h"
+#include "steadymap/pipeline/build_plan.h"
+#include "steadymap/pipeline/map_build.h"
+#include "steadymap/pipeline/scan_preparer.h"
 
 using namespace steadymap;
 

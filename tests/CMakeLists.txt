@@ -17,11 +17,19 @@ function(steadymap_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-# Tests of a module are built when the module is; e2e/ needs every module.
+# Tests of a module are built when the module is (tests/<folder> per library of mapper/); e2e/
+# needs every module.
+set(test_folders_mapper partition ndt_om)
 foreach(module formats ${STEADYMAP_ENABLED_MODULES})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
+  set(folders ${module})
+  if(DEFINED test_folders_${module})
+    set(folders ${test_folders_${module}})
   endif()
+  foreach(folder ${folders})
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
+      add_subdirectory(${folder})
+    endif()
+  endforeach()
 endforeach()
 list(LENGTH STEADYMAP_ENABLED_MODULES n_enabled)
 list(LENGTH STEADYMAP_ALL_MODULES n_all)

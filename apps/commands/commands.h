@@ -22,13 +22,10 @@ void add_export_command(CLI::App& app);
 // converters_*.cc: align-gt, cloud
 void add_converters_commands(CLI::App& app);
 
-// mapper_*.cc: build, partition-score
-void add_mapper_commands(CLI::App& app);
-
 // simulator_*.cc
 void add_simulate_command(CLI::App& app);
 
-// localizer_*.cc
-void add_localize_command(CLI::App& app);
+// pipeline_*.cc: build, partition-score, localize
+void add_pipeline_commands(CLI::App& app);
 
 }  // namespace steadymap::cli

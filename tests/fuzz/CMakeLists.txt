@@ -37,32 +37,13 @@ endforeach()
 if("inspectors" IN_LIST STEADYMAP_ENABLED_MODULES)
   steadymap_add_fuzz(experiment_config LIBS steadymap_inspectors)
 endif()
-# The mapper's label table: its one source file is compiled in (read-only), so the harness does not
-# need the whole mapper module.
-set(label_table_src ${PROJECT_SOURCE_DIR}/mapper/src/label_table.cc)
-if(EXISTS ${label_table_src})
-  steadymap_add_fuzz(label_table SOURCES ${label_table_src} LIBS steadymap::formats yaml-cpp)
-  foreach(t fuzz_replay_label_table fuzz_label_table)
-    if(TARGET ${t})
-      target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/mapper/include)
-    endif()
-  endforeach()
-endif()
-
-# The config files of build and localize (the localize loader lives in apps/ and is compiled in).
+# The partition's label table and the config files of build and localize (pipeline).
 if("mapper" IN_LIST STEADYMAP_ENABLED_MODULES)
-  steadymap_add_fuzz(mapper_config LIBS steadymap::mapper)
-  if("localizer" IN_LIST STEADYMAP_ENABLED_MODULES)
-    steadymap_add_fuzz(localize_config SOURCES ${PROJECT_SOURCE_DIR}/apps/commands/localizer_localize_config.cc
-                       LIBS steadymap::mapper steadymap::localizer yaml-cpp)
-    foreach(t fuzz_replay_localize_config fuzz_localize_config)
-      if(TARGET ${t})
-        target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/apps)
-        # The loader is compiled only where the localize command is available.
-        target_compile_definitions(${t} PRIVATE STEADYMAP_WITH_CONVERTERS STEADYMAP_WITH_MAPPER STEADYMAP_WITH_INSPECTORS)
-      endif()
-    endforeach()
-  endif()
+  steadymap_add_fuzz(label_table LIBS steadymap::partition)
+endif()
+if("pipeline" IN_LIST STEADYMAP_ENABLED_MODULES)
+  steadymap_add_fuzz(mapper_config LIBS steadymap::pipeline)
+  steadymap_add_fuzz(localize_config LIBS steadymap::pipeline)
 endif()
 
 # Limits (issue 9 §5): absurd sizes refused early, with a message.

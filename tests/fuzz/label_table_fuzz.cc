@@ -1,5 +1,5 @@
-// libFuzzer harness: LabelTable::load (mapper label table YAML; the mapper source is compiled in read-only).
-#include "steadymap/mapper/label_table.h"
+// libFuzzer harness: LabelTable::load (the partition's label table YAML).
+#include "steadymap/partition/label_table.h"
 #include "fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

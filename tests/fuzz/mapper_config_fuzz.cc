@@ -1,6 +1,6 @@
 // libFuzzer harness: load_mapper_config (`steadymap build --config`, and the partition sections of
 // `steadymap localize --config`), then its validation.
-#include "steadymap/mapper/mapper_config.h"
+#include "steadymap/pipeline/mapper_config.h"
 #include "fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -27,7 +27,7 @@ harnesses=("$@")
 if [ "${FUZZ_SKIP_BUILD:-0}" != 1 ]; then
   if [ ! -f "$build/CMakeCache.txt" ]; then
     CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DSTEADYMAP_MODULES="converters;simulator;mapper;localizer;inspectors" -DSTEADYMAP_BUILD_BENCH=OFF -DSTEADYMAP_FUZZ=ON \
+      -DSTEADYMAP_MODULES="converters;simulator;mapper;localizer;inspectors;pipeline" -DSTEADYMAP_BUILD_BENCH=OFF -DSTEADYMAP_FUZZ=ON \
       -DSTEADYMAP_WERROR=OFF "-DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,address,undefined" \
       "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined"
   fi

@@ -1,0 +1,94 @@
+// `steadymap localize`: parses the options, shows progress and prints the summary; the job is
+// run_localize (pipeline/localize_job.h).
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <unistd.h>
+
+#include "commands/commands.h"
+#include "steadymap/formats/error.h"
+#include "steadymap/pipeline/localize_job.h"
+
+namespace steadymap::cli {
+
+namespace {
+
+struct Args {
+  LocalizeOptions options;
+  std::string method = "combined";
+};
+
+/// One line about once a second; rewritten in place on a terminal.
+LocalizeProgressFn progress_printer() {
+  const bool tty = isatty(fileno(stderr));
+  auto last = std::make_shared<double>(-1.0);
+  return [tty, last](const LocalizeProgress& p) {
+    if (p.seconds - *last < 1.0 && p.scans_done != p.scans_total) return;
+    *last = p.seconds;
+    const double rate = p.scans_done / std::max(p.seconds, 1e-9);
+    std::fprintf(stderr, "%slocalize: %llu/%llu scans, %.1f scans/s, ETA %.0f s, %s, match %.0f%%%s",
+                 tty ? "\r" : "", static_cast<unsigned long long>(p.scans_done),
+                 static_cast<unsigned long long>(p.scans_total), rate, (p.scans_total - p.scans_done) / std::max(rate, 1e-9),
+                 p.status.c_str(), 100.0 * p.match_fraction, tty && p.scans_done != p.scans_total ? "" : "\n");
+    std::fflush(stderr);
+  };
+}
+
+void print_summary(const LocalizeOptions& o, const LocalizeSummary& s) {
+  std::printf("wrote %s: %llu poses (method %s, initial pose from %s)\n", o.output.c_str(),
+              static_cast<unsigned long long>(s.scans), to_string(o.method), s.init_pose_source.c_str());
+  std::printf("points %llu, kept by the method %llu (%.1f%%); scans outside the INS span %llu; odometry gaps %llu\n",
+              static_cast<unsigned long long>(s.points), static_cast<unsigned long long>(s.points_kept),
+              s.points ? 100.0 * s.points_kept / s.points : 0.0, static_cast<unsigned long long>(s.scans_without_odometry),
+              static_cast<unsigned long long>(s.odometry_gaps));
+  std::printf("status per scan: tracking %llu, initializing %llu, lost %llu (%llu episodes); final status %s\n",
+              static_cast<unsigned long long>(s.tracking), static_cast<unsigned long long>(s.initializing),
+              static_cast<unsigned long long>(s.lost), static_cast<unsigned long long>(s.lost_episodes), s.final_status.c_str());
+  std::printf("time %.1f s, filter %.2f ms per scan\n", s.seconds, s.scans ? 1e3 * s.filter_seconds / s.scans : 0.0);
+  if (s.has_evaluation) {
+    std::printf("ATE RMSE %.3f m over %zu poses; converged %s", s.ate_rmse, s.associated, s.converged ? "yes" : "no");
+    if (s.converged) std::printf(" after %.1f s, ATE RMSE from then on %.3f m", s.convergence_time, s.ate_rmse_converged);
+    std::printf("; ATE RMSE of the last quarter %.3f m\n", s.ate_rmse_last_quarter);
+  }
+}
+
+}  // namespace
+
+void add_localize_command(CLI::App& app) {
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("localize", "NDT-MCL localisation of a traversal in a map (paper §V, Table I methods)");
+  LocalizeOptions& o = args->options;
+  cmd->add_option("--map", o.map, "Map archive (.h5)")->required();
+  cmd->add_option("--traversal", o.traversal, "Traversal folder (velodyne_left, gps/ins.csv; labels for static/combined)")->required();
+  cmd->add_option("--method", args->method, "baseline (all points), filtered (dynamic filter), static (semantic filter), combined (both)")
+      ->capture_default_str();
+  cmd->add_option("--particles", o.particles, "Particles (default: config, 500)");
+  CLI::Option* seed = cmd->add_option("--seed", o.seed, "Random seed (default: config, 1)");
+  cmd->add_option("--threads", o.threads, "Threads for scoring (default: config, 2); results do not depend on it");
+  cmd->add_option("--config", o.config, "YAML: section localizer (NdtMclConfig keys) and the mapper's partition sections");
+  cmd->add_option("--reference", o.reference, "Reference trajectory (TUM) for the initial pose and the ATE");
+  cmd->add_option("--init", o.init, "uniform (±extent, [0, 2π): the paper) or gaussian (σ 1 m, 0.1 rad)")->capture_default_str();
+  cmd->add_option("--init-extent", o.init_extent, "Half side of the uniform initialisation [m]")->capture_default_str();
+  cmd->add_option("--init-yaw-extent", o.init_yaw_extent,
+                  "Half width of the uniform yaw interval around the initial yaw [rad] (π: all of [0, 2π), the paper)")
+      ->capture_default_str();
+  cmd->add_option("--extrinsics", o.extrinsics, "Extrinsics folder; default <traversal>/extrinsics, else the SDK values");
+  cmd->add_option("--start-scan", o.start_scan, "Start at the K-th scan within the INS span (the initial pose is taken there)");
+  cmd->add_option("--max-scans", o.max_scans, "Localise at most N scans (0 = all)");
+  cmd->add_option("--log", o.log, "CSV with one line per scan: status, estimate, spread, match, filter time, message");
+  cmd->add_option("--kidnap-at", o.kidnap_at, "Test aid: at scan K (counted from --start-scan) the vehicle is carried ahead by --kidnap-skip scans");
+  cmd->add_option("--kidnap-skip", o.kidnap_skip, "Test aid: scans skipped at --kidnap-at (the odometry sees one ordinary step)");
+  cmd->add_flag("-q,--quiet", o.quiet, "No progress display");
+  cmd->add_option("-o,--output", o.output, "Estimated trajectory (TUM, T_world_velodyne)")->required();
+  cmd->callback([args, seed] {
+    args->options.method = parse_localize_method(args->method);
+    if (!(args->options.init_yaw_extent > 0.0)) {
+      throw InputError("--init-yaw-extent: expected a half width > 0 [rad], found " + std::to_string(args->options.init_yaw_extent));
+    }
+    args->options.seed_given = seed->count() > 0;
+    const LocalizeSummary summary = run_localize(args->options, args->options.quiet ? LocalizeProgressFn{} : progress_printer());
+    print_summary(args->options, summary);
+  });
+}
+
+}  // namespace steadymap::cli

@@ -1,0 +1,21 @@
+# pipeline: the jobs that wire the modules together, what the CLI's build, partition-score and
+# localize commands call:
+#  - build a map from traversals (plan, scan preparation, tile schedule, checkpoints, metadata);
+#  - score the partition f_d of a simulated traversal against its truth;
+#  - localise a traversal in a map (the paper's four methods, ATE against a reference);
+# with the sensor trajectory T_world_sensor(t) they share.
+steadymap_add_library(pipeline
+  SOURCES
+    src/build_metadata.cc
+    src/build_plan.cc
+    src/checkpoint.cc
+    src/localize_config.cc
+    src/localize_job.cc
+    src/map_build.cc
+    src/mapper_config.cc
+    src/partition_score.cc
+    src/scan_preparer.cc
+    src/sensor_trajectory.cc
+    src/tile_schedule.cc
+  PUBLIC_LINK steadymap::formats steadymap::converters steadymap::partition steadymap::ndt_om steadymap::localizer
+  PRIVATE_LINK steadymap_inspectors yaml-cpp nlohmann_json::nlohmann_json Boost::serialization Threads::Threads)

@@ -1,0 +1,83 @@
+#pragma once
+// `steadymap localize`: NDT-MCL along one traversal in a map archive, with the paper's four
+// localisation methods (Table I). The library calls live here, outside localizer/ (which links
+// only formats, Eigen and HDF5): the traversal and its INS odometry come from the converters, the
+// partition f_d from mapper/partition (not the NDT-OM builder), the ATE from the inspectors.
+//
+// Frames: the map's world frame (its georeference); the vehicle frame of the filter is the
+// Velodyne frame, so the output TUM holds T_world_velodyne at each scan stamp.
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "steadymap/formats/dynamic_class.h"
+
+namespace steadymap {
+
+/// Table I: which points each method keeps (δz) and which filters find them.
+enum class LocalizeMethod {
+  kBaseline,  ///< all points, no filter ({S, E, D})
+  kFiltered,  ///< dynamic filter, keeps {S, E}
+  kStatic,    ///< semantic filter, keeps {S}
+  kCombined,  ///< both filters, keeps {S}
+};
+/// "baseline" | "filtered" | "static" | "combined"; InputError otherwise.
+LocalizeMethod parse_localize_method(const std::string& name);
+const char* to_string(LocalizeMethod method);
+
+struct LocalizeOptions {
+  std::string map;        ///< Archive (.h5).
+  std::string traversal;  ///< Traversal folder (velodyne_left, gps/ins.csv, labels for static/combined).
+  LocalizeMethod method = LocalizeMethod::kCombined;
+  std::string output;     ///< TUM file of the estimates.
+  std::string config;     ///< Optional YAML (see localize_config.h).
+  std::string reference;  ///< Optional TUM: initial pose and ATE. Without it the INS gives the initial pose.
+  std::string extrinsics; ///< Extrinsics folder; empty: <traversal>/extrinsics, else the SDK values.
+  std::size_t particles = 0;  ///< 0: the config's.
+  std::size_t threads = 0;    ///< 0: the config's.
+  std::uint64_t seed = 0;
+  bool seed_given = false;
+  std::string init = "uniform";  ///< "uniform" (±init_extent, [0, 2π): the paper) or "gaussian".
+  double init_extent = 20.0;     ///< [m]
+  /// Half width of the uniform yaw interval around the initial pose's yaw [rad]; π (default):
+  /// all of [0, 2π), as in the paper.
+  double init_yaw_extent = 3.141592653589793;
+  std::uint64_t start_scan = 0;  ///< Index of the first usable scan localised (the start pose is taken there).
+  std::uint64_t max_scans = 0;   ///< 0: all.
+  std::string log;               ///< Optional CSV, one line per scan (status, spread, match, time, message).
+  std::uint64_t kidnap_at = 0;   ///< Test aid: at this scan index the vehicle is carried ahead ...
+  std::uint64_t kidnap_skip = 0; ///< ... by this many scans, the odometry seeing one ordinary step (0: off).
+  bool quiet = false;
+};
+
+struct LocalizeProgress {
+  std::uint64_t scans_done = 0, scans_total = 0;
+  double seconds = 0.0;
+  std::string status;      ///< to_string(LocalizationStatus)
+  double match_fraction = 0.0;
+};
+
+struct LocalizeSummary {
+  std::uint64_t scans = 0;             ///< Scans localised (one estimate each).
+  std::uint64_t scans_without_odometry = 0;  ///< Outside the INS time span: not used.
+  std::uint64_t points = 0, points_kept = 0;  ///< Over all scans, before and after the method's selection.
+  std::uint64_t odometry_gaps = 0;     ///< Increments between scans over 0.5 s apart in the INS.
+  std::uint64_t tracking = 0, lost = 0, initializing = 0;  ///< Scans per status after their update.
+  std::uint64_t lost_episodes = 0;     ///< Times the filter became lost.
+  std::string final_status;            ///< After the last scan.
+  double seconds = 0.0, filter_seconds = 0.0;  ///< Total, and in predict + update.
+  std::string init_pose_source;        ///< "reference <file>" or "INS".
+  bool has_evaluation = false;
+  double ate_rmse = 0.0, ate_rmse_converged = 0.0, convergence_time = 0.0;
+  double ate_rmse_last_quarter = 0.0;  ///< Over the last 25 % of the associated poses [m].
+  bool converged = false;
+  std::size_t associated = 0;
+};
+
+using LocalizeProgressFn = std::function<void(const LocalizeProgress&)>;
+
+/// Runs the whole job. Throws InputError on bad input (missing files, a traversal without
+/// ins.csv, labels missing for static/combined, an INS in another UTM zone than the map).
+LocalizeSummary run_localize(const LocalizeOptions& options, const LocalizeProgressFn& progress = {});
+
+}  // namespace steadymap

@@ -1,0 +1,131 @@
+#include "steadymap/pipeline/build_plan.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "steadymap/converters/ground_truth.h"
+#include "steadymap/converters/radar_odometry.h"
+#include "steadymap/formats/error.h"
+#include "steadymap/formats/tum.h"
+
+namespace steadymap {
+
+PoseSource parse_pose_source(const std::string& name) {
+  if (name == "gt") return PoseSource::kGroundTruth;
+  if (name == "truth") return PoseSource::kTruth;
+  throw InputError("--poses: expected 'gt' (aligned radar ground truth) or 'truth' (simulator truth), found '" + name + "'");
+}
+
+std::vector<std::string> missing_label_files(const std::string& traversal_dir, std::size_t limit, std::size_t* missing_count) {
+  const Traversal t(traversal_dir);
+  std::vector<std::string> out;
+  *missing_count = 0;
+  for (Timestamp s : t.velodyne_stamps()) {
+    if (t.has_labels(s)) continue;
+    if (out.size() < limit) out.push_back(t.labels_path(s));
+    ++*missing_count;
+  }
+  return out;
+}
+
+namespace build {
+
+std::pair<std::size_t, std::size_t> Plan::locate(std::uint64_t global) const {
+  for (std::size_t i = 0; i < traversals.size(); ++i) {
+    if (global < traversals[i].stamps.size()) return {i, static_cast<std::size_t>(global)};
+    global -= traversals[i].stamps.size();
+  }
+  return {traversals.size(), 0};
+}
+
+namespace {
+
+void set_poses(const BuildOptions& options, const Traversal& reference, TraversalPlan* p) {
+  if (options.poses == PoseSource::kTruth) {
+    const std::string tum = p->dir + "/truth/poses_velodyne.tum";
+    if (!std::filesystem::exists(tum)) {
+      throw InputError(located(tum, "", "--poses truth needs the simulator's truth poses; this traversal has none (use --poses gt)"));
+    }
+    p->poses = SensorTrajectory(read_tum(tum), Eigen::Isometry3d::Identity());
+    p->poses_used = "truth: " + tum + " (simulator, exact 6-DoF)";
+    return;
+  }
+  // The steps of align_ground_truth (converters), without its Velodyne-stamp check: scans outside
+  // the ground truth's span are counted and left out here instead of failing the build.
+  const Traversal& t = p->traversal;
+  const Extrinsics extrinsics = load_extrinsics(t.dir(), options.extrinsics_dir);
+  const OdometrySource source = t.has_ins() ? OdometrySource::kIns : OdometrySource::kGps;
+  std::size_t not_good = 0;
+  const WorldFrame world = world_frame_of(reference);
+  const std::vector<StampedPosition> odometry = odometry_positions(t, source, world, extrinsics, &not_good);
+  const Trajectory T_G_radar = chain_radar_odometry(t.read_radar_odometry());
+  const AlignmentOptions alignment_options;
+  const AlignmentResult alignment = fit_se2_ceres(match_pairs(T_G_radar, odometry, alignment_options), alignment_options);
+  Trajectory T_world_radar = aligned_radar_trajectory(T_G_radar, alignment);
+  if (source == OdometrySource::kIns) {
+    T_world_radar = with_ins_elevation(T_world_radar, ins_trajectory(t.read_ins(), world), extrinsics.T_ins_radar());
+  }
+  p->poses = SensorTrajectory(std::move(T_world_radar), extrinsics.T_radar_velo());
+  char rmse[64];
+  std::snprintf(rmse, sizeof rmse, "%.3f", alignment.rmse_m);
+  p->poses_used = std::string("gt: align-gt (radar ground truth, SE(2)") + (source == OdometrySource::kIns ? " with INS z, roll, pitch" : "") + ", aligned to " + to_string(source) +
+                  " odometry, RMSE " + rmse + " m over " + std::to_string(alignment.num_pairs) + " pairs; extrinsics " +
+                  extrinsics.source + ")";
+}
+
+void set_odometry(const BuildOptions& options, const WorldFrame& world, TraversalPlan* p) {
+  const Traversal& t = p->traversal;
+  if (!t.has_ins()) {
+    p->odometry_used = "the map's poses (no gps/ins.csv)";
+    return;
+  }
+  std::size_t not_good = 0;
+  p->ins = ins_odometry(t, world, options.extrinsics_dir, &not_good);
+  p->has_ins = true;
+  p->odometry_used = "INS " + t.ins_path() + " (" + std::to_string(not_good) + " rows not INS_SOLUTION_GOOD left out)";
+}
+
+}  // namespace
+
+Plan make_plan(const BuildOptions& options) {
+  if (options.traversals.empty()) throw InputError("build: expected at least one --traversal");
+  Plan plan;
+  const Traversal reference(options.world_traversal.empty() ? options.traversals.front() : options.world_traversal);
+  plan.world = world_frame_of(reference);
+  for (const std::string& dir : options.traversals) {
+    plan.traversals.emplace_back(dir);
+    TraversalPlan& p = plan.traversals.back();
+    p.name = p.traversal.name();
+    set_poses(options, reference, &p);
+    set_odometry(options, plan.world, &p);
+    std::size_t missing = 0;
+    std::vector<std::string> missing_files;
+    for (Timestamp s : p.traversal.velodyne_stamps()) {
+      if (!p.poses.covers(s)) {
+        ++p.without_pose;
+        continue;
+      }
+      if (options.max_scans && p.stamps.size() >= options.max_scans) break;
+      p.stamps.push_back(s);
+      if (!p.traversal.has_labels(s)) {
+        if (missing_files.size() < 3) missing_files.push_back(p.traversal.labels_path(s));
+        ++missing;
+      }
+    }
+    if (p.stamps.empty()) throw InputError(located(dir, "", "no scan lies within the poses' time span"));
+    p.labelled = missing == 0;
+    if (!p.labelled && options.map_classes != ClassSet::all()) {
+      std::string list;
+      for (const std::string& f : missing_files) list += (list.empty() ? "" : ", ") + f;
+      throw InputError(located(dir, "velodyne_left_labels/",
+                               "map classes " + options.map_classes.to_string() + " need a label file for every scan; " +
+                                   std::to_string(missing) + " of " + std::to_string(p.stamps.size()) +
+                                   " are missing, e.g. " + list + " (only a baseline map, --map-type baseline, can be built)"));
+    }
+    plan.total_scans += p.stamps.size();
+  }
+  return plan;
+}
+
+}  // namespace build
+}  // namespace steadymap

@@ -1,0 +1,279 @@
+// The `steadymap localize` job: map + traversal (+ reference) → TUM estimates (+ ATE).
+#include "steadymap/pipeline/localize_job.h"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "steadymap/converters/traversal.h"
+#include "steadymap/formats/atomic_file.h"
+#include "steadymap/formats/error.h"
+#include "steadymap/formats/tum.h"
+#include "steadymap/inspectors/evaluation.h"
+#include "steadymap/localizer/ndt_mcl.h"
+#include "steadymap/partition/partition.h"
+#include "steadymap/pipeline/localize_config.h"
+#include "steadymap/pipeline/mapper_config.h"
+#include "steadymap/pipeline/sensor_trajectory.h"
+
+namespace steadymap {
+
+LocalizeMethod parse_localize_method(const std::string& name) {
+  if (name == "baseline") return LocalizeMethod::kBaseline;
+  if (name == "filtered") return LocalizeMethod::kFiltered;
+  if (name == "static") return LocalizeMethod::kStatic;
+  if (name == "combined") return LocalizeMethod::kCombined;
+  throw InputError("--method: expected baseline, filtered, static or combined, found '" + name + "'");
+}
+
+const char* to_string(LocalizeMethod method) {
+  switch (method) {
+    case LocalizeMethod::kBaseline: return "baseline";
+    case LocalizeMethod::kFiltered: return "filtered";
+    case LocalizeMethod::kStatic: return "static";
+    case LocalizeMethod::kCombined: return "combined";
+  }
+  return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kPi = 3.141592653589793;
+constexpr Timestamp kGapUs = 500000;  ///< INS samples further apart than this: an odometry gap.
+
+/// INS odometry of the Velodyne: T_world_velo(t) = T_world_ins(t) · T_ins_velo.
+SensorTrajectory read_odometry(const Traversal& t, const WorldFrame& world, const std::string& extrinsics_dir) {
+  if (!t.has_ins()) throw InputError(located(t.ins_path(), "", "localize needs the INS odometry (gps/ins.csv), found no file"));
+  return ins_odometry(t, world, extrinsics_dir);
+}
+
+/// The method's filters (Table I) over the config's dynamic-filter settings.
+PartitionConfig partition_for(LocalizeMethod method, const MapperConfig& mapper) {
+  PartitionConfig p = mapper.partition;
+  p.semantic_filter = method == LocalizeMethod::kStatic || method == LocalizeMethod::kCombined;
+  p.dynamic_filter = method == LocalizeMethod::kFiltered || method == LocalizeMethod::kCombined;
+  return p;
+}
+
+ClassSet kept_classes(LocalizeMethod method) {
+  if (method == LocalizeMethod::kBaseline) return ClassSet::all();
+  if (method == LocalizeMethod::kFiltered) return ClassSet::parse("S,E");
+  return ClassSet::static_only();
+}
+
+void require_labels(const Traversal& t, const std::vector<Timestamp>& stamps, LocalizeMethod method) {
+  if (method != LocalizeMethod::kStatic && method != LocalizeMethod::kCombined) return;
+  for (Timestamp s : stamps) {
+    if (!t.has_labels(s)) {
+      throw InputError(located(t.labels_path(s), "", std::string("method ") + to_string(method) +
+                                                         " uses the semantic filter and needs a label file per scan; this one is missing"));
+    }
+  }
+}
+
+/// Scan stamps with odometry from the start-th one on, at most max_scans; *skipped counts those
+/// outside the INS span.
+std::vector<Timestamp> usable_stamps(const Traversal& t, const SensorTrajectory& odo, std::uint64_t start,
+                                     std::uint64_t max_scans, std::uint64_t* skipped) {
+  std::vector<Timestamp> out;
+  std::uint64_t usable = 0;
+  for (Timestamp s : t.velodyne_stamps()) {
+    if (!odo.covers(s)) {
+      ++*skipped;
+      continue;
+    }
+    if (usable++ < start) continue;
+    if (max_scans && out.size() >= max_scans) break;
+    out.push_back(s);
+  }
+  if (out.empty() && usable > 0) {
+    throw InputError("--start-scan: expected less than the " + std::to_string(usable) +
+                     " scans within the INS time span, found " + std::to_string(start));
+  }
+  if (out.empty()) throw InputError(located(t.dir(), "velodyne_left.timestamps", "no scan lies within the INS time span"));
+  return out;
+}
+
+/// The points of a scan in the sensor frame at the scan stamp (motion compensated with the
+/// odometry when the mapper config says deskew, as the map was built).
+class SweepCompensator {
+ public:
+  explicit SweepCompensator(const MapperConfig& mapper) : mapper_(mapper) {}
+  const std::vector<Eigen::Vector3f>& apply(const VelodyneScan& scan, const SensorTrajectory& odometry) {
+    if (!mapper_.deskew) return scan.points_sensor;
+    deskew_to_scan_stamp(scan, odometry, mapper_.scan_period, &timing_, &points_);
+    return points_;
+  }
+
+ private:
+  const MapperConfig& mapper_;
+  SweepTiming timing_;
+  std::vector<Eigen::Vector3f> points_;
+};
+
+/// The method's points of one scan (sensor frame).
+class PointSelector {
+ public:
+  PointSelector(LocalizeMethod method, const MapperConfig& mapper) : keep_(kept_classes(method)) {
+    if (method != LocalizeMethod::kBaseline) {
+      const LabelTable table = mapper.label_table.empty() ? LabelTable::semantickitti() : LabelTable::load(mapper.label_table);
+      partitioner_ = std::make_unique<Partitioner>(partition_for(method, mapper), table);
+    }
+  }
+  /// points_velo: the scan's points (deskewed, file order) in the Velodyne frame at its stamp.
+  const std::vector<Eigen::Vector3f>& select(const Traversal& t, const VelodyneScan& scan, const std::vector<Eigen::Vector3f>& points_velo,
+                                             const Eigen::Isometry3d& T_world_velo) {
+    if (!partitioner_) return points_velo;
+    if (partitioner_->config().semantic_filter) labels_ = t.read_scan_labels(scan.stamp_us, scan.size());
+    const PartitionScan ps{scan.stamp_us, &points_velo, partitioner_->config().semantic_filter ? &labels_ : nullptr, T_world_velo};
+    partitioner_->classify(ps, &classes_);
+    kept_.clear();
+    for (std::size_t i = 0; i < points_velo.size(); ++i) {
+      if (keep_.contains(classes_[i])) kept_.push_back(points_velo[i]);
+    }
+    return kept_;
+  }
+
+ private:
+  ClassSet keep_;
+  std::unique_ptr<Partitioner> partitioner_;
+  std::vector<std::uint32_t> labels_;
+  std::vector<DynamicClass> classes_;
+  std::vector<Eigen::Vector3f> kept_;
+};
+
+void count_status(LocalizationStatus s, LocalizeSummary* summary) {
+  summary->tracking += s == LocalizationStatus::kTracking;
+  summary->lost += s == LocalizationStatus::kLost;
+  summary->initializing += s == LocalizationStatus::kInitializing;
+}
+
+void evaluate(const LocalizeOptions& o, const Trajectory& estimate, LocalizeSummary* summary) {
+  if (o.reference.empty()) return;
+  const EvaluationResult e = evaluate_trajectory(estimate, read_tum(o.reference));
+  summary->has_evaluation = true;
+  summary->ate_rmse = e.ate_rmse;
+  summary->ate_rmse_converged = e.ate_rmse_converged;
+  summary->converged = e.converged;
+  summary->convergence_time = e.convergence_time;
+  summary->associated = e.associated;
+  const std::size_t from = e.errors.size() - e.errors.size() / 4;
+  double sum = 0.0;
+  for (std::size_t i = from; i < e.errors.size(); ++i) sum += e.errors[i] * e.errors[i];
+  summary->ate_rmse_last_quarter = e.errors.size() > from ? std::sqrt(sum / static_cast<double>(e.errors.size() - from)) : 0.0;
+}
+
+/// Everything one run needs, set up from the options.
+struct Job {
+  explicit Job(const LocalizeOptions& o)
+      : config(o.config.empty() ? LocalizeConfig{} : load_localize_config(o.config)),
+        mapper(config.mapper_yaml.empty() ? MapperConfig{} : parse_mapper_config(config.mapper_yaml, o.config)),
+        traversal(o.traversal) {
+    if (o.particles) config.mcl.num_particles = o.particles;
+    if (o.threads) config.mcl.num_threads = o.threads;
+    if (o.seed_given) config.mcl.seed = o.seed;
+    map = std::make_shared<NdtMapView>(o.map, config.mcl.map);
+    odometry = read_odometry(traversal, world_frame_of_map(map->metadata(), o.map), o.extrinsics);
+  }
+  LocalizeConfig config;
+  MapperConfig mapper;
+  Traversal traversal;
+  std::shared_ptr<NdtMapView> map;
+  SensorTrajectory odometry;
+};
+
+/// ±init_extent around T0 in xy; yaw all of [0, 2π) or ±init_yaw_extent around T0's yaw.
+UniformInit uniform_init(const LocalizeOptions& o, const Eigen::Isometry3d& T0) {
+  UniformInit u{o.init_extent};
+  if (o.init_yaw_extent < kPi) {
+    const double yaw0 = std::atan2(T0.linear()(1, 0), T0.linear()(0, 0));
+    u.yaw_min = yaw0 - o.init_yaw_extent;
+    u.yaw_max = yaw0 + o.init_yaw_extent;
+  }
+  return u;
+}
+
+/// The paper's start: around the known initial pose (the reference's, else the INS').
+void initialise(const LocalizeOptions& o, const Job& job, Timestamp first, NdtMcl* mcl, LocalizeSummary* summary) {
+  Eigen::Isometry3d T0 = job.odometry.T_world_sensor(first);
+  summary->init_pose_source = "INS";
+  if (!o.reference.empty() && read_tum(o.reference).at(first, &T0)) summary->init_pose_source = "reference " + o.reference;
+  if (o.init == "gaussian") mcl->initialize_gaussian(T0);
+  else if (o.init == "uniform") mcl->initialize_uniform(T0, uniform_init(o, T0));
+  else throw InputError("--init: expected uniform or gaussian, found '" + o.init + "'");
+}
+
+/// The scans in the order the vehicle sees them: all of them, or with `skip` scans cut out at
+/// `at` (a kidnapped vehicle: carried ahead while the odometry reports one ordinary step).
+std::vector<std::size_t> scan_order(std::size_t n, std::uint64_t at, std::uint64_t skip) {
+  std::vector<std::size_t> order;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (skip == 0 || k < at || k >= at + skip) order.push_back(k);
+  }
+  return order;
+}
+
+/// One line of the --log CSV.
+void log_line(std::ostream& out, Timestamp stamp, const LocalizationResult& r, std::size_t points, double ms) {
+  out << stamp << ',' << to_string(r.status) << ',' << r.pose.x << ',' << r.pose.y << ',' << r.pose.yaw << ','
+      << std::sqrt(r.covariance(0, 0) + r.covariance(1, 1)) << ',' << std::sqrt(r.covariance(2, 2)) << ','
+      << r.match_fraction << ',' << r.scan_cells << ',' << points << ',' << ms << ",\"" << r.message << "\"\n";
+}
+
+}  // namespace
+
+LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn& progress) {
+  const auto start = Clock::now();
+  Job job(o);
+  LocalizeSummary summary;
+  const std::vector<Timestamp> stamps = usable_stamps(job.traversal, job.odometry, o.start_scan, o.max_scans,
+                                                     &summary.scans_without_odometry);
+  require_labels(job.traversal, stamps, o.method);
+  PointSelector selector(o.method, job.mapper);
+  SweepCompensator compensator(job.mapper);
+  NdtMcl mcl(job.config.mcl, job.map);
+  initialise(o, job, stamps.front(), &mcl, &summary);
+  const std::vector<std::size_t> order = scan_order(stamps.size(), o.kidnap_at, o.kidnap_skip);
+  std::vector<StampedPose> estimates;
+  std::ostringstream log;
+  log << "stamp_us,status,x,y,yaw,sd_xy,sd_yaw,match,scan_cells,points,filter_ms,message\n";
+  LocalizationStatus previous = LocalizationStatus::kInitializing;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const std::size_t k = order[i];
+    const VelodyneScan scan = job.traversal.read_scan(stamps[k]);
+    const Eigen::Isometry3d T_odo = job.odometry.T_world_sensor(stamps[k]);
+    const std::vector<Eigen::Vector3f>& points = selector.select(job.traversal, scan, compensator.apply(scan, job.odometry), T_odo);
+    summary.points += scan.size();
+    summary.points_kept += points.size();
+    const auto f0 = Clock::now();
+    if (i > 0) {  // T_prev_curr in the Velodyne frame; after a kidnapping one ordinary step
+      const std::size_t prev = order[i - 1], next = k == prev + 1 ? k : prev + 1;
+      summary.odometry_gaps += job.odometry.gap_between(stamps[prev], stamps[next], kGapUs);
+      mcl.predict(job.odometry.T_world_sensor(stamps[prev]).inverse() * job.odometry.T_world_sensor(stamps[next]));
+    }
+    const LocalizationResult r = mcl.update(points);
+    const double ms = 1e3 * std::chrono::duration<double>(Clock::now() - f0).count();
+    summary.filter_seconds += 1e-3 * ms;
+    estimates.push_back({stamps[k], r.T_world_vehicle});
+    count_status(r.status, &summary);
+    summary.lost_episodes += r.status == LocalizationStatus::kLost && previous != LocalizationStatus::kLost;
+    previous = r.status;
+    if (!o.log.empty()) log_line(log, stamps[k], r, points.size(), ms);
+    if (progress) {
+      progress({i + 1, order.size(), std::chrono::duration<double>(Clock::now() - start).count(), to_string(r.status),
+                r.match_fraction});
+    }
+  }
+  summary.final_status = to_string(previous);
+  const Trajectory estimate(std::move(estimates), o.output);
+  write_tum(o.output, estimate);
+  if (!o.log.empty()) write_text_atomically(o.log, [&](std::ostream& out) { out << log.str(); });
+  summary.scans = order.size();
+  evaluate(o, estimate, &summary);
+  summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace steadymap

@@ -1,0 +1,21 @@
+# The jobs: the build's configuration and checkpoints, then end to end on simulated data, the
+# real sample and the CLI (kill and resume, `steadymap localize`).
+steadymap_add_test(pipeline_tests
+  SOURCES mapper_config_test.cc checkpoint_test.cc
+  LIBS steadymap::pipeline)
+
+if(TARGET steadymap_simulator AND TARGET steadymap)
+  steadymap_add_test(pipeline_build_tests
+    SOURCES map_build_test.cc
+    LIBS steadymap::pipeline steadymap::simulator)
+  target_compile_definitions(pipeline_build_tests PRIVATE STEADYMAP_CLI="$<TARGET_FILE:steadymap>")
+  add_dependencies(pipeline_build_tests steadymap)
+endif()
+
+# `steadymap localize` end to end on the tiny preset (about 45 s).
+if(TARGET steadymap_simulator AND TARGET steadymap)
+  add_test(NAME pipeline_localize_cli
+    COMMAND ${CMAKE_COMMAND} -DSTEADYMAP=$<TARGET_FILE:steadymap> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/localize_cli
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/localize_cli.cmake)
+  set_tests_properties(pipeline_localize_cli PROPERTIES TIMEOUT 600)
+endif()

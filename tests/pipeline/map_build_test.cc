@@ -1,0 +1,311 @@
+// End to end on simulated data (the tiny preset, cut to one 15 s traversal) and the real RobotCar
+// sample: static vs baseline maps against the simulator's truth, kill-and-resume, thread count.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <thread>
+
+#include "steadymap/formats/archive.h"
+#include "steadymap/formats/error.h"
+#include "steadymap/pipeline/build_plan.h"
+#include "steadymap/pipeline/checkpoint.h"
+#include "steadymap/pipeline/map_build.h"
+#include "steadymap/pipeline/partition_score.h"
+#include "steadymap/pipeline/scan_preparer.h"
+#include "steadymap/simulator/presets.h"
+#include "steadymap/simulator/simulate.h"
+#include "test_util.h"
+
+namespace steadymap {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// One traversal of the tiny preset, 15 s long, generated once and shared by the tests of this
+/// file (each runs in its own process under ctest): written aside and renamed into place.
+std::string tiny_traversal() {
+  const fs::path root = fs::path(STEADYMAP_BINARY_DIR) / "test_scratch" / "mapper_tiny_15s";
+  if (!fs::exists(root / "done")) {
+    const fs::path tmp = root.string() + ".tmp-" + std::to_string(::getpid());
+    fs::remove_all(tmp);
+    sim::SimulationConfig c = sim::preset_config("tiny");
+    sim::set_days(&c, 1);
+    c.raw_png = false;
+    c.ego.max_duration = 15.0;
+    c.threads = 2;
+    sim::simulate(c, tmp.string());
+    test::write_text(tmp / "done", "");
+    std::error_code ec;
+    fs::rename(tmp, root, ec);  // another process may have won the race: then use its copy
+    if (ec) fs::remove_all(tmp);
+  }
+  for (const auto& e : fs::directory_iterator(root)) {
+    if (e.is_directory()) return e.path().string();
+  }
+  throw std::runtime_error("no traversal in " + root.string());
+}
+
+BuildOptions options(const std::string& traversal, const std::string& output, ClassSet classes) {
+  BuildOptions o;
+  o.traversals = {traversal};
+  o.output = output;
+  o.map_classes = classes;
+  o.config.map.num_threads = 1;
+  return o;
+}
+
+std::vector<Submap> read_all(const std::string& path) {
+  const ArchiveReader r(path);
+  std::vector<Submap> out;
+  for (const SubmapInfo& s : r.index()) out.push_back(r.load_submap(s.key));
+  return out;
+}
+
+void expect_same_cells(const std::string& a, const std::string& b) {
+  const std::vector<Submap> sa = read_all(a), sb = read_all(b);
+  ASSERT_EQ(sa.size(), sb.size());
+  std::size_t cells = 0;
+  for (std::size_t i = 0; i < sa.size(); ++i) {
+    ASSERT_EQ(sa[i].key, sb[i].key);
+    ASSERT_EQ(sa[i].keys, sb[i].keys) << "submap " << submap_group_name(sa[i].key);
+    for (std::size_t j = 0; j < sa[i].cells.size(); ++j) ASSERT_EQ(sa[i].cells[j], sb[i].cells[j]) << "cell " << j;
+    cells += sa[i].cells.size();
+  }
+  EXPECT_GT(cells, 1000u);
+}
+
+/// Per cell, over the whole traversal (points placed exactly as the build places them): the
+/// truth classes (S, E, D) of its points, and how many semi-static or dynamic points carry a
+/// static label (the label noise a static map cannot avoid).
+struct CellTruth {
+  std::array<std::uint64_t, 3> cls{};
+  std::uint64_t nonstatic_labelled_static = 0, static_labelled_static = 0;
+  bool nonstatic() const { return cls[1] + cls[2] > cls[0]; }
+  /// What a static map fuses here (static-labelled points) is mostly semi-static or dynamic.
+  bool nonstatic_in_static_map() const { return nonstatic_labelled_static > static_labelled_static; }
+};
+
+std::map<CellKey, CellTruth> truth_per_cell(const BuildOptions& o, double* noise_rate) {
+  const build::Plan plan = build::make_plan(o);
+  MapperConfig c = o.config;
+  c.partition.semantic_filter = c.partition.dynamic_filter = false;
+  const LabelTable table = LabelTable::semantickitti();
+  build::ScanPreparer prep(plan, c, table);
+  std::map<CellKey, CellTruth> cells;
+  const build::TraversalPlan& t = plan.traversals.front();
+  std::uint64_t nonstatic = 0, mislabelled = 0;
+  build::PreparedScan ps;
+  for (std::uint64_t g = 0; g < plan.total_scans; ++g) {
+    prep.prepare(g, false, &ps);
+    const std::vector<char> truth = test::read_bytes(t.dir + "/truth/velodyne_left/" + std::to_string(ps.stamp_us) + ".truth");
+    EXPECT_EQ(truth.size(), 3 * ps.scan.points_world.size());
+    EXPECT_EQ(ps.labels.size(), ps.scan.points_world.size());
+    for (std::size_t i = 0; i < ps.scan.points_world.size(); ++i) {
+      CellTruth& cell = cells[cell_key_of(ps.scan.points_world[i], o.config.map.voxel_size)];
+      const int cls = truth[3 * i];
+      const bool labelled_static = table.class_of(ps.labels[i]) == DynamicClass::kStatic;
+      ++cell.cls[cls];
+      if (cls == 0) {
+        cell.static_labelled_static += labelled_static;
+        continue;
+      }
+      ++nonstatic;
+      cell.nonstatic_labelled_static += labelled_static;
+      mislabelled += labelled_static;
+    }
+  }
+  *noise_rate = static_cast<double>(mislabelled) / nonstatic;
+  return cells;
+}
+
+TEST(MapBuild, StaticMapKeepsSemiStaticOutAndBaselineKeepsTheParkedCars) {
+  const std::string trav = tiny_traversal();
+  const fs::path dir = test::scratch_dir("mapper_static_vs_baseline");
+  BuildOptions base = options(trav, (dir / "baseline.h5").string(), ClassSet::all());
+  BuildOptions stat = options(trav, (dir / "static.h5").string(), ClassSet::static_only());
+  base.poses = stat.poses = PoseSource::kTruth;  // cells line up with the truth placement below
+  build_map(base);
+  build_map(stat);
+  double noise = 0.0;
+  const std::map<CellKey, CellTruth> truth = truth_per_cell(base, &noise);
+  const auto occupied = [&](const std::string& path) {  // cells with a Gaussian (n ≥ 5, log-odds > 0)
+    std::map<CellKey, NdtCell> out;
+    for (const Submap& s : read_all(path)) {
+      for (std::size_t i = 0; i < s.keys.size(); ++i) {
+        if (s.cells[i].n >= 5 && s.cells[i].log_odds > 0.0f) out.emplace(s.keys[i], s.cells[i]);
+      }
+    }
+    return out;
+  };
+  const std::map<CellKey, NdtCell> b = occupied(base.output), s = occupied(stat.output);
+  // Baseline: the parked cars of the day (cells where semi-static points dominate, well seen).
+  // Some of their cells are carved empty by rays grazing a car's roof or sides through the part
+  // of the 0.6 m voxel they leave free, as in NDT-OM: most, not all, remain.
+  std::size_t parked = 0, parked_in_baseline = 0;
+  for (const auto& [key, c] : truth) {
+    if (c.cls[1] < 20 || c.cls[1] < 4 * (c.cls[0] + c.cls[2])) continue;
+    ++parked;
+    parked_in_baseline += b.count(key);
+  }
+  ASSERT_GT(parked, 200u);
+  EXPECT_GT(parked_in_baseline, 0.75 * parked) << parked_in_baseline << " of " << parked;
+  // Static map: only static-labelled points are fused (a cell never holds more), so a cell holding
+  // mostly semi-static or dynamic points comes from label noise alone, and such cells are rarer
+  // than in the baseline.
+  std::size_t nonstatic_b = 0, nonstatic_s = 0, unexplained = 0;
+  for (const auto& [key, cell] : b) nonstatic_b += truth.count(key) && truth.at(key).nonstatic();
+  for (const auto& [key, cell] : s) {
+    ASSERT_TRUE(truth.count(key));
+    const CellTruth& t = truth.at(key);
+    unexplained += cell.n > t.static_labelled_static + t.nonstatic_labelled_static;
+    nonstatic_s += t.nonstatic_in_static_map();
+  }
+  std::printf("parked-car cells in the baseline %zu of %zu; non-static cells: baseline %zu, static %zu; label noise %.3f\n",
+              parked_in_baseline, parked, nonstatic_b, nonstatic_s, noise);
+  EXPECT_GT(noise, 0.01);  // the preset's label noise (vehicle edges labelled building, ...)
+  EXPECT_LT(noise, 0.3);
+  ASSERT_GT(nonstatic_b, 300u);
+  EXPECT_EQ(unexplained, 0u);
+  EXPECT_LT(nonstatic_s, 0.5 * nonstatic_b) << nonstatic_s << " of the baseline's " << nonstatic_b << "; label noise " << noise;
+  EXPECT_GT(s.size(), 0.7 * b.size());
+}
+
+TEST(MapBuild, OneAndTwoThreadsWriteTheSameCells) {
+  const std::string trav = tiny_traversal();
+  const fs::path dir = test::scratch_dir("mapper_threads");
+  BuildOptions one = options(trav, (dir / "one.h5").string(), ClassSet::static_only());
+  BuildOptions two = one;
+  two.output = (dir / "two.h5").string();
+  two.config.map.num_threads = 2;
+  one.max_scans = two.max_scans = 150;
+  build_map(one);
+  build_map(two);
+  expect_same_cells(one.output, two.output);
+}
+
+/// Runs the CLI with `args`; returns its pid (the caller waits).
+pid_t spawn(const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    const int devnull = open("/dev/null", O_WRONLY);
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    execv(STEADYMAP_CLI, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int wait_exit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+TEST(MapBuild, ABuildKilledWithSigkillAndResumedWritesTheSameArchive) {
+  const std::string trav = tiny_traversal();
+  const fs::path dir = test::scratch_dir("mapper_kill_resume");
+  const std::string whole = (dir / "whole.h5").string(), resumed = (dir / "resumed.h5").string();
+  const std::vector<std::string> common = {STEADYMAP_CLI, "build", "--traversal", trav, "--map-type", "baseline", "-q",
+                                           "--max-scans", "240", "--threads", "2"};
+  std::vector<std::string> a = common;
+  a.insert(a.end(), {"-o", whole});
+  ASSERT_EQ(wait_exit(spawn(a)), 0);
+
+  std::vector<std::string> b = common;
+  b.insert(b.end(), {"--checkpoint-every", "30", "-o", resumed});
+  const pid_t pid = spawn(b);
+  const std::string state = resumed + ".checkpoint/state.bin";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  std::uint64_t reached = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (!fs::exists(state)) continue;
+    try {
+      reached = load_checkpoint_state(state).next_scan;
+    } catch (const InputError&) {
+      continue;
+    }
+    if (reached >= 90) break;
+  }
+  kill(pid, SIGKILL);
+  ASSERT_EQ(wait_exit(pid), -SIGKILL);
+  ASSERT_GE(reached, 90u);
+  ASSERT_LT(reached, 240u) << "the build finished before it could be killed";
+  ASSERT_FALSE(fs::exists(resumed)) << "a killed build must not leave an archive";
+
+  std::vector<std::string> c = b;
+  c.push_back("--resume");
+  ASSERT_EQ(wait_exit(spawn(c)), 0);
+  expect_same_cells(whole, resumed);
+  EXPECT_FALSE(fs::exists(resumed + ".checkpoint"));
+  EXPECT_TRUE(test::no_temporary_files(dir));
+}
+
+TEST(MapBuild, ResumeRefusesACheckpointOfAnotherBuild) {
+  const std::string trav = tiny_traversal();
+  const fs::path dir = test::scratch_dir("mapper_resume_mismatch");
+  BuildOptions o = options(trav, (dir / "map.h5").string(), ClassSet::all());
+  o.max_scans = 20;
+  CheckpointState bogus;
+  bogus.fingerprint = "something else";
+  fs::create_directories(o.output + ".checkpoint");
+  save_checkpoint_state(o.output + ".checkpoint/state.bin", bogus);
+  o.resume = true;
+  try {
+    build_map(o);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("other traversals or options"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MapBuild, RealSampleGetsABaselineMapAndAStaticMapIsRefusedNamingTheLabels) {
+  const std::string real = test::shared_data("oxford_radar_robotcar_2019-01-10-14-36-48-partial").string();
+  const fs::path dir = test::scratch_dir("mapper_real");
+  BuildOptions o = options(real, (dir / "baseline.h5").string(), ClassSet::all());
+  const BuildSummary s = build_map(o);
+  EXPECT_EQ(s.scans, 65u);
+  const ArchiveReader r(o.output);
+  EXPECT_GT(r.total_cells(), 5000u);
+  EXPECT_EQ(r.metadata().georeference.utm_zone, "30U");
+  EXPECT_EQ(r.metadata().map_classes, ClassSet::all());
+  ASSERT_EQ(r.metadata().sources.size(), 1u);
+  EXPECT_EQ(r.metadata().sources[0].name, "oxford_radar_robotcar_2019-01-10-14-36-48-partial");
+  EXPECT_NE(r.metadata().extra.at("poses").find("align-gt"), std::string::npos);
+  BuildOptions st = options(real, (dir / "static.h5").string(), ClassSet::static_only());
+  try {
+    build_map(st);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("velodyne_left_labels/1547131046710002.label"), std::string::npos) << what;
+    EXPECT_NE(what.find("65 of 65"), std::string::npos) << what;
+  }
+  EXPECT_FALSE(fs::exists(st.output));
+}
+
+TEST(PartitionScore, TinyTraversalScoresAboveTheFloor) {
+  PartitionScoreOptions o;
+  o.traversal = tiny_traversal();
+  const PartitionScore s = score_partition(o);
+  EXPECT_GT(s.scans, 250u);
+  EXPECT_GT(s.truth_dynamic, 1000u);
+  // Regression floors well under the measured values (see the README for the full-preset scores).
+  EXPECT_GT(s.SA, 0.96);
+  EXPECT_GT(s.DA, 0.6);
+  EXPECT_GT(s.semi_static_recall, 0.7);
+}
+
+}  // namespace
+}  // namespace steadymap
