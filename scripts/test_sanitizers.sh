@@ -3,7 +3,7 @@
 # builds it and runs the documented subset under LeakSanitizer:
 #   formats, converters and inspectors unit tests, the fuzz replay of every seed and crash
 #   reproducer (tests/fuzz/corpus), the limits tests and the CLI bad-input corpus (tests/bad_inputs).
-# Modules: converters;inspectors (mapper, localizer and simulator are not part of the subset; the
+# Modules: converters;inspectors;experiment (mapper, localizer and simulator are not part of the subset; the
 # bad-input cases of commands that are not built are skipped).
 #   bash scripts/test_sanitizers.sh            # from a clean folder: see tests/fuzz/README.md for timings
 # Environment: SAN_BUILD (default build-asan), SAN_JOBS (default nproc).
@@ -15,7 +15,7 @@ start=$(date +%s)
 # -O1 -g1 (line tables): ASan's recommended optimisation, readable stack traces, and about half the
 # compile time of RelWithDebInfo.
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Sanitize "-DCMAKE_CXX_FLAGS_SANITIZE=-O1 -g1" "-DCMAKE_C_FLAGS_SANITIZE=-O1 -g1" \
-  -DSTEADYMAP_SANITIZE=ON -DSTEADYMAP_BUILD_BENCH=OFF -DSTEADYMAP_MODULES="converters;inspectors"
+  -DSTEADYMAP_SANITIZE=ON -DSTEADYMAP_BUILD_BENCH=OFF -DSTEADYMAP_MODULES="converters;inspectors;experiment"
 cmake --build "$build" -j"$jobs"
 built=$(date +%s)
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1
