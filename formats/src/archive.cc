@@ -6,8 +6,8 @@
 #include <cstring>
 #include <set>
 
-#include "hdf5_util.h"
 #include "steadymap/formats/atomic_file.h"
+#include "steadymap/formats/detail/hdf5_util.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/version.h"
 

@@ -1,4 +1,4 @@
-#include "hdf5_util.h"
+#include "steadymap/formats/detail/hdf5_util.h"
 
 #include <algorithm>
 #include <cerrno>

@@ -1,29 +1,42 @@
 // beluga's NDT HDF5 layout (see export.h): flat datasets, appended to one submap at a time.
 #include <cerrno>
 #include <cstdio>
-#include <functional>
-#include <numeric>
+#include <string>
+#include <vector>
 
-#include "export_hdf5.h"
 #include "steadymap/formats/atomic_file.h"
+#include "steadymap/formats/detail/hdf5_util.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/inspectors/export.h"
 
 namespace steadymap {
-namespace h5io {
-
 namespace {
+
+/// A chunked dataset of rows × `row_shape` elements that grows by append(); no filters, so any HDF5
+/// reader (beluga's H5Cpp, h5py) reads it. Errors throw InputError naming `file` and the dataset.
+class AppendableDataset {
+ public:
+  AppendableDataset(const std::string& file, hid_t parent, const std::string& name, hid_t file_type, hid_t mem_type,
+                    std::vector<hsize_t> row_shape);
+  /// Appends `rows` rows of row_elements() values each.
+  void append(const void* data, hsize_t rows);
+
+ private:
+  std::string file_, name_;
+  hid_t mem_type_;
+  std::vector<hsize_t> row_shape_;
+  h5::Handle dataset_;
+  hsize_t rows_ = 0;
+};
 
 hid_t create_appendable(hid_t parent, const std::string& name, hid_t file_type, const std::vector<hsize_t>& row_shape) {
   std::vector<hsize_t> dims{0}, max_dims{H5S_UNLIMITED}, chunk{1024};
   for (hsize_t d : row_shape) dims.push_back(d), max_dims.push_back(d), chunk.push_back(d);
-  const Id space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()), H5Sclose);
-  const Id props(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  const h5::Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()));
+  const h5::Handle props(H5Pcreate(H5P_DATASET_CREATE));
   H5Pset_chunk(props.get(), static_cast<int>(chunk.size()), chunk.data());
   return H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT, props.get(), H5P_DEFAULT);
 }
-
-}  // namespace
 
 AppendableDataset::AppendableDataset(const std::string& file, hid_t parent, const std::string& name, hid_t file_type,
                                      hid_t mem_type, std::vector<hsize_t> row_shape)
@@ -31,12 +44,8 @@ AppendableDataset::AppendableDataset(const std::string& file, hid_t parent, cons
       name_(name),
       mem_type_(mem_type),
       row_shape_(std::move(row_shape)),
-      dataset_(create_appendable(parent, name, file_type, row_shape_), H5Dclose) {
+      dataset_(create_appendable(parent, name, file_type, row_shape_)) {
   if (!dataset_.valid()) throw InputError(located(file_, "/" + name_, "cannot create dataset"));
-}
-
-hsize_t AppendableDataset::row_elements() const {
-  return std::accumulate(row_shape_.begin(), row_shape_.end(), hsize_t{1}, std::multiplies<hsize_t>());
 }
 
 void AppendableDataset::append(const void* data, hsize_t rows) {
@@ -44,33 +53,29 @@ void AppendableDataset::append(const void* data, hsize_t rows) {
   std::vector<hsize_t> dims{rows_ + rows}, start{rows_}, count{rows};
   for (hsize_t d : row_shape_) dims.push_back(d), start.push_back(0), count.push_back(d);
   if (H5Dset_extent(dataset_.get(), dims.data()) < 0) throw InputError(located(file_, "/" + name_, "cannot extend dataset"));
-  const Id file_space(H5Dget_space(dataset_.get()), H5Sclose);
+  const h5::Handle file_space(H5Dget_space(dataset_.get()));
   H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
-  const Id mem_space(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), H5Sclose);
+  const h5::Handle mem_space(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr));
   if (H5Dwrite(dataset_.get(), mem_type_, mem_space.get(), file_space.get(), H5P_DEFAULT, data) < 0) {
     throw InputError(located(file_, "/" + name_, "cannot write rows (disk full?)"));
   }
   rows_ += rows;
 }
 
-}  // namespace h5io
-
-namespace {
-
 void write_scalar_double(const std::string& file, hid_t parent, const char* name, double value) {
-  const h5io::Id space(H5Screate(H5S_SCALAR), H5Sclose);
-  const h5io::Id ds(H5Dcreate2(parent, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  const h5::Handle space(H5Screate(H5S_SCALAR));
+  const h5::Handle ds(H5Dcreate2(parent, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
   if (!ds.valid() || H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value) < 0) {
     throw InputError(located(file, std::string("/") + name, "cannot write"));
   }
 }
 
 void write_string_attr(const std::string& file, hid_t obj, const char* name, const std::string& value) {
-  const h5io::Id type(H5Tcopy(H5T_C_S1), H5Tclose);
+  const h5::Handle type(H5Tcopy(H5T_C_S1));
   H5Tset_size(type.get(), value.empty() ? 1 : value.size());
   H5Tset_cset(type.get(), H5T_CSET_UTF8);
-  const h5io::Id space(H5Screate(H5S_SCALAR), H5Sclose);
-  const h5io::Id attr(H5Acreate2(obj, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  const h5::Handle space(H5Screate(H5S_SCALAR));
+  const h5::Handle attr(H5Acreate2(obj, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT));
   const std::string padded = value.empty() ? std::string(1, '\0') : value;
   if (!attr.valid() || H5Awrite(attr.get(), type.get(), padded.data()) < 0) {
     throw InputError(located(file, std::string("attribute ") + name, "cannot write"));
@@ -97,14 +102,14 @@ ExportStats export_beluga(const std::string& map_path, const std::string& out_pa
   const ArchiveMetadata& m = reader.metadata();
   ExportStats stats;
   write_atomically(out_path, [&](const std::string& tmp) {
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    h5::silence_errors();
     errno = 0;
-    const h5io::Id file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+    const h5::Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
     if (!file.valid()) throw InputError(located(out_path, "", "cannot create HDF5 file: " + system_reason("HDF5 gave no reason")));
     write_scalar_double(out_path, file.get(), "resolution", m.voxel_size);
-    h5io::AppendableDataset cells(out_path, file.get(), "cells", H5T_STD_I32LE, H5T_NATIVE_INT32, {3});
-    h5io::AppendableDataset means(out_path, file.get(), "means", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {3});
-    h5io::AppendableDataset covariances(out_path, file.get(), "covariances", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {3, 3});
+    AppendableDataset cells(out_path, file.get(), "cells", H5T_STD_I32LE, H5T_NATIVE_INT32, {3});
+    AppendableDataset means(out_path, file.get(), "means", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {3});
+    AppendableDataset covariances(out_path, file.get(), "covariances", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {3, 3});
     for (const SubmapInfo& info : reader.index()) {
       const Submap submap = reader.load_submap(info.key);
       std::vector<std::int32_t> k;

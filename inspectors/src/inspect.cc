@@ -1,6 +1,5 @@
 #include "steadymap/inspectors/inspect.h"
 
-#include <hdf5.h>
 #include <sys/stat.h>
 
 #include <cmath>
@@ -10,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "steadymap/formats/detail/hdf5_util.h"
 #include "steadymap/formats/error.h"
 
 namespace steadymap {
@@ -31,15 +31,6 @@ CellTotals scan_submap(const Submap& submap, const GaussianParams& gaussian) {
   }
   return t;
 }
-
-// Closes an HDF5 object id on scope exit (the formats library keeps its RAII helpers private).
-struct H5Closer {
-  hid_t id;
-  herr_t (*close)(hid_t);
-  ~H5Closer() {
-    if (id >= 0) close(id);
-  }
-};
 
 std::string line(const char* format, ...) __attribute__((format(printf, 1, 2)));
 std::string line(const char* format, ...) {
@@ -70,18 +61,18 @@ void CellTotals::add(const CellTotals& o) {
 }
 
 std::vector<std::uint64_t> submap_storage_bytes(const std::string& path, const std::vector<SubmapInfo>& index) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const H5Closer file{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
-  if (file.id < 0) throw InputError(located(path, "", "cannot open as HDF5 to measure dataset sizes"));
+  h5::silence_errors();
+  const h5::Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!file.valid()) throw InputError(located(path, "", "cannot open as HDF5 to measure dataset sizes"));
   std::vector<std::uint64_t> bytes;
   for (const SubmapInfo& info : index) {
     const std::string group = "/submaps/" + submap_group_name(info.key);
     std::uint64_t total = 0;
     for (const char* name : {"cell_key", "n", "mean_offset", "scatter", "log_odds", "class_points"}) {
       const std::string object = group + "/" + name;
-      const H5Closer dataset{H5Dopen2(file.id, object.c_str(), H5P_DEFAULT), H5Dclose};
-      if (dataset.id < 0) throw InputError(located(path, object, "expected a dataset, found none"));
-      total += H5Dget_storage_size(dataset.id);
+      const h5::Handle dataset(H5Dopen2(file.get(), object.c_str(), H5P_DEFAULT));
+      if (!dataset.valid()) throw InputError(located(path, object, "expected a dataset, found none"));
+      total += H5Dget_storage_size(dataset.get());
     }
     bytes.push_back(total);
   }

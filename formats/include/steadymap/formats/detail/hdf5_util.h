@@ -1,5 +1,8 @@
 #pragma once
-// Thin RAII and validation helpers over the HDF5 C API (private to formats/).
+// Internal, not part of steadymap's API: thin RAII and validation helpers over the HDF5 C API, the
+// one HDF5 layer of the project (the archive in formats/, inspect and the beluga export in
+// inspectors/). Installed with the formats headers but included only by steadymap's own sources;
+// it needs the HDF5 C headers (<hdf5.h>), which the public headers never include.
 #include <hdf5.h>
 
 #include <cstdint>
