@@ -10,6 +10,7 @@ add_library(steadymap_converters
   src/ins_poses.cc
   src/pcd_writer.cc
   src/ply_io.cc
+  src/png_write.cc
   src/point_cloud.cc
   src/radar_odometry.cc
   src/semantickitti.cc

@@ -28,12 +28,12 @@ add_library(steadymap::simulator ALIAS steadymap_simulator)
 set_target_properties(steadymap_simulator PROPERTIES EXPORT_NAME simulator OUTPUT_NAME steadymap_simulator)
 target_include_directories(steadymap_simulator PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(steadymap_simulator PUBLIC steadymap::formats Threads::Threads
-                                          PRIVATE PNG::PNG nlohmann_json::nlohmann_json)
+target_link_libraries(steadymap_simulator PUBLIC steadymap::formats steadymap::converters Threads::Threads
+                                          PRIVATE nlohmann_json::nlohmann_json)
 steadymap_target_options(steadymap_simulator)
 
 # Developer tool (not a test): `sim_tool render DIR OUT.png` draws a simulated traversal from above,
 # `sim_tool bench PRESET` times the simulator.
 add_executable(sim_tool tools/sim_tool.cc)
-target_link_libraries(sim_tool PRIVATE steadymap::simulator PNG::PNG)
+target_link_libraries(sim_tool PRIVATE steadymap::simulator)
 steadymap_target_options(sim_tool)

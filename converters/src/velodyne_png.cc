@@ -1,6 +1,7 @@
-// The raw RobotCar Velodyne .png layout (106 rows × N columns, 8-bit grey) through libpng.
-// libpng reports errors by longjmp: the setjmp functions below construct no C++ objects, and all
-// buffers are allocated before the jump point, so nothing is leaked or skipped.
+// The raw RobotCar Velodyne .png layout (106 rows × N columns, 8-bit grey): decoded here through
+// libpng, encoded through png.h. libpng reports errors by longjmp: the setjmp functions below
+// construct no C++ objects, and all buffers are allocated before the jump point, so nothing is
+// leaked or skipped.
 #include <png.h>
 
 #include <cerrno>
@@ -9,22 +10,18 @@
 #include <cstring>
 #include <memory>
 
+#include "steadymap/converters/png.h"
 #include "steadymap/converters/velodyne.h"
 #include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/error.h"
+#include "png_errors.h"
 
 namespace steadymap {
 namespace {
 
-struct PngErrors {
-  std::string message;
-};
-
-void on_png_error(png_structp png, png_const_charp message) {
-  static_cast<PngErrors*>(png_get_error_ptr(png))->message = message;
-  png_longjmp(png, 1);
-}
-void on_png_warning(png_structp, png_const_charp) {}
+using detail::on_png_error;
+using detail::on_png_warning;
+using detail::PngErrors;
 
 struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }
@@ -54,17 +51,6 @@ bool read_pixels(png_structp png, png_infop info, png_bytepp rows) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_read_image(png, rows);
   png_read_end(png, info);
-  return true;
-}
-
-bool write_pixels(png_structp png, png_infop info, std::FILE* f, png_uint_32 w, png_bytepp rows) {
-  if (setjmp(png_jmpbuf(png))) return false;
-  png_init_io(png, f);
-  png_set_IHDR(png, info, w, kHdl32PngRows, 8, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  png_write_image(png, rows);
-  png_write_end(png, info);
   return true;
 }
 
@@ -143,11 +129,8 @@ VelodyneRaw read_velodyne_raw_png(const std::string& path) {
   return raw;
 }
 
-void write_velodyne_raw_png(const std::string& path, const VelodyneRaw& raw) {
+std::vector<std::uint8_t> velodyne_raw_image(const VelodyneRaw& raw) {
   const std::size_t n = raw.columns();
-  if (n == 0 || raw.intensity.size() != 32 * n || raw.range.size() != 32 * n || raw.column_stamps_us.size() != n) {
-    throw InputError(located(path, "", "expected a raw scan with 32 × N intensities and ranges and N stamps, N ≥ 1"));
-  }
   std::vector<std::uint8_t> img(kHdl32PngRows * n);
   for (std::size_t c = 0; c < n; ++c) {
     for (int k = 0; k < 32; ++k) {
@@ -160,18 +143,22 @@ void write_velodyne_raw_png(const std::string& path, const VelodyneRaw& raw) {
     const auto stamp = static_cast<std::uint64_t>(raw.column_stamps_us[c]);
     for (int b = 0; b < 8; ++b) img[(98 + b) * n + c] = static_cast<std::uint8_t>(stamp >> (8 * b));
   }
-  std::vector<png_bytep> rows(kHdl32PngRows);
-  for (int r = 0; r < kHdl32PngRows; ++r) rows[r] = img.data() + r * n;
+  return img;
+}
+
+void write_velodyne_raw_png(const std::string& path, const VelodyneRaw& raw) {
+  const std::size_t n = raw.columns();
+  if (n == 0 || raw.intensity.size() != 32 * n || raw.range.size() != 32 * n || raw.column_stamps_us.size() != n) {
+    throw InputError(located(path, "", "expected a raw scan with 32 × N intensities and ranges and N stamps, N ≥ 1"));
+  }
+  const std::vector<std::uint8_t> img = velodyne_raw_image(raw);
+  const PngPixels pixels{img.data(), static_cast<std::uint32_t>(n), kHdl32PngRows, 1};
   write_atomically(path, [&](const std::string& tmp) {
     File f(std::fopen(tmp.c_str(), "wb"));
     if (!f) throw InputError(located(path, "", std::string("cannot create output file: ") + std::strerror(errno)));
-    PngErrors errors;
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &errors, on_png_error, on_png_warning);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    const bool ok = info && write_pixels(png, info, f.get(), static_cast<png_uint_32>(n), rows.data());
-    png_destroy_write_struct(&png, &info);
-    if (!ok || std::fflush(f.get()) != 0)
-      throw InputError(located(path, "", "cannot write the PNG: " + errors.message));
+    std::string error;
+    if (!encode_png(f.get(), pixels, PngOptions{}, &error) || std::fflush(f.get()) != 0)
+      throw InputError(located(path, "", "cannot write the PNG: " + error));
   });
 }
 

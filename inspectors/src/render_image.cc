@@ -1,12 +1,12 @@
-// The raster, its primitives and the PNG writer (libpng's simplified API: no setjmp).
-#include <png.h>
-
+// The raster, its primitives and the PNG writer (converters/png.h).
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
 #include "render_internal.h"
+#include "steadymap/converters/png.h"
 #include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/error.h"
 
@@ -48,19 +48,44 @@ void Image::draw_line(int x0, int y0, int x1, int y1, Rgb c, int thickness) {
   }
 }
 
+namespace {
+
+// What libpng's png_image_write_to_file does (the bytes too: RGB with an sRGB chunk): false with
+// the reason in *why (libpng's message, or strerror of the failed open / flush / close), errno kept.
+bool write_png_file(const Image& image, const std::string& file, std::string* why) {
+  std::FILE* f = std::fopen(file.c_str(), "wb");
+  if (!f) return *why = std::strerror(errno), false;
+  PngOptions options;
+  options.srgb = true;
+  const PngPixels pixels{image.bytes().data(), static_cast<std::uint32_t>(image.width()),
+                         static_cast<std::uint32_t>(image.height()), 3};
+  if (!encode_png(f, pixels, options, why)) {
+    std::fclose(f);
+    std::remove(file.c_str());
+    return false;
+  }
+  int error = 0;
+  if (std::fflush(f) == 0 && std::ferror(f) == 0) {
+    if (std::fclose(f) == 0) return true;
+    error = errno;
+  } else {
+    error = errno;
+    std::fclose(f);
+  }
+  std::remove(file.c_str());
+  errno = error;
+  *why = std::strerror(error);
+  return false;
+}
+
+}  // namespace
+
 void write_png(const Image& image, const std::string& path) {
   write_atomically(path, [&](const std::string& tmp) {
-    png_image png;
-    std::memset(&png, 0, sizeof png);
-    png.version = PNG_IMAGE_VERSION;
-    png.width = static_cast<png_uint_32>(image.width());
-    png.height = static_cast<png_uint_32>(image.height());
-    png.format = PNG_FORMAT_RGB;
     errno = 0;
-    if (!png_image_write_to_file(&png, tmp.c_str(), 0, image.bytes().data(), image.width() * 3, nullptr)) {
-      const std::string why = std::string(png.message) + " (" + system_reason("libpng gave no reason") + ")";
-      png_image_free(&png);
-      throw InputError(located(path, "", "cannot write PNG: " + why));
+    std::string why;
+    if (!write_png_file(image, tmp, &why)) {
+      throw InputError(located(path, "", "cannot write PNG: " + why + " (" + system_reason("libpng gave no reason") + ")"));
     }
   });
 }

@@ -29,7 +29,7 @@ Eigen::Isometry3d T_stereo(const std::string& name) {
 }
 
 Eigen::Vector3f hdl32_point(int laser, double range_m, double azimuth_rad) {
-  const double el = kHdl32Elevation[static_cast<std::size_t>(laser)];
+  const double el = kHdl32Elevations[static_cast<std::size_t>(laser)];
   const double ce = std::cos(el);
   return Eigen::Vector3d(std::sin(azimuth_rad) * ce * range_m, -std::cos(azimuth_rad) * ce * range_m,
                          std::sin(el) * range_m - kHdl32BaseToFire)
@@ -43,7 +43,7 @@ Eigen::Vector3d hdl32_direction(int laser, double azimuth_rad) {
 Eigen::Vector3d hdl32_direction(int laser, double sin_az, double cos_az) {
   static const auto table = [] {
     std::array<std::array<double, 2>, kHdl32Lasers> t{};
-    for (int k = 0; k < kHdl32Lasers; ++k) t[k] = {std::cos(kHdl32Elevation[k]), std::sin(kHdl32Elevation[k])};
+    for (int k = 0; k < kHdl32Lasers; ++k) t[k] = {std::cos(kHdl32Elevations[k]), std::sin(kHdl32Elevations[k])};
     return t;
   }();
   const auto& [ce, se] = table[static_cast<std::size_t>(laser)];

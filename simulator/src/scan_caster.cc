@@ -70,8 +70,8 @@ bool measure(const RayHit& hit, const Ray& ray, const LidarConfig& lc, double ed
   const double dark = 1.0 - std::min(1.0, hit.surface.reflectivity / 120.0);
   const double far = range / lc.max_range;
   if (rng.uniform() < lc.dropout + lc.far_dropout * dark * far * far) return false;
-  const long raw = std::lround(range / kHdl32RangeUnit);
-  if (raw * kHdl32RangeUnit <= lc.min_range || raw * kHdl32RangeUnit > lc.max_range || raw > 65535) return false;
+  const long raw = std::lround(range / kHdl32RangeResolution);
+  if (raw * kHdl32RangeResolution <= lc.min_range || raw * kHdl32RangeResolution > lc.max_range || raw > 65535) return false;
   r->range_raw = static_cast<std::uint16_t>(raw);
   r->intensity = intensity_of(hit, ray.direction, range, rng.normal(0.0, lc.intensity_noise));
   r->dynamic = static_cast<std::uint8_t>(hit.surface.dynamic);

@@ -4,8 +4,6 @@
 //       true class: ground grey by kind, buildings brown, vegetation green, poles/signs white,
 //       parked vehicles orange, moving vehicles red, people magenta; the driven path blue.
 //   sim_tool bench <preset> [scans]   time generate_scan on the first traversal of a preset.
-#include <png.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -16,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "steadymap/converters/png.h"
 #include "steadymap/formats/tum.h"
 #include "steadymap/simulator/presets.h"
 #include "steadymap/simulator/robotcar.h"
@@ -98,15 +97,13 @@ int render(const fs::path& dir, const std::string& out, double mpp, int stride, 
   const std::uint8_t blue[3] = {0, 120, 255};
   for (const auto& p : poses.poses()) plot(p.T_world_body.translation().x(), p.T_world_body.translation().y(), -1e8, blue);
   FILE* fp = std::fopen(out.c_str(), "wb");
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png_create_info_struct(png);
-  png_init_io(png, fp);
-  png_set_IHDR(png, info, W, H, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  for (int r = 0; r < H; ++r) png_write_row(png, img.data() + static_cast<std::size_t>(r) * W * 3);
-  png_write_end(png, info);
-  png_destroy_write_struct(&png, &info);
-  std::fclose(fp);
+  std::string error;
+  const bool ok = fp && encode_png(fp, {img.data(), static_cast<std::uint32_t>(W), static_cast<std::uint32_t>(H), 3}, {}, &error);
+  if (fp) std::fclose(fp);
+  if (!ok) {
+    std::cerr << "cannot write " << out << ": " << (fp ? error : "cannot create the file") << "\n";
+    return 1;
+  }
   std::cout << "rendered " << total << " points of " << (k + stride - 1) / stride << " scans into " << out << " (" << W << "x" << H << ")\n";
   return 0;
 }

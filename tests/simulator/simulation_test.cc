@@ -86,7 +86,7 @@ TEST_F(SimulatedData, BinIsTheGeneratorsScanRingByRing) {
       }
     }
     previous = rel;
-    EXPECT_GT((p - Eigen::Vector3f(0, 0, -sim::kHdl32BaseToFire)).norm(), 1.0f) << "only ranges over 1 m";
+    EXPECT_GT((p - Eigen::Vector3f(0, 0, -kHdl32BaseToFire)).norm(), 1.0f) << "only ranges over 1 m";
   }
 }
 

@@ -8,28 +8,17 @@
 //         (× 2π/36000 rad), 98–105 int64 LE column time stamp (µs).
 // Conversion (SDK velodyne.py): z = sin(el)·r − 0.090805, x = sin(az)·cos(el)·r,
 // y = −cos(az)·cos(el)·r; the .bin is exactly this conversion flattened ring-major.
-#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "steadymap/converters/hdl32e.h"
 #include "steadymap/formats/pose.h"
 
 namespace steadymap {
 
-/// "Elevation" of laser k (rad) in the z-down sensor frame, so positive = below the horizon:
-/// k = 0 (−0.1862) looks most upward. The ring index of a point is its laser index.
-constexpr std::array<double, 32> kHdl32Elevations = {
-    -0.1862, -0.1628, -0.1396, -0.1164, -0.0930, -0.0698, -0.0466, -0.0232, 0.0,    0.0232, 0.0466,
-    0.0698,  0.0930,  0.1164,  0.1396,  0.1628,  0.1862,  0.2094,  0.2327,  0.2560, 0.2793, 0.3025,
-    0.3259,  0.3491,  0.3723,  0.3957,  0.4189,  0.4421,  0.4655,  0.4887,  0.5119, 0.5353};
-constexpr double kHdl32BaseToFire = 0.090805;    ///< m, firing height above the sensor origin
-constexpr double kVelodyneMinRange = 1.0;        ///< m, raw returns at or below are dropped
-constexpr double kHdl32RangeResolution = 0.002;  ///< m per raw range unit
-constexpr double kHdl32AzimuthResolution = 2.0 * 3.14159265358979323846 / 36000.0;  ///< rad per raw unit
-constexpr int kHdl32PngRows = 106;                                                  ///< rows of the raw .png layout
 /// Largest |elevation − table| (rad) accepted when recovering the ring of a .bin point; the real
 /// scans match to 1e-5 rad, the table spacing is 0.023 rad.
 constexpr double kRingTolerance = 2e-3;
@@ -69,7 +58,10 @@ void write_velodyne_bin(const std::string& path, const VelodyneScan& scan);
 /// Reads the raw layout of a .png with libpng. Throws InputError on a file that is not an 8-bit
 /// greyscale PNG with 106 rows and ≥ 1 column, or on a truncated/corrupt PNG.
 VelodyneRaw read_velodyne_raw_png(const std::string& path);
-/// Writes the raw layout as an 8-bit greyscale .png, atomically (the simulator uses this).
+/// The raw layout as 8-bit grey pixels, row-major (row r at [r · columns()]), kHdl32PngRows rows.
+/// The sizes of `raw` must agree (as write_velodyne_raw_png checks).
+std::vector<std::uint8_t> velodyne_raw_image(const VelodyneRaw& raw);
+/// Writes the raw layout as an 8-bit greyscale .png (png.h, libpng's defaults), atomically.
 void write_velodyne_raw_png(const std::string& path, const VelodyneRaw& raw);
 /// read_velodyne_raw_png + hdl32_scan_from_raw; stamp_us from the file name.
 VelodyneScan read_velodyne_png(const std::string& path);

@@ -1,12 +1,15 @@
 #pragma once
 // The Oxford Radar RobotCar vehicle as the simulator records it (REFERENCE §1): the SDK
 // extrinsics (pose of each sensor in the stereo = vehicle frame: x forward, y right, z down) and
-// the HDL-32E constants. The vehicle frame stands kStereoHeight above the ground.
+// the HDL-32E geometry (its constants: converters/hdl32e.h). The vehicle frame stands kStereoHeight
+// above the ground.
 #include <array>
 #include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
+
+#include "steadymap/converters/hdl32e.h"
 
 namespace steadymap::sim {
 
@@ -21,23 +24,15 @@ const std::vector<Extrinsic>& robotcar_extrinsics();
 /// T_stereo_<name> from robotcar_extrinsics(); throws std::out_of_range for an unknown name.
 Eigen::Isometry3d T_stereo(const std::string& name);
 
-/// Elevation (rad) of laser k in the z-down sensor frame (positive = below the horizon).
-constexpr std::array<double, 32> kHdl32Elevation = {
-    -0.1862, -0.1628, -0.1396, -0.1164, -0.0930, -0.0698, -0.0466, -0.0232, 0.0,    0.0232, 0.0466,
-    0.0698,  0.0930,  0.1164,  0.1396,  0.1628,  0.1862,  0.2094,  0.2327,  0.2560, 0.2793, 0.3025,
-    0.3259,  0.3491,  0.3723,  0.3957,  0.4189,  0.4421,  0.4655,  0.4887,  0.5119, 0.5353};
-constexpr int kHdl32Lasers = 32;
-constexpr double kHdl32BaseToFire = 0.090805;  ///< m: lasers fire from (0, 0, −this) in the sensor frame
-constexpr double kHdl32RangeUnit = 0.002;      ///< m per raw range unit
-constexpr int kHdl32AzimuthUnits = 36000;      ///< raw azimuth units per turn
-constexpr int kHdl32PngRows = 106;
-
 /// m, height of the stereo (vehicle) frame origin above the ground: puts the ground at z ≈ +1.9 m
 /// in the Velodyne frame, as in the real scans.
 constexpr double kStereoHeight = 1.65;
 
 /// The point of a return in the sensor frame (z down), the SDK conversion:
 /// x = sin(az)·cos(el)·r, y = −cos(az)·cos(el)·r, z = sin(el)·r − 0.090805, in double, then float.
+/// Products grouped left to right ((sin(az)·cos(el))·r), unlike converters' hdl32_point
+/// (sin(az)·(cos(el)·r)): about 1 float in 2·10^7 differs in its last bit, so the simulated .bin
+/// files keep this order.
 Eigen::Vector3f hdl32_point(int laser, double range_m, double azimuth_rad);
 
 /// Unit direction of laser k at that azimuth in the sensor frame.
