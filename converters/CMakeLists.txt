@@ -1,6 +1,7 @@
 # converters: RobotCar logs and SemanticKITTI scans in, typed records, poses (world frame, INS,
-# chained radar ground truth aligned with Ceres) and point clouds out. No PCL or Ceres in the
-# public headers; PCL I/O is confined to src/pcd_writer.cc, Ceres to src/gt_alignment.cc.
+# chained radar ground truth aligned with Ceres), point clouds and the one PLY / PCD / PNG writer out.
+# No PCL or Ceres in the public headers; PCL I/O is confined to src/pcd_writer.cc, Ceres to
+# src/gt_alignment.cc.
 add_library(steadymap_converters
   src/extrinsics.cc
   src/gps.cc
@@ -12,6 +13,7 @@ add_library(steadymap_converters
   src/ply_io.cc
   src/png_write.cc
   src/point_cloud.cc
+  src/point_sink.cc
   src/radar_odometry.cc
   src/semantickitti.cc
   src/sweep.cc

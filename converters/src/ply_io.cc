@@ -1,10 +1,9 @@
-// PLY: binary little-endian, one vertex element with float x, y, z, intensity.
+// Reads the PLY of write_ply (point_cloud.cc): binary little-endian, one vertex element with float
+// x, y, z, intensity.
 #include <cstring>
-#include <fstream>
 #include <sstream>
 
 #include "steadymap/converters/point_cloud.h"
-#include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/error.h"
 #include "text_reader.h"
 
@@ -14,31 +13,7 @@ namespace {
 const char* const kPlyProperties =
     "property float x\nproperty float y\nproperty float z\nproperty float intensity\nend_header\n";
 
-std::string ply_header(std::size_t n, const std::string& frame) {
-  std::ostringstream h;
-  h << "ply\nformat binary_little_endian 1.0\ncomment steadymap point cloud, frame " << frame << "\nelement vertex "
-    << n << "\n"
-    << kPlyProperties;
-  return h.str();
-}
-
 }  // namespace
-
-void write_ply(const std::string& path, const PointCloud& cloud) {
-  if (cloud.intensity.size() != cloud.size()) throw InputError(located(path, "", "expected one intensity per point"));
-  std::vector<float> body(4 * cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    std::memcpy(&body[4 * i], cloud.points[i].data(), 3 * sizeof(float));
-    body[4 * i + 3] = cloud.intensity[i];
-  }
-  const std::string header = ply_header(cloud.size(), cloud.frame.empty() ? "unknown" : cloud.frame);
-  write_atomically(path, [&](const std::string& tmp) {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << header;
-    out.write(reinterpret_cast<const char*>(body.data()), static_cast<std::streamsize>(body.size() * sizeof(float)));
-    if (!out.flush()) throw InputError(located(path, "", "write failed"));
-  });
-}
 
 PointCloud read_ply(const std::string& path) {
   const std::vector<char> bytes = detail::read_file_bytes(path, "PLY file");

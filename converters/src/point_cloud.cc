@@ -1,6 +1,9 @@
 #include "steadymap/converters/point_cloud.h"
 
+#include <limits>
+
 #include "steadymap/converters/ins_poses.h"
+#include "steadymap/converters/point_sink.h"
 #include "steadymap/formats/error.h"
 
 namespace steadymap {
@@ -37,6 +40,20 @@ Trajectory world_poses(const Traversal& traversal, const Traversal& reference, c
   const Extrinsics extrinsics = load_extrinsics(traversal.dir(), o.ground_truth.extrinsics_dir);
   const Trajectory T_world_ins = ins_trajectory(traversal.read_ins(), world);
   return ins_velodyne_trajectory(T_world_ins, extrinsics.T_ins_velo(), stamps, o.ins_max_gap_us);
+}
+
+/// The rows of write_pcd / write_ply: x y z intensity, float32.
+void write_rows(const PointCloud& cloud, PointSink* sink) {
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const double row[4] = {cloud.points[i].x(), cloud.points[i].y(), cloud.points[i].z(), cloud.intensity[i]};
+    sink->add(row);
+  }
+  sink->finish();
+}
+
+std::vector<PointField> point_cloud_fields() {
+  using T = PointFieldType;
+  return {{"x", T::kFloat32}, {"y", T::kFloat32}, {"z", T::kFloat32}, {"intensity", T::kFloat32}};
 }
 
 }  // namespace
@@ -80,6 +97,21 @@ PointCloud build_point_cloud(const Traversal& traversal, const Traversal& refere
     append_scan(traversal.read_scan(stamps[i]), T_out_velo, same_frame, &cloud);
   }
   return cloud;
+}
+
+void write_pcd(const std::string& path, const PointCloud& cloud) {
+  if (cloud.intensity.size() != cloud.size()) throw InputError(located(path, "", "expected one intensity per point"));
+  if (cloud.size() == 0) throw InputError(located(path, "", "expected at least one point to write"));
+  if (cloud.size() >= static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+    throw InputError(located(path, "", "expected fewer than 2^31 points for a PCD file"));
+  }
+  write_rows(cloud, make_pcd_sink(path, point_cloud_fields()).get());
+}
+
+void write_ply(const std::string& path, const PointCloud& cloud) {
+  if (cloud.intensity.size() != cloud.size()) throw InputError(located(path, "", "expected one intensity per point"));
+  const std::string frame = cloud.frame.empty() ? "unknown" : cloud.frame;
+  write_rows(cloud, make_ply_sink(path, point_cloud_fields(), {"steadymap point cloud, frame " + frame}).get());
 }
 
 void write_point_cloud(const std::string& path, const PointCloud& cloud) {

@@ -1,7 +1,7 @@
 #pragma once
 // Point clouds from a traversal, the way the SDK's build_pointcloud.py does it (but with correct
 // interpolation and pose pairing): p_out = T_out_velo(t_scan) · p_sensor for each scan, scans in
-// time order, points in file order. Written as PCD (PCL I/O, binary) or PLY (binary little-endian).
+// time order, points in file order. Written as PCD or PLY (binary) by the point sinks (point_sink.h).
 #include <functional>
 #include <string>
 #include <vector>
@@ -43,9 +43,10 @@ PointCloud build_point_cloud(const Traversal& traversal, const Traversal& refere
 /// The placement step alone: p_out = T_out_velo[i] · p of scan i.
 void append_scan(const VelodyneScan& scan, const Eigen::Isometry3d& T_out_velo, bool exact_copy, PointCloud* cloud);
 
-/// Writes x y z intensity as binary PCD (PCL I/O), atomically.
+/// Writes x y z intensity (float32) as binary PCD (make_pcd_sink, point_sink.h), atomically.
 void write_pcd(const std::string& path, const PointCloud& cloud);
-/// Writes x y z intensity (float32) as binary little-endian PLY, atomically.
+/// Writes x y z intensity (float32) as binary little-endian PLY (make_ply_sink), atomically; the
+/// header's comment names the frame.
 void write_ply(const std::string& path, const PointCloud& cloud);
 /// Chooses the writer by extension (.pcd or .ply); another extension is an InputError.
 void write_point_cloud(const std::string& path, const PointCloud& cloud);

@@ -1,6 +1,7 @@
 #pragma once
-// The exports that need third-party libraries (target steadymap_exporters: PCL I/O and OctoMap),
-// kept out of steadymap_inspectors. No PCL or OctoMap type appears in this header.
+// The exports that need OctoMap (target steadymap_exporters), kept out of steadymap_inspectors, and
+// the PCD export and point-sink choice beside them (PCD through converters/point_sink.h). No PCL or
+// OctoMap type appears in this header.
 #include <memory>
 #include <string>
 #include <vector>
@@ -8,11 +9,6 @@
 #include "steadymap/inspectors/export.h"
 
 namespace steadymap {
-
-/// Binary PCD v0.7 whose header PCL writes (pcl::PCDWriter::generateHeaderBinary). Fields named
-/// red, green, blue (uint8, consecutive) become one packed float `rgb` field, as PCL viewers expect;
-/// every other field is kept as is.
-std::unique_ptr<PointSink> make_pcd_sink(const std::string& path, const std::vector<PointField>& fields);
 
 /// PLY or PCD chosen by the extension of `path` (.ply / .pcd); InputError for anything else.
 std::unique_ptr<PointSink> make_point_sink(const std::string& path, const std::vector<PointField>& fields);

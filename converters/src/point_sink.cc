@@ -1,4 +1,4 @@
-// PointSink (spooled, atomic) and its binary little-endian PLY flavour.
+// PointSink (spooled, atomic) and its binary little-endian PLY flavour (point_sink.h).
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "steadymap/converters/point_sink.h"
 #include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/error.h"
-#include "steadymap/inspectors/export.h"
 
 namespace steadymap {
 namespace {
