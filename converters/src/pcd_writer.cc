@@ -1,5 +1,6 @@
 // The only translation unit that includes PCL: PCD through PCL's header writer, the binary body
-// streamed by PointSink (point_sink.h).
+// streamed by PointSink (point_sink.h). PCL's savePCDFileBinary loses the cause of a failed write
+// (errno is overwritten before it throws), so only the header comes from PCL.
 #include <algorithm>
 #include <cmath>
 #include <cstring>

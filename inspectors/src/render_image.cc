@@ -54,7 +54,10 @@ namespace {
 // the reason in *why (libpng's message, or strerror of the failed open / flush / close), errno kept.
 bool write_png_file(const Image& image, const std::string& file, std::string* why) {
   std::FILE* f = std::fopen(file.c_str(), "wb");
-  if (!f) return *why = std::strerror(errno), false;
+  if (!f) {
+    *why = std::strerror(errno);
+    return false;
+  }
   PngOptions options;
   options.srgb = true;
   const PngPixels pixels{image.bytes().data(), static_cast<std::uint32_t>(image.width()),

@@ -97,11 +97,11 @@ int render(const fs::path& dir, const std::string& out, double mpp, int stride, 
   const std::uint8_t blue[3] = {0, 120, 255};
   for (const auto& p : poses.poses()) plot(p.T_world_body.translation().x(), p.T_world_body.translation().y(), -1e8, blue);
   FILE* fp = std::fopen(out.c_str(), "wb");
-  std::string error;
+  std::string error = "cannot create the file";
   const bool ok = fp && encode_png(fp, {img.data(), static_cast<std::uint32_t>(W), static_cast<std::uint32_t>(H), 3}, {}, &error);
   if (fp) std::fclose(fp);
   if (!ok) {
-    std::cerr << "cannot write " << out << ": " << (fp ? error : "cannot create the file") << "\n";
+    std::cerr << "cannot write " << out << ": " << error << "\n";
     return 1;
   }
   std::cout << "rendered " << total << " points of " << (k + stride - 1) / stride << " scans into " << out << " (" << W << "x" << H << ")\n";
