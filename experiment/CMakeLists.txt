@@ -6,11 +6,14 @@ if(NOT TARGET steadymap_inspectors)
 endif()
 add_library(steadymap_experiment
   src/config.cc
+  src/findings.cc
   src/plan.cc
   src/plot.cc
   src/process.cc
+  src/profiles.cc
   src/report.cc
-  src/runner.cc)
+  src/runner.cc
+  src/statistics.cc)
 add_library(steadymap::experiment ALIAS steadymap_experiment)
 target_include_directories(steadymap_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(steadymap_experiment

@@ -13,6 +13,7 @@ steadymap_add_library(pipeline
     src/localize_job.cc
     src/map_build.cc
     src/mapper_config.cc
+    src/method_points.cc
     src/partition_score.cc
     src/scan_preparer.cc
     src/sensor_trajectory.cc

@@ -13,21 +13,24 @@ void add_experiment_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("experiment",
                                  "The paper's matrix: maps x map types x methods x localisation traversals; resumable");
   struct Args {
-    std::string config, out, job, data;
+    std::string config, out, job;
+    std::vector<std::string> data;
     int jobs = 1;
     bool plan_only = false, report_only = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--config", args->config, "Experiment YAML (data_dir, map_types, methods, particles, seed, ...)")->required();
   cmd->add_option("--out", args->out, "Output folder (plan, maps, runs, results)")->required();
-  cmd->add_option("--data", args->data, "Data set folder (written by `steadymap simulate`); overrides data_dir of the config");
+  cmd->add_option("--data", args->data,
+                  "Data set folder (written by `steadymap simulate`), once per world; overrides data_dir of the config");
   cmd->add_option("--jobs", args->jobs, "Jobs run at once on this machine")->capture_default_str();
   cmd->add_flag("--plan-only", args->plan_only, "Only write plan.json and plan.txt (one command line per job)");
   cmd->add_option("--job", args->job, "Run only this job of the plan (what plan.txt lines do)");
   cmd->add_flag("--report-only", args->report_only, "Only collect finished runs into results.csv / results.md / figures");
   cmd->callback([args] {
     ExperimentConfig config = read_experiment_config(args->config, /*require_data_dir=*/args->data.empty());
-    if (!args->data.empty()) config.data_dir = args->data;
+    config.data_dirs = args->data;
+    config.localizers = read_localizer_profiles(args->config);
     const ExperimentPlan plan = make_plan(config, args->out);
     const std::string exe = self_executable();
     write_plan_files(plan, args->config, args->data, exe);
@@ -49,7 +52,7 @@ void add_experiment_command(CLI::App& app) {
     const auto results = collect_results(plan, &missing);
     std::cout << write_reports(plan, results, std::cerr);
     if (!missing.empty()) std::cout << "\n" << missing.size() << " runs not finished yet\n";
-    std::cout << "\nresults: " << args->out << "/results.md, results.csv, fig3_boxplot.png, ate_vs_days.png\n";
+    std::cout << "\nresults: " << args->out << "/results.md, results.csv, cells.csv, fig3_<profile>.png, ate_vs_days.png\n";
   });
 }
 

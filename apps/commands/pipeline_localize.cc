@@ -59,7 +59,7 @@ void add_localize_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("localize", "NDT-MCL localisation of a traversal in a map (paper §V, Table I methods)");
   LocalizeOptions& o = args->options;
   cmd->add_option("--map", o.map, "Map archive (.h5)")->required();
-  cmd->add_option("--traversal", o.traversal, "Traversal folder (velodyne_left, gps/ins.csv; labels for static/combined)")->required();
+  cmd->add_option("--traversal", o.traversal, "Traversal folder (velodyne_left, gps/ins.csv; labels for filtered/static/combined)")->required();
   cmd->add_option("--method", args->method, "baseline (all points), filtered (dynamic filter), static (semantic filter), combined (both)")
       ->capture_default_str();
   cmd->add_option("--particles", o.particles, "Particles (default: config, 500)");

@@ -17,31 +17,51 @@ if not rows:
 methods = [m for m in ["baseline", "filtered", "static", "combined"] if any(r["method"] == m for r in rows)]
 map_types = [t for t in ["baseline", "static"] if any(r["map_type"] == t for r in rows)]
 
-fig, ax = plt.subplots(figsize=(8, 4))
-data, labels, colours = [], [], []
-for m in methods:
-    for t in map_types:
-        data.append([float(r["ate_rmse"]) for r in rows if r["method"] == m and r["map_type"] == t])
-        labels.append("%s\n%s map" % (m, t))
-        colours.append("#9ecae1" if t == "baseline" else "#a1d99b")
-box = ax.boxplot(data, labels=labels, patch_artist=True, whis=1.5,
-                 medianprops=dict(color="red"), flierprops=dict(marker="+", markeredgecolor="red"))
-for patch, c in zip(box["boxes"], colours):
-    patch.set_facecolor(c)
-ax.set_ylabel("ATE RMSE [m]")
-ax.set_title("Localisation error per method and map type (%d runs)" % len(rows))
-ax.grid(axis="y", alpha=0.3)
-plt.xticks(fontsize=7)
-fig.tight_layout()
-fig.savefig(os.path.join(out_dir, "fig3_boxplot.png"), dpi=110)
+# Fig. 3 per localiser profile (ATE against the truth), with the 95 % bootstrap CI of each mean
+# from cells.csv (written beside results.csv by the report) marked as a black bar.
+cells_path = os.path.join(os.path.dirname(results_csv), "cells.csv")
+cells = list(csv.DictReader(open(cells_path))) if os.path.exists(cells_path) else []
+profiles = []
+for r in rows:
+    if r.get("localizer", "") not in profiles:
+        profiles.append(r.get("localizer", ""))
+for k, profile in enumerate(profiles):
+    sel = [r for r in rows if r.get("localizer", "") == profile]
+    fig, ax = plt.subplots(figsize=(8, 4))
+    data, labels, colours, intervals = [], [], [], []
+    for m in methods:
+        for t in map_types:
+            data.append([float(r["ate_truth"]) for r in sel if r["method"] == m and r["map_type"] == t])
+            labels.append("%s\n%s map" % (m, t))
+            colours.append("#9ecae1" if t == "baseline" else "#a1d99b")
+            cell = [c for c in cells if c["localizer"] == profile and c["reference"] == "truth" and c["method"] == m and
+                    c["map_type"] == t]
+            intervals.append((float(cell[0]["mean"]), float(cell[0]["ci_low"]), float(cell[0]["ci_high"])) if cell else None)
+    box = ax.boxplot(data, labels=labels, patch_artist=True, whis=1.5,
+                     medianprops=dict(color="red"), flierprops=dict(marker="+", markeredgecolor="red"))
+    for patch, c in zip(box["boxes"], colours):
+        patch.set_facecolor(c)
+    for i, iv in enumerate(intervals):
+        if iv:
+            ax.errorbar([i + 1.3], [iv[0]], yerr=[[iv[0] - iv[1]], [iv[2] - iv[0]]], fmt="o", color="black",
+                        markersize=3, capsize=3)
+    ax.set_ylabel("ATE RMSE against the truth [m]")
+    ax.set_title("Profile %s: ATE per method and map type (%d runs; bar: mean, 95 %% CI)" % (profile, len(sel)))
+    ax.grid(axis="y", alpha=0.3)
+    plt.xticks(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "fig3_%s.png" % (profile or "all")), dpi=110)
+    if k == 0:
+        fig.savefig(os.path.join(out_dir, "fig3_boxplot.png"), dpi=110)
+    plt.close(fig)
 
 fig, ax = plt.subplots(figsize=(6, 4))
 for t in map_types:
     for m in methods:
         sel = [r for r in rows if r["method"] == m and r["map_type"] == t]
-        days = sorted({int(r["days_between"]) for r in sel})
-        means = [sum(float(r["ate_rmse"]) for r in sel if int(r["days_between"]) == d) /
-                 max(1, sum(1 for r in sel if int(r["days_between"]) == d)) for d in days]
+        days = sorted({int(r["days"]) for r in sel})
+        means = [sum(float(r["ate_truth"]) for r in sel if int(r["days"]) == d) /
+                 max(1, sum(1 for r in sel if int(r["days"]) == d)) for d in days]
         ax.plot(days, means, marker="o", linestyle="-" if t == "static" else "--", label="%s map, %s" % (t, m))
 ax.set_xlabel("days between mapping and localisation")
 ax.set_ylabel("mean ATE RMSE [m]")

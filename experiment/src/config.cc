@@ -34,7 +34,7 @@ ExperimentConfig read_experiment_config(const std::string& path, bool require_da
     throw InputError(located(path, "line " + std::to_string(e.mark.line + 1), std::string("not valid YAML: ") + e.msg));
   }
   if (!root.IsMap()) throw InputError(located(path, "", "expected a YAML mapping of experiment settings"));
-  static const char* kKeys[] = {"data_dir", "map_types", "methods", "particles", "seed", "threads_per_job", "build_args", "localize_args"};
+  static const char* kKeys[] = {"data_dir", "map_types", "methods", "particles", "seed", "threads_per_job", "build_args", "localize_args", "localizers"};
   for (const auto& kv : root) {
     const std::string key = yaml_key_text(kv.first, path);
     bool known = false;

@@ -18,7 +18,6 @@ std::string kind_name(JobKind k) { return k == JobKind::kMap ? "map" : k == JobK
 }  // namespace
 
 ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_dir) {
-  const std::vector<TraversalEntry> traversals = read_dataset_index(config.data_dir);
   ExperimentPlan plan;
   plan.out_dir = out_dir;
   const fs::path out(out_dir);
@@ -26,57 +25,92 @@ ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_
     if (config.threads_per_job > 0) argv.insert(argv.end(), {"--threads", std::to_string(config.threads_per_job)});
     return argv;
   };
-  for (const TraversalEntry& m : traversals) {
-    if (!m.mapping) continue;
-    for (const std::string& type : config.map_types) {
+  const std::vector<std::string> worlds = world_dirs(config);
+  std::vector<std::vector<TraversalEntry>> traversals_of;
+  for (const std::string& dir : worlds) traversals_of.push_back(read_dataset_index(dir));
+  // Preparation: maps, filter scores and ground truths of every world.
+  for (std::size_t w = 0; w < worlds.size(); ++w) {
+    const std::string world = world_name(worlds[w]);
+    const std::vector<TraversalEntry>& traversals = traversals_of[w];
+    const fs::path wout = out / world;
+    for (const TraversalEntry& m : traversals) {
+      if (!m.mapping) continue;
+      for (const std::string& type : config.map_types) {
+        ExperimentJob job;
+        job.id = "map_" + world + "_" + m.name + "_" + type;
+        job.kind = JobKind::kMap;
+        job.world = world;
+        job.output = (wout / "maps" / (m.name + "_" + type + ".h5")).string();
+        // Every map in the world frame of the data set's first traversal (that of the truth, eq. 3).
+        job.argv = threads({"build", "--traversal", m.path, "--world-from", traversals.front().path, "--map-type", type, "-o", job.output});
+        job.argv.insert(job.argv.end(), config.build_args.begin(), config.build_args.end());
+        plan.jobs.push_back(job);
+      }
+    }
+    for (const TraversalEntry& l : traversals) {
+      if (l.mapping) continue;
       ExperimentJob job;
-      job.id = "map_" + m.name + "_" + type;
-      job.kind = JobKind::kMap;
-      job.output = (out / "maps" / (m.name + "_" + type + ".h5")).string();
-      // Every map in the world frame of the data set's first traversal (that of the truth, eq. 3).
-      job.argv = threads({"build", "--traversal", m.path, "--world-from", traversals.front().path, "--map-type", type, "-o", job.output});
-      job.argv.insert(job.argv.end(), config.build_args.begin(), config.build_args.end());
+      job.id = "score_" + world + "_" + l.name;
+      job.kind = JobKind::kScore;
+      job.world = world;
+      job.output = (wout / "scores" / (l.name + ".json")).string();
+      job.argv = {"partition-score", "--traversal", l.path, "--json"};
+      job.stdout_is_output = true;
+      job.localization_traversal = l.name;
+      plan.jobs.push_back(job);
+    }
+    for (const TraversalEntry& l : traversals) {
+      if (l.mapping) continue;
+      ExperimentJob job;  // the paper's reference: the radar ground truth aligned as the maps' poses are
+      job.id = "gt_" + world + "_" + l.name;
+      job.kind = JobKind::kScore;
+      job.world = world;
+      job.output = (wout / "gt" / (l.name + ".tum")).string();
+      job.argv = {"align-gt", "--traversal", l.path, "--reference-traversal", traversals.front().path, "-o", job.output};
+      job.localization_traversal = l.name;
       plan.jobs.push_back(job);
     }
   }
-  for (const TraversalEntry& l : traversals) {
-    if (l.mapping) continue;
-    ExperimentJob job;
-    job.id = "score_" + l.name;
-    job.kind = JobKind::kScore;
-    job.output = (out / "scores" / (l.name + ".json")).string();
-    job.argv = {"partition-score", "--traversal", l.path, "--json"};
-    job.stdout_is_output = true;
-    job.localization_traversal = l.name;
-    plan.jobs.push_back(job);
-  }
   int index = 0;
-  for (const TraversalEntry& m : traversals) {
-    if (!m.mapping) continue;
-    for (const std::string& type : config.map_types) {
-      const std::string map = (out / "maps" / (m.name + "_" + type + ".h5")).string();
-      for (const std::string& method : config.methods) {
-        for (const TraversalEntry& l : traversals) {
-          if (l.mapping) continue;
-          char id[32];
-          std::snprintf(id, sizeof id, "run_%03d", index);
-          ExperimentJob job;
-          job.id = id;
-          job.kind = JobKind::kRun;
-          job.map_traversal = m.name;
-          job.map_type = type;
-          job.method = method;
-          job.localization_traversal = l.name;
-          job.days_between = std::abs(l.day - m.day);
-          job.reference = (fs::path(l.path) / "truth" / "poses_velodyne.tum").string();
-          const fs::path dir = out / "runs" / job.id;
-          job.output = (dir / "result.json").string();
-          job.argv = threads({"localize", "--map", map, "--traversal", l.path, "--method", method, "--particles",
-                              std::to_string(config.particles), "--seed", std::to_string(config.seed + 1000u * index),
-                              "-o", (dir / "estimate.tum").string()});
-          job.argv.insert(job.argv.end(), config.localize_args.begin(), config.localize_args.end());
-          plan.jobs.push_back(job);
-          ++index;
+  for (std::size_t w = 0; w < worlds.size(); ++w) {
+    const std::string world = world_name(worlds[w]);
+    const std::vector<TraversalEntry>& traversals = traversals_of[w];
+    for (const LocalizerProfile& profile : config.localizers) {
+      for (const TraversalEntry& m : traversals) {
+        if (!m.mapping) continue;
+        for (const std::string& type : config.map_types) {
+          const std::string map = (out / world / "maps" / (m.name + "_" + type + ".h5")).string();
+          for (const std::string& method : config.methods) {
+            std::uint64_t k = 0;
+            for (const TraversalEntry& l : traversals) {
+              if (l.mapping) continue;
+              char id[32];
+              std::snprintf(id, sizeof id, "run_%03d", index);
+              ExperimentJob job;
+              job.id = id;
+              job.kind = JobKind::kRun;
+              job.world = world;
+              job.localizer = profile.name;
+              job.map_traversal = m.name;
+              job.map_type = type;
+              job.method = method;
+              job.localization_traversal = l.name;
+              job.days_between = std::abs(l.day - m.day);
+              job.seed = config.seed + 1000u * k++;
+              job.reference = (fs::path(l.path) / "truth" / "poses_velodyne.tum").string();
+              job.reference_gt = (out / world / "gt" / (l.name + ".tum")).string();
+              const fs::path dir = out / "runs" / job.id;
+              job.output = (dir / "result.json").string();
+              job.argv = threads({"localize", "--map", map, "--traversal", l.path, "--method", method, "--seed",
+                                  std::to_string(job.seed), "-o", (dir / "estimate.tum").string()});
+              // A profile's file holds its own particle count; `particles` is the default profile's.
+              if (profile.config.empty()) job.argv.insert(job.argv.end(), {"--particles", std::to_string(config.particles)});
+              else job.argv.insert(job.argv.end(), {"--config", profile.config});
+              job.argv.insert(job.argv.end(), config.localize_args.begin(), config.localize_args.end());
+              plan.jobs.push_back(job);
+              ++index;
+            }
+          }
         }
       }
     }
@@ -84,12 +118,15 @@ ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_
   return plan;
 }
 
-void write_plan_files(const ExperimentPlan& plan, const std::string& config_path, const std::string& data_override,
+void write_plan_files(const ExperimentPlan& plan, const std::string& config_path, const std::vector<std::string>& data_overrides,
                       const std::string& exe) {
+  std::string data;
+  for (const std::string& d : data_overrides) data += " --data " + d;
   fs::create_directories(plan.out_dir);
   nlohmann::json j = nlohmann::json::array();
   for (const ExperimentJob& job : plan.jobs) {
     j.push_back({{"id", job.id}, {"kind", kind_name(job.kind)}, {"command", job.argv}, {"output", job.output},
+                 {"world", job.world}, {"localizer", job.localizer}, {"seed", job.seed}, {"reference_gt", job.reference_gt},
                  {"map_traversal", job.map_traversal}, {"map_type", job.map_type}, {"method", job.method},
                  {"localization_traversal", job.localization_traversal}, {"days_between", job.days_between},
                  {"reference", job.reference}});
@@ -99,7 +136,7 @@ void write_plan_files(const ExperimentPlan& plan, const std::string& config_path
     o << "# One job per line. Run every 'map' and 'score' line before the 'run' lines, e.g.\n"
       << "#   grep -v '^#' plan.txt | grep -- '--job map_\\|--job score_' | parallel -j4 && grep -- '--job run_' plan.txt | parallel -j4\n";
     for (const ExperimentJob& job : plan.jobs) {
-      o << exe << " experiment --config " << config_path << (data_override.empty() ? "" : " --data " + data_override)
+      o << exe << " experiment --config " << config_path << data
         << " --out " << plan.out_dir << " --job " << job.id << "\n";
     }
   });

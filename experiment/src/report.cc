@@ -131,6 +131,7 @@ std::vector<RunResult> collect_results(const ExperimentPlan& plan, std::vector<s
       RunResult r;
       r.job = job;
       r.ate_rmse = j.at("ate_rmse").get<double>();
+      r.ate_gt = j.contains("ate_gt") ? j.at("ate_gt").get<double>() : 0.0;
       r.rpe_rmse = j.at("rpe_rmse").get<double>();
       r.ate_max = j.at("ate_max").get<double>();
       r.converged = j.at("converged").get<bool>();
@@ -147,20 +148,15 @@ std::vector<RunResult> collect_results(const ExperimentPlan& plan, std::vector<s
 std::string write_reports(const ExperimentPlan& plan, const std::vector<RunResult>& results, std::ostream& warnings) {
   const fs::path out(plan.out_dir);
   const std::string csv_path = (out / "results.csv").string();
-  write_text_atomically(csv_path, [&](std::ostream& o) {
-    o << "run,map_traversal,map_type,method,localization_traversal,days_between,ate_rmse,rpe_rmse,ate_max,converged,"
-         "convergence_time,wall_time\n";
-    for (const RunResult& r : results) {
-      o << r.job.id << "," << r.job.map_traversal << "," << r.job.map_type << "," << r.job.method << ","
-        << r.job.localization_traversal << "," << r.job.days_between << "," << fmt(r.ate_rmse) << "," << fmt(r.rpe_rmse) << ","
-        << fmt(r.ate_max) << "," << (r.converged ? 1 : 0) << "," << fmt(r.convergence_time) << "," << fmt(r.wall_time) << "\n";
-    }
-  });
+  write_results_csv(csv_path, results);
+  write_cells_csv((out / "cells.csv").string(), results);
   std::ostringstream md;
   md << "# Experiment results\n\n" << results.size() << " runs. ATE / RPE RMSE in metres, variance across runs (n − 1).\n\n";
-  md << "## Table III layout\n\n" << table_iii(results) << "\n## Mean ATE by days between mapping and localisation\n\n"
+  md << "## Table III and the paper's findings, per localiser profile and reference\n\n" << statistics_report(results)
+     << "## Table III layout (every run, against the truth)\n\n" << table_iii(results) << "\n## Mean ATE by days between mapping and localisation\n\n"
      << ate_by_days(results) << "\n## Filters against the simulator's truth\n\n" << filter_scores(plan)
-     << "\nFigures: `fig3_boxplot.png` (ATE per method and map type), `ate_vs_days.png`.\n";
+     << "\nFigures: `fig3_<profile>.png` per localiser profile (ATE against the truth per method and map type, the 95 % "
+        "CI of each mean marked), `fig3_boxplot.png` (the first profile's), `ate_vs_days.png`.\n";
   const std::string text = md.str();
   write_text_atomically((out / "results.md").string(), [&](std::ostream& o) { o << text; });
   if (!results.empty()) make_figures(plot_tools_from_environment(), csv_path, out.string(), warnings);

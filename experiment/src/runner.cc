@@ -20,8 +20,17 @@ namespace fs = std::filesystem;
 namespace {
 
 void write_run_result(const ExperimentJob& job, const std::string& estimate_path, double wall_time) {
-  const EvaluationResult r = evaluate_trajectory(read_tum(estimate_path), read_tum(job.reference));
+  const Trajectory estimate = read_tum(estimate_path);
+  const EvaluationResult r = evaluate_trajectory(estimate, read_tum(job.reference));
+  // The paper's protocol: the same estimate against the traversal's aligned radar ground truth.
+  const EvaluationResult gt = evaluate_trajectory(estimate, read_tum(job.reference_gt));
   nlohmann::json j = {{"id", job.id},
+                      {"world", job.world},
+                      {"localizer", job.localizer},
+                      {"seed", job.seed},
+                      {"ate_truth", r.ate_rmse},
+                      {"ate_gt", gt.ate_rmse},
+                      {"rpe_gt", gt.rpe_rmse},
                       {"map_traversal", job.map_traversal},
                       {"map_type", job.map_type},
                       {"method", job.method},

@@ -113,6 +113,24 @@ std::string NdtMclConfig::validate() const {
   return c.error();
 }
 
+std::vector<AdditionSwitch> steadymap_additions(const NdtMclConfig& c) {
+  const RefinementConfig& f = c.refinement;
+  const MeasurementConfig& m = c.measurement;
+  return {
+      {"refinement", "refinement.enabled: false", f.enabled},
+      {"cloud shift", "refinement.shift_particles: false", f.shift_particles},
+      {"z fit", "refinement.max_correction_z: 0", f.max_correction_z > 0.0},
+      {"ground following", "refinement.ground_height_while_lost: false", f.ground_height_while_lost},
+      {"search particles", "search_particles: 0 (<= num_particles)", c.search_particles > c.num_particles},
+      {"coarse level", "measurement.coarse_until_converged: false", m.coarse_until_converged},
+      {"roughening", "roughening.enabled: false", c.roughening.enabled},
+      {"search resampling", "resampling.every_update_while_searching: false", c.resampling.every_update_while_searching},
+      {"re-seeding", "status.recovery_enabled: false", c.status.recovery_enabled},
+      {"scan cell cap", "measurement.max_scan_cells: 0", m.max_scan_cells > 0},
+      {"shared rotation", "measurement.shared_rotation_max_yaw_std: 0", m.shared_rotation_max_yaw_std > 0.0},
+  };
+}
+
 const char* to_string(LocalizationStatus status) {
   switch (status) {
     case LocalizationStatus::kUninitialized: return "uninitialized";

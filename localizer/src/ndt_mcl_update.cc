@@ -98,7 +98,7 @@ LocalizationResult NdtMcl::update(const Eigen::Ref<const Eigen::Matrix3Xf>& poin
   update_status(map_stats);
   s.message += ground + refinement;
   resample_if_needed();
-  if (s.phase.status() == LocalizationStatus::kLost) recover();
+  if (s.phase.status() == LocalizationStatus::kLost && config_.status.recovery_enabled) recover();
   return estimate();
 }
 
@@ -241,9 +241,10 @@ void NdtMcl::score_particles(const std::vector<internal::PreparedScanCell>& scan
 void NdtMcl::resample_if_needed() {
   State& s = *state_;
   const bool searching = s.phase.searching();
+  const bool search_resample = searching && config_.resampling.every_update_while_searching;
   // A search's larger cloud shrinks to num_particles at the first update after it converged.
   const bool shrink = !searching && s.particles.size() > config_.num_particles;
-  if (!searching && !shrink && s.ess >= config_.resampling.ess_fraction * static_cast<double>(s.particles.size())) return;
+  if (!search_resample && !shrink && s.ess >= config_.resampling.ess_fraction * static_cast<double>(s.particles.size())) return;
   internal::StreamRng rng(config_.seed, internal::RngPurpose::kResample, 0, s.streams.resamplings);
   const std::size_t count = searching ? s.particles.size() : config_.num_particles;
   internal::apply_resampling(internal::systematic_resample(s.particles.w, rng.uniform(), count), &s.particles);

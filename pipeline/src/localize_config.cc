@@ -61,6 +61,7 @@ std::map<std::string, Setter> localizer_keys(NdtMclConfig* c) {
   k["measurement.coarse_min_position_std"] = set(&m.coarse_min_position_std);
   k["measurement.shared_rotation_max_yaw_std"] = set(&m.shared_rotation_max_yaw_std);
   k["resampling.ess_fraction"] = set(&c->resampling.ess_fraction);
+  k["resampling.every_update_while_searching"] = set(&c->resampling.every_update_while_searching);
   RougheningConfig& r = c->roughening;
   k["roughening.enabled"] = set(&r.enabled);
   k["roughening.xy_fraction"] = set(&r.xy_fraction);
@@ -79,6 +80,7 @@ std::map<std::string, Setter> localizer_keys(NdtMclConfig* c) {
   k["status.lost_after_bad_updates"] = set(&s.lost_after_bad_updates);
   k["status.recovered_after_good_updates"] = set(&s.recovered_after_good_updates);
   k["status.max_initialising_updates"] = set(&s.max_initialising_updates);
+  k["status.recovery_enabled"] = set(&s.recovery_enabled);
   k["status.recovery_fraction"] = set(&s.recovery_fraction);
   k["status.recovery_interval"] = set(&s.recovery_interval);
   k["status.recovery_radius_initial"] = set(&s.recovery_radius_initial);

@@ -132,7 +132,7 @@ def invalid_files(opts, folder):
 def results(path):
     with open(path) as f:
         rows = list(csv.DictReader(f))
-    keep = ("map_type", "method", "localization_traversal", "ate_rmse", "rpe_rmse", "converged", "convergence_time")
+    keep = ("map_type", "method", "loc_traversal", "ate_truth", "ate_gt", "rpe", "converged", "convergence_s")
     return sorted(tuple(r[k] for k in keep) for r in rows)
 
 

@@ -1,4 +1,4 @@
 # The experiment matrix: plan, runner (resume, failures), reports and the plot script's lookup.
 steadymap_add_test(experiment_tests
-  SOURCES experiment_test.cc plot_test.cc
+  SOURCES experiment_test.cc plot_test.cc statistics_test.cc
   LIBS steadymap::experiment)

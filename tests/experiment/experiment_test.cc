@@ -51,6 +51,7 @@ std::string make_fake_exe(const fs::path& dir) {
                    "  build) echo map > $out;;\n"
                    "  partition-score) echo '{\"SA\": 0.99, \"DA\": 0.95, \"AA\": 0.97, \"semi_static_recall\": 0.9}';;\n"
                    "  localize) cp $trav/truth/poses_velodyne.tum $out;;\n"
+                   "  align-gt) cp $trav/truth/poses_velodyne.tum $out;;\n"
                    "esac\n");
   chmod(exe.c_str(), 0755);
   return exe.string();
@@ -76,20 +77,24 @@ TEST(Experiment, PaperMatrixHas112RunsEachWithItsOwnCommandLine) {
     runs += job.kind == JobKind::kRun;
   }
   EXPECT_EQ(maps, 4);
-  EXPECT_EQ(scores, 7);
+  EXPECT_EQ(scores, 7 + 7);  // a filter score and an aligned ground truth per localisation traversal
   EXPECT_EQ(runs, 2 * 2 * 4 * 7);
   // Days between mapping (day 0 or 8) and localisation.
   const ExperimentJob& last = plan.jobs.back();
   EXPECT_EQ(last.map_traversal, "trav7");
   EXPECT_EQ(last.localization_traversal, "trav8");
   EXPECT_EQ(last.days_between, 0);
-  EXPECT_EQ(plan.jobs[11].map_traversal, "trav0");
-  EXPECT_EQ(plan.jobs[11].localization_traversal, "trav1");
-  write_plan_files(plan, "exp.yaml", "", "/usr/bin/steadymap");
+  EXPECT_EQ(plan.jobs[18].map_traversal, "trav0");
+  EXPECT_EQ(plan.jobs[18].localization_traversal, "trav1");
+  // The pairs of a paired difference share their seed: one per localisation traversal.
+  EXPECT_EQ(plan.jobs[18].seed, 1u);
+  EXPECT_EQ(plan.jobs[18 + 7].seed, 1u);  // the next method, the same traversal
+  EXPECT_EQ(plan.jobs[19].seed, 1001u);
+  write_plan_files(plan, "exp.yaml", {}, "/usr/bin/steadymap");
   std::ifstream txt(dir / "out" / "plan.txt");
   int lines = 0;
   for (std::string line; std::getline(txt, line);) lines += line.rfind("/usr/bin/steadymap experiment", 0) == 0;
-  EXPECT_EQ(lines, 4 + 7 + 112);
+  EXPECT_EQ(lines, 4 + 14 + 112);
 }
 
 TEST(Experiment, InterruptedExperimentCompletesOnlyTheMissingRuns) {
@@ -111,7 +116,7 @@ TEST(Experiment, InterruptedExperimentCompletesOnlyTheMissingRuns) {
   EXPECT_NEAR(results[0].ate_rmse, 0.0, 1e-9);  // the stand-in returns the reference
 
   // "Interrupt": three runs lost their results. A second run does exactly those.
-  for (int i : {1, 4, 6}) fs::remove(fs::path(plan.jobs[3 + i].output));
+  for (int i : {1, 4, 6}) fs::remove(fs::path(plan.jobs[6 + i].output));  // 2 maps, 2 scores, 2 ground truths
   ASSERT_EQ(run_plan(plan, exe, 2, log), 0) << log.str();
   EXPECT_EQ(count_calls(dir, "build"), 2);
   EXPECT_EQ(count_calls(dir, "localize"), 8 + 3);

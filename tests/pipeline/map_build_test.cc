@@ -17,8 +17,11 @@
 #include "steadymap/pipeline/build_plan.h"
 #include "steadymap/pipeline/checkpoint.h"
 #include "steadymap/pipeline/map_build.h"
+#include "steadymap/pipeline/method_points.h"
 #include "steadymap/pipeline/partition_score.h"
 #include "steadymap/pipeline/scan_preparer.h"
+#include "steadymap/pipeline/sensor_trajectory.h"
+#include "steadymap/converters/ground_truth.h"
 #include "steadymap/simulator/presets.h"
 #include "steadymap/simulator/simulate.h"
 #include "test_util.h"
@@ -305,6 +308,43 @@ TEST(PartitionScore, TinyTraversalScoresAboveTheFloor) {
   EXPECT_GT(s.SA, 0.96);
   EXPECT_GT(s.DA, 0.6);
   EXPECT_GT(s.semi_static_recall, 0.7);
+}
+
+// Issue 17 §2: `filtered` runs the dynamic filter with the traversal's labels, as `combined` (and
+// partition-score) do, so on the same scans both make the same dynamic-filter decision: the same
+// clusters, the same moving clusters and points. Filtered keeps every point but the moving ones
+// ({S, E}); before the fix it ran the filter without labels (every cluster movable).
+TEST(MethodPoints, FilteredAndCombinedSeeTheSameDynamicFilterDecision) {
+  const Traversal t(tiny_traversal());
+  const SensorTrajectory odometry = ins_odometry(t, world_frame_of(t), "");
+  const MapperConfig mapper;
+  MethodPoints filtered(LocalizeMethod::kFiltered, mapper), combined(LocalizeMethod::kCombined, mapper);
+  ASSERT_NE(filtered.partitioner(), nullptr);
+  EXPECT_FALSE(filtered.partitioner()->config().semantic_filter);
+  EXPECT_TRUE(filtered.partitioner()->config().dynamic_filter);
+  std::size_t scans = 0, moving_points = 0, moving_clusters = 0;
+  for (Timestamp s : t.velodyne_stamps()) {
+    if (!odometry.covers(s)) continue;
+    const VelodyneScan scan = t.read_scan(s);
+    const Eigen::Isometry3d T = odometry.T_world_sensor(s);
+    const std::size_t kept = filtered.select(t, scan, scan.points_sensor, T).size();
+    combined.select(t, scan, scan.points_sensor, T);
+    const DynamicFilterStats& a = filtered.dynamic_stats();
+    const DynamicFilterStats& b = combined.dynamic_stats();
+    ASSERT_EQ(a.clusters, b.clusters) << "scan " << s;
+    ASSERT_EQ(a.moving_clusters, b.moving_clusters) << "scan " << s;
+    ASSERT_EQ(a.moving_points, b.moving_points) << "scan " << s;
+    ASSERT_EQ(filtered.partitioner()->dynamic_filter().cluster_of(), combined.partitioner()->dynamic_filter().cluster_of());
+    ASSERT_EQ(kept, scan.size() - a.moving_points) << "scan " << s;
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+      // A point the dynamic filter moves is D in both; every other point of filtered is S.
+      if (filtered.classes()[i] == DynamicClass::kDynamic) ASSERT_EQ(combined.classes()[i], DynamicClass::kDynamic);
+    }
+    ++scans, moving_points += a.moving_points, moving_clusters += a.moving_clusters;
+  }
+  EXPECT_GT(scans, 100u);
+  EXPECT_GT(moving_clusters, 0u);  // the tiny world's traffic is found: the comparison is not vacuous
+  EXPECT_GT(moving_points, 0u);
 }
 
 }  // namespace

@@ -7,8 +7,20 @@
 
 namespace steadymap {
 
+/// A localiser profile of the experiment: a name for the tables and the `localize --config` file
+/// it runs with (empty: the localiser's defaults, the `steadymap` profile).
+struct LocalizerProfile {
+  std::string name;
+  std::string config;
+};
+
 struct ExperimentConfig {
   std::string data_dir;        ///< Output folder of `steadymap simulate` (holds preset.json).
+  /// Several worlds (data sets of `steadymap simulate`), each a folder; empty: {data_dir}. The
+  /// world's name in the tables is its folder's name.
+  std::vector<std::string> data_dirs;
+  /// The profiles every run of the matrix is made with (YAML `localizers: {name: FILE | default}`).
+  std::vector<LocalizerProfile> localizers{{"steadymap", ""}};
   std::vector<std::string> map_types{"baseline", "static"};
   std::vector<std::string> methods{"baseline", "filtered", "static", "combined"};
   int particles = 500;         ///< Particles per localisation run.
@@ -17,6 +29,16 @@ struct ExperimentConfig {
   std::vector<std::string> build_args;     ///< Extra arguments for `steadymap build`.
   std::vector<std::string> localize_args;  ///< Extra arguments for `steadymap localize`.
 };
+
+/// The `localizers:` map of an experiment YAML file (absent: {steadymap: default}), in file order.
+/// A relative FILE is taken from the working directory when it exists there, else from the
+/// config file's folder; `default` is the localiser's defaults. Throws InputError on a missing
+/// file, a name that is not [A-Za-z0-9_-]+, or no profile.
+std::vector<LocalizerProfile> read_localizer_profiles(const std::string& path);
+
+/// The worlds of a config: data_dirs, else {data_dir}; names (folder names) must differ.
+std::vector<std::string> world_dirs(const ExperimentConfig& config);
+std::string world_name(const std::string& data_dir);
 
 /// Reads an experiment YAML file (keys as in ExperimentConfig; data_dir relative to the file, and
 /// optional when the caller supplies it).

@@ -12,9 +12,23 @@ namespace steadymap {
 /// Per-run result, as stored in runs/<id>/result.json.
 struct RunResult {
   ExperimentJob job;
-  double ate_rmse = 0, rpe_rmse = 0, ate_max = 0, convergence_time = 0, wall_time = 0;
+  double ate_rmse = 0;  ///< Against the simulator's truth (ate_truth) [m].
+  double ate_gt = 0;    ///< Against the aligned radar ground truth (the paper's reference) [m].
+  double rpe_rmse = 0, ate_max = 0, convergence_time = 0, wall_time = 0;
   bool converged = false;
 };
+
+/// results.csv: one row per run, the columns of issue 17 (world, localizer, map_traversal,
+/// map_type, method, loc_traversal, days, seed, ate_truth, ate_gt, rpe, converged, convergence_s,
+/// estimate relative to the output folder) and run, ate_max, wall_time.
+void write_results_csv(const std::string& path, const std::vector<RunResult>& results);
+/// cells.csv: per profile, reference (truth, gt), map type and method the n, mean, variance and
+/// the 95 % bootstrap CI of Table III (what the plot script marks on Fig. 3).
+void write_cells_csv(const std::string& path, const std::vector<RunResult>& results);
+/// results.md's statistics, per localiser profile and reference (truth, gt): Table III (mean,
+/// variance, 95 % bootstrap CI per cell) and the paired differences of the paper's three findings
+/// (CI, sign test). Pairs: same world, map traversal, localisation traversal and seed.
+std::string statistics_report(const std::vector<RunResult>& results);
 
 /// Reads the results of the finished runs (missing ones are listed in `missing`).
 std::vector<RunResult> collect_results(const ExperimentPlan& plan, std::vector<std::string>* missing);

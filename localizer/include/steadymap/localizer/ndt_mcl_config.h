@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace steadymap {
 
@@ -66,9 +67,13 @@ struct MeasurementConfig {
   double coarse_min_position_std = 2.5;
 };
 
-/// Effective-sample-size triggered systematic resampling.
+/// Effective-sample-size triggered systematic resampling (the reference implementation).
 struct ResamplingConfig {
   double ess_fraction = 0.5;  ///< Resample when ESS < ess_fraction · N.
+  /// steadymap addition: while initialising or lost, resample at every update whatever the ESS
+  /// (with roughening, see RougheningConfig), so that the search cloud follows the likelihood;
+  /// false: ESS-triggered always (the reference).
+  bool every_update_while_searching = true;
 };
 
 /// While initialising or lost, every update resamples; while the cloud is also spread out (scored
@@ -116,6 +121,9 @@ struct StatusConfig {
   /// cloud's mean if there was none), yaw within ±recovery_yaw_initial·growth^round of its yaw; r
   /// starts at recovery_radius_initial and grows by recovery_radius_growth each time, up to
   /// recovery_radius_max. Between re-seedings the cloud searches as when initialising.
+  /// steadymap addition: re-seed when lost (the rule above); false: a lost filter goes on as it
+  /// is (the status is then a report only, as in the paper's NDT-MCL, which has no recovery).
+  bool recovery_enabled = true;
   double recovery_fraction = 0.3;
   std::size_t recovery_interval = 150;   ///< Updates of search (7.5 s at 20 Hz) before a re-seeding when none was accepted.
   double recovery_radius_initial = 5.0;  ///< [m]
@@ -202,6 +210,17 @@ struct NdtMclConfig {
   /// Empty when every field is in range, else "<field>: expected <what>, found <value>" for the first bad one.
   std::string validate() const;
 };
+
+/// One steadymap addition to the paper's NDT-MCL (Saarinen et al. 2013, paper §VI-C), as a switch
+/// of NdtMclConfig: its YAML key(s) under `localizer:`, and whether a config has it on. The paper
+/// profile (configs/localizer_paper.yaml) has every one off; the default has every one on.
+struct AdditionSwitch {
+  const char* name;  ///< Short name, e.g. "refinement".
+  const char* off;   ///< How the config turns it off, e.g. "refinement.enabled: false".
+  bool on = false;
+};
+/// Every addition with its state in `c`, in a fixed order (the table of docs/LOCALIZER_PROFILES.md).
+std::vector<AdditionSwitch> steadymap_additions(const NdtMclConfig& c);
 
 /// Uniform initialisation: the paper's ±20 m in x, y and [0, 2π) in yaw around a known pose.
 struct UniformInit {

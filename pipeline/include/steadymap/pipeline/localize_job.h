@@ -10,24 +10,13 @@
 #include <functional>
 #include <string>
 
-#include "steadymap/formats/dynamic_class.h"
+#include "steadymap/pipeline/method_points.h"
 
 namespace steadymap {
 
-/// Table I: which points each method keeps (δz) and which filters find them.
-enum class LocalizeMethod {
-  kBaseline,  ///< all points, no filter ({S, E, D})
-  kFiltered,  ///< dynamic filter, keeps {S, E}
-  kStatic,    ///< semantic filter, keeps {S}
-  kCombined,  ///< both filters, keeps {S}
-};
-/// "baseline" | "filtered" | "static" | "combined"; InputError otherwise.
-LocalizeMethod parse_localize_method(const std::string& name);
-const char* to_string(LocalizeMethod method);
-
 struct LocalizeOptions {
   std::string map;        ///< Archive (.h5).
-  std::string traversal;  ///< Traversal folder (velodyne_left, gps/ins.csv, labels for static/combined).
+  std::string traversal;  ///< Traversal folder (velodyne_left, gps/ins.csv, labels for filtered/static/combined).
   LocalizeMethod method = LocalizeMethod::kCombined;
   std::string output;     ///< TUM file of the estimates.
   std::string config;     ///< Optional YAML (see localize_config.h).
@@ -77,7 +66,7 @@ struct LocalizeSummary {
 using LocalizeProgressFn = std::function<void(const LocalizeProgress&)>;
 
 /// Runs the whole job. Throws InputError on bad input (missing files, a traversal without
-/// ins.csv, labels missing for static/combined, an INS in another UTM zone than the map).
+/// ins.csv, labels missing for filtered/static/combined, an INS in another UTM zone than the map).
 LocalizeSummary run_localize(const LocalizeOptions& options, const LocalizeProgressFn& progress = {});
 
 }  // namespace steadymap

@@ -1,0 +1,183 @@
+// results.csv and the statistics of results.md (report.h): Table III with bootstrap intervals per
+// profile and reference, and the paired differences behind the paper's three findings.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+#include "steadymap/experiment/report.h"
+#include "steadymap/experiment/statistics.h"
+#include "steadymap/formats/atomic_file.h"
+
+namespace steadymap {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4f", x);
+  return buf;
+}
+
+std::string ci(const Interval& i) { return "[" + num(i.low) + ", " + num(i.high) + "]"; }
+
+std::string pvalue(double p) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", p);
+  return buf;
+}
+
+using Reference = std::function<double(const RunResult&)>;
+
+/// Runs grouped by what a paired difference keeps equal.
+using PairKey = std::tuple<std::string, std::string, std::string, std::uint64_t>;
+PairKey pair_key(const RunResult& r) {
+  return {r.job.world, r.job.map_traversal, r.job.localization_traversal, r.job.seed};
+}
+
+template <typename T>
+void add_unique(std::vector<T>* v, const T& x) {
+  if (std::find(v->begin(), v->end(), x) == v->end()) v->push_back(x);
+}
+
+std::string table_iii(const std::vector<const RunResult*>& runs, const Reference& ate) {
+  std::vector<std::string> methods, types;
+  for (const RunResult* r : runs) add_unique(&methods, r->job.method), add_unique(&types, r->job.map_type);
+  std::ostringstream md;
+  md << "| method | map | n | ATE mean | ATE var | 95 % CI of the mean | converged |\n|---|---|---|---|---|---|---|\n";
+  for (const std::string& m : methods) {
+    for (const std::string& t : types) {
+      std::vector<double> v;
+      int converged = 0;
+      for (const RunResult* r : runs) {
+        if (r->job.method == m && r->job.map_type == t) v.push_back(ate(*r)), converged += r->converged;
+      }
+      if (v.empty()) continue;
+      const SampleSummary s = summarize(v);
+      md << "| " << m << " | " << t << " | " << s.n << " | " << num(s.mean) << " | " << num(s.variance) << " | "
+         << ci(bootstrap_mean_interval(v)) << " | " << converged << "/" << s.n << " |\n";
+    }
+  }
+  return md.str();
+}
+
+/// a − b over the pairs where both exist.
+std::vector<double> differences(const std::vector<const RunResult*>& runs, const Reference& ate, const std::string& type_a,
+                                const std::string& method_a, const std::string& type_b, const std::string& method_b) {
+  // The map traversal is part of the key; a pair differs only in map type and method.
+  std::map<PairKey, double> a, b;
+  for (const RunResult* r : runs) {
+    if (r->job.map_type == type_a && r->job.method == method_a) a[pair_key(*r)] = ate(*r);
+    if (r->job.map_type == type_b && r->job.method == method_b) b[pair_key(*r)] = ate(*r);
+  }
+  std::vector<double> d;
+  for (const auto& [key, x] : a) {
+    const auto it = b.find(key);
+    if (it != b.end()) d.push_back(x - it->second);
+  }
+  return d;
+}
+
+std::string findings(const std::vector<const RunResult*>& runs, const Reference& ate) {
+  std::vector<std::string> methods, types;
+  for (const RunResult* r : runs) add_unique(&methods, r->job.method), add_unique(&types, r->job.map_type);
+  auto has = [](const std::vector<std::string>& v, const char* x) { return std::find(v.begin(), v.end(), x) != v.end(); };
+  std::ostringstream md;
+  md << "| finding | difference (a − b) | pairs | mean [m] | 95 % CI | a better / worse | sign test p |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  auto row = [&](const char* finding, const std::string& ta, const std::string& ma, const std::string& tb, const std::string& mb) {
+    const std::vector<double> d = differences(runs, ate, ta, ma, tb, mb);
+    if (d.empty()) return;
+    const PairedComparison c = compare_paired(d);
+    md << "| " << finding << " | " << ta << " map + " << ma << " − " << tb << " map + " << mb << " | " << c.pairs << " | "
+       << num(c.mean) << " | " << ci(c.interval) << " | " << c.negative << " / " << c.positive << " | " << pvalue(c.p) << " |\n";
+  };
+  if (has(types, "static") && has(types, "baseline")) {
+    for (const std::string& m : methods) row("1: static map helps", "static", m, "baseline", m);
+  }
+  for (const std::string& t : types) {
+    for (const std::string& m : methods) {
+      if (m != "baseline" && has(methods, "baseline")) row("2: filtering helps", t, m, t, "baseline");
+    }
+  }
+  if (has(types, "static") && has(types, "baseline") && has(methods, "combined") && has(methods, "baseline")) {
+    row("3: static map + combined is best", "static", "combined", "baseline", "baseline");
+  }
+  return md.str();
+}
+
+}  // namespace
+
+void write_results_csv(const std::string& path, const std::vector<RunResult>& results) {
+  const fs::path out = fs::path(path).parent_path();
+  write_text_atomically(path, [&](std::ostream& o) {
+    o << "world,localizer,map_traversal,map_type,method,loc_traversal,days,seed,ate_truth,ate_gt,rpe,converged,"
+         "convergence_s,estimate,run,ate_max,wall_time\n";
+    for (const RunResult& r : results) {
+      const fs::path estimate = fs::path(r.job.output).parent_path() / "estimate.tum";
+      o << r.job.world << "," << r.job.localizer << "," << r.job.map_traversal << "," << r.job.map_type << ","
+        << r.job.method << "," << r.job.localization_traversal << "," << r.job.days_between << "," << r.job.seed << ","
+        << num(r.ate_rmse) << "," << num(r.ate_gt) << "," << num(r.rpe_rmse) << "," << (r.converged ? 1 : 0) << ","
+        << num(r.convergence_time) << "," << estimate.lexically_relative(out).string() << "," << r.job.id << ","
+        << num(r.ate_max) << "," << num(r.wall_time) << "\n";
+    }
+  });
+}
+
+void write_cells_csv(const std::string& path, const std::vector<RunResult>& results) {
+  std::vector<std::string> profiles, methods, types;
+  for (const RunResult& r : results) {
+    add_unique(&profiles, r.job.localizer), add_unique(&methods, r.job.method), add_unique(&types, r.job.map_type);
+  }
+  write_text_atomically(path, [&](std::ostream& o) {
+    o << "localizer,reference,map_type,method,n,mean,variance,ci_low,ci_high\n";
+    for (const std::string& p : profiles) {
+      for (const char* ref : {"truth", "gt"}) {
+        for (const std::string& t : types) {
+          for (const std::string& m : methods) {
+            std::vector<double> v;
+            for (const RunResult& r : results) {
+              if (r.job.localizer == p && r.job.map_type == t && r.job.method == m) v.push_back(ref[0] == 't' ? r.ate_rmse : r.ate_gt);
+            }
+            if (v.empty()) continue;
+            const SampleSummary s = summarize(v);
+            const Interval i = bootstrap_mean_interval(v);
+            o << p << "," << ref << "," << t << "," << m << "," << s.n << "," << num(s.mean) << "," << num(s.variance) << ","
+              << num(i.low) << "," << num(i.high) << "\n";
+          }
+        }
+      }
+    }
+  });
+}
+
+std::string statistics_report(const std::vector<RunResult>& results) {
+  std::vector<std::string> profiles, worlds;
+  for (const RunResult& r : results) add_unique(&profiles, r.job.localizer), add_unique(&worlds, r.job.world);
+  std::ostringstream md;
+  md << "Worlds: " << worlds.size() << " (";
+  for (std::size_t i = 0; i < worlds.size(); ++i) md << (i ? ", " : "") << worlds[i];
+  md << "). Intervals: percentile bootstrap of the mean, " << kBootstrapResamples << " resamples, seed " << kBootstrapSeed
+     << ", " << static_cast<int>(100 * kConfidenceLevel) << " %. Paired differences a − b over runs with the same world, "
+     << "map traversal, localisation traversal and seed; negative = a has the lower ATE; sign test exact, two-sided, "
+     << "ties left out.\n\n";
+  const std::vector<std::pair<const char*, Reference>> references = {
+      {"truth (the simulator's exact poses, ate_truth)", [](const RunResult& r) { return r.ate_rmse; }},
+      {"radar ground truth aligned as the maps were built (the paper's protocol, ate_gt)", [](const RunResult& r) { return r.ate_gt; }}};
+  for (const std::string& p : profiles) {
+    std::vector<const RunResult*> runs;
+    for (const RunResult& r : results) {
+      if (r.job.localizer == p) runs.push_back(&r);
+    }
+    for (const auto& [name, ate] : references) {
+      md << "### Profile `" << p << "`, reference: " << name << "\n\n" << table_iii(runs, ate) << "\n" << findings(runs, ate) << "\n";
+    }
+  }
+  return md.str();
+}
+
+}  // namespace steadymap

@@ -1,0 +1,76 @@
+// The experiment's worlds and localiser profiles (config.h).
+#include <cctype>
+#include <filesystem>
+
+#include <yaml-cpp/yaml.h>
+
+#include "steadymap/experiment/config.h"
+#include "steadymap/formats/error.h"
+#include "steadymap/formats/yaml_key.h"
+
+namespace steadymap {
+namespace fs = std::filesystem;
+
+namespace {
+
+bool safe_name(const std::string& name) {
+  if (name.empty()) return false;
+  for (char c : name) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<LocalizerProfile> read_localizer_profiles(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(located(path, "line " + std::to_string(e.mark.line + 1), std::string("not valid YAML: ") + e.msg));
+  }
+  if (!root.IsMap() || !root["localizers"]) return ExperimentConfig{}.localizers;
+  const YAML::Node node = root["localizers"];
+  if (!node.IsMap() || node.size() == 0) {
+    throw InputError(located(path, "localizers", "expected a map of profile name to localize config file or 'default'"));
+  }
+  std::vector<LocalizerProfile> out;
+  for (const auto& kv : node) {
+    LocalizerProfile p{yaml_key_text(kv.first, path), ""};
+    if (!safe_name(p.name)) throw InputError(located(path, "localizers", "expected a name of [A-Za-z0-9_-], found '" + p.name + "'"));
+    for (const LocalizerProfile& q : out)
+      if (q.name == p.name) throw InputError(located(path, "localizers." + p.name, "named twice"));
+    if (!kv.second.IsScalar()) throw InputError(located(path, "localizers." + p.name, "expected a file name or 'default'"));
+    const std::string file = kv.second.as<std::string>();
+    if (file != "default") {
+      fs::path f(file);
+      if (f.is_relative() && !fs::exists(f)) f = fs::path(path).parent_path() / f;
+      if (!fs::exists(f)) throw InputError(located(path, "localizers." + p.name, "no such file: " + file));
+      p.config = fs::absolute(f).lexically_normal().string();
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::string world_name(const std::string& data_dir) {
+  fs::path p = fs::path(data_dir).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  return p.filename().string();
+}
+
+std::vector<std::string> world_dirs(const ExperimentConfig& config) {
+  const std::vector<std::string> dirs = config.data_dirs.empty() ? std::vector<std::string>{config.data_dir} : config.data_dirs;
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    if (!safe_name(world_name(dirs[i])))
+      throw InputError("--data " + dirs[i] + ": the folder's name names the world; expected [A-Za-z0-9_-]");
+    for (std::size_t j = 0; j < i; ++j) {
+      if (world_name(dirs[i]) == world_name(dirs[j]))
+        throw InputError("--data: two worlds named '" + world_name(dirs[i]) + "' (" + dirs[j] + ", " + dirs[i] + "); the folder names must differ");
+    }
+  }
+  return dirs;
+}
+
+}  // namespace steadymap

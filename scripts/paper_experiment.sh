@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# Issue 17 §5: the paper's experiment at scale. NOT run by any test or by demo.sh (hours on 2 cores).
+#   1. particle sweep of the paper profile (500, 1000, 2000, 5000, 10000) on one demo world:
+#      convergence rate, time to convergence and ATE against the count (results per count in
+#      OUT/sweep/pN/results.csv, columns converged, convergence_s, ate_truth, ate_gt);
+#   2. the demo matrix on 6 worlds (simulate seeds 9101..9106, used by no test) for both profiles;
+#   3. the paper preset with the paper profile: one mapping traversal's maps (baseline, static) ×
+#      4 methods × 7 traversals = 56 runs (the full 112 do not fit a session on 2 cores).
+# Usage: scripts/paper_experiment.sh [OUT] [sweep|worlds|paper|all]   (default: paper_out all)
+# Resumable: every step is an `experiment` run, which skips finished jobs.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+OUT=${1:-paper_out}
+STEP=${2:-all}
+BIN=${STEADYMAP_BIN:-build/bin/steadymap}
+JOBS=${STEADYMAP_JOBS:-2}
+WORLD_SEEDS="9101 9102 9103 9104 9105 9106"
+SWEEP_COUNTS="500 1000 2000 5000 10000"
+mkdir -p "$OUT"
+
+simulate() {  # preset seed folder
+  if [ ! -f "$3/preset.json" ]; then "$BIN" simulate --preset "$1" --seed "$2" --out "$3" --no-raw-png --quiet; fi
+}
+
+if [ "$STEP" = sweep ] || [ "$STEP" = all ]; then
+  simulate demo 9101 "$OUT/worlds/w9101"
+  for n in $SWEEP_COUNTS; do
+    sed "s/^  num_particles: .*/  num_particles: $n/" configs/localizer_paper.yaml > "$OUT/localizer_paper_p$n.yaml"
+    cat > "$OUT/sweep_p$n.yaml" <<YAML
+map_types: [baseline]
+methods: [baseline]
+localizers: {paper_p$n: $PWD/$OUT/localizer_paper_p$n.yaml}
+seed: 1
+threads_per_job: 1
+YAML
+    echo "[paper_experiment] sweep: $n particles"
+    "$BIN" experiment --config "$OUT/sweep_p$n.yaml" --data "$OUT/worlds/w9101" --out "$OUT/sweep/p$n" --jobs "$JOBS"
+  done
+fi
+
+if [ "$STEP" = worlds ] || [ "$STEP" = all ]; then
+  data=()
+  for s in $WORLD_SEEDS; do
+    simulate demo "$s" "$OUT/worlds/w$s"
+    data+=(--data "$OUT/worlds/w$s")
+  done
+  echo "[paper_experiment] 6 worlds x both profiles (configs/experiment.yaml)"
+  "$BIN" experiment --config configs/experiment.yaml "${data[@]}" --out "$OUT/worlds_experiment" --jobs "$JOBS"
+fi
+
+if [ "$STEP" = paper ] || [ "$STEP" = all ]; then
+  simulate paper 9201 "$OUT/paper_world/p9201"
+  cat > "$OUT/paper_preset.yaml" <<YAML
+map_types: [baseline, static]
+methods: [baseline, filtered, static, combined]
+localizers: {paper: $PWD/configs/localizer_paper.yaml}
+seed: 1
+threads_per_job: 1
+YAML
+  # One mapping traversal: the plan holds both; run the maps and runs of the first only.
+  "$BIN" experiment --config "$OUT/paper_preset.yaml" --data "$OUT/paper_world/p9201" --out "$OUT/paper_experiment" --plan-only
+  first=$(python3 -c "import json,sys; j=json.load(open('$OUT/paper_experiment/plan.json')); print(next(x['map_traversal'] for x in j if x['kind']=='run'))")
+  python3 - "$OUT/paper_experiment/plan.json" "$first" > "$OUT/paper_experiment/subset.txt" <<'PY'
+import json, sys
+jobs = json.load(open(sys.argv[1]))
+for j in jobs:
+    if j["kind"] == "score" or (j["kind"] == "map" and sys.argv[2] in j["id"]) or j["map_traversal"] == sys.argv[2]:
+        print(j["id"])
+PY
+  for kind in map_ score_ gt_ run_; do
+    grep "^$kind" "$OUT/paper_experiment/subset.txt" | xargs -P "$JOBS" -I{} \
+      "$BIN" experiment --config "$OUT/paper_preset.yaml" --data "$OUT/paper_world/p9201" --out "$OUT/paper_experiment" --job {}
+  done
+  "$BIN" experiment --config "$OUT/paper_preset.yaml" --data "$OUT/paper_world/p9201" --out "$OUT/paper_experiment" --report-only
+fi
