@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "steadymap/experiment/plot.h"
+#include "steadymap/experiment/statistics.h"
 #include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/error.h"
 
@@ -18,23 +19,6 @@ namespace steadymap {
 namespace fs = std::filesystem;
 
 namespace {
-
-struct Stats {
-  double mean = 0, variance = 0;
-  std::size_t n = 0;
-};
-
-// Sample variance (n − 1), like the paper's table.
-Stats stats_of(const std::vector<double>& v) {
-  Stats s;
-  s.n = v.size();
-  if (v.empty()) return s;
-  for (double x : v) s.mean += x;
-  s.mean /= static_cast<double>(v.size());
-  for (double x : v) s.variance += (x - s.mean) * (x - s.mean);
-  s.variance = v.size() > 1 ? s.variance / static_cast<double>(v.size() - 1) : 0.0;
-  return s;
-}
 
 std::string fmt(double x) {
   char buf[32];
@@ -62,7 +46,7 @@ std::string table_iii(const std::vector<RunResult>& results) {
       std::vector<double> ate, rpe;
       int converged = 0;
       for (const RunResult* r : cells[{m, t}]) ate.push_back(r->ate_rmse), rpe.push_back(r->rpe_rmse), converged += r->converged;
-      const Stats a = stats_of(ate), p = stats_of(rpe);
+      const SampleSummary a = summarize(ate), p = summarize(rpe);
       md << " " << fmt(a.mean) << " | " << fmt(a.variance) << " | " << fmt(p.mean) << " | " << fmt(p.variance) << " | "
          << converged << "/" << ate.size() << " |";
     }
@@ -88,7 +72,7 @@ std::string ate_by_days(const std::vector<RunResult>& results) {
     md << "| " << name << " |";
     for (const auto& [d, _] : days) {
       auto it = row.find(d);
-      md << " " << (it == row.end() ? std::string("–") : fmt(stats_of(it->second).mean)) << " |";
+      md << " " << (it == row.end() ? std::string("–") : fmt(summarize(it->second).mean)) << " |";
     }
     md << "\n";
   }
