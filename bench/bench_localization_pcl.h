@@ -9,7 +9,7 @@
 
 namespace steadymap::bench {
 
-/// Settings as Autoware's NDT scan matcher uses them (REFERENCE §4).
+/// Settings as Autoware's NDT scan matcher uses them (CONVENTIONS §4).
 struct PclNdtSettings {
   double resolution = 2.0;     ///< NDT voxel [m].
   double step_size = 0.1;      ///< More-Thuente line search step [m].

@@ -1,5 +1,5 @@
 #pragma once
-// The NDT-MCL measurement model (Saarinen et al. 2013; REFERENCE §4). For a particle with pose T
+// The NDT-MCL measurement model (Saarinen et al. 2013; CONVENTIONS §4). For a particle with pose T
 // and each scan cell (m, C): the map cell at T·m (optionally also its face neighbours) with mean μ
 // and covariance Σ gives l = Δᵀ(Σ + R C Rᵀ)⁻¹Δ, Δ = μ − T·m. D2D: score = 1 + Σ (d3 + d4·exp(−d2·l/2)),
 // log-weight += log(score). Normalised log-likelihood: log-weight += β/K · Σ −½·min(l, l_max).

@@ -13,7 +13,7 @@ map:                        # the NDT-OM builder (mapper/ndt_om/include/steadyma
   export_free_cells: false  # also write cells without points to the archive
   num_threads: 1            # ray traversal threads (at most 2 are used); the map does not depend on it. The build
                             # already uses two cores: one thread prepares scans, one builds the map
-occupancy:                  # REFERENCE §3; stored in the archive's /parameters
+occupancy:                  # CONVENTIONS §3; stored in the archive's /parameters
   hit_log_odds: 0.405465    # per point that ends in a cell: log(0.6/0.4)
   miss_log_odds_empty: -0.2 # per ray crossing a cell without a usable Gaussian
   max_ray_length: 200       # farther points are ignored entirely (neither fused nor carving) [m]

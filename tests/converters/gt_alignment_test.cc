@@ -107,7 +107,7 @@ TEST(GtAlignment, RealSampleAlignsToGpsWithinAFewMetres) {
   EXPECT_GT(length, 40.0);  // ~45 m over the 12.2 s of scans
   EXPECT_LT(length, 50.0);
   // The whole partial traversal: ~3.1 km driven, ~670 m from start to end, every GT pose within
-  // 6.5 m of the GPS after alignment (REFERENCE §1.5).
+  // 6.5 m of the GPS after alignment (CONVENTIONS §1.5).
   const auto& radar = r.T_world_radar.poses();
   EXPECT_NEAR(path_length(r.T_world_radar), 3080.0, 150.0);
   EXPECT_NEAR((radar.back().T_world_body.translation() - radar.front().T_world_body.translation()).norm(), 667.0, 40.0);

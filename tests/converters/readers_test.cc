@@ -15,7 +15,7 @@ namespace {
 const char* kInsHeader =
     "timestamp,ins_status,latitude,longitude,altitude,northing,easting,down,utm_zone,velocity_north,velocity_east,"
     "velocity_down,roll,pitch,yaw\n";
-const char* kInsRow =  // REFERENCE §1.4
+const char* kInsRow =  // CONVENTIONS §1.4
     "0001547213094015673,INS_SOLUTION_GOOD,51.760642,-1.260381,114.696263,5735848.358489,620057.410348,-114.696263,"
     "30U,0.352838,-0.028782,0.011870,0.034337,-0.018738,0.047108\n";
 const char* kGpsHeader =

@@ -35,7 +35,7 @@ TEST(VelodyneBin, AllRealScansDecodeWithRingsFromTheTable) {
       if (i > 0 && scan.ring[i] < scan.ring[i - 1]) ++descents;
       ASSERT_GT(p.norm(), 0.9);
     }
-    EXPECT_LT(worst, 1e-5) << stamp;  // REFERENCE §1.2
+    EXPECT_LT(worst, 1e-5) << stamp;  // CONVENTIONS §1.2
     EXPECT_EQ(descents, 0u) << "points are ring-major";
   }
 }

@@ -121,7 +121,7 @@ TEST(NdtOmBuilder, ARayThroughAGaussianLowersItByTheDocumentedAmount) {
   ray.origin_world = mean - Eigen::Vector3d(6.0, 0, 0);
   ray.points_world = {mean + Eigen::Vector3d(9.3, 0, 0)};
   builder.insert(ray);
-  // Expected (REFERENCE §3): the ray passes through μ, so lik = 1 before the end-point discount;
+  // Expected (CONVENTIONS §3): the ray passes through μ, so lik = 1 before the end-point discount;
   // d = 9.3 m from μ to the end, σ = 0.06 + 6/60 = 0.16 m → discount ≈ 1; l′ = 0.1 + 0.5 = 0.6.
   const double sigma = config.occupancy.sensor_noise + 6.0 / config.occupancy.range_noise_divisor;
   const double lik = 1.0 - std::exp(-0.5 * 9.3 * 9.3 / (sigma * sigma));

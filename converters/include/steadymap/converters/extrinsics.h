@@ -1,5 +1,5 @@
 #pragma once
-// RobotCar SDK extrinsics (REFERENCE §1.6): one line "x y z roll pitch yaw" per sensor = the
+// RobotCar SDK extrinsics (CONVENTIONS §1.6): one line "x y z roll pitch yaw" per sensor = the
 // sensor's pose in the stereo (vehicle) frame, x forward, y right, z down:
 // p_stereo = se3(values) · p_sensor.
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// RobotCar gps/gps.csv (consumer GPS, 5 Hz), REFERENCE §1.4.
+// RobotCar gps/gps.csv (consumer GPS, 5 Hz), CONVENTIONS §1.4.
 #include <string>
 #include <vector>
 

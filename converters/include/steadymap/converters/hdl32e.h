@@ -1,5 +1,5 @@
 #pragma once
-// The Velodyne HDL-32E of the Oxford Radar RobotCar vehicle (REFERENCE §1.2–1.3): the one
+// The Velodyne HDL-32E of the Oxford Radar RobotCar vehicle (CONVENTIONS §1.2–1.3): the one
 // description of the sensor and of the SDK's raw layout, used by the converters (readers, the SDK
 // conversion) and by the simulator (ray casting, the files it writes).
 // Sensor frame: the SDK's, z DOWN; the lasers fire from (0, 0, −kHdl32BaseToFire).

@@ -1,5 +1,5 @@
 #pragma once
-// RobotCar gps/ins.csv (NovAtel SPAN INS, 50 Hz), REFERENCE §1.4. Angles in radians, body → NED.
+// RobotCar gps/ins.csv (NovAtel SPAN INS, 50 Hz), CONVENTIONS §1.4. Angles in radians, body → NED.
 #include <cstddef>
 #include <string>
 #include <vector>

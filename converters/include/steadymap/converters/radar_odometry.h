@@ -1,6 +1,6 @@
 #pragma once
 // RobotCar gt/radar_odometry.csv: the ground truth, SE(2) increments of the radar frame
-// (REFERENCE §1.5). Row i: source = the later scan, destination = the earlier one, (x, y, yaw) =
+// (CONVENTIONS §1.5). Row i: source = the later scan, destination = the earlier one, (x, y, yaw) =
 // pose of the source frame in the destination frame (x forward, y right, yaw clockwise seen from
 // above, rotation [[c, −s], [s, c]]); row i's source is row i+1's destination.
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// SemanticKITTI scans and labels (REFERENCE §2). Also the label files of a RobotCar traversal
+// SemanticKITTI scans and labels (CONVENTIONS §2). Also the label files of a RobotCar traversal
 // (<traversal>/velodyne_left_labels/<stamp>.label: one uint32 per point, in .bin order).
 #include <cstdint>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 // Motion compensation of one Velodyne sweep: every point is moved from the sensor frame at its
-// own time into one reference frame. A scan is not motion compensated on disk (REFERENCE §1: each
+// own time into one reference frame. A scan is not motion compensated on disk (CONVENTIONS §1: each
 // column was taken from the pose at its own stamp), and at 10 m/s or 0.5 rad/s the sweep's 50 ms
 // shift points by 0.5 m / 1.5 m at 60 m, more than the 0.6 m cells the map and the localiser use.
 #include <array>

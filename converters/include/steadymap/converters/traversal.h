@@ -1,5 +1,5 @@
 #pragma once
-// One RobotCar traversal folder (REFERENCE §1.1):
+// One RobotCar traversal folder (CONVENTIONS §1.1):
 //   velodyne_left.timestamps, velodyne_left/<stamp>.bin|.png, velodyne_left_labels/<stamp>.label,
 //   gps/ins.csv, gps/gps.csv, gt/radar_odometry.csv, vo/vo.csv, optional extrinsics/.
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// Velodyne HDL-32E scans of the Oxford Radar RobotCar logs (REFERENCE §1.2–1.3).
+// Velodyne HDL-32E scans of the Oxford Radar RobotCar logs (CONVENTIONS §1.2–1.3).
 // Sensor frame: the SDK's, z DOWN (ground at z ≈ +1.5…+2.4 m), x/y from the azimuth as below.
 //   .bin  little-endian float32, PLANAR 4×N: all x, all y, all z, all intensity; points ring by
 //         ring (ring 0 = elevation −0.1862 first), azimuth order inside a ring; range > 1 m only.

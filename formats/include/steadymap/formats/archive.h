@@ -22,7 +22,7 @@ inline constexpr const char* kArchiveFormatName = "steadymap-ndtom";
 inline constexpr int kArchiveVersionMajor = 1;
 inline constexpr int kArchiveVersionMinor = 0;
 
-/// Log-odds occupancy constants used to build the map (REFERENCE §3); kept in the archive.
+/// Log-odds occupancy constants used to build the map (CONVENTIONS §3); kept in the archive.
 struct OccupancyParams {
   double hit_log_odds = 0.405465;          ///< Added per point that ends in a cell: log(0.6/0.4).
   double miss_log_odds_empty = -0.2;       ///< Added when a ray crosses a cell without a Gaussian.

@@ -1,7 +1,7 @@
 #pragma once
 // An NDT-OM cell: sufficient statistics of the points that fell in it (N, mean, scatter), its
 // occupancy log-odds and how many of its points came from each dynamic class. Mean and covariance
-// are derived, so merging two cells is exact (Stoyanov et al. 2013; REFERENCE §3).
+// are derived, so merging two cells is exact (Stoyanov et al. 2013; CONVENTIONS §3).
 #include <array>
 #include <cstdint>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Trajectory metrics (REFERENCE §5, Sturm et al. 2012): ATE RMSE without alignment (the map frame
+// Trajectory metrics (CONVENTIONS §5, Sturm et al. 2012): ATE RMSE without alignment (the map frame
 // is the reference) and RPE RMSE between consecutive estimates, after associating each estimate with
 // the reference interpolated at its time stamp.
 #include <cstddef>

@@ -1,5 +1,5 @@
 #pragma once
-// Configuration of the NDT-MCL localizer (Saarinen et al. 2013; paper §V, Tables I–II; REFERENCE §4).
+// Configuration of the NDT-MCL localizer (Saarinen et al. 2013; paper §V, Tables I–II; CONVENTIONS §4).
 // Every field has a default and a unit. NdtMclConfig::validate names the first bad field.
 #include <cstddef>
 #include <cstdint>
@@ -30,7 +30,7 @@ struct MotionModelConfig {
 
 /// How a particle's fit to the scan becomes a weight.
 enum class ScoreModel {
-  kD2dNdtMcl,       ///< NDT-MCL: score = 1 + Σ (d3 + d4·exp(−d2·l/2)), weight ×= score (REFERENCE §4).
+  kD2dNdtMcl,       ///< NDT-MCL: score = 1 + Σ (d3 + d4·exp(−d2·l/2)), weight ×= score (CONVENTIONS §4).
   kNormalizedLogLik ///< log weight += β · mean over scan cells of −½·min(l, l_max); unmatched: −½·l_max.
 };
 

@@ -1,7 +1,7 @@
 #pragma once
 // Scores the partition f_d of a simulated traversal against its truth
 // (<traversal>/truth/velodyne_left/<stamp>.truth: per point uint8 true class, uint16 true id),
-// point by point, as the dynamic-point removal benchmarks do (REFERENCE §5):
+// point by point, as the dynamic-point removal benchmarks do (CONVENTIONS §5):
 //   dynamic filter:  SA = static points kept / static points (truth S and E both count as static),
 //                    DA = dynamic points removed / dynamic points, AA = √(SA·DA);
 //   semantic filter: recall of semi-static points (truth E not labelled static, i.e. kept out of

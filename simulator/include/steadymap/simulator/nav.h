@@ -1,5 +1,5 @@
 #pragma once
-// The navigation files of a traversal, in the exact RobotCar formats (REFERENCE §1.4–1.5):
+// The navigation files of a traversal, in the exact RobotCar formats (CONVENTIONS §1.4–1.5):
 // gps/ins.csv (50 Hz, pose of the INS in UTM NED with noise, slow drift and a few spans that are
 // not INS_SOLUTION_GOOD), gps/gps.csv (5 Hz, metre-level error), gt/radar_odometry.csv (4 Hz,
 // SE(2) pose of the later radar frame in the earlier one, time = mid-sweep) and radar.timestamps.

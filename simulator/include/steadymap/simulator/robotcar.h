@@ -1,5 +1,5 @@
 #pragma once
-// The Oxford Radar RobotCar vehicle as the simulator records it (REFERENCE §1): the SDK
+// The Oxford Radar RobotCar vehicle as the simulator records it (CONVENTIONS §1): the SDK
 // extrinsics (pose of each sensor in the stereo = vehicle frame: x forward, y right, z down) and
 // the HDL-32E geometry (its constants: converters/hdl32e.h). The vehicle frame stands kStereoHeight
 // above the ground.
@@ -19,7 +19,7 @@ struct Extrinsic {
   std::array<double, 6> xyzrpy;
 };
 
-/// The SDK values of REFERENCE §1.6 plus the other SDK sensors, as shipped.
+/// The SDK values of CONVENTIONS §1.6 plus the other SDK sensors, as shipped.
 const std::vector<Extrinsic>& robotcar_extrinsics();
 /// T_stereo_<name> from robotcar_extrinsics(); throws std::out_of_range for an unknown name.
 Eigen::Isometry3d T_stereo(const std::string& name);

@@ -1,5 +1,5 @@
 #pragma once
-// SemanticKITTI ids used by the simulated world (REFERENCE §2) and the reflectivity of each
+// SemanticKITTI ids used by the simulated world (CONVENTIONS §2) and the reflectivity of each
 // material, which drives the simulated intensity.
 #include <cstdint>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The per-scan files of a traversal, byte for byte in the RobotCar layouts (REFERENCE §1.2–1.3,
+// The per-scan files of a traversal, byte for byte in the RobotCar layouts (CONVENTIONS §1.2–1.3,
 // §2) plus the simulator's truth. All follow bin_order(scan): ring by ring, azimuth order.
 //   velodyne_left/<stamp>.bin         float32 LE planar 4×N: x…, y…, z…, intensity… (sensor frame, z down)
 //   velodyne_left/<stamp>.png         8-bit grey, 106 rows × columns: raw intensities, ranges, azimuths, stamps

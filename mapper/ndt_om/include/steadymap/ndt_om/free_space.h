@@ -1,5 +1,5 @@
 #pragma once
-// The NDT-OM occupancy update of a cell that a ray crosses (Saarinen et al. 2013; REFERENCE §3),
+// The NDT-OM occupancy update of a cell that a ray crosses (Saarinen et al. 2013; CONVENTIONS §3),
 // with the constants of formats' OccupancyParams.
 //  - Cell without a usable Gaussian (no points, fewer than GaussianParams::min_points, degenerate,
 //    or log-odds ≤ 0): miss_log_odds_empty (−0.2) per ray.
@@ -23,7 +23,7 @@ struct RayGaussian {
 
 /// Prepares the Gaussian of a cell (key in the world lattice of voxel_size). False when the cell
 /// has no usable Gaussian: too few points, degenerate, or log_odds ≤ 0 (occupancy ≤ 0 drops the
-/// Gaussian, REFERENCE §3).
+/// Gaussian, CONVENTIONS §3).
 bool prepare_ray_gaussian(const NdtCell& stats, float log_odds, const CellKey& key, double voxel_size,
                           const GaussianParams& params, RayGaussian* out);
 

@@ -1,5 +1,5 @@
 #pragma once
-// The NDT-OM map builder (Saarinen et al. 2013, fusion per Stoyanov et al. 2013; REFERENCE §3).
+// The NDT-OM map builder (Saarinen et al. 2013, fusion per Stoyanov et al. 2013; CONVENTIONS §3).
 // Per scan, in the world frame:
 //  1. points are binned into the scan's own cells (PointBatch per cell);
 //  2. free space: every ray is walked voxel by voxel (exact Amanatides–Woo traversal) from the
