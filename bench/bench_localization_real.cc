@@ -30,7 +30,7 @@
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/tum.h"
 #include "steadymap/localizer/ndt_mcl.h"
-#include "steadymap/pipeline/sensor_trajectory.h"
+#include "steadymap/converters/sensor_trajectory.h"
 
 namespace steadymap::bench {
 namespace {

@@ -15,7 +15,6 @@ steadymap_add_library(pipeline
     src/mapper_config.cc
     src/partition_score.cc
     src/scan_preparer.cc
-    src/sensor_trajectory.cc
     src/tile_schedule.cc
   PUBLIC_LINK steadymap::formats steadymap::converters steadymap::partition steadymap::ndt_om steadymap::localizer
   PRIVATE_LINK steadymap_inspectors yaml-cpp nlohmann_json::nlohmann_json Boost::serialization Threads::Threads)

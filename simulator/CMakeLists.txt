@@ -1,36 +1,32 @@
 # simulator: synthetic multi-day traversals in the exact Oxford Radar RobotCar layout, with
 # network-like labels and kept-apart truth (the embedded default data set).
-add_library(steadymap_simulator
-  src/day.cc
-  src/ground.cc
-  src/labels.cc
-  src/lidar.cc
-  src/nav.cc
-  src/path.cc
-  src/presets.cc
-  src/primitives.cc
-  src/robotcar.cc
-  src/scan_caster.cc
-  src/scene_grid.cc
-  src/simulate.cc
-  src/town.cc
-  src/town_blocks.cc
-  src/town_furniture.cc
-  src/town_parking.cc
-  src/traffic.cc
-  src/traversal.cc
-  src/traversal_traffic.cc
-  src/traversal_writer.cc
-  src/utm.cc
-  src/vehicles.cc
-  src/writers.cc)
-add_library(steadymap::simulator ALIAS steadymap_simulator)
-set_target_properties(steadymap_simulator PROPERTIES EXPORT_NAME simulator OUTPUT_NAME steadymap_simulator)
-target_include_directories(steadymap_simulator PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(steadymap_simulator PUBLIC steadymap::formats steadymap::converters Threads::Threads
-                                          PRIVATE nlohmann_json::nlohmann_json)
-steadymap_target_options(steadymap_simulator)
+steadymap_add_library(simulator
+  SOURCES
+    src/day.cc
+    src/ground.cc
+    src/labels.cc
+    src/lidar.cc
+    src/nav.cc
+    src/path.cc
+    src/presets.cc
+    src/primitives.cc
+    src/robotcar.cc
+    src/scan_caster.cc
+    src/scene_grid.cc
+    src/simulate.cc
+    src/town.cc
+    src/town_blocks.cc
+    src/town_furniture.cc
+    src/town_parking.cc
+    src/traffic.cc
+    src/traversal.cc
+    src/traversal_traffic.cc
+    src/traversal_writer.cc
+    src/utm.cc
+    src/vehicles.cc
+    src/writers.cc
+  PUBLIC_LINK steadymap::formats steadymap::converters Threads::Threads
+  PRIVATE_LINK nlohmann_json::nlohmann_json)
 
 # Developer tool (not a test): `sim_tool render DIR OUT.png` draws a simulated traversal from above,
 # `sim_tool bench PRESET` times the simulator.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "steadymap/converters/sensor_trajectory.h"
 #include "steadymap/formats/error.h"
 
 namespace steadymap {
@@ -112,6 +113,7 @@ GroundTruthResult align_ground_truth(const Traversal& traversal, const Traversal
 Trajectory ins_velodyne_trajectory(const Trajectory& T_world_ins, const Eigen::Isometry3d& T_ins_velo,
                                    const std::vector<Timestamp>& stamps, Timestamp max_gap_us) {
   const auto& poses = T_world_ins.poses();
+  const SensorTrajectory velodyne(T_world_ins, T_ins_velo);
   std::vector<StampedPose> out;
   out.reserve(stamps.size());
   for (Timestamp t : stamps) {
@@ -119,13 +121,12 @@ Trajectory ins_velodyne_trajectory(const Trajectory& T_world_ins, const Eigen::I
                                [](const StampedPose& p, Timestamp s) { return p.stamp_us < s; });
     const bool exact = it != poses.end() && it->stamp_us == t;
     const bool bracketed = it != poses.end() && it != poses.begin() && it->stamp_us - (it - 1)->stamp_us <= max_gap_us;
-    Eigen::Isometry3d T_world_i;
-    if (!(exact || bracketed) || !T_world_ins.at(t, &T_world_i)) {
+    if (!(exact || bracketed) || !velodyne.covers(t)) {
       throw InputError("INS poses: scan stamp " + std::to_string(t) +
                        " is not covered by INS_SOLUTION_GOOD poses at most " + std::to_string(max_gap_us) +
                        " µs apart");
     }
-    out.push_back({t, T_world_i * T_ins_velo});
+    out.push_back({t, velodyne.T_world_sensor(t)});
   }
   return Trajectory(std::move(out), "Velodyne INS poses");
 }

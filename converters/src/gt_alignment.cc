@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 
+#include "steadymap/converters/sensor_trajectory.h"
 #include "steadymap/formats/error.h"
 
 namespace steadymap {
@@ -155,18 +156,18 @@ Trajectory aligned_radar_trajectory(const Trajectory& T_G_radar, const Alignment
 
 Trajectory velodyne_trajectory(const Trajectory& T_world_radar, const Eigen::Isometry3d& T_radar_velo,
                                const std::vector<Timestamp>& stamps) {
+  const SensorTrajectory velodyne(T_world_radar, T_radar_velo);
   std::vector<StampedPose> poses;
   poses.reserve(stamps.size());
   for (Timestamp t : stamps) {
-    Eigen::Isometry3d T_world_r;
-    if (!T_world_radar.at(t, &T_world_r)) {
+    if (!velodyne.covers(t)) {
       throw InputError("ground truth: scan stamp " + std::to_string(t) + " lies outside the ground truth's span [" +
                        (T_world_radar.empty() ? std::string("empty")
                                               : std::to_string(T_world_radar.first_stamp()) + ", " +
                                                     std::to_string(T_world_radar.last_stamp())) +
                        "]");
     }
-    poses.push_back({t, T_world_r * T_radar_velo});
+    poses.push_back({t, velodyne.T_world_sensor(t)});
   }
   return Trajectory(std::move(poses), "Velodyne ground truth");
 }

@@ -15,7 +15,7 @@
 #include "steadymap/partition/partition.h"
 #include "steadymap/pipeline/localize_config.h"
 #include "steadymap/pipeline/mapper_config.h"
-#include "steadymap/pipeline/sensor_trajectory.h"
+#include "steadymap/converters/sensor_trajectory.h"
 
 namespace steadymap {
 

@@ -9,7 +9,7 @@
 #include "steadymap/converters/ins_poses.h"
 #include "steadymap/converters/traversal.h"
 #include "steadymap/pipeline/map_build.h"
-#include "steadymap/pipeline/sensor_trajectory.h"
+#include "steadymap/converters/sensor_trajectory.h"
 
 namespace steadymap::build {
 

@@ -1,4 +1,4 @@
-#include "steadymap/pipeline/sensor_trajectory.h"
+#include "steadymap/converters/sensor_trajectory.h"
 
 #include <algorithm>
 

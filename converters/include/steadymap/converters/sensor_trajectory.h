@@ -1,5 +1,5 @@
 #pragma once
-// The pose of a sensor over time, the one way every job places a scan:
+// The pose of a sensor over time, the one way every job and converter places a scan:
 //   T_world_sensor(t) = T_world_body(t) · T_body_sensor,
 // with T_world_body interpolated (linear position, SLERP rotation) and t clamped to its time span.
 // The body is whatever the pose source tracks: the radar (ground truth), the INS (odometry) or the
