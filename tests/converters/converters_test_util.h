@@ -37,4 +37,17 @@ template <typename F>
 #define EXPECT_INPUT_ERROR(statement, ...) \
   EXPECT_TRUE(::steadymap::test::throws_input_error([&] { statement; }, {__VA_ARGS__}))
 
+/// A fixture with a scratch folder of its own per test, and small text files written into it.
+class ScratchFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = scratch_dir(std::string("converters_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  }
+  std::string file(const std::string& name, const std::string& text) {
+    write_text(dir_ / name, text);
+    return (dir_ / name).string();
+  }
+  std::filesystem::path dir_;
+};
+
 }  // namespace steadymap::test

@@ -21,18 +21,7 @@ std::string odo_row(Timestamp src, Timestamp dst, double x, double y, double yaw
   return buf;
 }
 
-class Poses : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ =
-        test::scratch_dir(std::string("converters_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  }
-  std::string file(const std::string& name, const std::string& text) {
-    test::write_text(dir_ / name, text);
-    return (dir_ / name).string();
-  }
-  std::filesystem::path dir_;
-};
+class Poses : public test::ScratchFiles {};
 
 TEST_F(Poses, ChainIsTDestinationTimesIncrement) {
   // Drive 1 m forward, turn +90° (clockwise seen from above in x-forward/y-right/z-down), 1 m on.

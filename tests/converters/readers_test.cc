@@ -22,18 +22,7 @@ const char* kGpsHeader =
     "timestamp,num_satellites,latitude,longitude,altitude,latitude_sigma,longitude_sigma,altitude_sigma,northing,"
     "easting,down,utm_zone\n";
 
-class Files : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ =
-        test::scratch_dir(std::string("converters_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  }
-  std::string file(const std::string& name, const std::string& text) {
-    test::write_text(dir_ / name, text);
-    return (dir_ / name).string();
-  }
-  std::filesystem::path dir_;
-};
+class Files : public test::ScratchFiles {};
 
 TEST_F(Files, TimestampsKnownAnswer) {
   const auto frames = read_timestamps(test::robotcar_sample() + "/velodyne_left.timestamps");
