@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 
+#include "steadymap/converters/sensor_trajectory.h"
 #include "steadymap/converters/traversal.h"
 #include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/error.h"
@@ -16,7 +17,6 @@
 #include "steadymap/pipeline/localize_config.h"
 #include "steadymap/pipeline/mapper_config.h"
 #include "steadymap/pipeline/method_points.h"
-#include "steadymap/pipeline/sensor_trajectory.h"
 
 namespace steadymap {
 

@@ -15,25 +15,14 @@ namespace {
 const char* kInsHeader =
     "timestamp,ins_status,latitude,longitude,altitude,northing,easting,down,utm_zone,velocity_north,velocity_east,"
     "velocity_down,roll,pitch,yaw\n";
-const char* kInsRow =  // REFERENCE §1.4
+const char* kInsRow =  // CONVENTIONS §1.4
     "0001547213094015673,INS_SOLUTION_GOOD,51.760642,-1.260381,114.696263,5735848.358489,620057.410348,-114.696263,"
     "30U,0.352838,-0.028782,0.011870,0.034337,-0.018738,0.047108\n";
 const char* kGpsHeader =
     "timestamp,num_satellites,latitude,longitude,altitude,latitude_sigma,longitude_sigma,altitude_sigma,northing,"
     "easting,down,utm_zone\n";
 
-class Files : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ =
-        test::scratch_dir(std::string("converters_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  }
-  std::string file(const std::string& name, const std::string& text) {
-    test::write_text(dir_ / name, text);
-    return (dir_ / name).string();
-  }
-  std::filesystem::path dir_;
-};
+class Files : public test::ScratchFiles {};
 
 TEST_F(Files, TimestampsKnownAnswer) {
   const auto frames = read_timestamps(test::robotcar_sample() + "/velodyne_left.timestamps");

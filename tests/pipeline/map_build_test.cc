@@ -12,6 +12,8 @@
 #include <map>
 #include <thread>
 
+#include "steadymap/converters/ground_truth.h"
+#include "steadymap/converters/sensor_trajectory.h"
 #include "steadymap/formats/archive.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/pipeline/build_plan.h"
@@ -20,8 +22,6 @@
 #include "steadymap/pipeline/method_points.h"
 #include "steadymap/pipeline/partition_score.h"
 #include "steadymap/pipeline/scan_preparer.h"
-#include "steadymap/pipeline/sensor_trajectory.h"
-#include "steadymap/converters/ground_truth.h"
 #include "steadymap/simulator/presets.h"
 #include "steadymap/simulator/simulate.h"
 #include "test_util.h"
