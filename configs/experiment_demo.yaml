@@ -13,7 +13,7 @@
 map_types: [baseline, static]
 methods: [baseline, combined]
 localizers:
-  paper: configs/localizer_paper.yaml   # relative to the working directory, else to this file's folder
+  paper: localizer_paper.yaml   # relative to this file's folder (as data_dir)
   steadymap: default
 particles: 500        # particles of the `steadymap` profile's runs (a profile file sets its own)
 seed: 1               # base seed; the k-th localisation traversal of a world uses seed + 1000·k (every map type, method and profile: paired)

@@ -17,6 +17,7 @@ JOBS=${STEADYMAP_JOBS:-2}
 WORLD_SEEDS="9101 9102 9103 9104 9105 9106"
 SWEEP_COUNTS="500 1000 2000 5000 10000"
 mkdir -p "$OUT"
+OUT=$(cd "$OUT" && pwd)  # absolute: the generated configs name files by absolute path
 
 simulate() {  # preset seed folder
   if [ ! -f "$3/preset.json" ]; then "$BIN" simulate --preset "$1" --seed "$2" --out "$3" --no-raw-png --quiet; fi
@@ -29,7 +30,7 @@ if [ "$STEP" = sweep ] || [ "$STEP" = all ]; then
     cat > "$OUT/sweep_p$n.yaml" <<YAML
 map_types: [baseline]
 methods: [baseline]
-localizers: {paper_p$n: $PWD/$OUT/localizer_paper_p$n.yaml}
+localizers: {paper_p$n: $OUT/localizer_paper_p$n.yaml}
 seed: 1
 threads_per_job: 1
 YAML

@@ -45,7 +45,7 @@ std::vector<LocalizerProfile> read_localizer_profiles(const std::string& path) {
     const std::string file = kv.second.as<std::string>();
     if (file != "default") {
       fs::path f(file);
-      if (f.is_relative() && !fs::exists(f)) f = fs::path(path).parent_path() / f;
+      if (f.is_relative()) f = fs::path(path).parent_path() / f;  // as data_dir: from the config file's folder
       if (!fs::exists(f)) throw InputError(located(path, "localizers." + p.name, "no such file: " + file));
       p.config = fs::absolute(f).lexically_normal().string();
     }

@@ -338,7 +338,9 @@ TEST(MethodPoints, FilteredAndCombinedSeeTheSameDynamicFilterDecision) {
     ASSERT_EQ(kept, scan.size() - a.moving_points) << "scan " << s;
     for (std::size_t i = 0; i < scan.size(); ++i) {
       // A point the dynamic filter moves is D in both; every other point of filtered is S.
-      if (filtered.classes()[i] == DynamicClass::kDynamic) ASSERT_EQ(combined.classes()[i], DynamicClass::kDynamic);
+      if (filtered.classes()[i] == DynamicClass::kDynamic) {
+        ASSERT_EQ(combined.classes()[i], DynamicClass::kDynamic);
+      }
     }
     ++scans, moving_points += a.moving_points, moving_clusters += a.moving_clusters;
   }

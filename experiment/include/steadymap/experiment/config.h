@@ -31,8 +31,7 @@ struct ExperimentConfig {
 };
 
 /// The `localizers:` map of an experiment YAML file (absent: {steadymap: default}), in file order.
-/// A relative FILE is taken from the working directory when it exists there, else from the
-/// config file's folder; `default` is the localiser's defaults. Throws InputError on a missing
+/// A relative FILE is taken from the config file's folder (as data_dir); `default` is the localiser's defaults. Throws InputError on a missing
 /// file, a name that is not [A-Za-z0-9_-]+, or no profile.
 std::vector<LocalizerProfile> read_localizer_profiles(const std::string& path);
 
