@@ -81,9 +81,11 @@ std::string ate_by_days(const std::vector<RunResult>& results) {
 
 std::string filter_scores(const ExperimentPlan& plan) {
   std::ostringstream md;
-  md << "| localisation traversal | dynamic filter SA | DA | AA | semantic filter semi-static recall |\n|---|---|---|---|---|\n";
+  md << "| world | localisation traversal | dynamic filter SA | DA | AA | semantic filter semi-static recall |\n"
+     << "|---|---|---|---|---|---|\n";
   for (const ExperimentJob& job : plan.jobs) {
-    if (job.kind != JobKind::kScore || !job_done(job)) continue;
+    // kScore jobs are also the ground-truth alignments (align-gt, a TUM file): only partition-score's.
+    if (job.kind != JobKind::kScore || job.argv.empty() || job.argv[0] != "partition-score" || !job_done(job)) continue;
     std::ifstream in(job.output);
     nlohmann::json j;
     try {
@@ -92,7 +94,7 @@ std::string filter_scores(const ExperimentPlan& plan) {
       throw InputError(located(job.output, "", std::string("not valid JSON: ") + e.what()));
     }
     auto num = [&](const char* k) { return j.contains(k) && j[k].is_number() ? fmt(j[k].get<double>()) : std::string("–"); };
-    md << "| " << job.localization_traversal << " | " << num("SA") << " | " << num("DA") << " | " << num("AA") << " | "
+    md << "| " << job.world << " | " << job.localization_traversal << " | " << num("SA") << " | " << num("DA") << " | " << num("AA") << " | "
        << num("semi_static_recall") << " |\n";
   }
   return md.str();

@@ -15,6 +15,10 @@ add_test(NAME e2e_output_errors
 add_test(NAME e2e_kill_resume
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.py --steadymap $<TARGET_FILE:steadymap>
           --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
-set_tests_properties(e2e_output_errors e2e_kill_resume PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 600 LABELS e2e)
+# Issue 17: two worlds (the fixture's and one more seed) x two localiser profiles, cut short.
+add_test(NAME e2e_experiment_worlds
+  COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/experiment_worlds.py --steadymap $<TARGET_FILE:steadymap>
+          --data ${TINY_DATA} --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/experiment_worlds)
+set_tests_properties(e2e_output_errors e2e_kill_resume e2e_experiment_worlds PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 600 LABELS e2e)
 # Kill points scale with a reference run's wall time: keep the other heavy end-to-end runs apart.
-set_tests_properties(e2e_kill_resume e2e_experiment_tiny PROPERTIES RESOURCE_LOCK e2e_timing)
+set_tests_properties(e2e_kill_resume e2e_experiment_tiny e2e_experiment_worlds PROPERTIES RESOURCE_LOCK e2e_timing)
