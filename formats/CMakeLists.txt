@@ -2,12 +2,20 @@
 configure_file(src/version.cc.in ${CMAKE_CURRENT_BINARY_DIR}/version.cc @ONLY)
 add_library(steadymap_formats
   src/archive.cc
+  src/archive_metadata.cc
+  src/archive_migrate.cc
+  src/archive_open.cc
+  src/archive_walk.cc
   src/atomic_file.cc
+  src/cell_arrays.cc
+  src/digest.cc
   src/dynamic_class.cc
   src/error.cc
+  src/hdf5_format2.cc
   src/hdf5_util.cc
   src/ndt_cell.cc
   src/pose.cc
+  src/superblock.cc
   src/tum.cc
   ${CMAKE_CURRENT_BINARY_DIR}/version.cc)
 add_library(steadymap::formats ALIAS steadymap_formats)

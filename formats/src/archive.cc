@@ -6,10 +6,13 @@
 #include <cstring>
 #include <set>
 
-#include "hdf5_util.h"
+#include "archive_metadata.h"
+#include "archive_open.h"
+#include "cell_arrays.h"
+#include "hdf5_format2.h"
 #include "steadymap/formats/atomic_file.h"
+#include "steadymap/formats/digest.h"
 #include "steadymap/formats/error.h"
-#include "steadymap/formats/version.h"
 
 namespace steadymap {
 namespace {
@@ -17,117 +20,54 @@ namespace {
 using h5::Handle;
 using h5::Where;
 
-// One table drives both writing and reading of the numeric creation parameters.
-struct NumericParam {
-  const char* name;
-  double OccupancyParams::*field;
-};
-constexpr NumericParam kOccupancyParams[] = {
-    {"occupancy_hit_log_odds", &OccupancyParams::hit_log_odds},
-    {"occupancy_miss_log_odds_empty", &OccupancyParams::miss_log_odds_empty},
-    {"occupancy_max_ray_length", &OccupancyParams::max_ray_length},
-    {"occupancy_clamp", &OccupancyParams::clamp},
-    {"occupancy_free_lik_min", &OccupancyParams::free_lik_min},
-    {"occupancy_free_lik_scale", &OccupancyParams::free_lik_scale},
-    {"occupancy_sensor_noise", &OccupancyParams::sensor_noise},
-    {"occupancy_range_noise_divisor", &OccupancyParams::range_noise_divisor},
-    {"occupancy_stop_before_hit_cells", &OccupancyParams::stop_before_hit_cells},
-};
+/// The six cell datasets of a submap group, in digest order, with what their attributes say.
+constexpr h5::DatasetText kCellKeyText{"1", "cell keys (i, j, k): the voxel [i v, (i+1) v) x [j v, (j+1) v) x [k v, (k+1) v) in the world frame, v = /parameters@voxel_size; sorted"};
+constexpr h5::DatasetText kCountText{"1", "points fused into the cell"};
+constexpr h5::DatasetText kMeanText{"m", "mean of the cell's points minus the cell centre (key + 0.5) v, world axes"};
+constexpr h5::DatasetText kScatterText{"m^2", "sum over the cell's points of (p - mean)(p - mean)^T, upper triangle xx xy xz yy yz zz"};
+constexpr h5::DatasetText kLogOddsText{"1", "occupancy log-odds; > 0 is occupied"};
+constexpr h5::DatasetText kClassText{"1", "points per dynamic class that hit the cell: S, E, D"};
 
-std::vector<double> vec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-Eigen::Vector3d vec3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
-
-void write_metadata(const Where& w, hid_t file, const ArchiveMetadata& m) {
-  h5::write_attr_string(w, file, "format", kArchiveFormatName);
-  h5::write_attr_ints(w, file, "format_version", {kArchiveVersionMajor, kArchiveVersionMinor});
-  h5::write_attr_string(w, file, "writer_version", m.writer_version.empty() ? writer_version_string() : m.writer_version);
-
-  Handle params = h5::create_group(w, file, "parameters");
-  h5::write_attr_doubles(w, params.get(), "voxel_size", {m.voxel_size});
-  h5::write_attr_doubles(w, params.get(), "submap_size", vec3(m.tiling.size));
-  h5::write_attr_doubles(w, params.get(), "submap_origin", vec3(m.tiling.origin));
-  h5::write_attr_string(w, params.get(), "map_classes", m.map_classes.to_string());
-  h5::write_attr_ints(w, params.get(), "gaussian_min_points", {m.gaussian.min_points});
-  h5::write_attr_doubles(w, params.get(), "gaussian_min_eigen_ratio", {m.gaussian.min_eigen_ratio});
-  for (const NumericParam& p : kOccupancyParams) h5::write_attr_doubles(w, params.get(), p.name, {m.occupancy.*p.field});
-
-  Handle frame = h5::create_group(w, file, "frame");
-  h5::write_attr_string(w, frame.get(), "definition", m.georeference.frame_definition);
-  h5::write_attr_string(w, frame.get(), "utm_zone", m.georeference.utm_zone);
-  h5::write_attr_doubles(w, frame.get(), "origin_northing_easting_down", vec3(m.georeference.origin_ned));
-  h5::write_attr_doubles(w, frame.get(), "origin_roll_pitch_yaw", vec3(m.georeference.origin_rpy));
-
-  Handle sources = h5::create_group(w, file, "sources");
-  std::vector<std::string> names;
-  std::vector<std::int64_t> first, last;
-  for (const SourceTraversal& s : m.sources) {
-    names.push_back(s.name);
-    first.push_back(s.first_stamp_us);
-    last.push_back(s.last_stamp_us);
-  }
-  h5::write_string_list(w, sources.get(), "name", names);
-  h5::write_dataset(w, sources.get(), "first_stamp_us", H5T_NATIVE_INT64, H5T_STD_I64LE, first.data(), first.size(), 0);
-  h5::write_dataset(w, sources.get(), "last_stamp_us", H5T_NATIVE_INT64, H5T_STD_I64LE, last.data(), last.size(), 0);
-
-  Handle provenance = h5::create_group(w, file, "provenance");
-  for (const auto& [key, value] : m.extra) h5::write_attr_string(w, provenance.get(), key, value);
+void write_cell_arrays(const Where& w, hid_t g, const CellArrays& a) {
+  const std::size_t n = a.rows();
+  h5::write_dataset2(w, g, "cell_key", H5T_NATIVE_INT32, H5T_STD_I32LE, a.cell_key.data(), n, 3, kCellKeyText);
+  h5::write_dataset2(w, g, "n", H5T_NATIVE_UINT32, H5T_STD_U32LE, a.n.data(), n, 0, kCountText);
+  h5::write_dataset2(w, g, "mean_offset", H5T_NATIVE_FLOAT, H5T_IEEE_F32LE, a.mean_offset.data(), n, 3, kMeanText);
+  h5::write_dataset2(w, g, "scatter", H5T_NATIVE_FLOAT, H5T_IEEE_F32LE, a.scatter.data(), n, 6, kScatterText);
+  h5::write_dataset2(w, g, "log_odds", H5T_NATIVE_FLOAT, H5T_IEEE_F32LE, a.log_odds.data(), n, 0, kLogOddsText);
+  h5::write_dataset2(w, g, "class_points", H5T_NATIVE_UINT32, H5T_STD_U32LE, a.class_points.data(), n, 3, kClassText);
 }
 
-ArchiveMetadata read_metadata(const Where& w, hid_t file, int* major, int* minor) {
-  const std::string format = h5::read_attr_string(w, file, "/", "format");
-  if (format != kArchiveFormatName) {
-    throw InputError(located(w.file, "/ attribute 'format'", std::string("expected '") + kArchiveFormatName + "', found '" + format + "'"));
-  }
-  const auto version = h5::read_attr_ints(w, file, "/", "format_version", 2);
-  *major = static_cast<int>(version[0]);
-  *minor = static_cast<int>(version[1]);
-  if (*major != kArchiveVersionMajor) {
-    throw InputError(located(w.file, "/ attribute 'format_version'",
-                             "expected major version " + std::to_string(kArchiveVersionMajor) + ", found " +
-                                 std::to_string(*major) + "." + std::to_string(*minor) +
-                                 " (this reader cannot read it; use a matching steadymap version)"));
-  }
-  ArchiveMetadata m;
-  m.writer_version = h5::read_attr_string(w, file, "/", "writer_version");
+CellArrays read_cell_arrays(const Where& w, hid_t file, const std::string& base, std::int64_t n) {
+  CellArrays a;
+  h5::read_dataset_typed(w, file, base + "cell_key", H5T_NATIVE_INT32, H5T_INTEGER, n, 3, &a.cell_key);
+  h5::read_dataset_typed(w, file, base + "n", H5T_NATIVE_UINT32, H5T_INTEGER, n, 0, &a.n);
+  h5::read_dataset_typed(w, file, base + "mean_offset", H5T_NATIVE_FLOAT, H5T_FLOAT, n, 3, &a.mean_offset);
+  h5::read_dataset_typed(w, file, base + "scatter", H5T_NATIVE_FLOAT, H5T_FLOAT, n, 6, &a.scatter);
+  h5::read_dataset_typed(w, file, base + "log_odds", H5T_NATIVE_FLOAT, H5T_FLOAT, n, 0, &a.log_odds);
+  h5::read_dataset_typed(w, file, base + "class_points", H5T_NATIVE_UINT32, H5T_INTEGER, n, 3, &a.class_points);
+  return a;
+}
 
-  Handle params = h5::open_group(w, file, "parameters");
-  m.voxel_size = h5::read_attr_doubles(w, params.get(), "/parameters", "voxel_size", 1)[0];
-  m.tiling.size = vec3(h5::read_attr_doubles(w, params.get(), "/parameters", "submap_size", 3));
-  m.tiling.origin = vec3(h5::read_attr_doubles(w, params.get(), "/parameters", "submap_origin", 3));
-  if (!(m.voxel_size > 0) || !(m.tiling.size.minCoeff() >= m.voxel_size)) {
-    throw InputError(located(w.file, "/parameters", "expected voxel_size > 0 and submap_size >= voxel_size"));
+void write_index(const Where& w, hid_t file, const std::vector<SubmapInfo>& index) {
+  const std::size_t m = index.size();
+  std::vector<std::int32_t> keys;
+  std::vector<double> lo, hi;
+  std::vector<std::uint64_t> counts, digests;
+  for (const SubmapInfo& s : index) {
+    keys.insert(keys.end(), {s.key.x, s.key.y, s.key.z});
+    lo.insert(lo.end(), {s.bounds_min.x(), s.bounds_min.y(), s.bounds_min.z()});
+    hi.insert(hi.end(), {s.bounds_max.x(), s.bounds_max.y(), s.bounds_max.z()});
+    counts.push_back(s.cell_count);
+    digests.push_back(s.digest.value_or(0));
   }
-  m.map_classes = ClassSet::parse(h5::read_attr_string(w, params.get(), "/parameters", "map_classes"));
-  m.gaussian.min_points = static_cast<std::uint32_t>(h5::read_attr_ints(w, params.get(), "/parameters", "gaussian_min_points", 1)[0]);
-  m.gaussian.min_eigen_ratio = h5::read_attr_doubles(w, params.get(), "/parameters", "gaussian_min_eigen_ratio", 1)[0];
-  for (const NumericParam& p : kOccupancyParams) {
-    m.occupancy.*p.field = h5::read_attr_doubles(w, params.get(), "/parameters", p.name, 1)[0];
-  }
-
-  Handle frame = h5::open_group(w, file, "frame");
-  m.georeference.frame_definition = h5::read_attr_string(w, frame.get(), "/frame", "definition");
-  m.georeference.utm_zone = h5::read_attr_string(w, frame.get(), "/frame", "utm_zone");
-  m.georeference.origin_ned = vec3(h5::read_attr_doubles(w, frame.get(), "/frame", "origin_northing_easting_down", 3));
-  m.georeference.origin_rpy = vec3(h5::read_attr_doubles(w, frame.get(), "/frame", "origin_roll_pitch_yaw", 3));
-
-  const auto names = h5::read_string_list(w, file, "sources/name");
-  std::vector<std::int64_t> first, last;
-  const auto n = static_cast<std::int64_t>(names.size());
-  h5::read_dataset_typed(w, file, "sources/first_stamp_us", H5T_NATIVE_INT64, H5T_INTEGER, n, 0, &first);
-  h5::read_dataset_typed(w, file, "sources/last_stamp_us", H5T_NATIVE_INT64, H5T_INTEGER, n, 0, &last);
-  for (std::size_t i = 0; i < names.size(); ++i) m.sources.push_back({names[i], first[i], last[i]});
-
-  if (h5::has_link(file, "provenance")) {
-    Handle provenance = h5::open_group(w, file, "provenance");
-    H5O_info_t info;
-    H5Oget_info2(provenance.get(), &info, H5O_INFO_NUM_ATTRS);
-    for (hsize_t i = 0; i < info.num_attrs; ++i) {
-      char name[256] = {0};
-      H5Aget_name_by_idx(provenance.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof name, H5P_DEFAULT);
-      m.extra[name] = h5::read_attr_string(w, provenance.get(), "/provenance", name);
-    }
-  }
-  return m;
+  Handle g = h5::create_group2(w, file, "index");
+  h5::write_dataset2(w, g.get(), "tile_key", H5T_NATIVE_INT32, H5T_STD_I32LE, keys.data(), m, 3, {"1", "the submaps (a, b, c), sorted"});
+  h5::write_dataset2(w, g.get(), "bounds_min", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, lo.data(), m, 3, {"m", "tile bounds [min, max) in the world frame: min"});
+  h5::write_dataset2(w, g.get(), "bounds_max", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, hi.data(), m, 3, {"m", "tile bounds [min, max) in the world frame: max"});
+  h5::write_dataset2(w, g.get(), "cell_count", H5T_NATIVE_UINT64, H5T_STD_U64LE, counts.data(), m, 0, {"1", "cells in each submap"});
+  h5::write_dataset2(w, g.get(), "digest", H5T_NATIVE_UINT64, H5T_STD_U64LE, digests.data(), m, 0,
+                     {"1", "FNV-1a 64 over the little-endian bytes of the submap's cell datasets in the order cell_key, n, mean_offset, scatter, log_odds, class_points"});
 }
 
 }  // namespace
@@ -158,10 +98,10 @@ ArchiveWriter::ArchiveWriter(const std::string& path, const ArchiveMetadata& met
   impl_->path = path;
   impl_->tmp_path = temporary_path_for(path);
   impl_->metadata = metadata;
-  Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
-  H5Pset_link_creation_order(fcpl.get(), 0);
+  const Handle fcpl = h5::format2_file_creation();
+  const Handle fapl = h5::format2_file_access();
   errno = 0;
-  impl_->file = Handle(H5Fcreate(impl_->tmp_path.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT));
+  impl_->file = Handle(H5Fcreate(impl_->tmp_path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()));
   if (!impl_->file.valid()) {
     const std::string why = system_reason("does the folder exist and is it writable?");
     std::remove(impl_->tmp_path.c_str());  // HDF5 may have created it before failing
@@ -170,7 +110,7 @@ ArchiveWriter::ArchiveWriter(const std::string& path, const ArchiveMetadata& met
   const Where w{path};
   try {
     write_metadata(w, impl_->file.get(), metadata);
-    impl_->submaps_group = h5::create_group(w, impl_->file.get(), "submaps");
+    impl_->submaps_group = h5::create_group2(w, impl_->file.get(), "submaps");
   } catch (...) {  // a throwing constructor runs no destructor: discard the temporary here
     impl_->discard();
     throw;
@@ -193,59 +133,27 @@ void ArchiveWriter::add_submap(Submap submap) {
   const Tiling& tiling = impl_->metadata.tiling;
   const double voxel = impl_->metadata.voxel_size;
   // Sort by key so that identical maps give identical files.
-  std::vector<std::size_t> order(submap.keys.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return submap.keys[a] < submap.keys[b]; });
-
-  const std::size_t n = order.size();
-  std::vector<std::int32_t> keys(3 * n);
-  std::vector<std::uint32_t> counts(n), class_points(3 * n);
-  std::vector<float> mean(3 * n), scatter(6 * n), log_odds(n);
-  for (std::size_t j = 0; j < n; ++j) {
+  const std::vector<std::size_t> order = key_order(submap);
+  for (std::size_t j = 0; j < order.size(); ++j) {
     const CellKey& k = submap.keys[order[j]];
-    const NdtCell& c = submap.cells[order[j]];
     if (tiling.tile_of_cell(k, voxel) != submap.key) {
       throw InputError(located(impl_->path, "submap " + name, "cell (" + submap_group_name(k) + ") lies outside the tile"));
     }
     if (j > 0 && submap.keys[order[j - 1]] == k) {
       throw InputError(located(impl_->path, "submap " + name, "cell (" + submap_group_name(k) + ") appears twice"));
     }
-    keys[3 * j] = k.x, keys[3 * j + 1] = k.y, keys[3 * j + 2] = k.z;
-    counts[j] = c.n;
-    log_odds[j] = c.log_odds;
-    for (int i = 0; i < 3; ++i) mean[3 * j + i] = c.mean[i], class_points[3 * j + i] = c.class_points[i];
-    for (int i = 0; i < 6; ++i) scatter[6 * j + i] = c.scatter[i];
   }
-  Handle g = h5::create_group(w, impl_->submaps_group.get(), name);
-  h5::write_dataset(w, g.get(), "cell_key", H5T_NATIVE_INT32, H5T_STD_I32LE, keys.data(), n, 3);
-  h5::write_dataset(w, g.get(), "n", H5T_NATIVE_UINT32, H5T_STD_U32LE, counts.data(), n, 0);
-  h5::write_dataset(w, g.get(), "mean_offset", H5T_NATIVE_FLOAT, H5T_IEEE_F32LE, mean.data(), n, 3);
-  h5::write_dataset(w, g.get(), "scatter", H5T_NATIVE_FLOAT, H5T_IEEE_F32LE, scatter.data(), n, 6);
-  h5::write_dataset(w, g.get(), "log_odds", H5T_NATIVE_FLOAT, H5T_IEEE_F32LE, log_odds.data(), n, 0);
-  h5::write_dataset(w, g.get(), "class_points", H5T_NATIVE_UINT32, H5T_STD_U32LE, class_points.data(), n, 3);
-  impl_->index.push_back({submap.key, tiling.tile_min(submap.key), tiling.tile_max(submap.key), n});
+  const CellArrays arrays = to_cell_arrays(submap, order);
+  Handle g = h5::create_group2(w, impl_->submaps_group.get(), name);
+  write_cell_arrays(w, g.get(), arrays);
+  impl_->index.push_back(
+      {submap.key, tiling.tile_min(submap.key), tiling.tile_max(submap.key), arrays.rows(), cell_arrays_digest(arrays)});
 }
 
 void ArchiveWriter::commit() {
   const Where w{impl_->path};
   std::sort(impl_->index.begin(), impl_->index.end(), [](const SubmapInfo& a, const SubmapInfo& b) { return a.key < b.key; });
-  const std::size_t m = impl_->index.size();
-  std::vector<std::int32_t> keys;
-  std::vector<double> lo, hi;
-  std::vector<std::uint64_t> counts;
-  for (const SubmapInfo& s : impl_->index) {
-    keys.insert(keys.end(), {s.key.x, s.key.y, s.key.z});
-    lo.insert(lo.end(), {s.bounds_min.x(), s.bounds_min.y(), s.bounds_min.z()});
-    hi.insert(hi.end(), {s.bounds_max.x(), s.bounds_max.y(), s.bounds_max.z()});
-    counts.push_back(s.cell_count);
-  }
-  {
-    Handle index = h5::create_group(w, impl_->file.get(), "index");
-    h5::write_dataset(w, index.get(), "tile_key", H5T_NATIVE_INT32, H5T_STD_I32LE, keys.data(), m, 3);
-    h5::write_dataset(w, index.get(), "bounds_min", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, lo.data(), m, 3);
-    h5::write_dataset(w, index.get(), "bounds_max", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, hi.data(), m, 3);
-    h5::write_dataset(w, index.get(), "cell_count", H5T_NATIVE_UINT64, H5T_STD_U64LE, counts.data(), m, 0);
-  }
+  write_index(w, impl_->file.get(), impl_->index);
   impl_->submaps_group.reset();
   errno = 0;
   if (H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL) < 0) {
@@ -286,48 +194,47 @@ struct ArchiveReader::Impl {
   int major = 0, minor = 0;
   std::vector<SubmapInfo> index;
   std::map<TileKey, std::size_t> by_key;
+  void read_index(const Where& w, hid_t file, bool with_digest);
 };
 
 ArchiveReader::ArchiveReader(const std::string& path) : impl_(new Impl) {
-  h5::silence_errors();
   impl_->path = path;
   const Where w{path};
-  if (FILE* f = std::fopen(path.c_str(), "rb")) {
-    std::fclose(f);
-  } else {
-    throw InputError(located(path, "", "cannot open map archive (no such file or not readable)"));
-  }
-  if (H5Fis_hdf5(path.c_str()) <= 0) {
-    throw InputError(located(path, "", "expected an HDF5 map archive, found a file HDF5 cannot open (truncated or not HDF5)"));
-  }
-  impl_->file = Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
-  if (!impl_->file.valid()) throw InputError(located(path, "", "cannot open as HDF5 (truncated or corrupt)"));
-  impl_->metadata = read_metadata(w, impl_->file.get(), &impl_->major, &impl_->minor);
+  ArchiveIdentity id;
+  impl_->file = open_archive_file(path, &id);
+  if (id.kind != ArchiveKind::archive) throw InputError(id.message);
+  impl_->major = id.version_major;
+  impl_->minor = id.version_minor;
+  impl_->metadata = read_metadata(w, impl_->file.get(), impl_->major);
+  impl_->read_index(w, impl_->file.get(), impl_->major >= 2);
+}
 
+void ArchiveReader::Impl::read_index(const Where& w, hid_t f, bool with_digest) {
   std::vector<std::int32_t> keys;
   std::vector<double> lo, hi;
-  std::vector<std::uint64_t> counts;
-  const auto m = static_cast<std::int64_t>(
-      h5::read_dataset_typed(w, impl_->file.get(), "index/tile_key", H5T_NATIVE_INT32, H5T_INTEGER, -1, 3, &keys));
-  h5::read_dataset_typed(w, impl_->file.get(), "index/bounds_min", H5T_NATIVE_DOUBLE, H5T_FLOAT, m, 3, &lo);
-  h5::read_dataset_typed(w, impl_->file.get(), "index/bounds_max", H5T_NATIVE_DOUBLE, H5T_FLOAT, m, 3, &hi);
-  h5::read_dataset_typed(w, impl_->file.get(), "index/cell_count", H5T_NATIVE_UINT64, H5T_INTEGER, m, 0, &counts);
+  std::vector<std::uint64_t> counts, digests;
+  const auto m = static_cast<std::int64_t>(h5::read_dataset_typed(w, f, "index/tile_key", H5T_NATIVE_INT32, H5T_INTEGER, -1, 3, &keys));
+  h5::read_dataset_typed(w, f, "index/bounds_min", H5T_NATIVE_DOUBLE, H5T_FLOAT, m, 3, &lo);
+  h5::read_dataset_typed(w, f, "index/bounds_max", H5T_NATIVE_DOUBLE, H5T_FLOAT, m, 3, &hi);
+  h5::read_dataset_typed(w, f, "index/cell_count", H5T_NATIVE_UINT64, H5T_INTEGER, m, 0, &counts);
+  if (with_digest) h5::read_dataset_typed(w, f, "index/digest", H5T_NATIVE_UINT64, H5T_INTEGER, m, 0, &digests);
   for (std::int64_t i = 0; i < m; ++i) {
     SubmapInfo s;
     s.key = {keys[3 * i], keys[3 * i + 1], keys[3 * i + 2]};
     s.bounds_min = {lo[3 * i], lo[3 * i + 1], lo[3 * i + 2]};
     s.bounds_max = {hi[3 * i], hi[3 * i + 1], hi[3 * i + 2]};
     s.cell_count = counts[i];
+    if (with_digest) s.digest = digests[i];
     // load_submap expects exactly cell_count rows per dataset (and shape checks refuse any
     // mismatch); a count beyond int64 would read as "any row count", so it is refused here.
     if (s.cell_count > static_cast<std::uint64_t>(INT64_MAX)) {
       throw InputError(located(path, "/index/cell_count row " + std::to_string(i),
                                "expected a cell count below 2^63, found " + std::to_string(s.cell_count)));
     }
-    if (!impl_->by_key.emplace(s.key, impl_->index.size()).second) {
+    if (!by_key.emplace(s.key, index.size()).second) {
       throw InputError(located(path, "/index/tile_key row " + std::to_string(i), "tile listed twice"));
     }
-    impl_->index.push_back(s);
+    index.push_back(s);
   }
 }
 
@@ -361,28 +268,16 @@ Submap ArchiveReader::load_submap(const TileKey& key) const {
   const Where w{impl_->path};
   const std::string base = "submaps/" + name + "/";
   const auto n = static_cast<std::int64_t>(info->cell_count);
-  std::vector<std::int32_t> keys;
-  std::vector<std::uint32_t> counts, class_points;
-  std::vector<float> mean, scatter, log_odds;
-  h5::read_dataset_typed(w, impl_->file.get(), base + "cell_key", H5T_NATIVE_INT32, H5T_INTEGER, n, 3, &keys);
-  h5::read_dataset_typed(w, impl_->file.get(), base + "n", H5T_NATIVE_UINT32, H5T_INTEGER, n, 0, &counts);
-  h5::read_dataset_typed(w, impl_->file.get(), base + "mean_offset", H5T_NATIVE_FLOAT, H5T_FLOAT, n, 3, &mean);
-  h5::read_dataset_typed(w, impl_->file.get(), base + "scatter", H5T_NATIVE_FLOAT, H5T_FLOAT, n, 6, &scatter);
-  h5::read_dataset_typed(w, impl_->file.get(), base + "log_odds", H5T_NATIVE_FLOAT, H5T_FLOAT, n, 0, &log_odds);
-  h5::read_dataset_typed(w, impl_->file.get(), base + "class_points", H5T_NATIVE_UINT32, H5T_INTEGER, n, 3, &class_points);
-  Submap s;
-  s.key = key;
-  s.keys.resize(n);
-  s.cells.resize(n);
-  for (std::int64_t j = 0; j < n; ++j) {
-    s.keys[j] = {keys[3 * j], keys[3 * j + 1], keys[3 * j + 2]};
-    NdtCell& c = s.cells[j];
-    c.n = counts[j];
-    c.log_odds = log_odds[j];
-    for (int i = 0; i < 3; ++i) c.mean[i] = mean[3 * j + i], c.class_points[i] = class_points[3 * j + i];
-    for (int i = 0; i < 6; ++i) c.scatter[i] = scatter[6 * j + i];
+  const CellArrays arrays = read_cell_arrays(w, impl_->file.get(), base, n);
+  if (info->digest) {
+    const std::uint64_t found = cell_arrays_digest(arrays);
+    if (found != *info->digest) {
+      throw InputError(located(impl_->path, "/submaps/" + name,
+                               "expected the digest " + digest_hex(*info->digest) + " that /index/digest holds for it, found " +
+                                   digest_hex(found) + " (the submap's cells were changed or corrupted)"));
+    }
   }
-  return s;
+  return from_cell_arrays(key, arrays);
 }
 
 }  // namespace steadymap

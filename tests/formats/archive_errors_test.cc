@@ -3,6 +3,7 @@
 #include <hdf5.h>
 
 #include <filesystem>
+#include <vector>
 
 #include "formats/sample_archive.h"
 #include "steadymap/formats/error.h"
@@ -59,13 +60,28 @@ TEST_F(ArchiveErrors, TruncatedFile) {
 }
 
 TEST_F(ArchiveErrors, UnknownMajorVersion) {
-  const std::string path = edited_copy("v2.h5", [](hid_t f) {
+  const std::string path = edited_copy("v3.h5", [](hid_t f) {
     const hid_t a = H5Aopen(f, "format_version", H5P_DEFAULT);
-    const long long v[2] = {2, 0};
+    const long long v[2] = {3, 0};
     H5Awrite(a, H5T_NATIVE_LLONG, v);
     H5Aclose(a);
   });
-  expect_error(path, {"v2.h5", "format_version", "expected major version 1, found 2.0"});
+  expect_error(path, {"v3.h5", "format_version", "expected major version 1 to 2, found 3.0"});
+}
+
+TEST_F(ArchiveErrors, ChangedCellFailsTheSubmapDigest) {
+  // HDF5 rewrites the chunk and its Fletcher-32 checksum: only the digest notices.
+  const std::string path = edited_copy("changed.h5", [](hid_t f) {
+    const hid_t ds = H5Dopen2(f, "submaps/0_-1_0/log_odds", H5P_DEFAULT);
+    const hid_t space = H5Dget_space(ds);
+    std::vector<float> values(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+    H5Dread(ds, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+    values[0] = -3.0f;
+    H5Dwrite(ds, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+    H5Sclose(space);
+    H5Dclose(ds);
+  });
+  expect_error(path, {"changed.h5", "/submaps/0_-1_0", "expected the digest 0x", "found 0x", "changed or corrupted"});
 }
 
 TEST_F(ArchiveErrors, WrongFormatName) {

@@ -43,7 +43,7 @@ TEST(Archive, RoundTripKeepsEveryField) {
   write_archive(path, sample.metadata, sample.submaps);
 
   ArchiveReader reader(path);
-  EXPECT_EQ(reader.version_major(), 1);
+  EXPECT_EQ(reader.version_major(), 2);
   EXPECT_EQ(reader.version_minor(), 0);
   const ArchiveMetadata& m = reader.metadata();
   EXPECT_DOUBLE_EQ(m.voxel_size, 0.6);

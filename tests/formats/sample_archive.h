@@ -55,7 +55,7 @@ inline SampleArchive make_sample_archive(unsigned seed = 7) {
       NdtCell c;
       merge_statistics(&c, batch.n(), batch.mean_offset(), batch.scatter());
       c.log_odds = static_cast<float>(0.405465 * n - 0.2 * (cell_index % 5));
-      c.class_points = {static_cast<std::uint32_t>(n), static_cast<std::uint32_t>(cell_index % 3), 0u};
+      c.class_points = {static_cast<std::uint32_t>(n), 0u, 0u};  // a static map: every point is S (as the builder counts)
       s.keys.push_back(key);
       s.cells.push_back(c);
       per_cell.push_back(pts);

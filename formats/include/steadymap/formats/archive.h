@@ -1,7 +1,8 @@
 #pragma once
-// The NDT-OM submap archive (HDF5, schema 1.0, documented object by object in formats/SCHEMA.md).
+// The NDT-OM submap archive (HDF5, format 2.0, documented object by object in formats/SCHEMA.md).
 // Writing streams submap by submap into a temporary file that is renamed into place on commit();
-// reading loads the root metadata and the submap index at open and submaps only when asked.
+// reading loads the root metadata and the submap index at open and submaps only when asked, and
+// reads format 1 archives too. Format 2 checksums every HDF5 structure and keeps a digest per submap.
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -19,8 +20,9 @@
 namespace steadymap {
 
 inline constexpr const char* kArchiveFormatName = "steadymap-ndtom";
-inline constexpr int kArchiveVersionMajor = 1;
+inline constexpr int kArchiveVersionMajor = 2;       ///< What the writer writes.
 inline constexpr int kArchiveVersionMinor = 0;
+inline constexpr int kArchiveOldestReadableMajor = 1;  ///< Readers accept majors 1 to kArchiveVersionMajor.
 
 /// Log-odds occupancy constants used to build the map (REFERENCE §3); kept in the archive.
 struct OccupancyParams {
@@ -73,6 +75,7 @@ struct SubmapInfo {
   Eigen::Vector3d bounds_min = Eigen::Vector3d::Zero();  ///< Inclusive [m, world].
   Eigen::Vector3d bounds_max = Eigen::Vector3d::Zero();  ///< Exclusive [m, world].
   std::uint64_t cell_count = 0;
+  std::optional<std::uint64_t> digest;  ///< submap_digest of its cells (format 2; absent in format 1).
 };
 
 /// A submap's cells; keys[i] is the key of cells[i]; sorted by key when written.
@@ -109,7 +112,8 @@ class ArchiveWriter {
 /// Reads an archive: metadata and index at open, submaps lazily.
 class ArchiveReader {
  public:
-  /// Throws InputError (file, object, expected vs found) for anything but a valid v1.x archive.
+  /// Throws InputError (file, object, expected vs found) for anything but a valid 1.x or 2.x
+  /// archive. The superblock is validated before libhdf5 parses the file (check_superblock).
   explicit ArchiveReader(const std::string& path);
   ~ArchiveReader();
   ArchiveReader(ArchiveReader&&) noexcept;
@@ -124,7 +128,8 @@ class ArchiveReader {
   const SubmapInfo* find(const TileKey& key) const;
   /// The tile that covers p (world frame) — whether or not the archive has it.
   TileKey tile_at(const Eigen::Vector3d& p_world) const;
-  /// Reads a submap's cells (validating shapes, types and checksums). Throws if absent.
+  /// Reads a submap's cells (validating shapes, types, checksums and, in format 2, the submap's
+  /// digest: InputError naming the file, the submap and the expected and found digests). Throws if absent.
   Submap load_submap(const TileKey& key) const;
   std::uint64_t total_cells() const;
 
