@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
   add_diff_command(app);
   add_render_command(app);
   add_export_command(app);
+  add_verify_command(app);
+  add_migrate_command(app);
 #endif
   try {
     app.parse(argc, argv);

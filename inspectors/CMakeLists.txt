@@ -4,7 +4,9 @@ add_library(steadymap_inspectors
   src/experiment.cc
   src/experiment_report.cc
   src/experiment_runner.cc
-  src/inspect.cc)
+  src/inspect.cc
+  src/isolate.cc
+  src/verify.cc)
 target_include_directories(steadymap_inspectors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(steadymap_inspectors PUBLIC steadymap::formats PRIVATE nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
 target_compile_definitions(steadymap_inspectors PRIVATE

@@ -18,6 +18,8 @@ void add_experiment_command(CLI::App& app);
 void add_diff_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_export_command(CLI::App& app);
+void add_verify_command(CLI::App& app);
+void add_migrate_command(CLI::App& app);
 
 // converters_*.cc: align-gt, cloud
 void add_converters_commands(CLI::App& app);

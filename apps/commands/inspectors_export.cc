@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "inspectors_isolate.h"
 #include "steadymap/inspectors/exporters.h"
 
 namespace steadymap::cli {
@@ -18,10 +19,14 @@ void add_export_command(CLI::App& app) {
   cmd->add_option("--cells", args->cells,
                   "pcd / ply: which cells become points: 'points' (n > 0), 'occupied' (log-odds > 0) or 'all'")
       ->capture_default_str();
-  cmd->callback([args] {
+  const auto isolate = add_isolate_option(cmd);
+  cmd->callback([args, isolate] {
     const ExportFormat format = parse_export_format(args->format);
-    const ExportStats stats = export_map(args->map, args->out, format, parse_cell_selection(args->cells));
-    std::cout << export_stats_to_text(stats, to_string(format), args->out);
+    const CellSelection cells = parse_cell_selection(args->cells);
+    run_maybe_isolated(*isolate, args->map, [&] {
+      const ExportStats stats = export_map(args->map, args->out, format, cells);
+      std::cout << export_stats_to_text(stats, to_string(format), args->out);
+    });
   });
 }
 

@@ -3,17 +3,30 @@
 #include <memory>
 
 #include "commands.h"
+#include "inspectors_isolate.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/inspectors/render.h"
 
 namespace steadymap::cli {
+namespace {
+
+struct Args {
+  std::string map, png, color = "class";
+  RenderConfig config;
+};
+
+void draw(const Args& args) {
+  const RenderResult r = render_map(args.map, args.png, args.config);
+  std::cout << "render: " << r.width << " x " << r.height << " px at " << r.resolution << " m/px, " << r.cells_drawn
+            << " cells drawn";
+  if (!args.config.diff_map.empty()) std::cout << ", " << r.diff_cells_drawn << " cells only in " << args.config.diff_map;
+  std::cout << " -> " << args.png << "\n";
+}
+
+}  // namespace
 
 void add_render_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("render", "Draw a map from above as a PNG (class or occupancy colours, scale bar, georeference)");
-  struct Args {
-    std::string map, png, color = "class";
-    RenderConfig config;
-  };
   auto args = std::make_shared<Args>();
   cmd->add_option("map", args->map, "Map archive (.h5)")->required();
   cmd->add_option("-o,--output", args->png, "Output PNG")->required();
@@ -23,17 +36,15 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--diff", args->config.diff_map, "Second map: its occupied cells that MAP lacks are drawn red");
   cmd->add_option("--title", args->config.title, "Caption title (default: the map's file name)");
   cmd->add_option("--max-pixels", args->config.max_pixels, "Refuse larger pictures")->capture_default_str();
-  cmd->callback([args] {
+  const auto isolate = add_isolate_option(cmd);
+  cmd->callback([args, isolate] {
     if (!(args->config.resolution >= 0.0) || !std::isfinite(args->config.resolution)) {
       throw InputError("--resolution: expected metres per pixel > 0 (or 0 for automatic), found " +
                        std::to_string(args->config.resolution));
     }
     args->config.color = parse_render_color(args->color);
-    const RenderResult r = render_map(args->map, args->png, args->config);
-    std::cout << "render: " << r.width << " x " << r.height << " px at " << r.resolution << " m/px, " << r.cells_drawn
-              << " cells drawn";
-    if (!args->config.diff_map.empty()) std::cout << ", " << r.diff_cells_drawn << " cells only in " << args->config.diff_map;
-    std::cout << " -> " << args->png << "\n";
+    const std::string files = args->map + (args->config.diff_map.empty() ? "" : ", " + args->config.diff_map);
+    run_maybe_isolated(*isolate, files, [&] { draw(*args); });
   });
 }
 

@@ -2,8 +2,10 @@ add_test(NAME inspect_cli
   COMMAND ${CMAKE_COMMAND} -DSTEADYMAP=$<TARGET_FILE:steadymap> -DWRITER_SAMPLE=$<TARGET_FILE:write_sample_archive>
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/inspect_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/inspect_cli.cmake)
 steadymap_add_test(inspectors_tests
-  SOURCES evaluation_test.cc experiment_test.cc
+  SOURCES evaluation_test.cc experiment_test.cc verify_test.cc
   LIBS steadymap_inspectors)
+target_include_directories(inspectors_tests SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(inspectors_tests PRIVATE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
 
 # diff, render and the exports (issue 8): results read back by PCL, OctoMap, libpng and h5py.
 steadymap_add_test(inspectors_io_tests

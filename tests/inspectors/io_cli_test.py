@@ -31,9 +31,9 @@ def run(args, expect):
 def expected_beluga(archive):
     """Occupied cells with a Gaussian (n >= min points, largest eigenvalue > 0), as SCHEMA.md derives them."""
     with h5py.File(archive, "r") as f:
-        v = float(f["parameters"].attrs["voxel_size"][0])
-        min_points = int(f["parameters"].attrs["gaussian_min_points"][0])
-        ratio = float(f["parameters"].attrs["gaussian_min_eigen_ratio"][0])
+        v = float(f["parameters"].attrs["voxel_size"])  # true scalars (format 2)
+        min_points = int(f["parameters"].attrs["gaussian_min_points"])
+        ratio = float(f["parameters"].attrs["gaussian_min_eigen_ratio"])
         keys, means, covs = [], [], []
         for a, b, c in f["index/tile_key"][...]:
             g = f["submaps"]["%d_%d_%d" % (a, b, c)]
@@ -71,12 +71,26 @@ def check_beluga(steadymap, work, archive):
     print(f"beluga: {len(keys)} cells, resolution {v}")
 
 
+def set_digest(f, submap):
+    """Recomputes /index/digest of a submap after an edit (FNV-1a 64, formats/SCHEMA.md)."""
+    h = 0xCBF29CE484222325
+    for name in ["cell_key", "n", "mean_offset", "scatter", "log_odds", "class_points"]:
+        for byte in f["submaps"][submap][name][...].tobytes():
+            h = ((h ^ byte) * 0x100000001B3) & 0xFFFFFFFFFFFFFFFF
+    row = [i for i, t in enumerate(f["index/tile_key"][...]) if "%d_%d_%d" % tuple(t) == submap][0]
+    f["index/digest"][row] = h
+
+
 def check_diff(steadymap, work, archive):
     run([steadymap, "diff", archive, archive], 0)
     changed = os.path.join(work, "changed.h5")
     shutil.copy(archive, changed)
     with h5py.File(changed, "r+") as f:
         f["submaps/0_0_0/log_odds"][0] = -3.0
+    p = run([steadymap, "diff", "--json", archive, changed], 2)  # the digest refuses the edited submap
+    assert "/submaps/0_0_0" in p.stderr and "digest" in p.stderr, p.stderr
+    with h5py.File(changed, "r+") as f:  # an edit that follows formats/SCHEMA.md updates the digest
+        set_digest(f, "0_0_0")
     p = run([steadymap, "diff", "--json", archive, changed], 1)
     total = json.loads(p.stdout)["total"]
     assert total["common_changed"] == 1 and total["became_free"] == 1, total

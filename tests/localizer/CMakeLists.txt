@@ -6,6 +6,7 @@ steadymap_target_options(localizer_toy_world)
 
 steadymap_add_test(localizer_tests
   SOURCES
+    map_view_byte_flip_test.cc
     map_view_test.cc
     measurement_model_test.cc
     motion_model_test.cc
