@@ -65,12 +65,24 @@ if("mapper" IN_LIST STEADYMAP_ENABLED_MODULES)
   endif()
 endif()
 
+# Issue 21: the libhdf5 findings corrupted the same way in a format-2 archive are clean errors;
+# with --isolate the CLI turns the format-1 crashes (and hangs) into exit 2.
+steadymap_add_test(fuzz_archive_findings_tests SOURCES archive_findings_test.cc LIBS steadymap::formats)
+target_include_directories(fuzz_archive_findings_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(fuzz_archive_findings_tests PRIVATE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
+if("inspectors" IN_LIST STEADYMAP_ENABLED_MODULES)
+  add_test(NAME fuzz_findings_isolate_cli
+    COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/isolate_cli_test.py $<TARGET_FILE:steadymap>
+            ${CMAKE_CURRENT_SOURCE_DIR}/findings/archive)
+  set_tests_properties(fuzz_findings_isolate_cli PROPERTIES TIMEOUT 300)
+endif()
+
 # Limits (issue 9 §5): absurd sizes refused early, with a message.
 steadymap_add_test(fuzz_limits_tests SOURCES limits_test.cc LIBS steadymap::converters)
 target_include_directories(fuzz_limits_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(fuzz_limits_tests PRIVATE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
 
-# The archive seed generator (run by hand; its output is corpus/archive/small.h5).
+# The archive seed generator (run by hand; its output is corpus/archive/small_v2.h5).
 add_executable(fuzz_make_archive_seed make_archive_seed.cc)
 target_link_libraries(fuzz_make_archive_seed PRIVATE steadymap::formats)
 target_include_directories(fuzz_make_archive_seed PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -1,5 +1,8 @@
-// libFuzzer harness: ArchiveReader on mutated archives: open, read the metadata and index, load every submap.
+// libFuzzer harness: ArchiveReader on mutated archives (format 1 and 2 seeds): open, read the
+// metadata and index, load every submap (digests checked in format 2); then the object walk of
+// `steadymap verify` (every object, attribute and dataset read).
 #include "steadymap/formats/archive.h"
+#include "steadymap/formats/archive_check.h"
 #include "fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -11,5 +14,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       steadymap::fuzz::accept_input_error([&] { (void)reader.load_submap(info.key); });
     }
   });
+  steadymap::fuzz::accept_input_error([&] { (void)steadymap::walk_archive(path); });
   return 0;
 }

@@ -1,5 +1,6 @@
-// Writes the archive fuzzer's seed (corpus/archive/small.h5): the formats test sample cut down to
-// two submaps of a few cells, so that the seed stays well below 64 KB.
+// Writes the archive fuzzer's format-2 seed (corpus/archive/small_v2.h5, 11 KB): the formats test
+// sample cut down to two submaps of six cells. corpus/archive/small.h5 is the format-1 seed that
+// this program wrote before format 2 (commit 169fbf6); it stays, so both formats are fuzzed.
 #include <cstdio>
 #include <string>
 
