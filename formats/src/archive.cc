@@ -130,6 +130,9 @@ void ArchiveWriter::add_submap(Submap submap) {
   if (!impl_->written.insert(submap.key).second) {
     throw InputError(located(impl_->path, "submap " + name, "written twice"));
   }
+  if (impl_->written.size() > h5::kMaxCompact) {  // /submaps would move to unchecked dense storage
+    throw InputError(located(impl_->path, "submap " + name, "format 2 holds at most " + std::to_string(h5::kMaxCompact) + " submaps"));
+  }
   const Tiling& tiling = impl_->metadata.tiling;
   const double voxel = impl_->metadata.voxel_size;
   // Sort by key so that identical maps give identical files.

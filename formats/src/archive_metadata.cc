@@ -128,6 +128,9 @@ void write_metadata(const Where& w, hid_t file, const ArchiveMetadata& m) {
   h5::write_attr_doubles(w, frame.get(), "origin_roll_pitch_yaw", vec3(m.georeference.origin_rpy));
 
   write_sources(w, file, m.sources);
+  if (m.extra.size() > h5::kMaxCompact) {
+    throw InputError(located(w.file, "/provenance", "format 2 holds at most " + std::to_string(h5::kMaxCompact) + " entries"));
+  }
   Handle provenance = h5::create_group2(w, file, "provenance");
   for (const auto& [key, value] : m.extra) h5::write_attr_string(w, provenance.get(), key, value);
 }

@@ -13,9 +13,9 @@ namespace {
 
 /// Object creation properties shared by the file's root and every group.
 void set_group_properties(hid_t plist) {
-  H5Pset_obj_track_times(plist, false);
-  H5Pset_attr_phase_change(plist, kMaxCompact, kMaxCompact);
-  H5Pset_link_phase_change(plist, kMaxCompact, kMaxCompact);
+  const bool ok = H5Pset_obj_track_times(plist, false) >= 0 && H5Pset_attr_phase_change(plist, kMaxCompact, kMaxCompact) >= 0 &&
+                  H5Pset_link_phase_change(plist, kMaxCompact, kMaxCompact) >= 0;
+  if (!ok) throw InputError("HDF5 refused the creation properties of archive format 2 (compact storage, no time stamps)");
 }
 
 Handle fixed_string_type(std::size_t size) {

@@ -15,9 +15,12 @@ namespace steadymap::h5 {
 /// and heaps of groups all carry checksums.
 Handle format2_file_access();
 /// File creation list: link creation order untracked, no time stamps (byte-identical files),
-/// attributes and links kept in the (checksummed) object header up to kMaxCompact of them.
+/// attributes and links kept in the (checksummed) object header up to kMaxCompact of them. Beyond
+/// that HDF5 would move them to "dense" storage (a fractal heap and a v2 B-tree), whose corruption
+/// crashes libhdf5 1.10.8 (measured with h5py: 78 of 156 flipped heap bytes gave SIGSEGV or
+/// SIGABRT), so the writer refuses more (kMaxCompact is HDF5's largest compact limit).
 Handle format2_file_creation();
-inline constexpr unsigned kMaxCompact = 4096;
+inline constexpr unsigned kMaxCompact = 65535;
 
 /// A group with the creation properties of format2_file_creation.
 Handle create_group2(const Where& w, hid_t parent, const std::string& name);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "formats/chunk_flip.h"
 #include "formats/sample_archive.h"
 #include "steadymap/formats/error.h"
 #include "test_util.h"
@@ -119,18 +120,8 @@ TEST_F(ArchiveErrors, WrongType) {
 }
 
 TEST_F(ArchiveErrors, FlippedByteInAChunkFailsTheChecksum) {
-  // Find the chunk of one dataset and flip a byte in the middle of it.
-  const hid_t f = H5Fopen(good_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  const hid_t ds = H5Dopen2(f, "submaps/0_0_0/mean_offset", H5P_DEFAULT);
-  haddr_t offset = 0;
-  hsize_t size = 0;
-  const hsize_t origin[2] = {0, 0};
-  ASSERT_GE(H5Dget_chunk_info_by_coord(ds, origin, nullptr, &offset, &size), 0);
-  H5Dclose(ds);
-  H5Fclose(f);
-  ASSERT_GT(size, 8u);
-  auto bytes = test::read_bytes(good_);
-  bytes[offset + size / 2] ^= 0x5a;
+  // Flip a byte in the middle of one dataset's chunk.
+  const auto bytes = testing::flip_in_first_chunk(good_, "submaps/0_0_0/mean_offset", 0x5a);
   test::write_bytes(dir_ / "flipped.h5", bytes);
   expect_error((dir_ / "flipped.h5").string(), {"flipped.h5", "submaps/0_0_0/mean_offset", "checksum"});
 }

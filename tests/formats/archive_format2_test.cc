@@ -126,6 +126,29 @@ TEST(Format2, WritesDigestsTrueScalarsAndNoGlobalHeap) {
   H5Sclose(space), H5Aclose(attr), H5Gclose(group), H5Fclose(f);
 }
 
+TEST(Format2, ManySubmapsAndProvenanceEntriesStayInCheckedObjectHeaders) {
+  // HDF5's default keeps at most 8 links / attributes in the object header and moves more to a
+  // fractal heap and a B-tree ("dense" storage): structures whose corruption crashes libhdf5.
+  testing::SampleArchive sample = testing::make_sample_archive();
+  for (int i = 0; i < 40; ++i) sample.metadata.extra["note_" + std::to_string(i)] = "value " + std::to_string(i);
+  std::vector<Submap> submaps;
+  for (int i = 0; i < 40; ++i) {
+    Submap s;
+    s.key = {i, 3, 0};
+    s.keys = {cell_key_of(sample.metadata.tiling.tile_min(s.key) + Eigen::Vector3d(1, 1, 11), 0.6)};
+    s.cells.resize(1);
+    submaps.push_back(s);
+  }
+  const std::string path = (test::scratch_dir("format2_compact") / "many.h5").string();
+  write_archive(path, sample.metadata, submaps);
+  const auto bytes = test::read_bytes(path);
+  for (const std::string signature : {"FRHP", "FHDB", "FHIB", "BTHD", "BTLF", "TREE", "HEAP", "GCOL"}) {
+    EXPECT_EQ(std::search(bytes.begin(), bytes.end(), signature.begin(), signature.end()), bytes.end()) << signature;
+  }
+  EXPECT_EQ(ArchiveReader(path).index().size(), 40u);
+  EXPECT_EQ(ArchiveReader(path).metadata().extra.size(), 41u);
+}
+
 TEST(Format2, WalkNamesADatasetWithoutUnits) {
   const fs::path dir = test::scratch_dir("format2_walk");
   const std::string path = write_sample(dir);

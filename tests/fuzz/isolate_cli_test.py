@@ -1,6 +1,6 @@
 #!/usr/bin/python3 -s
 """`--isolate` (issue 21) on the format-1 archives that crash or hang libhdf5 1.10.8 itself
-(findings/archive/libhdf5/): every reading command ends with exit 2 and a message naming the file,
+(findings/archive/libhdf5/, and findings/archive/*.h5: one hangs in the global heap here too): every reading command ends with exit 2 and a message naming the file,
 whether the library crashed (signal), looped (--isolate-timeout) or failed cleanly (verify: exit 1
 with its report when the file could be read as a damaged archive), and a clean
 archive gives the command's normal output and status through the child process.
@@ -40,9 +40,11 @@ def outcome(rc, out, err, path):
 
 failures = 0
 with tempfile.TemporaryDirectory() as out:
-    for name in sorted(os.listdir(libhdf5)):
-        path = os.path.join(libhdf5, name)
-        rc, text, err = run(["inspect", path], timeout=30) if not name.startswith("timeout") else (None, "", "")
+    paths = [os.path.join(libhdf5, n) for n in os.listdir(libhdf5)]
+    paths += [os.path.join(findings, n) for n in os.listdir(findings) if n.endswith(".h5")]
+    for path in sorted(paths):
+        name = os.path.basename(path)
+        rc, text, err = run(["inspect", path], timeout=30) if "timeout" not in name else (None, "", "")
         plain = "not run (hangs)" if rc is None else outcome(rc, text, err, path)
         commands = {
             "inspect": ["inspect", path],

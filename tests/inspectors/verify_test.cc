@@ -2,13 +2,13 @@
 // its place, files that are not archives are unreadable, and flipping any byte of a small format-2
 // archive gives either a report of damage or the unchanged map.
 #include <gtest/gtest.h>
-#include <hdf5.h>
 
 #include <cmath>
 #include <filesystem>
 #include <limits>
 
 #include "formats/byte_flip.h"
+#include "formats/chunk_flip.h"
 #include "formats/sample_archive.h"
 #include "formats/whole_map.h"
 #include "steadymap/inspectors/verify.h"
@@ -76,15 +76,7 @@ TEST(Verify, AFlippedChunkByteIsAChecksumErrorOfThatDataset) {
   const testing::SampleArchive sample = testing::make_sample_archive();
   const std::string good = (dir / "map.h5").string();
   write_archive(good, sample.metadata, sample.submaps);
-  const hid_t f = H5Fopen(good.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  const hid_t ds = H5Dopen2(f, "submaps/-1_0_0/scatter", H5P_DEFAULT);
-  haddr_t offset = 0;
-  hsize_t size = 0;
-  const hsize_t origin[2] = {0, 0};
-  ASSERT_GE(H5Dget_chunk_info_by_coord(ds, origin, nullptr, &offset, &size), 0);
-  H5Dclose(ds), H5Fclose(f);
-  auto bytes = test::read_bytes(good);
-  bytes[offset + size / 2] ^= 0x20;
+  const auto bytes = testing::flip_in_first_chunk(good, "submaps/-1_0_0/scatter", 0x20);
   test::write_bytes(dir / "flipped.h5", bytes);
   const VerifyReport r = verify_archive((dir / "flipped.h5").string());
   EXPECT_EQ(r.status, VerifyStatus::damaged);
