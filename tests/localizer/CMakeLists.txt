@@ -2,6 +2,7 @@
 steadymap_add_test(localizer_tests
   SOURCES
     filter_phase_test.cc
+    map_view_byte_flip_test.cc
     map_view_test.cc
     measurement_model_test.cc
     motion_model_test.cc
