@@ -6,22 +6,34 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "steadymap/formats/config_table.h"
 #include "steadymap/formats/error.h"
-#include "steadymap/formats/yaml_key.h"
 
 namespace steadymap {
 namespace fs = std::filesystem;
 
 namespace {
 
-template <typename T>
-void read_if(const YAML::Node& node, const char* key, T* value, const std::string& path) {
-  if (!node[key]) return;
-  try {
-    *value = node[key].as<T>();
-  } catch (const YAML::Exception& e) {
-    throw InputError(located(path, std::string("key '") + key + "'", std::string("wrong type: ") + e.what()));
-  }
+using Table = ConfigTable<YAML::Node, YAML::Emitter>;
+
+/// A list of strings, written in flow style: [a, b].
+void add_list(Table* t, const std::string& key, std::vector<std::string>* list, const std::string& doc,
+              ConfigCheck<std::vector<std::string>> check = {}) {
+  t->add(key, list, doc, "", std::move(check)).write = [list](YAML::Emitter& e) { e << YAML::Flow << *list; };
+}
+
+/// Every key of the experiment file (ExperimentConfig, config.h).
+Table table(ExperimentConfig& c) {
+  Table t("known: data_dir, map_types, methods, particles, seed, threads_per_job, build_args, localize_args");
+  t.add("data_dir", &c.data_dir, "output folder of `steadymap simulate` (relative to this file)");
+  add_list(&t, "map_types", &c.map_types, "maps built per mapping traversal", each_one_of({"baseline", "static"}));
+  add_list(&t, "methods", &c.methods, "localisation methods", each_one_of({"baseline", "filtered", "static", "combined"}));
+  t.add("particles", &c.particles, "particles per localisation run", "", positive<int>());
+  t.add("seed", &c.seed, "base seed; each run derives its own from it and its index");
+  t.add("threads_per_job", &c.threads_per_job, "--threads given to each job (0: the job's default)");
+  add_list(&t, "build_args", &c.build_args, "extra arguments for `steadymap build`");
+  add_list(&t, "localize_args", &c.localize_args, "extra arguments for `steadymap localize`");
+  return t;
 }
 
 }  // namespace
@@ -34,31 +46,16 @@ ExperimentConfig read_experiment_config(const std::string& path, bool require_da
     throw InputError(located(path, "line " + std::to_string(e.mark.line + 1), std::string("not valid YAML: ") + e.msg));
   }
   if (!root.IsMap()) throw InputError(located(path, "", "expected a YAML mapping of experiment settings"));
-  static const char* kKeys[] = {"data_dir", "map_types", "methods", "particles", "seed", "threads_per_job", "build_args", "localize_args"};
-  for (const auto& kv : root) {
-    const std::string key = yaml_key_text(kv.first, path);
-    bool known = false;
-    for (const char* k : kKeys) known |= key == k;
-    if (!known) throw InputError(located(path, "key '" + key + "'", "unknown setting (known: data_dir, map_types, methods, particles, seed, threads_per_job, build_args, localize_args)"));
-  }
   ExperimentConfig c;
-  read_if(root, "data_dir", &c.data_dir, path);
-  read_if(root, "map_types", &c.map_types, path);
-  read_if(root, "methods", &c.methods, path);
-  read_if(root, "particles", &c.particles, path);
-  read_if(root, "seed", &c.seed, path);
-  read_if(root, "threads_per_job", &c.threads_per_job, path);
-  read_if(root, "build_args", &c.build_args, path);
-  read_if(root, "localize_args", &c.localize_args, path);
+  table(c).read(root, path);
   if (c.data_dir.empty() && require_data_dir) throw InputError(located(path, "key 'data_dir'", "required: the folder written by `steadymap simulate`"));
   if (!c.data_dir.empty() && fs::path(c.data_dir).is_relative()) c.data_dir = (fs::path(path).parent_path() / c.data_dir).lexically_normal().string();
-  for (const std::string& t : c.map_types)
-    if (t != "baseline" && t != "static") throw InputError(located(path, "map_types", "expected baseline or static, found '" + t + "'"));
-  for (const std::string& m : c.methods)
-    if (m != "baseline" && m != "filtered" && m != "static" && m != "combined")
-      throw InputError(located(path, "methods", "expected baseline, filtered, static or combined, found '" + m + "'"));
-  if (c.particles <= 0) throw InputError(located(path, "particles", "expected a positive count"));
   return c;
+}
+
+std::string dump_experiment_config_yaml(const ExperimentConfig& config) {
+  ExperimentConfig copy = config;
+  return table(copy).dump("steadymap experiment configuration (--config): every setting with its effective value.");
 }
 
 std::vector<TraversalEntry> read_dataset_index(const std::string& data_dir) {

@@ -2,166 +2,161 @@
 #include "steadymap/pipeline/localize_config.h"
 
 #include <fstream>
-#include <functional>
-#include <map>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
+#include "steadymap/formats/config_table.h"
 #include "steadymap/formats/error.h"
-#include "steadymap/formats/yaml_key.h"
 
 namespace steadymap {
 namespace {
 
-using Setter = std::function<void(const YAML::Node&)>;
+using Table = ConfigTable<YAML::Node, YAML::Emitter>;
 
-template <typename T>
-Setter set(T* field) {
-  return [field](const YAML::Node& n) { *field = n.as<T>(); };
+void add_axis(Table* t, const std::string& name, MotionAxisNoise* a, const std::string& unit) {
+  const std::string key = "localizer.motion." + name;
+  t->add(key + ".trans_coeff", &a->trans_coeff, "sigma per metre travelled", unit + "/m");
+  t->add(key + ".yaw_coeff", &a->yaw_coeff, "sigma per radian turned", unit + "/rad");
+  t->add(key + ".offset", &a->offset, "sigma added at every prediction", unit);
 }
 
-void add_axis(std::map<std::string, Setter>* keys, const std::string& name, MotionAxisNoise* a) {
-  (*keys)["motion." + name + ".trans_coeff"] = set(&a->trans_coeff);
-  (*keys)["motion." + name + ".yaw_coeff"] = set(&a->yaw_coeff);
-  (*keys)["motion." + name + ".offset"] = set(&a->offset);
+void add_measurement(Table* t, MeasurementConfig* m) {
+  const std::string k = "localizer.measurement.";
+  t->add_choice(k + "model", &m->model, {{"d2d", ScoreModel::kD2dNdtMcl}, {"loglik", ScoreModel::kNormalizedLogLik}},
+                "particle weight: NDT-MCL's D2D score or the normalised log-likelihood");
+  t->add_choice(k + "neighbours", &m->neighbours, {{"containing", MapNeighbours::kContaining}, {"faces", MapNeighbours::kFaces}},
+                "map cells paired with a scan cell: the containing one, or also its 6 face neighbours");
+  t->add(k + "d2", &m->d2, "width of the D2D term exp(-d2 l / 2)");
+  t->add(k + "d3", &m->d3, "constant per matched pair in the D2D score");
+  t->add(k + "d4", &m->d4, "weight of the Gaussian term in the D2D score");
+  t->add(k + "loglik_scale", &m->loglik_scale, "beta of loglik: effective number of independent cells");
+  t->add(k + "loglik_max_mahalanobis", &m->loglik_max_mahalanobis, "l_max of loglik (squared Mahalanobis cap)");
+  t->add(k + "inlier_mahalanobis", &m->inlier_mahalanobis, "a pair with l below this is an inlier (match fraction)");
+  t->add(k + "scan_min_points", &m->scan_min_points, "scan cells with fewer points get no Gaussian");
+  t->add(k + "scan_min_eigen_ratio", &m->scan_min_eigen_ratio, "eigenvalue floor ratio of scan cell covariances");
+  t->add(k + "max_scan_cells", &m->max_scan_cells, "subsample the scan NDT to at most this many cells (0: all)");
+  t->add(k + "coarse_until_converged", &m->coarse_until_converged, "score at the coarse level while searching and spread out");
+  t->add(k + "coarse_min_position_std", &m->coarse_min_position_std, "coarse level while the cloud's xy spread is at least this", "m");
+  t->add(k + "shared_rotation_max_yaw_std", &m->shared_rotation_max_yaw_std, "below this yaw spread all particles share one rotation (0: exact)", "rad");
 }
 
-std::map<std::string, Setter> localizer_keys(NdtMclConfig* c) {
-  std::map<std::string, Setter> k;
-  k["num_particles"] = set(&c->num_particles);
-  k["search_particles"] = set(&c->search_particles);
-  k["seed"] = set(&c->seed);
-  k["num_threads"] = set(&c->num_threads);
-  add_axis(&k, "x", &c->motion.x);
-  add_axis(&k, "y", &c->motion.y);
-  add_axis(&k, "yaw", &c->motion.yaw);
-  k["motion.gap_translation"] = set(&c->motion.gap_translation);
-  MeasurementConfig& m = c->measurement;
-  k["measurement.model"] = [&m](const YAML::Node& n) {
-    const std::string v = n.as<std::string>();
-    if (v != "d2d" && v != "loglik") throw YAML::Exception(n.Mark(), "expected d2d or loglik, found " + v);
-    m.model = v == "d2d" ? ScoreModel::kD2dNdtMcl : ScoreModel::kNormalizedLogLik;
-  };
-  k["measurement.neighbours"] = [&m](const YAML::Node& n) {
-    const std::string v = n.as<std::string>();
-    if (v != "containing" && v != "faces") throw YAML::Exception(n.Mark(), "expected containing or faces, found " + v);
-    m.neighbours = v == "containing" ? MapNeighbours::kContaining : MapNeighbours::kFaces;
-  };
-  k["measurement.d2"] = set(&m.d2);
-  k["measurement.d3"] = set(&m.d3);
-  k["measurement.d4"] = set(&m.d4);
-  k["measurement.loglik_scale"] = set(&m.loglik_scale);
-  k["measurement.loglik_max_mahalanobis"] = set(&m.loglik_max_mahalanobis);
-  k["measurement.inlier_mahalanobis"] = set(&m.inlier_mahalanobis);
-  k["measurement.scan_min_points"] = set(&m.scan_min_points);
-  k["measurement.scan_min_eigen_ratio"] = set(&m.scan_min_eigen_ratio);
-  k["measurement.max_scan_cells"] = set(&m.max_scan_cells);
-  k["measurement.coarse_until_converged"] = set(&m.coarse_until_converged);
-  k["measurement.coarse_min_position_std"] = set(&m.coarse_min_position_std);
-  k["measurement.shared_rotation_max_yaw_std"] = set(&m.shared_rotation_max_yaw_std);
-  k["resampling.ess_fraction"] = set(&c->resampling.ess_fraction);
-  RougheningConfig& r = c->roughening;
-  k["roughening.enabled"] = set(&r.enabled);
-  k["roughening.xy_fraction"] = set(&r.xy_fraction);
-  k["roughening.xy_min"] = set(&r.xy_min);
-  k["roughening.xy_max"] = set(&r.xy_max);
-  k["roughening.yaw_fraction"] = set(&r.yaw_fraction);
-  k["roughening.yaw_min"] = set(&r.yaw_min);
-  k["roughening.yaw_max"] = set(&r.yaw_max);
-  StatusConfig& s = c->status;
-  k["status.converged_position_std"] = set(&s.converged_position_std);
-  k["status.converged_yaw_std"] = set(&s.converged_yaw_std);
-  k["status.min_match_fraction"] = set(&s.min_match_fraction);
-  k["status.accept_match_fraction"] = set(&s.accept_match_fraction);
-  k["status.relative_match_fraction"] = set(&s.relative_match_fraction);
-  k["status.match_level_updates"] = set(&s.match_level_updates);
-  k["status.lost_after_bad_updates"] = set(&s.lost_after_bad_updates);
-  k["status.recovered_after_good_updates"] = set(&s.recovered_after_good_updates);
-  k["status.max_initialising_updates"] = set(&s.max_initialising_updates);
-  k["status.recovery_fraction"] = set(&s.recovery_fraction);
-  k["status.recovery_interval"] = set(&s.recovery_interval);
-  k["status.recovery_radius_initial"] = set(&s.recovery_radius_initial);
-  k["status.recovery_yaw_initial"] = set(&s.recovery_yaw_initial);
-  k["status.recovery_radius_growth"] = set(&s.recovery_radius_growth);
-  k["status.recovery_radius_max"] = set(&s.recovery_radius_max);
-  RefinementConfig& f = c->refinement;
-  k["refinement.enabled"] = set(&f.enabled);
-  k["refinement.max_iterations"] = set(&f.max_iterations);
-  k["refinement.min_step_xy"] = set(&f.min_step_xy);
-  k["refinement.min_step_yaw"] = set(&f.min_step_yaw);
-  k["refinement.max_correction_xy"] = set(&f.max_correction_xy);
-  k["refinement.max_correction_yaw"] = set(&f.max_correction_yaw);
-  k["refinement.prior_std_z"] = set(&f.prior_std_z);
-  k["refinement.max_correction_z"] = set(&f.max_correction_z);
-  k["refinement.ground_height_while_lost"] = set(&f.ground_height_while_lost);
-  k["refinement.ground_search_z"] = set(&f.ground_search_z);
-  k["refinement.prior_min_std_xy"] = set(&f.prior_min_std_xy);
-  k["refinement.prior_min_std_yaw"] = set(&f.prior_min_std_yaw);
-  k["refinement.max_mahalanobis"] = set(&f.max_mahalanobis);
-  k["refinement.scan_merge_factor"] = set(&f.scan_merge_factor);
-  k["refinement.max_points"] = set(&f.max_points);
-  k["refinement.shift_particles"] = set(&f.shift_particles);
-  k["refinement.scan_min_points"] = set(&f.scan_min_points);
-  k["map.load_radius"] = set(&c->map.load_radius);
-  k["map.max_cached_submaps"] = set(&c->map.max_cached_submaps);
-  k["map.coarse_factor"] = set(&c->map.coarse_factor);
-  return k;
+void add_roughening_and_status(Table* t, RougheningConfig* r, StatusConfig* s) {
+  std::string k = "localizer.roughening.";
+  t->add(k + "enabled", &r->enabled, "jitter the resampled copies while searching");
+  t->add(k + "xy_fraction", &r->xy_fraction, "sigma_xy as a share of the cloud's largest xy standard deviation");
+  t->add(k + "xy_min", &r->xy_min, "least sigma_xy", "m");
+  t->add(k + "xy_max", &r->xy_max, "largest sigma_xy", "m");
+  t->add(k + "yaw_fraction", &r->yaw_fraction, "sigma_yaw as a share of the cloud's yaw standard deviation");
+  t->add(k + "yaw_min", &r->yaw_min, "least sigma_yaw", "rad");
+  t->add(k + "yaw_max", &r->yaw_max, "largest sigma_yaw", "rad");
+  k = "localizer.status.";
+  t->add(k + "converged_position_std", &s->converged_position_std, "converged below this xy spread", "m");
+  t->add(k + "converged_yaw_std", &s->converged_yaw_std, "converged below this yaw standard deviation", "rad");
+  t->add(k + "min_match_fraction", &s->min_match_fraction, "a good update matches at least this share of the xy-constraining scan cells");
+  t->add(k + "accept_match_fraction", &s->accept_match_fraction, "a search ends only where the estimate matches this share");
+  t->add(k + "relative_match_fraction", &s->relative_match_fraction, "while tracking, bad below this share of the running match level (0: off)");
+  t->add(k + "match_level_updates", &s->match_level_updates, "updates of the running match level");
+  t->add(k + "lost_after_bad_updates", &s->lost_after_bad_updates, "consecutive bad updates while tracking: lost");
+  t->add(k + "recovered_after_good_updates", &s->recovered_after_good_updates, "consecutive accepted updates while lost: tracking");
+  t->add(k + "max_initialising_updates", &s->max_initialising_updates, "not converged after this many updates: lost");
+  t->add(k + "recovery_fraction", &s->recovery_fraction, "share of the cloud re-drawn at a recovery re-seeding");
+  t->add(k + "recovery_interval", &s->recovery_interval, "updates of search before a re-seeding when none was accepted");
+  t->add(k + "recovery_radius_initial", &s->recovery_radius_initial, "half side of the first re-seeding square", "m");
+  t->add(k + "recovery_yaw_initial", &s->recovery_yaw_initial, "half width of the first re-seeded yaw interval", "rad");
+  t->add(k + "recovery_radius_growth", &s->recovery_radius_growth, "growth of the radius per re-seeding");
+  t->add(k + "recovery_radius_max", &s->recovery_radius_max, "largest re-seeding radius", "m");
 }
 
-/// Applies every leaf of `node` (dotted path `prefix`) through the key table.
-void apply(const YAML::Node& node, const std::string& prefix, const std::map<std::string, Setter>& keys,
-           const std::string& file) {
-  for (const auto& entry : node) {
-    const std::string key = (prefix.empty() ? "" : prefix + ".") + yaml_key_text(entry.first, file);
-    if (entry.second.IsMap()) {
-      apply(entry.second, key, keys, file);
-      continue;
-    }
-    const auto it = keys.find(key);
-    if (it == keys.end()) throw InputError(located(file, "localizer." + key, "unknown key"));
-    try {
-      it->second(entry.second);
-    } catch (const YAML::Exception& e) {
-      throw InputError(located(file, "localizer." + key + " (line " + std::to_string(e.mark.line + 1) + ")",
-                               "bad value: " + e.msg));
-    }
-  }
+void add_refinement(Table* t, RefinementConfig* f) {
+  const std::string k = "localizer.refinement.";
+  t->add(k + "enabled", &f->enabled, "refine the estimate by point-to-distribution least squares");
+  t->add(k + "max_iterations", &f->max_iterations, "iterations of the fit");
+  t->add(k + "min_step_xy", &f->min_step_xy, "stop when a step moves less than this ...", "m");
+  t->add(k + "min_step_yaw", &f->min_step_yaw, "... and turns less than this", "rad");
+  t->add(k + "max_correction_xy", &f->max_correction_xy, "largest accepted distance from the mean", "m");
+  t->add(k + "max_correction_yaw", &f->max_correction_yaw, "largest accepted yaw change", "rad");
+  t->add(k + "prior_std_z", &f->prior_std_z, "prior standard deviation of z around the current z", "m");
+  t->add(k + "max_correction_z", &f->max_correction_z, "largest z change per update", "m");
+  t->add(k + "ground_height_while_lost", &f->ground_height_while_lost, "while lost, z follows the ground under the cloud's mean");
+  t->add(k + "ground_search_z", &f->ground_search_z, "height window of that ground search", "m");
+  t->add(k + "prior_min_std_xy", &f->prior_min_std_xy, "added in quadrature to the cloud's xy spread in the prior", "m");
+  t->add(k + "prior_min_std_yaw", &f->prior_min_std_yaw, "added to the cloud's yaw spread in the prior", "rad");
+  t->add(k + "max_mahalanobis", &f->max_mahalanobis, "a point whose best pair has a larger l is left out", "1");
+  t->add(k + "scan_merge_factor", &f->scan_merge_factor, "fit cells of scan_merge_factor^3 scan voxels");
+  t->add(k + "max_points", &f->max_points, "evenly subsampled to at most this many means (0: all)");
+  t->add(k + "shift_particles", &f->shift_particles, "move every particle by the accepted correction");
+  t->add(k + "scan_min_points", &f->scan_min_points, "least points of a fit cell");
+}
+
+/// Every key of the `localizer:` section (NdtMclConfig, ndt_mcl_config.h), as dotted paths.
+Table table(NdtMclConfig& c) {
+  Table t;
+  t.set_section_doc("localizer", "NDT-MCL (localizer/include/steadymap/localizer/ndt_mcl_config.h)");
+  t.add("localizer.num_particles", &c.num_particles, "particles while tracking");
+  t.add("localizer.search_particles", &c.search_particles, "particles while searching (initialisation, recovery)");
+  t.add("localizer.seed", &c.seed, "seed of every random stream (one per particle)");
+  t.add("localizer.num_threads", &c.num_threads, "scoring threads; results do not depend on it");
+  add_axis(&t, "x", &c.motion.x, "m");
+  add_axis(&t, "y", &c.motion.y, "m");
+  add_axis(&t, "yaw", &c.motion.yaw, "rad");
+  t.add("localizer.motion.gap_translation", &c.motion.gap_translation, "a longer odometry increment is reported as a gap", "m");
+  add_measurement(&t, &c.measurement);
+  t.add("localizer.resampling.ess_fraction", &c.resampling.ess_fraction, "resample when ESS < ess_fraction * N");
+  add_roughening_and_status(&t, &c.roughening, &c.status);
+  add_refinement(&t, &c.refinement);
+  t.add("localizer.map.load_radius", &c.map.load_radius, "submaps within this xy distance of the particles are loaded", "m");
+  t.add("localizer.map.max_cached_submaps", &c.map.max_cached_submaps, "submaps kept in memory");
+  t.add("localizer.map.coarse_factor", &c.map.coarse_factor, "coarse level of coarse_factor^3 map cells (1: none)");
+  return t;
 }
 
 }  // namespace
 
-LocalizeConfig load_localize_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(located(path, "", "cannot open the localize configuration"));
-  std::stringstream text;
-  text << in.rdbuf();
+LocalizeConfig parse_localize_config(const std::string& yaml_text, const std::string& source) {
   YAML::Node root;
   try {
-    root = YAML::Load(text.str());
+    root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw InputError(located(path, "line " + std::to_string(e.mark.line + 1), "not valid YAML: " + e.msg));
+    throw InputError(located(source, "line " + std::to_string(e.mark.line + 1), "not valid YAML: " + e.msg));
   }
   LocalizeConfig config;
   if (root.IsNull()) return config;
-  if (!root.IsMap()) throw InputError(located(path, "top level", "expected a map of sections"));
+  if (!root.IsMap()) throw InputError(located(source, "top level", "expected a map of sections"));
+  require_unique_keys(root, source);  // here, where the lines are the file's own
   YAML::Node rest(YAML::NodeType::Map);
   for (const auto& section : root) {
-    const std::string name = yaml_key_text(section.first, path);
+    const std::string name = yaml_key_text(section.first, source);
     if (name != "localizer") {
+      if (section.second.IsMap()) require_unique_keys(section.second, source, name);
       rest[name] = section.second;
       continue;
     }
-    if (!section.second.IsMap()) throw InputError(located(path, "localizer", "expected a map of keys"));
-    apply(section.second, "", localizer_keys(&config.mcl), path);
+    if (!section.second.IsMap()) throw InputError(located(source, "localizer", "expected a map of keys"));
+    table(config.mcl).read(section.second, source, "localizer");
   }
-  if (const std::string error = config.mcl.validate(); !error.empty()) throw InputError(located(path, "localizer", error));
+  if (const std::string error = config.mcl.validate(); !error.empty()) throw InputError(located(source, "localizer", error));
   if (rest.size() > 0) {
     YAML::Emitter out;
     out << rest;
     config.mapper_yaml = out.c_str();
   }
   return config;
+}
+
+LocalizeConfig load_localize_config(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(located(path, "", "cannot open the localize configuration"));
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_localize_config(text.str(), path);
+}
+
+std::string dump_localize_config_yaml(const LocalizeConfig& config) {
+  NdtMclConfig copy = config.mcl;
+  std::string out = table(copy).dump("steadymap localize configuration (--config): every localizer key with its effective value.");
+  if (!config.mapper_yaml.empty()) out += config.mapper_yaml + "\n";  // the partition sections, as given
+  return out;
 }
 
 }  // namespace steadymap

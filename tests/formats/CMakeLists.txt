@@ -12,3 +12,8 @@ steadymap_target_options(write_sample_archive)
 add_test(NAME formats_h5py_interop
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/h5py_interop.py
           $<TARGET_FILE:write_sample_archive> ${CMAKE_CURRENT_BINARY_DIR}/h5py_interop)
+
+# The config-table template (header only in formats) instantiated over yaml-cpp, as the modules use it.
+if(TARGET yaml-cpp)
+  steadymap_add_test(formats_config_table_tests SOURCES config_table_test.cc LIBS steadymap::formats yaml-cpp)
+endif()

@@ -60,6 +60,28 @@ TEST(MapperConfig, BadFilesNameTheKey) {
   expect_error("tracker:\n  stop_speed: 9\n", "tracker.stop_speed");      // cross-field check
   expect_error("map: [1, 2]\n", "expected a map of keys");
   expect_error("map:\n  voxel_size: [\n", "not valid YAML");
+  expect_error("map:\n  voxel_size: .nan\n", "map.voxel_size (line 2): expected a finite number, found '.nan'");
+}
+
+TEST(MapperConfig, AKeyGivenTwiceNamesBothLines) {
+  expect_error("map:\n  voxel_size: 0.5\n  bundle_rays: true\n  voxel_size: 0.7\n",
+               "map.voxel_size (line 4): key given twice, on lines 2 and 4");
+  expect_error("map:\n  voxel_size: 0.5\nground: {}\nmap:\n  bundle_rays: true\n", "map (line 4): key given twice, on lines 1 and 4");
+}
+
+TEST(MapperConfig, CommentedDumpReadsBackToTheSameConfig) {
+  const std::string defaults = dump_mapper_config_yaml(MapperConfig{});
+  EXPECT_NE(defaults.find("  voxel_size: 0.6                   # cell edge (paper: 0.6) [m]\n"), std::string::npos) << defaults;
+  const MapperConfig back = parse_mapper_config(defaults, "dump");
+  EXPECT_EQ(mapper_config_to_yaml(back), mapper_config_to_yaml(MapperConfig{}));
+  EXPECT_EQ(dump_mapper_config_yaml(back), defaults);
+  MapperConfig c;
+  c.map.voxel_size = 0.4;
+  c.label_table = "my # labels.yaml";
+  c.partition.dynamic.tracker.moving_speed = 2.25;
+  const MapperConfig changed = parse_mapper_config(dump_mapper_config_yaml(c), "dump");
+  EXPECT_EQ(mapper_config_to_yaml(changed), mapper_config_to_yaml(c));
+  EXPECT_NE(dump_mapper_config_yaml(changed), defaults);
 }
 
 }  // namespace

@@ -19,8 +19,11 @@ struct ExperimentConfig {
 };
 
 /// Reads an experiment YAML file (keys as in ExperimentConfig; data_dir relative to the file, and
-/// optional when the caller supplies it).
+/// optional when the caller supplies it). Unknown keys, keys given twice and bad values are
+/// InputErrors naming the file, the key and its line.
 ExperimentConfig read_experiment_config(const std::string& path, bool require_data_dir = true);
+/// The settings as commented YAML (every key with its doc), which read_experiment_config reads back.
+std::string dump_experiment_config_yaml(const ExperimentConfig& config);
 
 struct TraversalEntry {
   std::string name;   ///< e.g. 2019-01-10-11-46-21-radar-oxford-10k

@@ -1,6 +1,6 @@
 #pragma once
 // Every tunable of `steadymap build` in one aggregate, read from an optional YAML file (--config).
-// All keys are optional; unknown keys are errors. The effective configuration is written, as YAML,
+// All keys are optional; unknown keys and keys given twice are errors. The effective configuration is written, as YAML,
 // into the archive's provenance. See pipeline/config/build_default.yaml for every key and default.
 // It aggregates the NDT-OM builder's and the partition's settings plus the build's own (deskew),
 // so it is the build job's config; `localize` reads its partition and deskew keys too.
@@ -32,5 +32,9 @@ MapperConfig parse_mapper_config(const std::string& yaml_text, const std::string
 /// `with_threads` the map.num_threads key is left out (the map does not depend on it: archives
 /// and checkpoint fingerprints stay the same whatever the thread count).
 std::string mapper_config_to_yaml(const MapperConfig& config, bool with_threads = true);
+/// The configuration as commented YAML (every key with its doc and unit), for `config dump` and
+/// --print-config; parse_mapper_config reads it back. Not what archives record (that is
+/// mapper_config_to_yaml, whose bytes enter checkpoint fingerprints).
+std::string dump_mapper_config_yaml(const MapperConfig& config);
 
 }  // namespace steadymap

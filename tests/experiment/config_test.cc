@@ -1,0 +1,60 @@
+// The experiment's settings file: the commented dump read back, keys given twice, bad values.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "steadymap/experiment/config.h"
+#include "steadymap/formats/error.h"
+#include "test_util.h"
+
+namespace steadymap {
+namespace {
+namespace fs = std::filesystem;
+
+std::string error_of(const fs::path& file, const std::string& yaml) {
+  test::write_text(file, yaml);
+  try {
+    read_experiment_config(file.string(), false);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ExperimentConfig, CommentedDumpReadsBackToTheSameSettings) {
+  const fs::path dir = test::scratch_dir("experiment_config_dump");
+  const std::string defaults = dump_experiment_config_yaml(ExperimentConfig{});
+  EXPECT_NE(defaults.find("\nmethods: [baseline, filtered, static, combined]"), std::string::npos) << defaults;
+  test::write_text(dir / "defaults.yaml", defaults);
+  EXPECT_EQ(dump_experiment_config_yaml(read_experiment_config((dir / "defaults.yaml").string(), false)), defaults);
+
+  ExperimentConfig c;
+  c.data_dir = (dir / "data").string();
+  c.methods = {"static"};
+  c.particles = 10;
+  c.seed = 3;
+  c.build_args = {"--voxel", "1.0"};
+  const std::string text = dump_experiment_config_yaml(c);
+  test::write_text(dir / "changed.yaml", text);
+  const ExperimentConfig back = read_experiment_config((dir / "changed.yaml").string());
+  EXPECT_EQ(dump_experiment_config_yaml(back), text);
+  EXPECT_EQ(back.data_dir, c.data_dir);
+  EXPECT_EQ(back.build_args, c.build_args);
+  EXPECT_EQ(back.particles, 10);
+}
+
+TEST(ExperimentConfig, BadFilesNameTheKeyAndTheLine) {
+  const fs::path file = test::scratch_dir("experiment_config_errors") / "exp.yaml";
+  const std::string f = file.string();
+  EXPECT_EQ(error_of(file, "seed: 1\nparticles: 5\nseed: 2\n"), f + ": seed (line 3): key given twice, on lines 1 and 3");
+  EXPECT_EQ(error_of(file, "particels: 3\n"),
+            f + ": particels (line 1): unknown key (known: data_dir, map_types, methods, particles, seed, threads_per_job, "
+                "build_args, localize_args)");
+  EXPECT_EQ(error_of(file, "particles: many\n"), f + ": particles (line 1): expected an integer, found 'many'");
+  EXPECT_EQ(error_of(file, "particles: 0\n"), f + ": particles (line 1): expected a positive value, found 0");
+  EXPECT_EQ(error_of(file, "map_types: [static, nosuchmap]\n"), f + ": map_types (line 1): expected baseline or static, found 'nosuchmap'");
+}
+
+}  // namespace
+}  // namespace steadymap
