@@ -30,7 +30,6 @@ void add_experiment_command(CLI::App& app) {
   cmd->callback([args] {
     ExperimentConfig config = read_experiment_config(args->config, /*require_data_dir=*/args->data.empty());
     config.data_dirs = args->data;
-    config.localizers = read_localizer_profiles(args->config);
     const ExperimentPlan plan = make_plan(config, args->out);
     const std::string exe = self_executable();
     write_plan_files(plan, args->config, args->data, exe);

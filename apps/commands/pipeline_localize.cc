@@ -80,6 +80,13 @@ void add_localize_command(CLI::App& app) {
   cmd->add_option("--kidnap-skip", o.kidnap_skip, "Test aid: scans skipped at --kidnap-at (the odometry sees one ordinary step)");
   cmd->add_flag("-q,--quiet", o.quiet, "No progress display");
   cmd->add_option("-o,--output", o.output, "Estimated trajectory (TUM, T_world_velodyne)")->required();
+  // Declared last: its callback runs after the other options are set, and before the required
+  // options are checked (as --help), so `localize --print-config [--config FILE]` needs no map.
+  cmd->add_flag_callback("--print-config", [args, seed] {
+    args->options.seed_given = seed->count() > 0;
+    std::fputs(dump_localize_config_yaml(effective_localize_config(args->options)).c_str(), stdout);
+    throw CLI::Success();
+  }, "Print the effective configuration (defaults, --config, --particles, --threads, --seed) as YAML and exit");
   cmd->callback([args, seed] {
     args->options.method = parse_localize_method(args->method);
     if (!(args->options.init_yaw_extent > 0.0)) {

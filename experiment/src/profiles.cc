@@ -4,7 +4,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "steadymap/experiment/config.h"
+#include "profiles.h"
+#include "steadymap/formats/config_table.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/yaml_key.h"
 
@@ -23,30 +24,22 @@ bool safe_name(const std::string& name) {
 
 }  // namespace
 
-std::vector<LocalizerProfile> read_localizer_profiles(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw InputError(located(path, "line " + std::to_string(e.mark.line + 1), std::string("not valid YAML: ") + e.msg));
-  }
-  if (!root.IsMap() || !root["localizers"]) return ExperimentConfig{}.localizers;
-  const YAML::Node node = root["localizers"];
+std::vector<LocalizerProfile> parse_localizer_profiles(const YAML::Node& node, const std::string& path) {
   if (!node.IsMap() || node.size() == 0) {
-    throw InputError(located(path, "localizers", "expected a map of profile name to localize config file or 'default'"));
+    throw ConfigValueError("expected a map of profile name to localize config file or 'default'");
   }
   std::vector<LocalizerProfile> out;
   for (const auto& kv : node) {
     LocalizerProfile p{yaml_key_text(kv.first, path), ""};
-    if (!safe_name(p.name)) throw InputError(located(path, "localizers", "expected a name of [A-Za-z0-9_-], found '" + p.name + "'"));
+    if (!safe_name(p.name)) throw ConfigValueError("expected profile names of [A-Za-z0-9_-], found '" + p.name + "'");
     for (const LocalizerProfile& q : out)
-      if (q.name == p.name) throw InputError(located(path, "localizers." + p.name, "named twice"));
-    if (!kv.second.IsScalar()) throw InputError(located(path, "localizers." + p.name, "expected a file name or 'default'"));
+      if (q.name == p.name) throw ConfigValueError("profile " + p.name + ": named twice");
+    if (!kv.second.IsScalar()) throw ConfigValueError("profile " + p.name + ": expected a file name or 'default'");
     const std::string file = kv.second.as<std::string>();
     if (file != "default") {
       fs::path f(file);
       if (f.is_relative()) f = fs::path(path).parent_path() / f;  // as data_dir: from the config file's folder
-      if (!fs::exists(f)) throw InputError(located(path, "localizers." + p.name, "no such file: " + file));
+      if (!fs::exists(f)) throw ConfigValueError("profile " + p.name + ": no such file: " + file);
       p.config = fs::absolute(f).lexically_normal().string();
     }
     out.push_back(p);

@@ -104,15 +104,24 @@ void evaluate(const LocalizeOptions& o, const Trajectory& estimate, LocalizeSumm
   summary->ate_rmse_last_quarter = e.errors.size() > from ? std::sqrt(sum / static_cast<double>(e.errors.size() - from)) : 0.0;
 }
 
+}  // namespace
+
+LocalizeConfig effective_localize_config(const LocalizeOptions& o) {
+  LocalizeConfig config = o.config.empty() ? LocalizeConfig{} : load_localize_config(o.config);
+  if (o.particles) config.mcl.num_particles = o.particles;
+  if (o.threads) config.mcl.num_threads = o.threads;
+  if (o.seed_given) config.mcl.seed = o.seed;
+  return config;
+}
+
+namespace {
+
 /// Everything one run needs, set up from the options.
 struct Job {
   explicit Job(const LocalizeOptions& o)
-      : config(o.config.empty() ? LocalizeConfig{} : load_localize_config(o.config)),
+      : config(effective_localize_config(o)),
         mapper(config.mapper_yaml.empty() ? MapperConfig{} : parse_mapper_config(config.mapper_yaml, o.config)),
         traversal(o.traversal) {
-    if (o.particles) config.mcl.num_particles = o.particles;
-    if (o.threads) config.mcl.num_threads = o.threads;
-    if (o.seed_given) config.mcl.seed = o.seed;
     map = std::make_shared<NdtMapView>(o.map, config.mcl.map);
     odometry = read_odometry(traversal, world_frame_of_map(map->metadata(), o.map), o.extrinsics);
   }

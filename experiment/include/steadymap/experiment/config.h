@@ -19,7 +19,8 @@ struct ExperimentConfig {
   /// Several worlds (data sets of `steadymap simulate`), each a folder; empty: {data_dir}. The
   /// world's name in the tables is its folder's name.
   std::vector<std::string> data_dirs;
-  /// The profiles every run of the matrix is made with (YAML `localizers: {name: FILE | default}`).
+  /// The profiles every run of the matrix is made with (YAML `localizers: {name: FILE | default}`,
+  /// in file order; a relative FILE from the config file's folder, as data_dir).
   std::vector<LocalizerProfile> localizers{{"steadymap", ""}};
   std::vector<std::string> map_types{"baseline", "static"};
   std::vector<std::string> methods{"baseline", "filtered", "static", "combined"};
@@ -30,18 +31,16 @@ struct ExperimentConfig {
   std::vector<std::string> localize_args;  ///< Extra arguments for `steadymap localize`.
 };
 
-/// The `localizers:` map of an experiment YAML file (absent: {steadymap: default}), in file order.
-/// A relative FILE is taken from the config file's folder (as data_dir); `default` is the localiser's defaults. Throws InputError on a missing
-/// file, a name that is not [A-Za-z0-9_-]+, or no profile.
-std::vector<LocalizerProfile> read_localizer_profiles(const std::string& path);
-
 /// The worlds of a config: data_dirs, else {data_dir}; names (folder names) must differ.
 std::vector<std::string> world_dirs(const ExperimentConfig& config);
 std::string world_name(const std::string& data_dir);
 
 /// Reads an experiment YAML file (keys as in ExperimentConfig; data_dir relative to the file, and
-/// optional when the caller supplies it).
+/// optional when the caller supplies it). Unknown keys, keys given twice and bad values are
+/// InputErrors naming the file, the key and its line.
 ExperimentConfig read_experiment_config(const std::string& path, bool require_data_dir = true);
+/// The settings as commented YAML (every key with its doc), which read_experiment_config reads back.
+std::string dump_experiment_config_yaml(const ExperimentConfig& config);
 
 struct TraversalEntry {
   std::string name;   ///< e.g. 2019-01-10-11-46-21-radar-oxford-10k

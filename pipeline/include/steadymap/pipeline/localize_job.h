@@ -10,6 +10,7 @@
 #include <functional>
 #include <string>
 
+#include "steadymap/pipeline/localize_config.h"
 #include "steadymap/pipeline/method_points.h"
 
 namespace steadymap {
@@ -64,6 +65,10 @@ struct LocalizeSummary {
 };
 
 using LocalizeProgressFn = std::function<void(const LocalizeProgress&)>;
+
+/// The configuration a run uses: the --config file over the defaults, then --particles, --threads
+/// and --seed when given. Throws InputError on a bad file.
+LocalizeConfig effective_localize_config(const LocalizeOptions& options);
 
 /// Runs the whole job. Throws InputError on bad input (missing files, a traversal without
 /// ins.csv, labels missing for filtered/static/combined, an INS in another UTM zone than the map).
