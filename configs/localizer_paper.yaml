@@ -2,7 +2,8 @@
 # else: `steadymap localize --config configs/localizer_paper.yaml`, or in an experiment config
 # `localizers: {paper: localizer_paper.yaml, steadymap: default}` (relative to that config's folder).
 # Every steadymap addition is switched off here (docs/LOCALIZER_PROFILES.md lists them with what,
-# why, switch, default and measured effect; a test asserts each off).
+# why, switch, default and measured effect; a test asserts each off). Print the effective
+# configuration with `steadymap localize --print-config --config configs/localizer_paper.yaml`.
 # What stays is the paper's: state x, y, ψ (z, roll, pitch from the odometry), Table II motion
 # noise, the uniform ±20 m × [0, 2π) start (the localize job's default --init), the D2D score of
 # the scan NDT against the map cell that contains each scan cell mean, ESS-triggered systematic

@@ -11,19 +11,14 @@
 #include "steadymap/experiment/report.h"
 #include "steadymap/experiment/statistics.h"
 #include "steadymap/formats/atomic_file.h"
+#include "decimal.h"
 
 namespace steadymap {
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4f", x);
-  return buf;
-}
-
-std::string ci(const Interval& i) { return "[" + num(i.low) + ", " + num(i.high) + "]"; }
+std::string ci(const Interval& i) { return "[" + fixed4(i.low) + ", " + fixed4(i.high) + "]"; }
 
 std::string pvalue(double p) {
   char buf[32];
@@ -58,7 +53,7 @@ std::string table_iii(const std::vector<const RunResult*>& runs, const Reference
       }
       if (v.empty()) continue;
       const SampleSummary s = summarize(v);
-      md << "| " << m << " | " << t << " | " << s.n << " | " << num(s.mean) << " | " << num(s.variance) << " | "
+      md << "| " << m << " | " << t << " | " << s.n << " | " << fixed4(s.mean) << " | " << fixed4(s.variance) << " | "
          << ci(bootstrap_mean_interval(v)) << " | " << converged << "/" << s.n << " |\n";
     }
   }
@@ -94,7 +89,7 @@ std::string findings(const std::vector<const RunResult*>& runs, const Reference&
     if (d.empty()) return;
     const PairedComparison c = compare_paired(d);
     md << "| " << finding << " | " << ta << " map + " << ma << " − " << tb << " map + " << mb << " | " << c.pairs << " | "
-       << num(c.mean) << " | " << ci(c.interval) << " | " << c.negative << " / " << c.positive << " | " << pvalue(c.p) << " |\n";
+       << fixed4(c.mean) << " | " << ci(c.interval) << " | " << c.negative << " / " << c.positive << " | " << pvalue(c.p) << " |\n";
   };
   if (has(types, "static") && has(types, "baseline")) {
     for (const std::string& m : methods) row("1: static map helps", "static", m, "baseline", m);
@@ -121,9 +116,9 @@ void write_results_csv(const std::string& path, const std::vector<RunResult>& re
       const fs::path estimate = fs::path(r.job.output).parent_path() / "estimate.tum";
       o << r.job.world << "," << r.job.localizer << "," << r.job.map_traversal << "," << r.job.map_type << ","
         << r.job.method << "," << r.job.localization_traversal << "," << r.job.days_between << "," << r.job.seed << ","
-        << num(r.ate_rmse) << "," << num(r.ate_gt) << "," << num(r.rpe_rmse) << "," << (r.converged ? 1 : 0) << ","
-        << num(r.convergence_time) << "," << estimate.lexically_relative(out).string() << "," << r.job.id << ","
-        << num(r.ate_max) << "," << num(r.wall_time) << "\n";
+        << fixed4(r.ate_rmse) << "," << fixed4(r.ate_gt) << "," << fixed4(r.rpe_rmse) << "," << (r.converged ? 1 : 0) << ","
+        << fixed4(r.convergence_time) << "," << estimate.lexically_relative(out).string() << "," << r.job.id << ","
+        << fixed4(r.ate_max) << "," << fixed4(r.wall_time) << "\n";
     }
   });
 }
@@ -146,8 +141,8 @@ void write_cells_csv(const std::string& path, const std::vector<RunResult>& resu
             if (v.empty()) continue;
             const SampleSummary s = summarize(v);
             const Interval i = bootstrap_mean_interval(v);
-            o << p << "," << ref << "," << t << "," << m << "," << s.n << "," << num(s.mean) << "," << num(s.variance) << ","
-              << num(i.low) << "," << num(i.high) << "\n";
+            o << p << "," << ref << "," << t << "," << m << "," << s.n << "," << fixed4(s.mean) << "," << fixed4(s.variance) << ","
+              << fixed4(i.low) << "," << fixed4(i.high) << "\n";
           }
         }
       }

@@ -14,17 +14,12 @@
 #include "steadymap/experiment/statistics.h"
 #include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/error.h"
+#include "decimal.h"
 
 namespace steadymap {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string fmt(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4f", x);
-  return buf;
-}
 
 std::string table_iii(const std::vector<RunResult>& results) {
   std::vector<std::string> methods, map_types;
@@ -47,7 +42,7 @@ std::string table_iii(const std::vector<RunResult>& results) {
       int converged = 0;
       for (const RunResult* r : cells[{m, t}]) ate.push_back(r->ate_rmse), rpe.push_back(r->rpe_rmse), converged += r->converged;
       const SampleSummary a = summarize(ate), p = summarize(rpe);
-      md << " " << fmt(a.mean) << " | " << fmt(a.variance) << " | " << fmt(p.mean) << " | " << fmt(p.variance) << " | "
+      md << " " << fixed4(a.mean) << " | " << fixed4(a.variance) << " | " << fixed4(p.mean) << " | " << fixed4(p.variance) << " | "
          << converged << "/" << ate.size() << " |";
     }
     md << "\n";
@@ -72,7 +67,7 @@ std::string ate_by_days(const std::vector<RunResult>& results) {
     md << "| " << name << " |";
     for (const auto& [d, _] : days) {
       auto it = row.find(d);
-      md << " " << (it == row.end() ? std::string("–") : fmt(summarize(it->second).mean)) << " |";
+      md << " " << (it == row.end() ? std::string("–") : fixed4(summarize(it->second).mean)) << " |";
     }
     md << "\n";
   }
@@ -93,7 +88,7 @@ std::string filter_scores(const ExperimentPlan& plan) {
     } catch (const nlohmann::json::exception& e) {
       throw InputError(located(job.output, "", std::string("not valid JSON: ") + e.what()));
     }
-    auto num = [&](const char* k) { return j.contains(k) && j[k].is_number() ? fmt(j[k].get<double>()) : std::string("–"); };
+    auto num = [&](const char* k) { return j.contains(k) && j[k].is_number() ? fixed4(j[k].get<double>()) : std::string("–"); };
     md << "| " << job.world << " | " << job.localization_traversal << " | " << num("SA") << " | " << num("DA") << " | " << num("AA") << " | "
        << num("semi_static_recall") << " |\n";
   }
