@@ -34,10 +34,10 @@ Table table(ExperimentConfig& c, const std::string& path = "") {
   t.add("threads_per_job", &c.threads_per_job, "--threads given to each job (0: the job's default)");
   add_list(&t, "build_args", &c.build_args, "extra arguments for `steadymap build`");
   add_list(&t, "localize_args", &c.localize_args, "extra arguments for `steadymap localize`");
-  t.add_entry({"localizers", "localiser profiles: name: localize config file (relative to this file) or default", "",
+  t.add_entry({"localizers", "localiser profiles {name: localize config file (relative to this file) or default}", "",
                [&c, path](const YAML::Node& n) { c.localizers = parse_localizer_profiles(n, path); },
                [&c](YAML::Emitter& e) {
-                 e << YAML::BeginMap;
+                 e << YAML::Flow << YAML::BeginMap;
                  for (const LocalizerProfile& p : c.localizers) e << YAML::Key << p.name << YAML::Value << (p.config.empty() ? "default" : p.config);
                  e << YAML::EndMap;
                }});
