@@ -12,6 +12,7 @@ steadymap_add_library(formats
     src/digest.cc
     src/dynamic_class.cc
     src/error.cc
+    src/exclusive_lock.cc
     src/hdf5_format2.cc
     src/hdf5_util.cc
     src/ndt_cell.cc

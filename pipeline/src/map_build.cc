@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <thread>
 
 #include "build_metadata.h"
@@ -17,6 +18,7 @@
 #include "steadymap/pipeline/scan_preparer.h"
 #include "scan_queue.h"
 #include "steadymap/formats/error.h"
+#include "steadymap/formats/exclusive_lock.h"
 #include "steadymap/pipeline/checkpoint.h"
 #include "tile_schedule.h"
 
@@ -180,6 +182,7 @@ double peak_rss_mb() {
 
 BuildSummary build_map(const BuildOptions& options, const ProgressFn& progress) {
   check_options(options);
+  const ExclusiveLock output_lock(options.output, "output");  // one writer per output (and its checkpoint)
   const auto start = Clock::now();
   const build::Plan plan = build::make_plan(options);
   const MapperConfig& config = options.config;
@@ -189,6 +192,8 @@ BuildSummary build_map(const BuildOptions& options, const ProgressFn& progress) 
   build::TileSchedule schedule = make_schedule(plan, config, mc);
 
   Run run{options, options.checkpoint_dir.empty() ? options.output + ".checkpoint" : options.checkpoint_dir};
+  std::optional<ExclusiveLock> checkpoint_lock;  // a --checkpoint-dir may be shared by two outputs
+  if (options.checkpoint_every || options.resume) checkpoint_lock.emplace(run.dir, "checkpoint");
   const std::string print = build::fingerprint(options);
   run.writer = std::make_unique<ArchiveWriter>(options.output, build::make_metadata(options, plan, mc, table));
   run.builder = std::make_unique<NdtOmBuilder>(mc);

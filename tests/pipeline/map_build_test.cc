@@ -14,6 +14,7 @@
 
 #include "steadymap/formats/archive.h"
 #include "steadymap/formats/error.h"
+#include "steadymap/formats/exclusive_lock.h"
 #include "steadymap/pipeline/build_plan.h"
 #include "steadymap/pipeline/checkpoint.h"
 #include "steadymap/pipeline/map_build.h"
@@ -250,6 +251,40 @@ TEST(MapBuild, ABuildKilledWithSigkillAndResumedWritesTheSameArchive) {
   expect_same_cells(whole, resumed);
   EXPECT_FALSE(fs::exists(resumed + ".checkpoint"));
   EXPECT_TRUE(test::no_temporary_files(dir));
+}
+
+TEST(MapBuild, TwoBuildsOfOneOutputAtOnceTheSecondRefuses) {
+  const std::string trav = tiny_traversal();
+  const fs::path dir = test::scratch_dir("mapper_one_writer");
+  const std::string out = (dir / "map.h5").string();
+  const std::vector<std::string> build = {STEADYMAP_CLI, "build", "--traversal", trav, "--map-type", "baseline", "-q",
+                                          "--max-scans", "240", "--checkpoint-every", "30", "-o", out};
+  const pid_t first = spawn(build);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(out + ".checkpoint") && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_TRUE(fs::exists(out + ".lock")) << "the first build holds no lock";
+  EXPECT_EQ(wait_exit(spawn(build)), 2) << "a second build of the same output must refuse";
+  EXPECT_EQ(wait_exit(first), 0) << "the first build must not be disturbed";
+  EXPECT_TRUE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out + ".lock"));
+  EXPECT_TRUE(test::no_temporary_files(dir));
+}
+
+TEST(MapBuild, ALockedOutputIsRefusedNamingTheHolder) {
+  const std::string trav = tiny_traversal();
+  const fs::path dir = test::scratch_dir("mapper_locked_output");
+  BuildOptions o = options(trav, (dir / "map.h5").string(), ClassSet::all());
+  o.max_scans = 20;
+  const ExclusiveLock holder(o.output, "output");
+  try {
+    build_map(o);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("pid " + std::to_string(getpid())), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(o.output));
 }
 
 TEST(MapBuild, ResumeRefusesACheckpointOfAnotherBuild) {
