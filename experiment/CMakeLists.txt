@@ -6,7 +6,9 @@ if(NOT TARGET steadymap_inspectors)
 endif()
 add_library(steadymap_experiment
   src/config.cc
+  src/fingerprint.cc
   src/plan.cc
+  src/plan_checks.cc
   src/plot.cc
   src/process.cc
   src/report.cc

@@ -2,6 +2,7 @@
 
 #include "commands.h"
 #include "steadymap/experiment/plan.h"
+#include "steadymap/experiment/plan_checks.h"
 #include "steadymap/experiment/process.h"
 #include "steadymap/experiment/report.h"
 #include "steadymap/experiment/runner.h"
@@ -15,20 +16,24 @@ void add_experiment_command(CLI::App& app) {
   struct Args {
     std::string config, out, job, data;
     int jobs = 1;
-    bool plan_only = false, report_only = false;
+    bool plan_only = false, report_only = false, require_fresh = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--config", args->config, "Experiment YAML (data_dir, map_types, methods, particles, seed, ...)")->required();
   cmd->add_option("--out", args->out, "Output folder (plan, maps, runs, results)")->required();
   cmd->add_option("--data", args->data, "Data set folder (written by `steadymap simulate`); overrides data_dir of the config");
-  cmd->add_option("--jobs", args->jobs, "Jobs run at once on this machine")->capture_default_str();
+  cmd->add_option("--jobs", args->jobs, "Jobs run at once on this machine")->capture_default_str()->check(CLI::Range(1, 1024));
   cmd->add_flag("--plan-only", args->plan_only, "Only write plan.json and plan.txt (one command line per job)");
   cmd->add_option("--job", args->job, "Run only this job of the plan (what plan.txt lines do)");
+  cmd->add_flag("--require-fresh", args->require_fresh,
+                "Reuse no stored result: run every job again (by default a job whose fingerprint - command line, tool "
+                "version, inputs - is unchanged is reused)");
   cmd->add_flag("--report-only", args->report_only, "Only collect finished runs into results.csv / results.md / figures");
   cmd->callback([args] {
     ExperimentConfig config = read_experiment_config(args->config, /*require_data_dir=*/args->data.empty());
     if (!args->data.empty()) config.data_dir = args->data;
     const ExperimentPlan plan = make_plan(config, args->out);
+    refuse_degenerate_plan(config, plan);
     const std::string exe = self_executable();
     write_plan_files(plan, args->config, args->data, exe);
     if (args->plan_only) {
@@ -37,12 +42,21 @@ void add_experiment_command(CLI::App& app) {
     }
     if (!args->job.empty()) {
       for (const ExperimentJob& job : plan.jobs) {
-        if (job.id == args->job) return run_job(job, exe);
+        if (job.id != args->job) continue;
+        const JobOutcome outcome = run_job(job, exe, args->require_fresh);
+        std::cout << "job " << job.id << ": "
+                  << (outcome == JobOutcome::kReused     ? "reused (fingerprint unchanged)"
+                      : outcome == JobOutcome::kRanStale ? "re-run (its stored result was stale)"
+                                                         : "ran")
+                  << "\n";
+        return;
       }
       throw InputError("experiment: no job '" + args->job + "' in the plan (see " + args->out + "/plan.json)");
     }
     if (!args->report_only) {
-      const int failed = run_plan(plan, exe, args->jobs, std::cerr);
+      RunCounts counts;
+      const int failed = run_plan(plan, exe, args->jobs, std::cerr, args->require_fresh, &counts);
+      std::cout << "jobs: " << counts_line(counts) << "\n";
       if (failed > 0) throw InputError("experiment: " + std::to_string(failed) + " job(s) failed; re-run to retry them");
     }
     std::vector<std::string> missing;

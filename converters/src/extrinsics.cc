@@ -23,7 +23,7 @@ Eigen::Isometry3d read_extrinsics(const std::string& file) {
     double x = 0;
     if (!detail::parse_finite(token, &x)) {
       throw InputError(
-          located(file, "line 1", "expected finite numbers 'x y z roll pitch yaw', found '" + token + "'"));
+          located(file, "line 1", "expected finite numbers 'x y z roll pitch yaw', found " + quote_input(token)));
     }
     v.push_back(x);
   }

@@ -32,7 +32,7 @@ OdometrySource parse_odometry_source(const std::string& name) {
   if (name == "auto") return OdometrySource::kAuto;
   if (name == "ins") return OdometrySource::kIns;
   if (name == "gps") return OdometrySource::kGps;
-  throw InputError("odometry source: expected 'auto', 'ins' or 'gps', found '" + name + "'");
+  throw InputError("odometry source: expected 'auto', 'ins' or 'gps', found " + quote_input(name));
 }
 
 const char* to_string(OdometrySource source) {

@@ -61,13 +61,13 @@ std::vector<PointField> point_cloud_fields() {
 CloudPoses parse_cloud_poses(const std::string& name) {
   if (name == "gt") return CloudPoses::kGroundTruth;
   if (name == "ins") return CloudPoses::kIns;
-  throw InputError("cloud poses: expected 'gt' or 'ins', found '" + name + "'");
+  throw InputError("cloud poses: expected 'gt' or 'ins', found " + quote_input(name));
 }
 
 CloudFrame parse_cloud_frame(const std::string& name) {
   if (name == "sensor") return CloudFrame::kSensor;
   if (name == "world") return CloudFrame::kWorld;
-  throw InputError("cloud frame: expected 'sensor' or 'world', found '" + name + "'");
+  throw InputError("cloud frame: expected 'sensor' or 'world', found " + quote_input(name));
 }
 
 void append_scan(const VelodyneScan& scan, const Eigen::Isometry3d& T_out_velo, bool exact_copy, PointCloud* cloud) {

@@ -29,6 +29,16 @@ RadarOdometryRecord parse_row(const detail::CsvReader& csv, const detail::CsvRow
                                "expected 0 (SE(2) ground truth), found " + std::to_string(v)));
     }
   }
+  // One radar step (4 Hz) is metres; beyond kMaxStep the file is corrupt, not a fast vehicle.
+  constexpr double kMaxStep = 1000.0;
+  for (const auto& [name, v] : {std::pair<const char*, double>{"x", r.x}, {"y", r.y}}) {
+    if (std::abs(v) > kMaxStep) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.6g", v);
+      throw InputError(located(path, where + ", column '" + name + "'",
+                               std::string("expected one radar step, |value| ≤ 1000 m, found ") + buf));
+    }
+  }
   r.yaw = row.number(7);
   if (std::abs(r.yaw) > M_PI)
     throw InputError(located(path, where + ", column 'yaw'", "expected |yaw| ≤ π, found " + std::to_string(r.yaw)));

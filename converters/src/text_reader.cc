@@ -85,7 +85,7 @@ CsvRow::CsvRow(const LineReader& reader, const std::vector<std::string>* names, 
 
 void CsvRow::fail(std::size_t column, const std::string& expected) const {
   throw InputError(located(path_, where_ + ", column '" + (*names_)[column] + "'",
-                           "expected " + expected + ", found '" + fields_[column] + "'"));
+                           "expected " + expected + ", found " + quote_input(fields_[column])));
 }
 
 std::int64_t CsvRow::integer(std::size_t column) const {
@@ -119,7 +119,7 @@ CsvReader::CsvReader(const std::string& path, const std::string& what, std::vect
   if (!lines_.next(&line))
     throw InputError(located(path, "line 1", "expected the header '" + joined(header_) + "', found an empty file"));
   if (split(line, ',') != header_) {
-    throw InputError(located(path, "line 1", "expected the header '" + joined(header_) + "', found '" + line + "'"));
+    throw InputError(located(path, "line 1", "expected the header '" + joined(header_) + "', found " + quote_input(line)));
   }
 }
 

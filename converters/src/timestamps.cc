@@ -17,11 +17,11 @@ std::vector<FrameStamp> read_timestamps(const std::string& path) {
     std::int64_t stamp = 0, chunk = 0;
     if (tokens.size() != 2 || !detail::parse_int64(tokens[0], &stamp) || !detail::parse_int64(tokens[1], &chunk)) {
       throw InputError(
-          located(path, lines.where(), "expected '<unix_us> <chunk>' (two base-10 integers), found '" + line + "'"));
+          located(path, lines.where(), "expected '<unix_us> <chunk>' (two base-10 integers), found " + quote_input(line)));
     }
     if (stamp <= 0 || chunk < 0 || chunk > 1000000) {
       throw InputError(
-          located(path, lines.where(), "expected a positive time stamp and a chunk ≥ 0, found '" + line + "'"));
+          located(path, lines.where(), "expected a positive time stamp and a chunk ≥ 0, found " + quote_input(line)));
     }
     detail::check_increasing(path, lines.where(), frames.empty() ? 0 : frames.back().stamp_us, stamp, !frames.empty());
     frames.push_back({stamp, static_cast<int>(chunk)});

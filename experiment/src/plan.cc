@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "steadymap/experiment/fingerprint.h"
 #include "steadymap/formats/atomic_file.h"
 
 namespace steadymap {
@@ -105,6 +106,8 @@ void write_plan_files(const ExperimentPlan& plan, const std::string& config_path
   });
 }
 
-bool job_done(const ExperimentJob& job) { return fs::exists(job.output); }
+bool job_done(const ExperimentJob& job) {
+  return fs::exists(job.output) && stored_fingerprint(job) == job_fingerprint(job);
+}
 
 }  // namespace steadymap

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "steadymap/experiment/fingerprint.h"
 #include "steadymap/experiment/process.h"
 #include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/error.h"
@@ -40,8 +41,15 @@ void write_run_result(const ExperimentJob& job, const std::string& estimate_path
 
 }  // namespace
 
-void run_job(const ExperimentJob& job, const std::string& exe) {
-  if (job_done(job)) return;
+JobOutcome run_job(const ExperimentJob& job, const std::string& exe, bool require_fresh) {
+  const std::string fingerprint = job_fingerprint(job);
+  const std::string stored = stored_fingerprint(job);
+  const bool present = fs::exists(job.output);
+  if (!require_fresh && present && stored == fingerprint) return JobOutcome::kReused;
+  const bool stale = present || !stored.empty();
+  // A stale result must not survive a failed re-run: remove it and its fingerprint first.
+  fs::remove(fingerprint_path(job));
+  fs::remove(job.output);
   const fs::path dir = fs::path(job.output).parent_path();
   fs::create_directories(dir);
   const std::string log_path = (dir / (job.id + ".log")).string();
@@ -59,18 +67,31 @@ void run_job(const ExperimentJob& job, const std::string& exe) {
   }
   if (job.kind == JobKind::kRun) {
     write_run_result(job, (dir / "estimate.tum").string(), wall);
-  } else if (!job_done(job)) {
+  } else if (!fs::exists(job.output)) {
     throw InputError("experiment: job " + job.id + " exited 0 but did not write " + job.output);
   }
+  store_fingerprint(job, fingerprint);
+  return stale ? JobOutcome::kRanStale : JobOutcome::kRan;
 }
 
-int run_plan(const ExperimentPlan& plan, const std::string& exe, int parallel_jobs, std::ostream& log) {
+std::string counts_line(const RunCounts& c) {
+  return "reused " + std::to_string(c.reused) + " job(s) (fingerprint unchanged), ran " + std::to_string(c.ran) + " (" +
+         std::to_string(c.stale) + " of them stale: command, version or inputs changed), " + std::to_string(c.failed) +
+         " failed";
+}
+
+int run_plan(const ExperimentPlan& plan, const std::string& exe, int parallel_jobs, std::ostream& log, bool require_fresh,
+             RunCounts* counts) {
   int failures = 0;
+  RunCounts c;
   std::mutex mutex;
   for (JobKind phase : {JobKind::kMap, JobKind::kScore, JobKind::kRun}) {
     std::vector<const ExperimentJob*> pending;
-    for (const ExperimentJob& job : plan.jobs)
-      if (job.kind == phase && !job_done(job)) pending.push_back(&job);
+    for (const ExperimentJob& job : plan.jobs) {
+      if (job.kind != phase) continue;
+      if (!require_fresh && job_done(job)) ++c.reused;
+      else pending.push_back(&job);
+    }
     if (pending.empty()) continue;
     std::atomic<std::size_t> next{0};
     std::size_t finished = 0;
@@ -78,18 +99,23 @@ int run_plan(const ExperimentPlan& plan, const std::string& exe, int parallel_jo
     auto worker = [&] {
       for (std::size_t i; (i = next++) < pending.size();) {
         std::string error;
+        JobOutcome outcome = JobOutcome::kRan;
         try {
-          run_job(*pending[i], exe);
+          outcome = run_job(*pending[i], exe, require_fresh);
         } catch (const std::exception& e) {
           error = e.what();
         }
         std::lock_guard<std::mutex> lock(mutex);
         ++finished;
+        if (error.empty()) {
+          if (outcome == JobOutcome::kReused) ++c.reused;
+          else ++c.ran, c.stale += outcome == JobOutcome::kRanStale;
+        }
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const double eta = elapsed / static_cast<double>(finished) * static_cast<double>(pending.size() - finished);
         char buf[160];
         std::snprintf(buf, sizeof buf, "[experiment] %zu/%zu %-40s %s  (%.1f s elapsed, ETA %.0f s)", finished, pending.size(),
-                      pending[i]->id.c_str(), error.empty() ? "done" : "FAILED", elapsed, eta);
+                      pending[i]->id.c_str(), !error.empty() ? "FAILED" : outcome == JobOutcome::kRanStale ? "done (re-run: was stale)" : "done", elapsed, eta);
         log << buf << "\n";
         if (!error.empty()) {
           log << "  " << error << "\n";
@@ -103,6 +129,10 @@ int run_plan(const ExperimentPlan& plan, const std::string& exe, int parallel_jo
     for (std::thread& t : threads) t.join();
     if (failures > 0 && phase != JobKind::kRun) break;  // runs need the maps
   }
+  c.failed = failures;
+  log << "[experiment] " << counts_line(c) << "\n";
+  log.flush();
+  if (counts) *counts = c;
   return failures;
 }
 

@@ -76,7 +76,7 @@ void write_metadata(const Where& w, hid_t file, const ArchiveMetadata& m) {
 ArchiveMetadata read_metadata(const Where& w, hid_t file, int* major, int* minor) {
   const std::string format = h5::read_attr_string(w, file, "/", "format");
   if (format != kArchiveFormatName) {
-    throw InputError(located(w.file, "/ attribute 'format'", std::string("expected '") + kArchiveFormatName + "', found '" + format + "'"));
+    throw InputError(located(w.file, "/ attribute 'format'", std::string("expected '") + kArchiveFormatName + "', found " + quote_input(format)));
   }
   const auto version = h5::read_attr_ints(w, file, "/", "format_version", 2);
   *major = static_cast<int>(version[0]);

@@ -24,10 +24,17 @@ Trajectory read_tum(const std::string& path) {
     std::string rest;
     if (count != 8 || (ss >> rest)) {
       throw InputError(located(path, "line " + std::to_string(line_no),
-                               "expected 8 numbers 'timestamp tx ty tz qx qy qz qw', found '" + line + "'"));
+                               "expected 8 numbers 'timestamp tx ty tz qx qy qz qw', found " + quote_input(line)));
     }
     for (double x : v) {
-      if (!std::isfinite(x)) throw InputError(located(path, "line " + std::to_string(line_no), "expected finite numbers, found '" + line + "'"));
+      if (!std::isfinite(x)) throw InputError(located(path, "line " + std::to_string(line_no), "expected finite numbers, found " + quote_input(line)));
+    }
+    // Microseconds as a 64-bit integer: a time stamp beyond ±9.2e12 s would overflow in the conversion.
+    if (!(std::abs(v[0]) < 9.2e12)) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.6g", v[0]);
+      throw InputError(located(path, "line " + std::to_string(line_no),
+                               std::string("expected a time stamp within ±9.2e12 s (microseconds in 64 bits), found ") + buf));
     }
     Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
     if (std::abs(q.norm() - 1.0) > 1e-3) {

@@ -36,7 +36,7 @@ CellSelection parse_cell_selection(const std::string& text) {
   if (text == "points") return CellSelection::kWithPoints;
   if (text == "occupied") return CellSelection::kOccupied;
   if (text == "all") return CellSelection::kAll;
-  throw InputError(located("--cells", "", "expected points, occupied or all, found '" + text + "'"));
+  throw InputError(located("--cells", "", "expected points, occupied or all, found " + quote_input(text)));
 }
 
 std::vector<PointField> cell_point_fields() {

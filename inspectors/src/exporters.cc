@@ -33,7 +33,7 @@ ExportFormat parse_export_format(const std::string& text) {
   if (text == "ply") return ExportFormat::kPly;
   if (text == "bt" || text == "octomap") return ExportFormat::kOctomap;
   if (text == "beluga") return ExportFormat::kBeluga;
-  throw InputError(located("--format", "", "expected pcd, ply, bt or beluga, found '" + text + "'"));
+  throw InputError(located("--format", "", "expected pcd, ply, bt or beluga, found " + quote_input(text)));
 }
 
 std::string to_string(ExportFormat format) {

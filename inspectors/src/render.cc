@@ -115,7 +115,7 @@ render::Caption make_caption(const std::string& map_path, const ArchiveMetadata&
 RenderColor parse_render_color(const std::string& text) {
   if (text == "class") return RenderColor::kClass;
   if (text == "occupancy") return RenderColor::kOccupancy;
-  throw InputError(located("--color", "", "expected class or occupancy, found '" + text + "'"));
+  throw InputError(located("--color", "", "expected class or occupancy, found " + quote_input(text)));
 }
 
 bool RenderResult::pixel_of(const Eigen::Vector3d& p_world, int* col, int* row) const {

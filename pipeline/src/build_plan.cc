@@ -13,7 +13,7 @@ namespace steadymap {
 PoseSource parse_pose_source(const std::string& name) {
   if (name == "gt") return PoseSource::kGroundTruth;
   if (name == "truth") return PoseSource::kTruth;
-  throw InputError("--poses: expected 'gt' (aligned radar ground truth) or 'truth' (simulator truth), found '" + name + "'");
+  throw InputError("--poses: expected 'gt' (aligned radar ground truth) or 'truth' (simulator truth), found " + quote_input(name));
 }
 
 std::vector<std::string> missing_label_files(const std::string& traversal_dir, std::size_t limit, std::size_t* missing_count) {

@@ -24,7 +24,7 @@ LocalizeMethod parse_localize_method(const std::string& name) {
   if (name == "filtered") return LocalizeMethod::kFiltered;
   if (name == "static") return LocalizeMethod::kStatic;
   if (name == "combined") return LocalizeMethod::kCombined;
-  throw InputError("--method: expected baseline, filtered, static or combined, found '" + name + "'");
+  throw InputError("--method: expected baseline, filtered, static or combined, found " + quote_input(name));
 }
 
 const char* to_string(LocalizeMethod method) {
@@ -202,7 +202,7 @@ void initialise(const LocalizeOptions& o, const Job& job, Timestamp first, NdtMc
   if (!o.reference.empty() && read_tum(o.reference).at(first, &T0)) summary->init_pose_source = "reference " + o.reference;
   if (o.init == "gaussian") mcl->initialize_gaussian(T0);
   else if (o.init == "uniform") mcl->initialize_uniform(T0, uniform_init(o, T0));
-  else throw InputError("--init: expected uniform or gaussian, found '" + o.init + "'");
+  else throw InputError("--init: expected uniform or gaussian, found " + quote_input(o.init));
 }
 
 /// The scans in the order the vehicle sees them: all of them, or with `skip` scans cut out at

@@ -94,7 +94,7 @@ SimulationConfig preset_config(const std::string& name) {
   } else if (name == "paper") {
     c.town = paper_town();
   } else {
-    throw InputError(located("--preset", "", "expected tiny, demo, paper or test, found '" + name + "'"));
+    throw InputError(located("--preset", "", "expected tiny, demo, paper or test, found " + quote_input(name)));
   }
   set_days(&c, pattern(name).default_days);
   return c;

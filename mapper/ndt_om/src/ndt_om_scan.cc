@@ -1,6 +1,7 @@
 // NdtOmBuilder::insert: binning and hit fusion of one scan (carving: ndt_om_carve.cc).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "ndt_om_internal.h"
 #include "steadymap/formats/error.h"
@@ -11,8 +12,10 @@ namespace {
 CellKey checked_key(const Eigen::Vector3d& p_world, double voxel_size) {
   const Eigen::Vector3d q = p_world / voxel_size;
   if (!q.allFinite() || q.cwiseAbs().maxCoeff() >= kMaxPackedKey) {
-    throw InputError("map scan: point (" + std::to_string(p_world.x()) + ", " + std::to_string(p_world.y()) + ", " +
-                     std::to_string(p_world.z()) + ") is not finite or farther than 2^20 voxels from the world origin");
+    char point[96];  // %g: a number in a message never overflows into hundreds of digits
+    std::snprintf(point, sizeof point, "(%.6g, %.6g, %.6g)", p_world.x(), p_world.y(), p_world.z());
+    throw InputError(std::string("map scan: point ") + point +
+                     " is not finite or farther than 2^20 voxels from the world origin (check the poses and odometry)");
   }
   return cell_key_of(p_world, voxel_size);
 }

@@ -81,7 +81,7 @@ DynamicClass parse_dynamic_class_name(const std::string& text, const std::string
   if (text == "static" || text == "S") return DynamicClass::kStatic;
   if (text == "semi_static" || text == "semi-static" || text == "E") return DynamicClass::kSemiStatic;
   if (text == "dynamic" || text == "D") return DynamicClass::kDynamic;
-  throw InputError(where + ": expected static, semi_static or dynamic, found '" + text + "'");
+  throw InputError(where + ": expected static, semi_static or dynamic, found " + quote_input(text));
 }
 
 LabelTable::LabelTable(DynamicClass fill, std::string name) : name_(std::move(name)), table_(kNumIds, fill) {}

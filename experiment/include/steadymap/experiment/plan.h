@@ -2,7 +2,8 @@
 // The paper's experiment (§V): mapping traversals × map types × localisation methods × localisation
 // traversals. The plan is a list of independent jobs, each runnable as its own command line
 // (`steadymap experiment --config C --out D --job ID`), so GNU parallel, xargs or a Slurm array can
-// spread them; finished jobs leave a result file and are skipped when the experiment is run again.
+// spread them; finished jobs leave a result file and a fingerprint of what made it, and are skipped when the
+// experiment is run again unless the fingerprint changed (then they and their dependants are re-run).
 #include <string>
 #include <vector>
 
@@ -36,7 +37,8 @@ ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_
 void write_plan_files(const ExperimentPlan& plan, const std::string& config_path, const std::string& data_override,
                       const std::string& steadymap_exe);
 
-/// True when the job's result file exists.
+/// True when the job's result file exists and its stored fingerprint (fingerprint.h) is that of the job
+/// as it would run now: same command line, tool version and inputs. A stale result is not done.
 bool job_done(const ExperimentJob& job);
 
 }  // namespace steadymap

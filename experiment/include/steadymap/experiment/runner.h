@@ -8,13 +8,30 @@
 
 namespace steadymap {
 
-/// Runs one job (skipped when done). For a run, evaluates its estimate against the reference and
-/// writes result.json atomically; the job's stdout/stderr go to <output folder>/<id>.log.
-/// Throws InputError when the job fails (its log is named in the message).
-void run_job(const ExperimentJob& job, const std::string& steadymap_exe);
+/// What a job did: reused its stored result (fingerprint unchanged), ran for the first time, or ran
+/// again because its stored result was stale (command line, tool version or an input changed).
+enum class JobOutcome { kReused, kRan, kRanStale };
 
-/// Runs every pending job with up to `parallel_jobs` at once, phase by phase, printing one progress
-/// line per finished job (count, rate, ETA). Failed jobs are reported and counted; returns their number.
-int run_plan(const ExperimentPlan& plan, const std::string& steadymap_exe, int parallel_jobs, std::ostream& log);
+/// Counts of one run_plan, for the report line.
+struct RunCounts {
+  int reused = 0, ran = 0, stale = 0, failed = 0;  ///< `stale` counts the re-runs among `ran`.
+};
+
+/// Runs one job unless its result is fresh (job_done: output present, fingerprint unchanged); with
+/// `require_fresh` every job runs. The old result and fingerprint are removed before the job runs and
+/// the new fingerprint stored after it succeeded. For a run, evaluates its estimate against the
+/// reference and writes result.json atomically; the job's stdout/stderr go to <output folder>/<id>.log.
+/// Throws InputError when the job fails (its log is named in the message).
+JobOutcome run_job(const ExperimentJob& job, const std::string& steadymap_exe, bool require_fresh = false);
+
+/// Runs every job that is not fresh with up to `parallel_jobs` at once, phase by phase (a run's
+/// fingerprint is taken after the maps' phase, so a re-built map re-runs its runs), printing one
+/// progress line per finished job (count, rate, ETA) and one line with the counts at the end.
+/// Failed jobs are reported and counted; returns their number (also in `counts` when given).
+int run_plan(const ExperimentPlan& plan, const std::string& steadymap_exe, int parallel_jobs, std::ostream& log,
+             bool require_fresh = false, RunCounts* counts = nullptr);
+
+/// "reused 3 jobs (fingerprint unchanged), ran 2 (1 of them stale: re-run), 0 failed".
+std::string counts_line(const RunCounts& counts);
 
 }  // namespace steadymap
