@@ -6,6 +6,7 @@ steadymap_add_library(formats
     src/atomic_file.cc
     src/dynamic_class.cc
     src/error.cc
+    src/interrupt.cc
     src/hdf5_util.cc
     src/ndt_cell.cc
     src/pose.cc

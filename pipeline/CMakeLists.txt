@@ -11,6 +11,7 @@ steadymap_add_library(pipeline
     src/checkpoint.cc
     src/localize_config.cc
     src/localize_job.cc
+    src/map_distance.cc
     src/map_build.cc
     src/mapper_config.cc
     src/partition_score.cc

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "number_checks.h"
 #include "steadymap/converters/ground_truth.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/tum.h"
@@ -59,7 +60,7 @@ void add_align_gt_command(CLI::App& app) {
       "--extrinsics", args->extrinsics,
       "Folder with velodyne_left.txt, ins.txt, radar.txt; default: <traversal>/extrinsics, else the SDK values");
   cmd->add_option("--loss", args->loss, "Robust loss: none, huber or cauchy");
-  cmd->add_option("--loss-scale", args->loss_scale_m, "Scale of the robust loss (m)");
+  checked(cmd->add_option("--loss-scale", args->loss_scale_m, "Scale of the robust loss (m)"), {0, 1e6, "m", /*lo_open=*/true});
   cmd->add_option("-o,--output", args->output, "Output TUM file of T_world_velo")->required();
   cmd->callback([args] {
     const Traversal traversal(args->traversal);

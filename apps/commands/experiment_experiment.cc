@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "number_checks.h"
 #include "steadymap/experiment/plan.h"
 #include "steadymap/experiment/plan_checks.h"
 #include "steadymap/experiment/process.h"
@@ -22,7 +23,7 @@ void add_experiment_command(CLI::App& app) {
   cmd->add_option("--config", args->config, "Experiment YAML (data_dir, map_types, methods, particles, seed, ...)")->required();
   cmd->add_option("--out", args->out, "Output folder (plan, maps, runs, results)")->required();
   cmd->add_option("--data", args->data, "Data set folder (written by `steadymap simulate`); overrides data_dir of the config");
-  cmd->add_option("--jobs", args->jobs, "Jobs run at once on this machine")->capture_default_str()->check(CLI::Range(1, 1024));
+  checked(cmd->add_option("--jobs", args->jobs, "Jobs run at once on this machine"), {1, 1024, "", false, true})->capture_default_str();
   cmd->add_flag("--plan-only", args->plan_only, "Only write plan.json and plan.txt (one command line per job)");
   cmd->add_option("--job", args->job, "Run only this job of the plan (what plan.txt lines do)");
   cmd->add_flag("--require-fresh", args->require_fresh,

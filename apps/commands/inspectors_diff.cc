@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "number_checks.h"
 #include "steadymap/inspectors/diff.h"
 #include "steadymap/inspectors/exporters.h"
 
@@ -21,7 +22,7 @@ void add_diff_command(CLI::App& app) {
   cmd->add_option("b", args->b, "Other map B (.h5), e.g. the static map or another day's map")->required();
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
   cmd->add_option("-o,--output", args->points, "Also write the differing cells as points (.ply or .pcd), coloured by kind");
-  cmd->add_option("--origin-tolerance", args->config.origin_tolerance_m, "Georeference origins closer than this are the same [m]")
+  checked(cmd->add_option("--origin-tolerance", args->config.origin_tolerance_m, "Georeference origins closer than this are the same [m]"), {0, 1e6, "m"})
       ->capture_default_str();
   cmd->callback([args] {
     std::unique_ptr<PointSink> sink;

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "number_checks.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/inspectors/render.h"
 
@@ -22,7 +23,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--trajectory", args->config.trajectories, "TUM trajectory to draw over the map (repeatable)");
   cmd->add_option("--diff", args->config.diff_map, "Second map: its occupied cells that MAP lacks are drawn red");
   cmd->add_option("--title", args->config.title, "Caption title (default: the map's file name)");
-  cmd->add_option("--max-pixels", args->config.max_pixels, "Refuse larger pictures")->capture_default_str();
+  checked(cmd->add_option("--max-pixels", args->config.max_pixels, "Refuse larger pictures (limit: 2^28, 16384 x 16384 px)"), {1, 268435456, "px", false, true})->capture_default_str();
   cmd->callback([args] {
     if (!(args->config.resolution >= 0.0) || !std::isfinite(args->config.resolution)) {
       throw InputError("--resolution: expected metres per pixel > 0 (or 0 for automatic), found " +

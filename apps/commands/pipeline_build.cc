@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "number_checks.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/pipeline/map_build.h"
 
@@ -45,11 +46,11 @@ void add_build_command(CLI::App& app) {
   cmd->add_option("--poses", a->poses, "gt: converters' aligned radar ground truth (default); truth: simulator truth/poses_velodyne.tum");
   cmd->add_option("--config", a->config, "YAML configuration (see pipeline/config/build_default.yaml)");
   cmd->add_option("--extrinsics", a->extrinsics, "Extrinsics folder; default <traversal>/extrinsics, else the SDK values");
-  cmd->add_option("--threads", a->threads, "Ray-traversal threads, 1 or 2 (the map does not depend on it; reading and mapping already run on two threads)");
-  cmd->add_option("--checkpoint-every", a->checkpoint_every, "Write a checkpoint every N scans (0 = never)");
+  checked(cmd->add_option("--threads", a->threads, "Ray-traversal threads, 1 or 2 (the map does not depend on it; reading and mapping already run on two threads)"), {1, 256, "", false, true});
+  checked(cmd->add_option("--checkpoint-every", a->checkpoint_every, "Write a checkpoint every N scans (0 = never)"), NumberRange{0, 1e12, "", false, true});
   cmd->add_option("--checkpoint-dir", a->checkpoint_dir, "Checkpoint folder; default <output>.checkpoint");
   cmd->add_flag("--resume", a->resume, "Continue a killed build from its checkpoint (without one: start from the first scan)");
-  cmd->add_option("--max-scans", a->max_scans, "Use at most N scans per traversal (0 = all)");
+  checked(cmd->add_option("--max-scans", a->max_scans, "Use at most N scans per traversal (0 = all)"), NumberRange{0, 1e12, "", false, true});
   cmd->add_flag("-q,--quiet", a->quiet, "No progress display");
   cmd->add_option("-o,--output", a->output, "Output archive (.h5)")->required();
   cmd->callback([a, &app] {

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "commands/commands.h"
+#include "commands/number_checks.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/pipeline/localize_job.h"
 
@@ -62,32 +63,38 @@ void add_localize_command(CLI::App& app) {
   cmd->add_option("--traversal", o.traversal, "Traversal folder (velodyne_left, gps/ins.csv; labels for static/combined)")->required();
   cmd->add_option("--method", args->method, "baseline (all points), filtered (dynamic filter), static (semantic filter), combined (both)")
       ->capture_default_str();
-  cmd->add_option("--particles", o.particles, "Particles (default: config, 500)");
-  CLI::Option* seed = cmd->add_option("--seed", o.seed, "Random seed (default: config, 1)");
-  cmd->add_option("--threads", o.threads, "Threads for scoring (default: config, 2); results do not depend on it");
+  checked(cmd->add_option("--particles", o.particles, "Particles (default: config, 500)"), {1, 1e6, "", false, true});
+  CLI::Option* seed = checked(cmd->add_option("--seed", o.seed, "Random seed (default: config, 1)"), {0, 1.8e19, "", false, true});
+  checked(cmd->add_option("--threads", o.threads, "Threads for scoring (default: config, 2); results do not depend on it"), {1, 256, "", false, true});
   cmd->add_option("--config", o.config, "YAML: section localizer (NdtMclConfig keys) and the mapper's partition sections");
   cmd->add_option("--reference", o.reference, "Reference trajectory (TUM) for the initial pose and the ATE");
   cmd->add_option("--init", o.init, "uniform (±extent, [0, 2π): the paper) or gaussian (σ 1 m, 0.1 rad)")->capture_default_str();
-  cmd->add_option("--init-extent", o.init_extent, "Half side of the uniform initialisation [m]")->capture_default_str();
-  cmd->add_option("--init-yaw-extent", o.init_yaw_extent,
-                  "Half width of the uniform yaw interval around the initial yaw [rad] (π: all of [0, 2π), the paper)")
+  checked(cmd->add_option("--init-extent", o.init_extent, "Half side of the uniform initialisation [m]"), {0, 1e5, "m"})->capture_default_str();
+  checked(cmd->add_option("--init-yaw-extent", o.init_yaw_extent,
+                          "Half width of the uniform yaw interval around the initial yaw [rad] (π: all of [0, 2π), the paper)"),
+          {0, 2 * M_PI, "rad", /*lo_open=*/true})
       ->capture_default_str();
   cmd->add_option("--extrinsics", o.extrinsics, "Extrinsics folder; default <traversal>/extrinsics, else the SDK values");
-  cmd->add_option("--start-scan", o.start_scan, "Start at the K-th scan within the INS span (the initial pose is taken there)");
-  cmd->add_option("--max-scans", o.max_scans, "Localise at most N scans (0 = all)");
+  checked(cmd->add_option("--start-scan", o.start_scan, "Start at the K-th scan within the INS span (the initial pose is taken there)"), NumberRange{0, 1e12, "", false, true});
+  checked(cmd->add_option("--max-scans", o.max_scans, "Localise at most N scans (0 = all)"), NumberRange{0, 1e12, "", false, true});
   cmd->add_option("--log", o.log, "CSV with one line per scan: status, estimate, spread, match, filter time, message");
-  cmd->add_option("--kidnap-at", o.kidnap_at, "Test aid: at scan K (counted from --start-scan) the vehicle is carried ahead by --kidnap-skip scans");
-  cmd->add_option("--kidnap-skip", o.kidnap_skip, "Test aid: scans skipped at --kidnap-at (the odometry sees one ordinary step)");
+  checked(cmd->add_option("--kidnap-at", o.kidnap_at, "Test aid: at scan K (counted from --start-scan) the vehicle is carried ahead by --kidnap-skip scans"), NumberRange{0, 1e12, "", false, true});
+  checked(cmd->add_option("--kidnap-skip", o.kidnap_skip, "Test aid: scans skipped at --kidnap-at (the odometry sees one ordinary step)"), NumberRange{0, 1e12, "", false, true});
   cmd->add_flag("-q,--quiet", o.quiet, "No progress display");
+  cmd->add_flag("--strict", o.strict,
+                "Exit 1 (and write nothing) when the localisation did not work: never converged, ended lost, or "
+                "started more than 30 m from every map cell");
   cmd->add_option("-o,--output", o.output, "Estimated trajectory (TUM, T_world_velodyne)")->required();
   cmd->callback([args, seed] {
     args->options.method = parse_localize_method(args->method);
-    if (!(args->options.init_yaw_extent > 0.0)) {
-      throw InputError("--init-yaw-extent: expected a half width > 0 [rad], found " + std::to_string(args->options.init_yaw_extent));
-    }
     args->options.seed_given = seed->count() > 0;
     const LocalizeSummary summary = run_localize(args->options, args->options.quiet ? LocalizeProgressFn{} : progress_printer());
-    print_summary(args->options, summary);
+    if (summary.written) print_summary(args->options, summary);
+    if (!summary.failure.empty()) {
+      std::fprintf(stderr, "steadymap: warning: localisation did not work: %s%s\n", summary.failure.c_str(),
+                   args->options.strict ? " (--strict: nothing written)" : "");
+      if (args->options.strict) throw ExitCode{1};
+    }
   });
 }
 

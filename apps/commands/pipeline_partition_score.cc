@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "number_checks.h"
 #include "steadymap/pipeline/partition_score.h"
 
 namespace steadymap::cli {
@@ -19,7 +20,7 @@ void add_partition_score_command(CLI::App& app) {
   cmd->add_option("--poses", a->poses, "gt (aligned radar ground truth, default) or truth (simulator poses)");
   cmd->add_option("--config", a->config, "YAML configuration (partition/ground/cluster/tracker keys apply)");
   cmd->add_option("--extrinsics", a->extrinsics, "Extrinsics folder; default <traversal>/extrinsics, else the SDK values");
-  cmd->add_option("--max-scans", a->max_scans, "Score at most N scans (0 = all)");
+  checked(cmd->add_option("--max-scans", a->max_scans, "Score at most N scans (0 = all)"), NumberRange{0, 1e12, "", false, true});
   cmd->add_flag("--json", a->json, "Print JSON");
   cmd->callback([a] {
     PartitionScoreOptions o;

@@ -3,6 +3,7 @@
 #include <thread>
 
 #include "commands.h"
+#include "number_checks.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/simulator/presets.h"
 #include "steadymap/simulator/simulate.h"
@@ -22,15 +23,15 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--preset", o->preset, "tiny (tests), demo (the README's job) or paper (the paper's 9 traversals)")
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Output folder: one traversal folder per drive, preset.json, world_frame.json")->required();
-  cmd->add_option("--seed", o->seed, "Random seed; the same seed and preset give byte-identical files")->capture_default_str();
+  checked(cmd->add_option("--seed", o->seed, "Random seed; the same seed and preset give byte-identical files"), {0, 1.8e19, "", false, true})->capture_default_str();
   cmd->add_flag("--no-raw-png", o->no_raw_png, "Do not write velodyne_left/<stamp>.png (the raw scans, ~10% of the disk use)");
   cmd->add_flag("--raw-png", o->raw_png, "Write the raw .png scans even where the preset does not (demo)");
   auto* days_option = cmd->add_option("--days", o->days, "Number of days (default: the preset's; first and last day get the mapping traversals)");
-  cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)");
+  checked(cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)"), {1, 256, "", false, true});
   cmd->add_flag("--quiet", o->quiet, "No progress lines");
   cmd->callback([o, days_option] {
-    if (days_option->count() > 0 && o->days < 1) {
-      throw InputError("--days: expected a number of days >= 1, found " + std::to_string(o->days));
+    if (days_option->count() > 0 && (o->days < 1 || o->days > 3650)) {
+      throw InputError("--days: expected a number of days >= 1 (at most 3650), found " + std::to_string(o->days));
     }
     sim::SimulationConfig config = sim::preset_config(o->preset);
     config.seed = o->seed;

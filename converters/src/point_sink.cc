@@ -10,6 +10,7 @@
 #include "steadymap/converters/point_sink.h"
 #include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/error.h"
+#include "steadymap/formats/interrupt.h"
 
 namespace steadymap {
 namespace {
@@ -83,7 +84,10 @@ PointSink::PointSink(std::string destination, std::vector<PointField> fields)
 
 PointSink::~PointSink() {
   if (spool_) std::fclose(spool_);
-  if (!spool_path_.empty()) std::remove(spool_path_.c_str());
+  if (!spool_path_.empty()) {
+    std::remove(spool_path_.c_str());
+    forget_temporary(spool_path_);
+  }
 }
 
 void PointSink::encode_one(PointFieldType type, double value, std::string* row) {
@@ -131,6 +135,7 @@ void PointSink::finish() {
     if (!good) io_fail(destination_, "cannot write the output (disk full?)");
   });
   std::remove(spool_path_.c_str());
+  forget_temporary(spool_path_);
   spool_path_.clear();
 }
 

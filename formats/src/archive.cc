@@ -9,6 +9,7 @@
 #include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/detail/hdf5_util.h"
 #include "steadymap/formats/error.h"
+#include "steadymap/formats/interrupt.h"
 #include "steadymap/formats/version.h"
 
 namespace steadymap {
@@ -150,6 +151,7 @@ struct ArchiveWriter::Impl {
     submaps_group.reset();
     file.reset();
     std::remove(tmp_path.c_str());
+    forget_temporary(tmp_path);
   }
 };
 
@@ -263,6 +265,7 @@ void ArchiveWriter::commit() {
       throw InputError(located(impl_->path, "", "cannot stage the archive's temporary file " + impl_->tmp_path + ": " +
                                                     std::strerror(errno)));
     }
+    forget_temporary(impl_->tmp_path);
     impl_->tmp_path = tmp;
   });
   impl_->committed = true;

@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "steadymap/formats/error.h"
+#include "steadymap/formats/interrupt.h"
 
 namespace steadymap {
 namespace {
@@ -32,7 +33,9 @@ std::string parent_of(const std::string& path) {
 
 std::string temporary_path_for(const std::string& destination) {
   static std::atomic<unsigned> counter{0};
-  return destination + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  std::string path = destination + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  register_temporary(path);  // removed on SIGINT / SIGTERM until its writer forgets it (interrupt.h)
+  return path;
 }
 
 void write_atomically(const std::string& destination, const std::function<void(const std::string&)>& write) {
@@ -44,9 +47,11 @@ void write_atomically(const std::string& destination, const std::function<void(c
       throw InputError(located(destination, "", std::string("cannot rename the temporary file into place: ") +
                                                    std::strerror(errno)));
     }
+    forget_temporary(tmp);
     fsync_path(parent_of(destination));
   } catch (...) {
     std::remove(tmp.c_str());
+    forget_temporary(tmp);
     throw;
   }
 }

@@ -38,6 +38,8 @@ void check_axis(Checker* c, const MotionAxisNoise& a, const char* trans, const c
 std::string NdtMclConfig::validate() const {
   Checker c;
   c.require(num_particles >= 1, "num_particles", ">= 1", static_cast<double>(num_particles));
+  // Stated limit, checked before the particle arrays are allocated (no bad_alloc reaches the user).
+  c.require(num_particles <= 1000000, "num_particles", "<= 1000000", static_cast<double>(num_particles));
   c.require(search_particles <= 1000000, "search_particles", "<= 1000000", static_cast<double>(search_particles));
   c.require(num_threads >= 1 && num_threads <= 256, "num_threads", "1..256", static_cast<double>(num_threads));
   check_axis(&c, motion.x, "motion.x.trans_coeff", "motion.x.yaw_coeff", "motion.x.offset");

@@ -2,6 +2,7 @@
 #include "steadymap/pipeline/localize_job.h"
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include "steadymap/inspectors/evaluation.h"
 #include "steadymap/localizer/ndt_mcl.h"
 #include "steadymap/partition/partition.h"
+#include "steadymap/pipeline/map_distance.h"
 #include "steadymap/pipeline/localize_config.h"
 #include "steadymap/pipeline/mapper_config.h"
 #include "steadymap/pipeline/sensor_trajectory.h"
@@ -200,6 +202,7 @@ void initialise(const LocalizeOptions& o, const Job& job, Timestamp first, NdtMc
   Eigen::Isometry3d T0 = job.odometry.T_world_sensor(first);
   summary->init_pose_source = "INS";
   if (!o.reference.empty() && read_tum(o.reference).at(first, &T0)) summary->init_pose_source = "reference " + o.reference;
+  summary->start_distance_to_map = distance_to_nearest_cell(o.map, T0.translation().head<2>());
   if (o.init == "gaussian") mcl->initialize_gaussian(T0);
   else if (o.init == "uniform") mcl->initialize_uniform(T0, uniform_init(o, T0));
   else throw InputError("--init: expected uniform or gaussian, found " + quote_input(o.init));
@@ -220,6 +223,19 @@ void log_line(std::ostream& out, Timestamp stamp, const LocalizationResult& r, s
   out << stamp << ',' << to_string(r.status) << ',' << r.pose.x << ',' << r.pose.y << ',' << r.pose.yaw << ','
       << std::sqrt(r.covariance(0, 0) + r.covariance(1, 1)) << ',' << std::sqrt(r.covariance(2, 2)) << ','
       << r.match_fraction << ',' << r.scan_cells << ',' << points << ',' << ms << ",\"" << r.message << "\"\n";
+}
+
+/// Why the localisation did not work, or "" (see LocalizeSummary::failure).
+std::string localisation_failure(const LocalizeSummary& s) {
+  std::string why;
+  auto add = [&](const std::string& reason) { why += (why.empty() ? "" : "; ") + reason; };
+  if (s.tracking == 0) add("it never converged (no scan reached tracking)");
+  else if (s.final_status == to_string(LocalizationStatus::kLost)) add("it ended lost");
+  char distance[96];
+  std::snprintf(distance, sizeof distance, "the start is %.1f m from the nearest map cell", s.start_distance_to_map);
+  if (s.start_distance_to_map > kOutsideMapDistance) add(std::string(distance) + ", outside the map");
+  else if (!why.empty()) add(distance);
+  return why;
 }
 
 }  // namespace
@@ -268,11 +284,19 @@ LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn&
   }
   summary.final_status = to_string(previous);
   const Trajectory estimate(std::move(estimates), o.output);
-  write_tum(o.output, estimate);
-  if (!o.log.empty()) write_text_atomically(o.log, [&](std::ostream& out) { out << log.str(); });
   summary.scans = order.size();
-  evaluate(o, estimate, &summary);
+  evaluate(o, estimate, &summary);  // before any output: a failed evaluation leaves nothing behind
+  summary.failure = localisation_failure(summary);
   summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  if (o.strict && !summary.failure.empty()) return summary;
+  write_tum(o.output, estimate);
+  try {
+    if (!o.log.empty()) write_text_atomically(o.log, [&](std::ostream& out) { out << log.str(); });
+  } catch (...) {
+    std::remove(o.output.c_str());  // ours: written just above
+    throw;
+  }
+  summary.written = true;
   return summary;
 }
 

@@ -6,7 +6,8 @@
 
 namespace steadymap {
 
-/// Path of a fresh temporary file next to `destination` (same folder, so rename is atomic).
+/// Path of a fresh temporary file next to `destination` (same folder, so rename is atomic), registered
+/// for removal on SIGINT / SIGTERM (interrupt.h); forget_temporary it once renamed or removed.
 std::string temporary_path_for(const std::string& destination);
 
 /// Calls write(tmp_path), fsyncs and renames tmp_path to destination. On any exception the

@@ -48,6 +48,8 @@ struct LocalizeOptions {
   std::uint64_t kidnap_at = 0;   ///< Test aid: at this scan index the vehicle is carried ahead ...
   std::uint64_t kidnap_skip = 0; ///< ... by this many scans, the odometry seeing one ordinary step (0: off).
   bool quiet = false;
+  /// A run that did not work (LocalizeSummary::failure) writes nothing; the CLI then exits 1.
+  bool strict = false;
 };
 
 struct LocalizeProgress {
@@ -72,7 +74,16 @@ struct LocalizeSummary {
   double ate_rmse_last_quarter = 0.0;  ///< Over the last 25 % of the associated poses [m].
   bool converged = false;
   std::size_t associated = 0;
+  /// xy distance of the start pose to the nearest map cell [m] (distance_to_nearest_cell).
+  double start_distance_to_map = 0.0;
+  /// Empty when the localisation worked; else why not: it never converged (no scan reached tracking),
+  /// ended lost, or started outside the map (farther than kOutsideMapDistance from every cell).
+  std::string failure;
+  bool written = false;  ///< False when `strict` and `failure`: nothing was written.
 };
+
+/// A start farther than this from every map cell is outside the map [m] (beyond the lidar's useful range).
+constexpr double kOutsideMapDistance = 30.0;
 
 using LocalizeProgressFn = std::function<void(const LocalizeProgress&)>;
 
