@@ -46,8 +46,21 @@ std::string to_string(ExportFormat format) {
   return "?";
 }
 
+namespace {
+// --format and the file name must agree (issue 24): a PCD file under a .ply name is refused.
+void require_extension(const std::string& out_path, ExportFormat format) {
+  const char* extension = format == ExportFormat::kPcd ? ".pcd" : format == ExportFormat::kPly ? ".ply"
+                          : format == ExportFormat::kOctomap ? ".bt" : ".h5";
+  if (!ends_with(out_path, extension)) {
+    throw InputError(located(out_path, "", std::string("--format ") + to_string(format) + " writes a " + extension +
+                                               " file: name the output *" + extension + " (or pick the format of its extension)"));
+  }
+}
+}  // namespace
+
 ExportStats export_map(const std::string& map_path, const std::string& out_path, ExportFormat format,
                        CellSelection selection) {
+  require_extension(out_path, format);
   switch (format) {
     case ExportFormat::kPcd: return export_pcd(map_path, out_path, selection);
     case ExportFormat::kPly: return export_ply(map_path, out_path, selection);

@@ -1,5 +1,6 @@
 #include "steadymap/pipeline/checkpoint.h"
 
+#include <cerrno>
 #include <fstream>
 
 #include <boost/archive/binary_iarchive.hpp>
@@ -68,8 +69,12 @@ constexpr int kVersion = 2;  // 2: tracks' label counts
 template <class T>
 void save_file(const std::string& path, const T& value) {
   write_atomically(path, [&](const std::string& tmp) {
+    errno = 0;
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(located(path, "", "cannot write checkpoint file"));
+    if (!out) {
+      throw InputError(located(path, "", "cannot write checkpoint file " + tmp + " (" +
+                                             system_reason("is another build using this checkpoint folder?") + ")"));
+    }
     {
       boost::archive::binary_oarchive ar(out);
       const std::string magic = kMagic;
@@ -77,7 +82,7 @@ void save_file(const std::string& path, const T& value) {
       ar << magic << version << value;
     }
     out.flush();
-    if (!out) throw InputError(located(path, "", "cannot write checkpoint file (disk full?)"));
+    if (!out) throw InputError(located(path, "", "cannot write checkpoint file (" + system_reason("disk full?") + ")"));
   });
 }
 

@@ -149,19 +149,44 @@ Town build_checked_town(const SimulationConfig& c) {
   }
 }
 
+SimulationSummary simulate_into(const SimulationConfig& config, const std::string& out_dir, const ProgressFn& progress,
+                                std::vector<std::string>* created);
+
 }  // namespace
 
 SimulationSummary simulate(const SimulationConfig& config, const std::string& out_dir, const ProgressFn& progress) {
   check_config(config);
   std::error_code ec;
+  const bool created_out = !fs::exists(out_dir, ec);
   fs::create_directories(out_dir, ec);
   if (ec) throw InputError(located(out_dir, "", "cannot create output folder: " + ec.message()));
+  // A failed simulation (disk full, ...) removes what it created (issue 24): the output folder when it
+  // made it, else the traversal folders it made in it; what was there before stays.
+  std::vector<std::string> created;
+  try {
+    return simulate_into(config, out_dir, progress, &created);
+  } catch (...) {
+    if (created_out) {
+      fs::remove_all(out_dir, ec);
+    } else {
+      for (const std::string& path : created) fs::remove_all(path, ec);
+    }
+    throw;
+  }
+}
+
+namespace {
+
+SimulationSummary simulate_into(const SimulationConfig& config, const std::string& out_dir, const ProgressFn& progress,
+                                std::vector<std::string>* created) {
+  std::error_code ec;
   const auto start = std::chrono::steady_clock::now();
   const Town town = build_checked_town(config);
   const std::vector<TraversalSpec> specs = traversal_specs(config);
   SimulationSummary summary;
   WorldFrame world;
   for (const TraversalSpec& spec : specs) {
+    if (!fs::exists(out_dir + "/" + spec.name, ec)) created->push_back(out_dir + "/" + spec.name);
     const Traversal trav(town, config, spec);
     const TraversalSummary s = write_traversal(trav, config, out_dir + "/" + spec.name, &world, spec.index == 0, progress);
     if (progress) {
@@ -174,9 +199,12 @@ SimulationSummary simulate(const SimulationConfig& config, const std::string& ou
     summary.bytes += s.bytes;
     summary.traversals.push_back(s);
   }
+  if (!fs::exists(fs::path(out_dir) / "preset.json", ec)) created->push_back((fs::path(out_dir) / "preset.json").string());
   write_index(config, out_dir, world, specs, summary);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }
+
+}  // namespace
 
 }  // namespace steadymap::sim

@@ -2,12 +2,15 @@
 """Runs the CLI bad-input corpus (cases.tsv) against the steadymap binary.
 
 cases.tsv: one case per line, tab-separated: name, arguments (shell-like quoting; {DIR} = the files/
-folder, {OUT} = a fresh empty scratch folder of the case, {SHARED} = the shared sample data),
+folder, {OUT} = a fresh empty scratch folder of the case, {SHARED} = the shared sample data, {GEN} = inputs too large to keep in git,
+written by make_generated into the scratch folder),
 expected exit status, expected substring of stderr+stdout. '#' starts a comment line.
 
 Each case must: finish within --timeout seconds, not die of a signal (status >= 128 or negative),
 exit with the expected status, print the substring, and - when it fails - leave no file anywhere
 under {OUT} (so no partial output at its -o / --out destination and no stray temporary files).
+Every message is bounded and printable (issue 24): at most MAX_OUTPUT characters, no control bytes
+(other than newline, tab, carriage return) and no bytes that are not UTF-8.
 """
 import argparse
 import os
@@ -32,6 +35,17 @@ def load_cases(path):
     return cases
 
 
+MAX_OUTPUT = 4000
+
+
+def make_generated(folder):
+    """Inputs of issue 24 too large for git: a 5,000,000-character line in velodyne_left.timestamps."""
+    trav = os.path.join(folder, "trav_long_line")
+    os.makedirs(trav, exist_ok=True)
+    with open(os.path.join(trav, "velodyne_left.timestamps"), "w") as f:
+        f.write("1547131046710002 1\n" + "9" * 5000000 + "\n")
+
+
 def files_under(folder):
     out = []
     for root, _, names in os.walk(folder):
@@ -45,13 +59,19 @@ def run_case(opts, case):
     shutil.rmtree(out_dir, ignore_errors=True)
     os.makedirs(out_dir)
     expanded = args.replace("{DIR}", opts.files).replace("{OUT}", out_dir).replace("{SHARED}", opts.shared_data)
+    expanded = expanded.replace("{GEN}", opts.generated)
     argv = [opts.steadymap] + shlex.split(expanded)
     try:
-        proc = subprocess.run(argv, capture_output=True, text=True, errors="replace", timeout=opts.timeout)
+        proc = subprocess.run(argv, capture_output=True, timeout=opts.timeout)
     except subprocess.TimeoutExpired:
         return [f"timed out after {opts.timeout} s"]
-    text = proc.stdout + proc.stderr
+    raw = proc.stdout + proc.stderr
+    text = raw.decode("utf-8", errors="replace")
     problems = []
+    if len(raw) > MAX_OUTPUT:
+        problems.append(f"printed {len(raw)} bytes, more than {MAX_OUTPUT}")
+    if "\ufffd" in text or any(ord(c) < 0x20 and c not in "\n\t\r" for c in text) or "\x7f" in text:
+        problems.append("printed bytes that are not printable text (control bytes or not UTF-8)")
     if proc.returncode < 0 or proc.returncode >= 128:
         problems.append(f"crashed: exit status {proc.returncode}")
     elif proc.returncode != want_status:
@@ -67,7 +87,7 @@ def run_case(opts, case):
         if p in text:
             problems.append(f"sanitizer report ({p})")
     if problems:
-        problems.append("output:\n    " + text.strip().replace("\n", "\n    ")[-2000:])
+        problems.append("output:\n    " + text.strip().replace("\n", "\n    ")[-2000:].encode("unicode_escape", "backslashreplace").decode("ascii").replace("\\n", "\n"))
     return problems
 
 
@@ -82,6 +102,8 @@ def main():
     ap.add_argument("--only", default="", help="run only cases whose name contains this")
     opts = ap.parse_args()
     opts.files = os.path.abspath(opts.files)
+    opts.generated = os.path.join(os.path.abspath(opts.scratch), "generated")
+    make_generated(opts.generated)
     failed = 0
     cases = [c for c in load_cases(opts.cases) if opts.only in c[1]]
     # Cases of commands this build does not have (e.g. simulate without the simulator module).

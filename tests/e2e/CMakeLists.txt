@@ -15,6 +15,10 @@ add_test(NAME e2e_output_errors
 add_test(NAME e2e_kill_resume
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.py --steadymap $<TARGET_FILE:steadymap>
           --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
-set_tests_properties(e2e_output_errors e2e_kill_resume PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 600 LABELS e2e)
+# Issue 24: clean interrupts, nothing left behind, "say when localisation did not work".
+add_test(NAME e2e_stale_and_silent
+  COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/stale_and_silent.py --steadymap $<TARGET_FILE:steadymap>
+          --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/stale_and_silent)
+set_tests_properties(e2e_output_errors e2e_kill_resume e2e_stale_and_silent PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 600 LABELS e2e)
 # Kill points scale with a reference run's wall time: keep the other heavy end-to-end runs apart.
 set_tests_properties(e2e_kill_resume e2e_experiment_tiny PROPERTIES RESOURCE_LOCK e2e_timing)

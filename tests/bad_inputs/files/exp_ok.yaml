@@ -1,0 +1,2 @@
+map_types: [baseline]
+methods: [baseline]
