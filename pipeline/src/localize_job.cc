@@ -17,7 +17,7 @@
 #include "steadymap/pipeline/map_distance.h"
 #include "steadymap/pipeline/localize_config.h"
 #include "steadymap/pipeline/mapper_config.h"
-#include "steadymap/pipeline/sensor_trajectory.h"
+#include "steadymap/converters/sensor_trajectory.h"
 
 namespace steadymap {
 
