@@ -26,7 +26,7 @@ struct NumberRange {
 inline std::string range_text(const NumberRange& r) {
   auto num = [](double v) {
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
+    std::snprintf(buf, sizeof buf, "%.15g", v);
     return std::string(buf);
   };
   std::string s = std::string(r.integer ? "a whole number" : "a finite number") + " in " + (r.lo_open ? "(" : "[") +

@@ -41,7 +41,7 @@ nlohmann::json input_identity(const std::string& path) {
     std::vector<std::string> files;
     for (auto it = fs::recursive_directory_iterator(path, fs::directory_options::skip_permission_denied, ec);
          !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-      if (it->is_regular_file(ec)) files.push_back(fs::relative(it->path(), path, ec).string());
+      if (it->is_regular_file(ec)) files.push_back(it->path().lexically_relative(path).string());
     }
     std::sort(files.begin(), files.end());
     std::uint64_t h = 1469598103934665603ull;

@@ -12,6 +12,7 @@
 #include "steadymap/experiment/process.h"
 #include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/error.h"
+#include "steadymap/formats/interrupt.h"
 #include "steadymap/formats/tum.h"
 #include "steadymap/inspectors/evaluation.h"
 
@@ -61,6 +62,7 @@ JobOutcome run_job(const ExperimentJob& job, const std::string& exe, bool requir
   if (!stdout_tmp.empty()) {
     if (status == 0) fs::rename(stdout_tmp, job.output);
     else fs::remove(stdout_tmp);
+    forget_temporary(stdout_tmp);
   }
   if (status != 0) {
     throw InputError("experiment: job " + job.id + " failed with status " + std::to_string(status) + " (log: " + log_path + ")");

@@ -14,8 +14,8 @@
 #include "steadymap/inspectors/evaluation.h"
 #include "steadymap/localizer/ndt_mcl.h"
 #include "steadymap/partition/partition.h"
-#include "steadymap/pipeline/map_distance.h"
 #include "steadymap/pipeline/localize_config.h"
+#include "steadymap/pipeline/map_distance.h"
 #include "steadymap/pipeline/mapper_config.h"
 #include "steadymap/converters/sensor_trajectory.h"
 

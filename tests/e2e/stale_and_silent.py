@@ -64,17 +64,14 @@ def shifted_reference(traversal, path, dt=0.0, dx=0.0):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--steadymap", required=True)
-    ap.add_argument("--data", required=True)
-    ap.add_argument("--work", required=True)
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    for name in ("--steadymap", "--data", "--work"):
+        ap.add_argument(name, required=True)
     opts = ap.parse_args()
     work = os.path.abspath(opts.work)
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
-    traversals = sorted(os.path.join(opts.data, d) for d in os.listdir(opts.data)
-                        if os.path.isdir(os.path.join(opts.data, d)))[:2]
-    t0, t1 = traversals
+    t0, t1 = [e.path for e in sorted(os.scandir(opts.data), key=lambda e: e.name) if e.is_dir()][:2]
     problems = []
     for sig in (signal.SIGTERM, signal.SIGINT):
         problems += interrupt_build(opts, t0, work, sig)

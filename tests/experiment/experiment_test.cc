@@ -11,6 +11,7 @@
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/tum.h"
 #include "steadymap/experiment/plan.h"
+#include "steadymap/experiment/plan_checks.h"
 #include "steadymap/experiment/report.h"
 #include "steadymap/experiment/runner.h"
 #include "test_util.h"
@@ -127,6 +128,71 @@ TEST(Experiment, InterruptedExperimentCompletesOnlyTheMissingRuns) {
   EXPECT_TRUE(fs::exists(dir / "out" / "results.csv"));
   EXPECT_TRUE(fs::exists(dir / "out" / "fig3_boxplot.png"));
   EXPECT_TRUE(fs::exists(dir / "out" / "ate_vs_days.png"));
+}
+
+// Issue 24: a result is reused only while its fingerprint (command line, version, inputs) holds.
+TEST(Experiment, ChangedJobsAndTheirDependantsAreReRunNotReused) {
+  const fs::path dir = test::scratch_dir("experiment_fingerprint");
+  make_dataset(dir / "data", 1);  // trav0 (mapping), trav1, trav2: 2 maps, 2 scores, 2 x 2 x 2 runs
+  ExperimentConfig config;
+  config.data_dir = (dir / "data").string();
+  config.methods = {"baseline", "combined"};
+  const std::string exe = make_fake_exe(dir);
+  std::ostringstream log;
+  RunCounts c;
+  ASSERT_EQ(run_plan(make_plan(config, (dir / "out").string()), exe, 2, log, false, &c), 0) << log.str();
+  EXPECT_EQ(c.ran, 12);
+  EXPECT_EQ(c.stale, 0);
+
+  config.particles = 120;  // every run's command line changes; maps and scores do not
+  const ExperimentPlan plan = make_plan(config, (dir / "out").string());
+  ASSERT_EQ(run_plan(plan, exe, 2, log, false, &c), 0) << log.str();
+  EXPECT_EQ(c.reused, 4);
+  EXPECT_EQ(c.ran, 8);
+  EXPECT_EQ(c.stale, 8);
+  EXPECT_EQ(count_calls(dir, "localize"), 16);
+  EXPECT_EQ(counts_line(c), "reused 4 job(s) (fingerprint unchanged), ran 8 (8 of them stale: command, version or inputs changed), 0 failed");
+
+  ASSERT_EQ(run_plan(plan, exe, 2, log, false, &c), 0);
+  EXPECT_EQ(c.reused, 12);
+  EXPECT_EQ(c.ran, 0);
+
+  // A changed input: the baseline map rewritten (other size) re-runs the 4 runs that read it.
+  test::write_text(fs::path(plan.jobs[0].output), "another map\n");
+  ASSERT_EQ(run_plan(plan, exe, 2, log, false, &c), 0);
+  EXPECT_EQ(c.reused, 8);
+  EXPECT_EQ(c.stale, 4);
+
+  // --require-fresh reuses nothing; --job ID alone says what it did.
+  ASSERT_EQ(run_plan(plan, exe, 2, log, /*require_fresh=*/true, &c), 0);
+  EXPECT_EQ(c.reused, 0);
+  EXPECT_EQ(c.ran, 12);
+  EXPECT_EQ(run_job(plan.jobs.back(), exe), JobOutcome::kReused);
+  EXPECT_EQ(run_job(plan.jobs.back(), exe, true), JobOutcome::kRanStale);
+}
+
+TEST(Experiment, DegeneratePlansAreRefused) {
+  const fs::path dir = test::scratch_dir("experiment_degenerate");
+  make_dataset(dir / "data", 1);
+  ExperimentConfig config;
+  config.data_dir = (dir / "data").string();
+  auto reason = [&](const ExperimentConfig& c) {
+    try {
+      refuse_degenerate_plan(c, make_plan(c, (dir / "out").string()));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(reason(config), "");
+  ExperimentConfig no_types = config;
+  no_types.map_types.clear();
+  EXPECT_EQ(reason(no_types), "experiment: map_types is empty: the plan would have no runs");
+  ExperimentConfig twice = config;
+  twice.methods = {"baseline", "baseline"};
+  EXPECT_EQ(reason(twice), "experiment: methods lists 'baseline' twice");
+  fs::remove_all(dir / "data" / "trav2");
+  EXPECT_NE(reason(config).find("'trav2': no folder"), std::string::npos) << reason(config);
 }
 
 TEST(Experiment, FailingJobIsReportedAndLeavesNoResult) {
