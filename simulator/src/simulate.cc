@@ -186,7 +186,8 @@ SimulationSummary simulate_into(const SimulationConfig& config, const std::strin
   SimulationSummary summary;
   WorldFrame world;
   for (const TraversalSpec& spec : specs) {
-    if (!fs::exists(out_dir + "/" + spec.name, ec)) created->push_back(out_dir + "/" + spec.name);
+    for (const std::string& path : {out_dir + "/" + spec.name, out_dir + "/" + spec.name + ".partial"})
+      if (!fs::exists(path, ec)) created->push_back(path);
     const Traversal trav(town, config, spec);
     const TraversalSummary s = write_traversal(trav, config, out_dir + "/" + spec.name, &world, spec.index == 0, progress);
     if (progress) {

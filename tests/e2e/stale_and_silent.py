@@ -10,7 +10,7 @@ Cases (each must hold; the fingerprints of experiment jobs are tested in experim
   localize no overlap        a --reference 1e6 s later than the traversal: exit 2, no -o left
   localize outside the map   a --reference 10 km off: a warning with the start's distance to the map;
                              with --strict exit 1 and nothing written
-  simulate, file-size limit  exit 2 and the output folder it created is gone
+  simulate, 64 KiB file limit exit 2 and the output folder it created is gone
 """
 import argparse
 import os
@@ -99,7 +99,7 @@ def main():
     os.makedirs(logdir)
     problems += expect("localize --log <folder>", loc + ["--log", logdir, "-o", est], 2, "a_folder", [est])
     late = shifted_reference(t1, os.path.join(work, "late.tum"), dt=1e6)
-    problems += expect("localize no overlap", loc + ["--reference", late, "-o", est], 2, "late.tum", [est])
+    problems += expect("localize no overlap", loc + ["--reference", late, "-o", est], 2, "reference trajectory", [est])
     far = shifted_reference(t1, os.path.join(work, "far.tum"), dx=10000.0)
     problems += expect("localize outside the map", loc + ["--reference", far, "-o", est], 0,
                        "m from the nearest map cell, outside the map", [])
@@ -110,8 +110,8 @@ def main():
     sim = os.path.join(work, "sim_fail")
     p = subprocess.run([opts.steadymap, "simulate", "--preset", "tiny", "--days", "1", "--quiet", "--out", sim],
                        capture_output=True, text=True, errors="replace", timeout=300,
-                       preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_FSIZE, (1 << 20, 1 << 20)))
-    print(f"  simulate, 1 MiB file-size limit: exit {p.returncode}, folder left: {os.path.exists(sim)}")
+                       preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_FSIZE, (64 << 10, 64 << 10)))
+    print(f"  simulate, 64 KiB file-size limit: exit {p.returncode}, folder left: {os.path.exists(sim)}")
     if p.returncode != 2 or os.path.exists(sim):
         problems.append(f"simulate: exit {p.returncode} (expected 2), folder left: {os.path.exists(sim)}: {p.stderr[-300:]}")
 
