@@ -3,7 +3,9 @@
 #include <hdf5.h>
 
 #include <filesystem>
+#include <vector>
 
+#include "formats/chunk_flip.h"
 #include "formats/sample_archive.h"
 #include "steadymap/formats/error.h"
 #include "test_util.h"
@@ -59,13 +61,28 @@ TEST_F(ArchiveErrors, TruncatedFile) {
 }
 
 TEST_F(ArchiveErrors, UnknownMajorVersion) {
-  const std::string path = edited_copy("v2.h5", [](hid_t f) {
+  const std::string path = edited_copy("v3.h5", [](hid_t f) {
     const hid_t a = H5Aopen(f, "format_version", H5P_DEFAULT);
-    const long long v[2] = {2, 0};
+    const long long v[2] = {3, 0};
     H5Awrite(a, H5T_NATIVE_LLONG, v);
     H5Aclose(a);
   });
-  expect_error(path, {"v2.h5", "format_version", "expected major version 1, found 2.0"});
+  expect_error(path, {"v3.h5", "format_version", "expected major version 1 to 2, found 3.0"});
+}
+
+TEST_F(ArchiveErrors, ChangedCellFailsTheSubmapDigest) {
+  // HDF5 rewrites the chunk and its Fletcher-32 checksum: only the digest notices.
+  const std::string path = edited_copy("changed.h5", [](hid_t f) {
+    const hid_t ds = H5Dopen2(f, "submaps/0_-1_0/log_odds", H5P_DEFAULT);
+    const hid_t space = H5Dget_space(ds);
+    std::vector<float> values(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+    H5Dread(ds, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+    values[0] = -3.0f;
+    H5Dwrite(ds, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+    H5Sclose(space);
+    H5Dclose(ds);
+  });
+  expect_error(path, {"changed.h5", "/submaps/0_-1_0", "expected the digest 0x", "found 0x", "changed or corrupted"});
 }
 
 TEST_F(ArchiveErrors, WrongFormatName) {
@@ -103,18 +120,8 @@ TEST_F(ArchiveErrors, WrongType) {
 }
 
 TEST_F(ArchiveErrors, FlippedByteInAChunkFailsTheChecksum) {
-  // Find the chunk of one dataset and flip a byte in the middle of it.
-  const hid_t f = H5Fopen(good_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  const hid_t ds = H5Dopen2(f, "submaps/0_0_0/mean_offset", H5P_DEFAULT);
-  haddr_t offset = 0;
-  hsize_t size = 0;
-  const hsize_t origin[2] = {0, 0};
-  ASSERT_GE(H5Dget_chunk_info_by_coord(ds, origin, nullptr, &offset, &size), 0);
-  H5Dclose(ds);
-  H5Fclose(f);
-  ASSERT_GT(size, 8u);
-  auto bytes = test::read_bytes(good_);
-  bytes[offset + size / 2] ^= 0x5a;
+  // Flip a byte in the middle of one dataset's chunk.
+  const auto bytes = testing::flip_in_first_chunk(good_, "submaps/0_0_0/mean_offset", 0x5a);
   test::write_bytes(dir_ / "flipped.h5", bytes);
   expect_error((dir_ / "flipped.h5").string(), {"flipped.h5", "submaps/0_0_0/mean_offset", "checksum"});
 }
