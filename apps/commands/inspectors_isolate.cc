@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "number_checks.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/inspectors/isolate.h"
 
@@ -35,8 +36,9 @@ std::shared_ptr<IsolateOption> add_isolate_option(CLI::App* cmd) {
   auto option = std::make_shared<IsolateOption>();
   cmd->add_flag("--isolate", option->enabled,
                 "Read the archives in a child process: a crash of the HDF5 library on a corrupt file becomes exit 2");
-  cmd->add_option("--isolate-timeout", option->timeout_seconds,
-                  "With --isolate: stop the child after this many seconds, exit 2 (0: no limit)")
+  checked(cmd->add_option("--isolate-timeout", option->timeout_seconds,
+                          "With --isolate: stop the child after this many seconds, exit 2 (0: no limit)"),
+          {0, 1e6, "s", false, true})
       ->capture_default_str();
   return option;
 }
