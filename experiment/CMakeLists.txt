@@ -7,7 +7,9 @@ endif()
 steadymap_add_library(experiment
   SOURCES
     src/config.cc
+    src/fingerprint.cc
     src/plan.cc
+    src/plan_checks.cc
     src/plot.cc
     src/process.cc
     src/report.cc

@@ -15,6 +15,7 @@ steadymap_add_library(formats
     src/exclusive_lock.cc
     src/hdf5_format2.cc
     src/hdf5_util.cc
+    src/interrupt.cc
     src/ndt_cell.cc
     src/pose.cc
     src/superblock.cc

@@ -3,6 +3,7 @@
 
 #include "commands.h"
 #include "inspectors_isolate.h"
+#include "number_checks.h"
 #include "steadymap/inspectors/diff.h"
 #include "steadymap/inspectors/exporters.h"
 
@@ -35,7 +36,7 @@ void add_diff_command(CLI::App& app) {
   cmd->add_option("b", args->b, "Other map B (.h5), e.g. the static map or another day's map")->required();
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
   cmd->add_option("-o,--output", args->points, "Also write the differing cells as points (.ply or .pcd), coloured by kind");
-  cmd->add_option("--origin-tolerance", args->config.origin_tolerance_m, "Georeference origins closer than this are the same [m]")
+  checked(cmd->add_option("--origin-tolerance", args->config.origin_tolerance_m, "Georeference origins closer than this are the same [m]"), {0, 1e6, "m"})
       ->capture_default_str();
   const auto isolate = add_isolate_option(cmd);
   cmd->callback([args, isolate] { run_maybe_isolated(*isolate, args->a + ", " + args->b, [&] { run_diff(*args); }); });
