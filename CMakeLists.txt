@@ -25,6 +25,13 @@ include(cmake/Library.cmake)
 # Dependencies, all from Debian packages.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
+# The imported target (CMake >= 3.19), so that the installed package names hdf5::hdf5 instead of
+# this machine's library paths.
+if(TARGET hdf5::hdf5)
+  set(STEADYMAP_HDF5_LIBRARIES hdf5::hdf5)
+else()
+  set(STEADYMAP_HDF5_LIBRARIES ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
+endif()
 find_package(Threads REQUIRED)
 if(NOT STEADYMAP_LOCALIZER_ONLY)
   find_package(PCL 1.12 REQUIRED COMPONENTS common io kdtree search segmentation sample_consensus filters registration)

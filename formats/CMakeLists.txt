@@ -6,11 +6,12 @@ steadymap_add_library(formats
     src/atomic_file.cc
     src/dynamic_class.cc
     src/error.cc
+    src/ndt_map.cc
     src/hdf5_util.cc
     src/ndt_cell.cc
     src/pose.cc
     src/tum.cc
     ${CMAKE_CURRENT_BINARY_DIR}/version.cc
   PUBLIC_LINK Eigen3::Eigen
-  PRIVATE_LINK ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
+  PRIVATE_LINK ${STEADYMAP_HDF5_LIBRARIES})
 target_include_directories(steadymap_formats SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})

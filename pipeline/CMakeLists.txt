@@ -4,12 +4,21 @@
 #  - score the partition f_d of a simulated traversal against its truth;
 #  - localise a traversal in a map (the paper's four methods, ATE against a reference);
 # with the sensor trajectory T_world_sensor(t) they share.
+# localize: what an embedding program needs around NdtMcl, installed with it: the localize config
+# loader (localize_config.h) and the four methods' point filters (localize_method.h). Links the
+# partition, not the map builder.
+steadymap_add_library(localize
+  SOURCES
+    src/localize_config.cc
+    src/localize_method.cc
+  PUBLIC_LINK steadymap::formats steadymap::partition steadymap::localizer
+  PRIVATE_LINK yaml-cpp)
+
 steadymap_add_library(pipeline
   SOURCES
     src/build_metadata.cc
     src/build_plan.cc
     src/checkpoint.cc
-    src/localize_config.cc
     src/localize_job.cc
     src/map_build.cc
     src/mapper_config.cc
@@ -18,4 +27,5 @@ steadymap_add_library(pipeline
     src/sensor_trajectory.cc
     src/tile_schedule.cc
   PUBLIC_LINK steadymap::formats steadymap::converters steadymap::partition steadymap::ndt_om steadymap::localizer
+    steadymap::localize
   PRIVATE_LINK steadymap_inspectors yaml-cpp nlohmann_json::nlohmann_json Boost::serialization Threads::Threads)

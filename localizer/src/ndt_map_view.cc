@@ -1,6 +1,7 @@
 #include "steadymap/localizer/ndt_map_view.h"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <unordered_map>
 #include <utility>
@@ -69,26 +70,58 @@ double xy_distance(const SubmapInfo& info, const Eigen::AlignedBox2d& box) {
 
 }  // namespace
 
+/// Where the submaps come from: an archive read lazily, or a map already in memory.
 struct NdtMapView::Impl {
-  ArchiveReader reader;
+  std::optional<ArchiveReader> reader;
+  std::shared_ptr<const NdtMap> memory;
+  std::vector<SubmapInfo> memory_index;
   MapViewConfig config;
   std::vector<ResidentSubmap> resident;
   std::uint64_t tick = 0;
   std::size_t reads = 0;
+
+  const ArchiveMetadata& metadata() const { return reader ? reader->metadata() : memory->metadata; }
+  const std::vector<SubmapInfo>& index() const { return reader ? reader->index() : memory_index; }
+  const std::string& source() const {
+    static const std::string kMemory = "<map in memory>";
+    return reader ? reader->path() : kMemory;
+  }
+  ResidentSubmap convert(const TileKey& key) const {
+    if (reader) return convert_submap(reader->load_submap(key), metadata(), source(), config.coarse_factor);
+    const Submap* submap = memory->find(key);
+    if (submap == nullptr) throw InputError(located(source(), "/submaps/" + submap_group_name(key), "no such submap"));
+    return convert_submap(*submap, metadata(), source(), config.coarse_factor);
+  }
 };
 
 NdtMapView::NdtMapView(const std::string& archive_path, const MapViewConfig& config)
     : NdtMapView(ArchiveReader(archive_path), config) {}
 
-NdtMapView::NdtMapView(ArchiveReader reader, const MapViewConfig& config)
-    : impl_(new Impl{std::move(reader), config, {}, 0, 0}) {
-  voxel_size_ = impl_->reader.metadata().voxel_size;
+NdtMapView::NdtMapView(ArchiveReader reader, const MapViewConfig& config) : impl_(new Impl) {
+  impl_->reader.emplace(std::move(reader));
+  impl_->config = config;
+  voxel_size_ = impl_->metadata().voxel_size;
+  coarse_voxel_size_ = voxel_size_ * std::max(config.coarse_factor, 1);
+}
+
+NdtMapView::NdtMapView(std::shared_ptr<const NdtMap> map, const MapViewConfig& config) : impl_(new Impl) {
+  if (!map) throw InputError("NdtMapView: expected a map, found a null pointer");
+  impl_->memory = std::move(map);
+  impl_->memory_index = impl_->memory->index();
+  for (std::size_t i = 1; i < impl_->memory_index.size(); ++i) {
+    if (impl_->memory_index[i - 1].key == impl_->memory_index[i].key) {
+      throw InputError(located(impl_->source(), "/submaps/" + submap_group_name(impl_->memory_index[i].key),
+                               "expected every tile key once, found it twice"));
+    }
+  }
+  impl_->config = config;
+  voxel_size_ = impl_->metadata().voxel_size;
   coarse_voxel_size_ = voxel_size_ * std::max(config.coarse_factor, 1);
 }
 
 NdtMapView::~NdtMapView() = default;
 
-const ArchiveMetadata& NdtMapView::metadata() const { return impl_->reader.metadata(); }
+const ArchiveMetadata& NdtMapView::metadata() const { return impl_->metadata(); }
 double NdtMapView::voxel_size() const { return voxel_size_; }
 const MapViewConfig& NdtMapView::config() const { return impl_->config; }
 std::size_t NdtMapView::submap_reads() const { return impl_->reads; }
@@ -104,7 +137,7 @@ MapPrepareStats NdtMapView::prepare(const Eigen::AlignedBox2d& xy_box_world) {
   Impl& m = *impl_;
   MapPrepareStats stats;
   std::vector<std::pair<double, TileKey>> wanted;
-  for (const SubmapInfo& info : m.reader.index()) {
+  for (const SubmapInfo& info : m.index()) {
     const double d = xy_distance(info, xy_box_world);
     if (d <= m.config.load_radius) wanted.emplace_back(d, info.key);
   }
@@ -132,7 +165,7 @@ MapPrepareStats NdtMapView::prepare(const Eigen::AlignedBox2d& xy_box_world) {
     ++stats.evicted;
   }
   for (const TileKey& key : to_load) {
-    ResidentSubmap r = convert_submap(m.reader.load_submap(key), m.reader.metadata(), m.reader.path(), m.config.coarse_factor);
+    ResidentSubmap r = m.convert(key);
     r.last_wanted = m.tick;
     m.resident.push_back(std::move(r));
     ++m.reads;
@@ -151,7 +184,7 @@ void NdtMapView::rebuild_table() {
       bool inserted = false;
       *table_.find_or_insert(key, &inserted) = gaussian;
       if (!inserted) {
-        throw InputError(located(impl_->reader.path(), "/submaps/" + submap_group_name(r.key),
+        throw InputError(located(impl_->source(), "/submaps/" + submap_group_name(r.key),
                                  "expected every cell key in exactly one submap, found a key twice"));
       }
     }
@@ -168,7 +201,7 @@ void NdtMapView::rebuild_coarse_table() {
   for (const auto& [key, cell] : merged) {
     Eigen::Vector3d mean;
     Eigen::Matrix3d cov;
-    if (!packable(key) || !cell_gaussian(cell, impl_->reader.metadata().gaussian, &mean, &cov)) continue;
+    if (!packable(key) || !cell_gaussian(cell, impl_->metadata().gaussian, &mean, &cov)) continue;
     bool inserted = false;
     *coarse_table_.find_or_insert(pack_key(key), &inserted) = to_map_gaussian(mean, cov);
   }

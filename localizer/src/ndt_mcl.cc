@@ -1,6 +1,7 @@
 // NdtMcl: set-up, initialisation, prediction and the estimate. The update is in ndt_mcl_update.cc.
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "ndt_mcl_state.h"
 #include "rng.h"
@@ -37,6 +38,9 @@ NdtMcl::NdtMcl(const NdtMclConfig& config, std::shared_ptr<NdtMapView> map)
 
 NdtMcl::NdtMcl(const NdtMclConfig& config, const std::string& archive_path)
     : NdtMcl(config, std::make_shared<NdtMapView>(archive_path, validated(config).map)) {}
+
+NdtMcl::NdtMcl(const NdtMclConfig& config, std::shared_ptr<const NdtMap> map)
+    : NdtMcl(config, std::make_shared<NdtMapView>(std::move(map), validated(config).map)) {}
 
 NdtMcl::~NdtMcl() = default;
 

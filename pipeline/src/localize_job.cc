@@ -19,24 +19,6 @@
 
 namespace steadymap {
 
-LocalizeMethod parse_localize_method(const std::string& name) {
-  if (name == "baseline") return LocalizeMethod::kBaseline;
-  if (name == "filtered") return LocalizeMethod::kFiltered;
-  if (name == "static") return LocalizeMethod::kStatic;
-  if (name == "combined") return LocalizeMethod::kCombined;
-  throw InputError("--method: expected baseline, filtered, static or combined, found '" + name + "'");
-}
-
-const char* to_string(LocalizeMethod method) {
-  switch (method) {
-    case LocalizeMethod::kBaseline: return "baseline";
-    case LocalizeMethod::kFiltered: return "filtered";
-    case LocalizeMethod::kStatic: return "static";
-    case LocalizeMethod::kCombined: return "combined";
-  }
-  return "?";
-}
-
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -49,22 +31,8 @@ SensorTrajectory read_odometry(const Traversal& t, const WorldFrame& world, cons
   return ins_odometry(t, world, extrinsics_dir);
 }
 
-/// The method's filters (Table I) over the config's dynamic-filter settings.
-PartitionConfig partition_for(LocalizeMethod method, const MapperConfig& mapper) {
-  PartitionConfig p = mapper.partition;
-  p.semantic_filter = method == LocalizeMethod::kStatic || method == LocalizeMethod::kCombined;
-  p.dynamic_filter = method == LocalizeMethod::kFiltered || method == LocalizeMethod::kCombined;
-  return p;
-}
-
-ClassSet kept_classes(LocalizeMethod method) {
-  if (method == LocalizeMethod::kBaseline) return ClassSet::all();
-  if (method == LocalizeMethod::kFiltered) return ClassSet::parse("S,E");
-  return ClassSet::static_only();
-}
-
 void require_labels(const Traversal& t, const std::vector<Timestamp>& stamps, LocalizeMethod method) {
-  if (method != LocalizeMethod::kStatic && method != LocalizeMethod::kCombined) return;
+  if (!needs_labels(method)) return;
   for (Timestamp s : stamps) {
     if (!t.has_labels(s)) {
       throw InputError(located(t.labels_path(s), "", std::string("method ") + to_string(method) +
@@ -113,35 +81,24 @@ class SweepCompensator {
   std::vector<Eigen::Vector3f> points_;
 };
 
-/// The method's points of one scan (sensor frame).
+/// The method's points of one scan (sensor frame): the traversal's labels into the MethodFilter.
 class PointSelector {
  public:
-  PointSelector(LocalizeMethod method, const MapperConfig& mapper) : keep_(kept_classes(method)) {
-    if (method != LocalizeMethod::kBaseline) {
-      const LabelTable table = mapper.label_table.empty() ? LabelTable::semantickitti() : LabelTable::load(mapper.label_table);
-      partitioner_ = std::make_unique<Partitioner>(partition_for(method, mapper), table);
-    }
-  }
+  PointSelector(LocalizeMethod method, const MapperConfig& mapper)
+      : filter_(method, mapper.partition,
+                method == LocalizeMethod::kBaseline || mapper.label_table.empty() ? LabelTable::semantickitti()
+                                                                                  : LabelTable::load(mapper.label_table)) {}
   /// points_velo: the scan's points (deskewed, file order) in the Velodyne frame at its stamp.
   const std::vector<Eigen::Vector3f>& select(const Traversal& t, const VelodyneScan& scan, const std::vector<Eigen::Vector3f>& points_velo,
                                              const Eigen::Isometry3d& T_world_velo) {
-    if (!partitioner_) return points_velo;
-    if (partitioner_->config().semantic_filter) labels_ = t.read_scan_labels(scan.stamp_us, scan.size());
-    const PartitionScan ps{scan.stamp_us, &points_velo, partitioner_->config().semantic_filter ? &labels_ : nullptr, T_world_velo};
-    partitioner_->classify(ps, &classes_);
-    kept_.clear();
-    for (std::size_t i = 0; i < points_velo.size(); ++i) {
-      if (keep_.contains(classes_[i])) kept_.push_back(points_velo[i]);
-    }
-    return kept_;
+    const bool labels = needs_labels(filter_.method());
+    if (labels) labels_ = t.read_scan_labels(scan.stamp_us, scan.size());
+    return filter_.select(scan.stamp_us, points_velo, T_world_velo, labels ? &labels_ : nullptr);
   }
 
  private:
-  ClassSet keep_;
-  std::unique_ptr<Partitioner> partitioner_;
+  MethodFilter filter_;
   std::vector<std::uint32_t> labels_;
-  std::vector<DynamicClass> classes_;
-  std::vector<Eigen::Vector3f> kept_;
 };
 
 void count_status(LocalizationStatus s, LocalizeSummary* summary) {

@@ -1,5 +1,5 @@
 # ctest driver: install the build tree into a prefix inside it, then configure, build and run the
-# out-of-tree example examples/localizer_consumer against it with find_package(steadymap).
+# out-of-tree examples examples/localizer_consumer and examples/map_in_memory against it with find_package(steadymap).
 # Arguments: -DBUILD_DIR= -DSOURCE_DIR= -DWORK= -DCXX= [-DLAUNCHER=]
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -12,7 +12,8 @@ function(run step)
   set(last_output "${out}" PARENT_SCOPE)
 endfunction()
 run("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK}/prefix)
-foreach(header steadymap/localizer/ndt_mcl.h steadymap/formats/archive.h)
+foreach(header steadymap/localizer/ndt_mcl.h steadymap/formats/archive.h steadymap/formats/ndt_map.h
+               steadymap/ndt_om/map_builder.h steadymap/pipeline/localize_method.h steadymap/pipeline/localize_config.h)
   if(NOT EXISTS ${WORK}/prefix/include/${header})
     message(FATAL_ERROR "install: ${WORK}/prefix/include/${header} is missing")
   endif()
@@ -21,10 +22,22 @@ set(launcher "")
 if(LAUNCHER)
   set(launcher -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER})
 endif()
-run("configure example" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/localizer_consumer -B ${WORK}/build
-    -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CXX} ${launcher})
-run("build example" ${CMAKE_COMMAND} --build ${WORK}/build)
-run("run example" ${WORK}/build/localizer_consumer)
-if(NOT last_output MATCHES "localizer_consumer: OK")
-  message(FATAL_ERROR "run example: unexpected output:\n${last_output}")
+foreach(example localizer_consumer map_in_memory)
+  run("configure ${example}" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/${example} -B ${WORK}/build_${example}
+      -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CXX} ${launcher})
+  run("build ${example}" ${CMAKE_COMMAND} --build ${WORK}/build_${example})
+  run("run ${example}" ${WORK}/build_${example}/${example})
+  if(NOT last_output MATCHES "${example}: OK")
+    message(FATAL_ERROR "run ${example}: unexpected output:\n${last_output}")
+  endif()
+endforeach()
+# The package names HDF5 by its imported target, not by this machine's library paths.
+file(GLOB_RECURSE target_files ${WORK}/prefix/*/steadymapTargets*.cmake)
+set(targets "")
+foreach(f ${target_files})
+  file(READ ${f} text)
+  string(APPEND targets "${text}")
+endforeach()
+if(NOT targets MATCHES "hdf5::hdf5" OR targets MATCHES "libhdf5")
+  message(FATAL_ERROR "install: steadymapTargets.cmake names HDF5 by a library path, expected hdf5::hdf5")
 endif()

@@ -1,5 +1,5 @@
 #pragma once
-// A lazy, bounded view of an NDT-OM archive for localisation. Only the submaps near the particles
+// A lazy, bounded view of an NDT-OM archive (or of a map in memory, NdtMap) for localisation. Only the submaps near the particles
 // are read; their occupied cells (log-odds > 0) with a Gaussian (formats cell_gaussian with the
 // archive's GaussianParams) are kept, precomputed, in one flat hash table, so lookups by world
 // position cross submap borders seamlessly.
@@ -17,6 +17,7 @@
 
 #include "steadymap/formats/archive.h"
 #include "steadymap/formats/flat_table.h"
+#include "steadymap/formats/ndt_map.h"
 #include "steadymap/localizer/ndt_mcl_config.h"
 
 namespace steadymap {
@@ -40,6 +41,9 @@ class NdtMapView {
   /// Opens the archive (InputError on a bad file). Reads the index only; no cells yet.
   explicit NdtMapView(const std::string& archive_path, const MapViewConfig& config = {});
   explicit NdtMapView(ArchiveReader reader, const MapViewConfig& config = {});
+  /// A map already in memory (e.g. from MapBuilder::finish or read_map): no file is touched.
+  /// The view shares the map; the map must not change while the view lives.
+  explicit NdtMapView(std::shared_ptr<const NdtMap> map, const MapViewConfig& config = {});
   ~NdtMapView();
   NdtMapView(const NdtMapView&) = delete;
   NdtMapView& operator=(const NdtMapView&) = delete;

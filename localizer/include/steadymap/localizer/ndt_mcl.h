@@ -7,6 +7,7 @@
 //
 //   auto map = std::make_shared<steadymap::NdtMapView>("map.h5");
 //   steadymap::NdtMcl mcl(config, map);
+//   // or, without a file: steadymap::NdtMcl mcl(config, std::make_shared<const steadymap::NdtMap>(builder.finish()));
 //   mcl.initialize_uniform(T_world_vehicle0);          // ±20 m, [0, 2π) (the paper's set-up)
 //   for each scan:  mcl.predict(T_prev_curr);  result = mcl.update(points_vehicle);
 //
@@ -36,6 +37,8 @@ class NdtMcl {
   NdtMcl(const NdtMclConfig& config, std::shared_ptr<NdtMapView> map);
   /// Opens the archive with config.map.
   NdtMcl(const NdtMclConfig& config, const std::string& archive_path);
+  /// Runs on a map in memory (MapBuilder::finish, read_map) with config.map; no file is touched.
+  NdtMcl(const NdtMclConfig& config, std::shared_ptr<const NdtMap> map);
   ~NdtMcl();
   NdtMcl(const NdtMcl&) = delete;
   NdtMcl& operator=(const NdtMcl&) = delete;

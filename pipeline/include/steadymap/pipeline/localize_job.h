@@ -11,19 +11,9 @@
 #include <string>
 
 #include "steadymap/formats/dynamic_class.h"
+#include "steadymap/pipeline/localize_method.h"
 
 namespace steadymap {
-
-/// Table I: which points each method keeps (δz) and which filters find them.
-enum class LocalizeMethod {
-  kBaseline,  ///< all points, no filter ({S, E, D})
-  kFiltered,  ///< dynamic filter, keeps {S, E}
-  kStatic,    ///< semantic filter, keeps {S}
-  kCombined,  ///< both filters, keeps {S}
-};
-/// "baseline" | "filtered" | "static" | "combined"; InputError otherwise.
-LocalizeMethod parse_localize_method(const std::string& name);
-const char* to_string(LocalizeMethod method);
 
 struct LocalizeOptions {
   std::string map;        ///< Archive (.h5).
