@@ -16,6 +16,8 @@ option(STEADYMAP_WERROR "Treat warnings of the project's own targets as errors" 
 option(STEADYMAP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STEADYMAP_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(STEADYMAP_LOCALIZER_ONLY "Build only formats + localizer (what embedding projects need)" OFF)
+option(STEADYMAP_BUILD_PYTHON "Build the Python module (pybind11) when pybind11 is installed" ON)
+set(STEADYMAP_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter for the module and its tests (Debian's, with numpy)")
 
 include(cmake/Ccache.cmake)
 include(cmake/ProjectWarnings.cmake)
@@ -75,6 +77,17 @@ foreach(module ${STEADYMAP_ALL_MODULES})
 endforeach()
 if(NOT STEADYMAP_LOCALIZER_ONLY)
   add_subdirectory(apps)
+endif()
+# The Python module needs the map builder and the localize target (pipeline/).
+if(STEADYMAP_BUILD_PYTHON AND TARGET steadymap_ndt_om AND TARGET steadymap_localize)
+  set(Python3_EXECUTABLE ${STEADYMAP_PYTHON} CACHE FILEPATH "Python interpreter the module is built for" FORCE)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "pybind11 not found (Debian: pybind11-dev python3-pybind11 python3-dev): no Python module")
+  endif()
 endif()
 
 # The toy world (tests/support/) is shared by the localizer tests and bench_localization.

@@ -6,6 +6,7 @@ steadymap_add_library(formats
     src/atomic_file.cc
     src/dynamic_class.cc
     src/error.cc
+    src/frame.cc
     src/ndt_map.cc
     src/hdf5_util.cc
     src/ndt_cell.cc

@@ -10,6 +10,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libtbb-dev libpng-dev
   python3-numpy python3-h5py python3-matplotlib
+  pybind11-dev python3-pybind11 python3-dev
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
