@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands/commands.h"
+#include "usage.h"
 #include "steadymap/formats/archive.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/version.h"
@@ -42,8 +43,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const steadymap::cli::ExitCode& e) {
     return e.code;
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+  } catch (const CLI::ParseError& e) {  // usage errors: 2 with the usage line (issue 20)
+    return usage_exit(app, e);
   } catch (const steadymap::InputError& e) {
     std::cerr << "steadymap: error: " << e.what() << "\n";
     return 2;

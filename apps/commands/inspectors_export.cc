@@ -9,7 +9,7 @@ namespace steadymap::cli {
 void add_export_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("export", "Write a map as PCD / PLY (cell means), OctoMap .bt or beluga's NDT HDF5");
   struct Args {
-    std::string map, out, format, cells = "points";
+    std::string map, out, format, cells = "points", frame = "frd";
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("map", args->map, "Map archive (.h5)")->required();
@@ -18,9 +18,13 @@ void add_export_command(CLI::App& app) {
   cmd->add_option("--cells", args->cells,
                   "pcd / ply: which cells become points: 'points' (n > 0), 'occupied' (log-odds > 0) or 'all'")
       ->capture_default_str();
+  cmd->add_option("--frame", args->frame,
+                  "frd (the archive's: x forward, y right, z down) or flu (x forward, y left, z up: ROS REP-103)")
+      ->capture_default_str();
   cmd->callback([args] {
     const ExportFormat format = parse_export_format(args->format);
-    const ExportStats stats = export_map(args->map, args->out, format, parse_cell_selection(args->cells));
+    const ExportStats stats = export_map(args->map, args->out, format, parse_cell_selection(args->cells),
+                                         parse_map_frame(args->frame, "--frame"));
     std::cout << export_stats_to_text(stats, to_string(format), args->out);
   });
 }

@@ -82,7 +82,7 @@ void write_string_attr(const std::string& file, hid_t obj, const char* name, con
   }
 }
 
-void write_provenance(const std::string& file, hid_t root, const std::string& map_path, const ArchiveMetadata& m) {
+void write_provenance(const std::string& file, hid_t root, const std::string& map_path, const ArchiveMetadata& m, MapFrame frame) {
   const Georeference& g = m.georeference;
   char origin[256];
   std::snprintf(origin, sizeof origin, "N %.6f E %.6f D %.6f, roll pitch yaw %.9f %.9f %.9f rad", g.origin_ned.x(),
@@ -90,14 +90,15 @@ void write_provenance(const std::string& file, hid_t root, const std::string& ma
   write_string_attr(file, root, "generator", "steadymap export --format beluga");
   write_string_attr(file, root, "source_map", map_path);
   write_string_attr(file, root, "map_classes", m.map_classes.to_string());
-  write_string_attr(file, root, "frame", g.frame_definition);
+  write_string_attr(file, root, "frame", frame == MapFrame::kFlu ? "flu (x forward, y left, z up; REP-103) of: " + g.frame_definition
+                                                               : g.frame_definition);
   write_string_attr(file, root, "utm_zone", g.utm_zone);
   write_string_attr(file, root, "origin", origin);
 }
 
 }  // namespace
 
-ExportStats export_beluga(const std::string& map_path, const std::string& out_path) {
+ExportStats export_beluga(const std::string& map_path, const std::string& out_path, MapFrame frame) {
   const ArchiveReader reader(map_path);
   const ArchiveMetadata& m = reader.metadata();
   ExportStats stats;
@@ -111,7 +112,7 @@ ExportStats export_beluga(const std::string& map_path, const std::string& out_pa
     AppendableDataset means(out_path, file.get(), "means", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {3});
     AppendableDataset covariances(out_path, file.get(), "covariances", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {3, 3});
     for (const SubmapInfo& info : reader.index()) {
-      const Submap submap = reader.load_submap(info.key);
+      const Submap submap = to_frame(frame, reader.load_submap(info.key));
       std::vector<std::int32_t> k;
       std::vector<double> mu, cov;
       for (std::size_t i = 0; i < submap.cells.size(); ++i) {
@@ -138,7 +139,7 @@ ExportStats export_beluga(const std::string& map_path, const std::string& out_pa
       stats.written += rows;
       stats.occupied += rows;
     }
-    write_provenance(out_path, file.get(), map_path, m);
+    write_provenance(out_path, file.get(), map_path, m, frame);
     errno = 0;
     if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0) {
       throw InputError(located(out_path, "", "cannot write the HDF5 file: " + system_reason("disk full or I/O error?")));

@@ -47,13 +47,13 @@ std::vector<PointField> cell_point_fields() {
           {"d_points", T::kUint32}};
 }
 
-ExportStats export_cell_points(const ArchiveReader& reader, CellSelection selection, PointSink* sink) {
+ExportStats export_cell_points(const ArchiveReader& reader, CellSelection selection, PointSink* sink, MapFrame frame) {
   if (sink->fields().size() != cell_point_fields().size()) throw std::logic_error("export_cell_points: sink fields");
   ExportStats stats;
   const double voxel = reader.metadata().voxel_size;
   double row[13];
   for (const SubmapInfo& info : reader.index()) {
-    const Submap submap = reader.load_submap(info.key);
+    const Submap submap = to_frame(frame, reader.load_submap(info.key));
     for (std::size_t i = 0; i < submap.cells.size(); ++i) {
       const NdtCell& c = submap.cells[i];
       ++stats.cells_read;
@@ -72,15 +72,15 @@ ExportStats export_cell_points(const ArchiveReader& reader, CellSelection select
   return stats;
 }
 
-ExportStats export_ply(const std::string& map_path, const std::string& out_path, CellSelection selection) {
+ExportStats export_ply(const std::string& map_path, const std::string& out_path, CellSelection selection, MapFrame frame) {
   const ArchiveReader reader(map_path);
   const ArchiveMetadata& m = reader.metadata();
   const std::vector<std::string> comments = {
-      "steadymap cell means of " + map_path + " (world frame, metres)",
+      "steadymap cell means of " + map_path + " (world frame, metres" + std::string(frame == MapFrame::kFlu ? ", flu: x forward, y left, z up" : "") + ")",
       "map classes " + m.map_classes.to_string() + ", voxel size " + std::to_string(m.voxel_size) + " m",
       "georeference UTM " + (m.georeference.utm_zone.empty() ? std::string("(none)") : m.georeference.utm_zone)};
   auto sink = make_ply_sink(out_path, cell_point_fields(), comments);
-  return export_cell_points(reader, selection, sink.get());
+  return export_cell_points(reader, selection, sink.get(), frame);
 }
 
 std::string export_stats_to_text(const ExportStats& s, const std::string& format, const std::string& path) {

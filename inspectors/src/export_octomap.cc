@@ -41,13 +41,13 @@ void insert_submap(const Submap& submap, double voxel_size, const std::string& m
 
 }  // namespace
 
-ExportStats export_octomap(const std::string& map_path, const std::string& out_path) {
+ExportStats export_octomap(const std::string& map_path, const std::string& out_path, MapFrame frame) {
   const ArchiveReader reader(map_path);
   const double voxel = reader.metadata().voxel_size;
   octomap::OcTree tree(voxel);
   ExportStats stats;
   for (const SubmapInfo& info : reader.index()) {
-    insert_submap(reader.load_submap(info.key), voxel, map_path, &tree, &stats);
+    insert_submap(to_frame(frame, reader.load_submap(info.key)), voxel, map_path, &tree, &stats);
     tree.updateInnerOccupancy();
     tree.prune();
   }

@@ -22,10 +22,10 @@ std::unique_ptr<PointSink> make_point_sink(const std::string& path, const std::v
   throw InputError(located(path, "", "expected a .ply or .pcd file name for the point output"));
 }
 
-ExportStats export_pcd(const std::string& map_path, const std::string& out_path, CellSelection selection) {
+ExportStats export_pcd(const std::string& map_path, const std::string& out_path, CellSelection selection, MapFrame frame) {
   const ArchiveReader reader(map_path);
   auto sink = make_pcd_sink(out_path, cell_point_fields());
-  return export_cell_points(reader, selection, sink.get());
+  return export_cell_points(reader, selection, sink.get(), frame);
 }
 
 ExportFormat parse_export_format(const std::string& text) {
@@ -47,12 +47,12 @@ std::string to_string(ExportFormat format) {
 }
 
 ExportStats export_map(const std::string& map_path, const std::string& out_path, ExportFormat format,
-                       CellSelection selection) {
+                       CellSelection selection, MapFrame frame) {
   switch (format) {
-    case ExportFormat::kPcd: return export_pcd(map_path, out_path, selection);
-    case ExportFormat::kPly: return export_ply(map_path, out_path, selection);
-    case ExportFormat::kOctomap: return export_octomap(map_path, out_path);
-    case ExportFormat::kBeluga: return export_beluga(map_path, out_path);
+    case ExportFormat::kPcd: return export_pcd(map_path, out_path, selection, frame);
+    case ExportFormat::kPly: return export_ply(map_path, out_path, selection, frame);
+    case ExportFormat::kOctomap: return export_octomap(map_path, out_path, frame);
+    case ExportFormat::kBeluga: return export_beluga(map_path, out_path, frame);
   }
   throw std::logic_error("export_map: unknown format");
 }

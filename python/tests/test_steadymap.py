@@ -103,6 +103,38 @@ class Frames(unittest.TestCase):
             m.cells(frame="enu")
 
 
+class BelugaExport(unittest.TestCase):
+    """`export --format beluga --frame flu` read back with h5py: z up, the ground below the sensor."""
+
+    def test_flu_has_z_up(self):
+        import h5py
+        sensor_frd = np.array([0.0, 0.0, -1.5])  # 1.5 m above the ground (z down)
+        x, y = np.meshgrid(np.arange(-5, 5, 0.05), np.arange(-5, 5, 0.05))
+        ground_world = np.stack([x.ravel(), y.ravel(), 0.01 * ((x.ravel() * 20).astype(int) % 3)], axis=1)
+        builder = steadymap.MapBuilder()
+        T = pose(*sensor_frd)
+        builder.insert(T, in_sensor(T, ground_world))
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "ground.h5")
+            builder.write(path)
+            means = {}
+            for frame in ("frd", "flu"):
+                out = os.path.join(tmp, f"beluga_{frame}.h5")
+                subprocess.run([os.environ["STEADYMAP_CLI"], "export", path, "--format", "beluga", "--frame", frame, "-o", out],
+                               check=True, capture_output=True)
+                with h5py.File(out, "r") as f:
+                    means[frame] = f["means"][()]
+                    cells = f["cells"][()]
+                    self.assertEqual(cells.shape, means[frame].shape)
+                    # beluga's cell convention: floor(mean / resolution)
+                    np.testing.assert_array_equal(cells, np.floor(means[frame] / f["resolution"][()]).astype(np.int32))
+        self.assertGreater(len(means["flu"]), 100)
+        sensor_flu = sensor_frd * [1, -1, -1]
+        self.assertTrue(np.all(means["flu"][:, 2] < sensor_flu[2] - 1.0), "flu: the ground lies below the sensor")
+        self.assertTrue(np.all(means["frd"][:, 2] > sensor_frd[2] + 1.0), "frd: the ground lies at larger z (z down)")
+        np.testing.assert_allclose(np.sort(means["flu"][:, 2]), np.sort(-means["frd"][:, 2]), atol=1e-9)
+
+
 class Localisation(unittest.TestCase):
     """A map built from numpy points localises a synthetic scan within 0.2 m (bound stated here)."""
 

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "steadymap/formats/archive.h"
 #include "steadymap/formats/cell_key.h"
 #include "steadymap/formats/ndt_cell.h"
 
@@ -43,6 +44,13 @@ inline NdtCell to_frame(MapFrame frame, const NdtCell& c) {
   r.mean = {c.mean[0], -c.mean[1], -c.mean[2]};
   r.scatter = {c.scatter[0], -c.scatter[1], -c.scatter[2], c.scatter[3], c.scatter[4], c.scatter[5]};
   return r;
+}
+/// A submap's keys and cells in `frame` (the tile key stays the archive's).
+inline Submap to_frame(MapFrame frame, Submap s) {
+  if (frame == MapFrame::kFrd) return s;
+  for (CellKey& k : s.keys) k = to_frame(frame, k);
+  for (NdtCell& c : s.cells) c = to_frame(frame, c);
+  return s;
 }
 
 }  // namespace steadymap

@@ -11,6 +11,7 @@
 
 #include "steadymap/converters/point_sink.h"
 #include "steadymap/formats/archive.h"
+#include "steadymap/formats/frame.h"
 
 namespace steadymap {
 
@@ -38,11 +39,13 @@ struct ExportStats {
 std::string export_stats_to_text(const ExportStats& stats, const std::string& format, const std::string& path);
 
 /// Streams the selected cells of `reader` into `sink` (fields: cell_point_fields()) and finishes it.
-ExportStats export_cell_points(const ArchiveReader& reader, CellSelection selection, PointSink* sink);
+/// frame: the archive's FRD or REP-103 FLU (formats/frame.h: keys, means and covariances mapped).
+ExportStats export_cell_points(const ArchiveReader& reader, CellSelection selection, PointSink* sink,
+                               MapFrame frame = MapFrame::kFrd);
 
 /// PLY of the cell means (see cell_point_fields()).
 ExportStats export_ply(const std::string& map_path, const std::string& out_path,
-                       CellSelection selection = CellSelection::kWithPoints);
+                       CellSelection selection = CellSelection::kWithPoints, MapFrame frame = MapFrame::kFrd);
 
 /// beluga's 3-D NDT map (`beluga::io::load_from_hdf5`, beluga_tools NDTMap3D.from_hdf5): datasets
 /// `resolution` (float64 scalar, the voxel size), `cells` (int32 N×3, our cell keys = floor(p / v),
@@ -50,6 +53,7 @@ ExportStats export_ply(const std::string& map_path, const std::string& out_path,
 /// regularised as SCHEMA.md says). Only cells that are occupied (log-odds > 0) and have a Gaussian
 /// are written: beluga's map has no other kind of cell. Root attributes record the source map, its
 /// frame and georeference (beluga ignores them).
-ExportStats export_beluga(const std::string& map_path, const std::string& out_path);
+/// With frame flu the cells, means and covariances are REP-103 (z up; formats/frame.h).
+ExportStats export_beluga(const std::string& map_path, const std::string& out_path, MapFrame frame = MapFrame::kFrd);
 
 }  // namespace steadymap

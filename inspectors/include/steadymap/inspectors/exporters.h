@@ -15,7 +15,7 @@ std::unique_ptr<PointSink> make_point_sink(const std::string& path, const std::v
 
 /// PCD of the cell means (fields: cell_point_fields(), colour packed as `rgb`).
 ExportStats export_pcd(const std::string& map_path, const std::string& out_path,
-                       CellSelection selection = CellSelection::kWithPoints);
+                       CellSelection selection = CellSelection::kWithPoints, MapFrame frame = MapFrame::kFrd);
 
 /// OctoMap binary tree (.bt, octomap::OcTree::writeBinary) at the map's voxel size. Both occupied
 /// (log-odds > 0) and free (log-odds < 0) cells are written, so viewers show carved free space;
@@ -24,15 +24,15 @@ ExportStats export_pcd(const std::string& map_path, const std::string& out_path,
 /// OctoMap's ±32768-voxel range are an InputError. `.bt` keeps only the binary state: the log-odds
 /// magnitude, the Gaussians and the frame are lost. The octree is the one thing held in memory
 /// (a few bytes per voxel after pruning each submap), never more than one submap of cells.
-ExportStats export_octomap(const std::string& map_path, const std::string& out_path);
+ExportStats export_octomap(const std::string& map_path, const std::string& out_path, MapFrame frame = MapFrame::kFrd);
 
 enum class ExportFormat { kPcd, kPly, kOctomap, kBeluga };
 /// "pcd", "ply", "bt" (or "octomap"), "beluga"; throws InputError naming the bad value.
 ExportFormat parse_export_format(const std::string& text);
 std::string to_string(ExportFormat format);
 
-/// Dispatches to the writers above; `selection` applies to pcd / ply only.
+/// Dispatches to the writers above; `selection` applies to pcd / ply only; `frame` to all (frame.h).
 ExportStats export_map(const std::string& map_path, const std::string& out_path, ExportFormat format,
-                       CellSelection selection = CellSelection::kWithPoints);
+                       CellSelection selection = CellSelection::kWithPoints, MapFrame frame = MapFrame::kFrd);
 
 }  // namespace steadymap
