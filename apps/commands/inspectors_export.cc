@@ -13,7 +13,7 @@ void add_export_command(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("map", args->map, "Map archive (.h5)")->required();
-  cmd->add_option("--format", args->format, "pcd | ply | bt | beluga")->required();
+  cmd->add_option("--format", args->format, "pcd | ply | bt | ot (OctoMap with log-odds) | beluga")->required();
   cmd->add_option("-o,--output", args->out, "Output file")->required();
   cmd->add_option("--cells", args->cells,
                   "pcd / ply: which cells become points: 'points' (n > 0), 'occupied' (log-odds > 0) or 'all'")

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "progress.h"
 #include "commands.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/pipeline/map_build.h"
@@ -26,11 +27,15 @@ ClassSet map_classes(const BuildArgs& a) {
   return ClassSet::parse(a.classes);
 }
 
-void print_progress(const BuildProgress& p) {
-  std::fprintf(stderr, "\rbuild: %llu/%llu scans  %.0f scans/s  ETA %.0f s  %.2f M cells in memory  %zu submaps written   ",
-               static_cast<unsigned long long>(p.scans_done), static_cast<unsigned long long>(p.scans_total),
-               p.scans_per_second, p.eta_seconds, p.cells_in_memory / 1e6, p.submaps_written);
-  if (p.scans_done == p.scans_total) std::fprintf(stderr, "\n");
+/// The one progress display (progress.h) with the build's memory and output counts.
+ProgressFn progress_display(bool quiet) {
+  if (quiet) return {};
+  auto display = std::make_shared<Progress>("build", "scans", false);
+  return [display](const BuildProgress& p) {
+    char detail[96];
+    std::snprintf(detail, sizeof detail, "%.2f M cells in memory, %zu submaps written", p.cells_in_memory / 1e6, p.submaps_written);
+    display->update(p.scans_done, p.scans_total, detail);
+  };
 }
 
 }  // namespace
@@ -72,7 +77,7 @@ void add_build_command(CLI::App& app) {
     if (!a->config.empty()) o.command_line += " --config " + a->config;
     if (!a->world_traversal.empty()) o.command_line += " --world-from " + a->world_traversal;
     (void)app;
-    const BuildSummary s = build_map(o, a->quiet ? ProgressFn{} : ProgressFn(print_progress));
+    const BuildSummary s = build_map(o, progress_display(a->quiet));
     std::printf("wrote %s: %zu submaps, %zu cells, δm = %s\n", s.output.c_str(), s.submaps, s.cells, o.map_classes.to_string().c_str());
     std::printf("scans %llu (%llu outside the poses' time span, not used), points %llu, fused %llu\n",
                 static_cast<unsigned long long>(s.scans), static_cast<unsigned long long>(s.scans_without_pose),

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
-#include <unistd.h>
 
 #include "commands/commands.h"
+#include "progress.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/pipeline/localize_job.h"
 
@@ -18,19 +18,13 @@ struct Args {
   std::string method = "combined";
 };
 
-/// One line about once a second; rewritten in place on a terminal.
+/// The one progress display (progress.h) with the filter's status.
 LocalizeProgressFn progress_printer() {
-  const bool tty = isatty(fileno(stderr));
-  auto last = std::make_shared<double>(-1.0);
-  return [tty, last](const LocalizeProgress& p) {
-    if (p.seconds - *last < 1.0 && p.scans_done != p.scans_total) return;
-    *last = p.seconds;
-    const double rate = p.scans_done / std::max(p.seconds, 1e-9);
-    std::fprintf(stderr, "%slocalize: %llu/%llu scans, %.1f scans/s, ETA %.0f s, %s, match %.0f%%%s",
-                 tty ? "\r" : "", static_cast<unsigned long long>(p.scans_done),
-                 static_cast<unsigned long long>(p.scans_total), rate, (p.scans_total - p.scans_done) / std::max(rate, 1e-9),
-                 p.status.c_str(), 100.0 * p.match_fraction, tty && p.scans_done != p.scans_total ? "" : "\n");
-    std::fflush(stderr);
+  auto display = std::make_shared<Progress>("localize", "scans", false);
+  return [display](const LocalizeProgress& p) {
+    char detail[96];
+    std::snprintf(detail, sizeof detail, "%s, match %.0f%%", p.status.c_str(), 100.0 * p.match_fraction);
+    display->update(p.scans_done, p.scans_total, detail);
   };
 }
 

@@ -32,8 +32,9 @@ ExportFormat parse_export_format(const std::string& text) {
   if (text == "pcd") return ExportFormat::kPcd;
   if (text == "ply") return ExportFormat::kPly;
   if (text == "bt" || text == "octomap") return ExportFormat::kOctomap;
+  if (text == "ot") return ExportFormat::kOctomapFull;
   if (text == "beluga") return ExportFormat::kBeluga;
-  throw InputError(located("--format", "", "expected pcd, ply, bt or beluga, found '" + text + "'"));
+  throw InputError(located("--format", "", "expected pcd, ply, bt, ot or beluga, found '" + text + "'"));
 }
 
 std::string to_string(ExportFormat format) {
@@ -41,6 +42,7 @@ std::string to_string(ExportFormat format) {
     case ExportFormat::kPcd: return "pcd";
     case ExportFormat::kPly: return "ply";
     case ExportFormat::kOctomap: return "bt";
+    case ExportFormat::kOctomapFull: return "ot";
     case ExportFormat::kBeluga: return "beluga";
   }
   return "?";
@@ -52,6 +54,7 @@ ExportStats export_map(const std::string& map_path, const std::string& out_path,
     case ExportFormat::kPcd: return export_pcd(map_path, out_path, selection, frame);
     case ExportFormat::kPly: return export_ply(map_path, out_path, selection, frame);
     case ExportFormat::kOctomap: return export_octomap(map_path, out_path, frame);
+    case ExportFormat::kOctomapFull: return export_octomap_full(map_path, out_path, frame);
     case ExportFormat::kBeluga: return export_beluga(map_path, out_path, frame);
   }
   throw std::logic_error("export_map: unknown format");

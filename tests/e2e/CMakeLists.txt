@@ -18,3 +18,8 @@ add_test(NAME e2e_kill_resume
 set_tests_properties(e2e_output_errors e2e_kill_resume PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 600 LABELS e2e)
 # Kill points scale with a reference run's wall time: keep the other heavy end-to-end runs apart.
 set_tests_properties(e2e_kill_resume e2e_experiment_tiny PROPERTIES RESOURCE_LOCK e2e_timing)
+# Progress to a pipe: plain lines, no \r; --quiet: none (issue 20).
+add_test(NAME e2e_progress_plain
+  COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/progress_plain.py --steadymap $<TARGET_FILE:steadymap>
+          --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/progress_plain)
+set_tests_properties(e2e_progress_plain PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 600 LABELS e2e)

@@ -123,5 +123,26 @@ TEST_F(ExportTest, OctomapIsReadByOctomap) {
   EXPECT_EQ(state(street_.static_keys[2]), 1);
 }
 
+TEST_F(ExportTest, OctomapFullTreeKeepsTheLogOddsAndFlipsToFlu) {
+  std::vector<NdtCell> cells = street_.static_cells;
+  cells[0].log_odds = -1.5f;
+  cells[2].log_odds = 12.25f;  // beyond OctoMap's default clamp (3.5): must survive
+  testing::write_cells(path("lo.h5"), testing::test_metadata(ClassSet::static_only()), street_.static_keys, cells);
+  for (const MapFrame frame : {MapFrame::kFrd, MapFrame::kFlu}) {
+    const std::string out = path(std::string("lo_") + to_string(frame) + ".ot");
+    export_map(path("lo.h5"), out, ExportFormat::kOctomapFull, CellSelection::kWithPoints, frame);
+    std::unique_ptr<octomap::AbstractOcTree> tree_any(octomap::AbstractOcTree::read(out));
+    auto* tree = dynamic_cast<octomap::OcTree*>(tree_any.get());
+    ASSERT_NE(tree, nullptr);
+    for (const std::size_t i : {std::size_t{0}, std::size_t{2}}) {
+      const Eigen::Vector3d c = to_frame(frame, cell_center(street_.static_keys[i], 0.6));
+      const octomap::OcTreeNode* node = tree->search(c.x(), c.y(), c.z());
+      ASSERT_NE(node, nullptr) << to_string(frame) << " cell " << i;
+      EXPECT_FLOAT_EQ(node->getLogOdds(), cells[i].log_odds) << to_string(frame) << " cell " << i;
+    }
+  }
+  EXPECT_EQ(parse_export_format("ot"), ExportFormat::kOctomapFull);
+}
+
 }  // namespace
 }  // namespace steadymap

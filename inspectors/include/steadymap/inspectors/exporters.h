@@ -25,9 +25,13 @@ ExportStats export_pcd(const std::string& map_path, const std::string& out_path,
 /// magnitude, the Gaussians and the frame are lost. The octree is the one thing held in memory
 /// (a few bytes per voxel after pruning each submap), never more than one submap of cells.
 ExportStats export_octomap(const std::string& map_path, const std::string& out_path, MapFrame frame = MapFrame::kFrd);
+/// OctoMap full tree (.ot, octomap::OcTree::write) of the same voxels keeping each cell's log-odds
+/// (OctoMap's clamping thresholds set to ±occupancy.clamp of the archive, so no value is clipped;
+/// stored as float like the archive). Cells with log-odds exactly 0 are unknown and skipped.
+ExportStats export_octomap_full(const std::string& map_path, const std::string& out_path, MapFrame frame = MapFrame::kFrd);
 
-enum class ExportFormat { kPcd, kPly, kOctomap, kBeluga };
-/// "pcd", "ply", "bt" (or "octomap"), "beluga"; throws InputError naming the bad value.
+enum class ExportFormat { kPcd, kPly, kOctomap, kOctomapFull, kBeluga };
+/// "pcd", "ply", "bt" (or "octomap"), "ot", "beluga"; throws InputError naming the bad value.
 ExportFormat parse_export_format(const std::string& text);
 std::string to_string(ExportFormat format);
 
