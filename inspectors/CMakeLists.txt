@@ -8,6 +8,7 @@ steadymap_add_library(inspectors
     src/evaluation.cc
     src/export_beluga.cc
     src/export_cells.cc
+    src/export_ellipsoids.cc
     src/inspect.cc
     src/render.cc
     src/render_caption.cc

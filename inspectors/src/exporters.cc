@@ -34,7 +34,8 @@ ExportFormat parse_export_format(const std::string& text) {
   if (text == "bt" || text == "octomap") return ExportFormat::kOctomap;
   if (text == "ot") return ExportFormat::kOctomapFull;
   if (text == "beluga") return ExportFormat::kBeluga;
-  throw InputError(located("--format", "", "expected pcd, ply, bt, ot or beluga, found '" + text + "'"));
+  if (text == "ellipsoids") return ExportFormat::kEllipsoids;
+  throw InputError(located("--format", "", "expected pcd, ply, bt, ot, beluga or ellipsoids, found '" + text + "'"));
 }
 
 std::string to_string(ExportFormat format) {
@@ -44,18 +45,20 @@ std::string to_string(ExportFormat format) {
     case ExportFormat::kOctomap: return "bt";
     case ExportFormat::kOctomapFull: return "ot";
     case ExportFormat::kBeluga: return "beluga";
+    case ExportFormat::kEllipsoids: return "ellipsoids";
   }
   return "?";
 }
 
 ExportStats export_map(const std::string& map_path, const std::string& out_path, ExportFormat format,
-                       CellSelection selection, MapFrame frame) {
+                       CellSelection selection, MapFrame frame, double sigma) {
   switch (format) {
     case ExportFormat::kPcd: return export_pcd(map_path, out_path, selection, frame);
     case ExportFormat::kPly: return export_ply(map_path, out_path, selection, frame);
     case ExportFormat::kOctomap: return export_octomap(map_path, out_path, frame);
     case ExportFormat::kOctomapFull: return export_octomap_full(map_path, out_path, frame);
     case ExportFormat::kBeluga: return export_beluga(map_path, out_path, frame);
+    case ExportFormat::kEllipsoids: return export_ellipsoids(map_path, out_path, sigma, frame);
   }
   throw std::logic_error("export_map: unknown format");
 }

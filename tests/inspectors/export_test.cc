@@ -6,6 +6,7 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 #include <pcl/point_types.h>
+#include <pcl/PolygonMesh.h>
 
 #include "io_test_maps.h"
 #include "steadymap/inspectors/diff.h"
@@ -142,6 +143,37 @@ TEST_F(ExportTest, OctomapFullTreeKeepsTheLogOddsAndFlipsToFlu) {
     }
   }
   EXPECT_EQ(parse_export_format("ot"), ExportFormat::kOctomapFull);
+}
+
+TEST_F(ExportTest, EllipsoidMeshIsReadByPclAndSitsAtSigma) {
+  const double sigma = 2.0;
+  const ExportStats stats = export_map(path("baseline.h5"), path("ellipsoids.ply"), ExportFormat::kEllipsoids,
+                                       CellSelection::kWithPoints, MapFrame::kFlu, sigma);
+  ASSERT_GT(stats.written, 0u);
+  pcl::PolygonMesh mesh;
+  ASSERT_EQ(pcl::io::loadPLYFile(path("ellipsoids.ply"), mesh), 0);
+  pcl::PointCloud<pcl::PointXYZ> vertices;
+  pcl::fromPCLPointCloud2(mesh.cloud, vertices);
+  ASSERT_EQ(vertices.size(), 12 * stats.written);
+  ASSERT_EQ(mesh.polygons.size(), 20 * stats.written);
+  // The first written cell: every vertex lies at Mahalanobis distance sigma from its Gaussian (flu).
+  const ArchiveReader reader(path("baseline.h5"));
+  for (const SubmapInfo& info : reader.index()) {
+    const Submap submap = to_frame(MapFrame::kFlu, reader.load_submap(info.key));
+    for (std::size_t i = 0; i < submap.cells.size(); ++i) {
+      Eigen::Vector3d offset;
+      Eigen::Matrix3d cov;
+      if (!(submap.cells[i].log_odds > 0) || !cell_gaussian(submap.cells[i], reader.metadata().gaussian, &offset, &cov)) continue;
+      const Eigen::Vector3d mean = cell_center(submap.keys[i], reader.metadata().voxel_size) + offset;
+      for (int v = 0; v < 12; ++v) {
+        const Eigen::Vector3d d = vertices[v].getVector3fMap().cast<double>() - mean;
+        EXPECT_NEAR(std::sqrt(d.dot(cov.inverse() * d)), sigma, 1e-3);
+      }
+      for (int f = 0; f < 20; ++f) EXPECT_LT(mesh.polygons[f].vertices[2], 12u);
+      return;
+    }
+  }
+  FAIL() << "no cell with a Gaussian";
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 //  - Point clouds of the cell means (world frame) with class, N and occupancy fields: PLY and PCD,
 //    written by the converters' point sinks (converters/point_sink.h).
 //  - beluga's NDT HDF5 layout (here): flat datasets `resolution`, `cells`, `means`, `covariances`.
-//  - OctoMap `.bt` (exporters.h, through the octomap library).
+//  - OctoMap `.bt` and `.ot` (exporters.h, through the octomap library).
+//  - NDT ellipsoids as a PLY triangle mesh (here).
 // This header and the PLY / beluga writers need no OctoMap; exporters.h does.
 #include <cstdint>
 #include <string>
@@ -55,5 +56,12 @@ ExportStats export_ply(const std::string& map_path, const std::string& out_path,
 /// frame and georeference (beluga ignores them).
 /// With frame flu the cells, means and covariances are REP-103 (z up; formats/frame.h).
 ExportStats export_beluga(const std::string& map_path, const std::string& out_path, MapFrame frame = MapFrame::kFrd);
+
+/// NDT ellipsoids for mesh viewers: a binary PLY mesh with one icosahedron (12 vertices, 20
+/// triangles, outward) per occupied cell with a Gaussian, scaled to `sigma` standard deviations
+/// along the covariance's principal axes (regularised as SCHEMA.md says) around the mean [m, world
+/// frame `frame`]. Vertices of cell k are 12k … 12k + 11, cells in archive order.
+ExportStats export_ellipsoids(const std::string& map_path, const std::string& out_path, double sigma = 2.0,
+                              MapFrame frame = MapFrame::kFrd);
 
 }  // namespace steadymap

@@ -30,13 +30,15 @@ ExportStats export_octomap(const std::string& map_path, const std::string& out_p
 /// stored as float like the archive). Cells with log-odds exactly 0 are unknown and skipped.
 ExportStats export_octomap_full(const std::string& map_path, const std::string& out_path, MapFrame frame = MapFrame::kFrd);
 
-enum class ExportFormat { kPcd, kPly, kOctomap, kOctomapFull, kBeluga };
-/// "pcd", "ply", "bt" (or "octomap"), "ot", "beluga"; throws InputError naming the bad value.
+enum class ExportFormat { kPcd, kPly, kOctomap, kOctomapFull, kBeluga, kEllipsoids };
+/// "pcd", "ply", "bt" (or "octomap"), "ot", "beluga", "ellipsoids"; throws InputError naming the bad value.
 ExportFormat parse_export_format(const std::string& text);
 std::string to_string(ExportFormat format);
 
-/// Dispatches to the writers above; `selection` applies to pcd / ply only; `frame` to all (frame.h).
+/// Dispatches to the writers above; `selection` applies to pcd / ply only, `sigma` to ellipsoids,
+/// `frame` to all (frame.h).
 ExportStats export_map(const std::string& map_path, const std::string& out_path, ExportFormat format,
-                       CellSelection selection = CellSelection::kWithPoints, MapFrame frame = MapFrame::kFrd);
+                       CellSelection selection = CellSelection::kWithPoints, MapFrame frame = MapFrame::kFrd,
+                       double sigma = 2.0);
 
 }  // namespace steadymap
