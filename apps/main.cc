@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands/commands.h"
+#include "quiet.h"
 #include "usage.h"
 #include "steadymap/formats/archive.h"
 #include "steadymap/formats/error.h"
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
 #ifdef STEADYMAP_WITH_EXPERIMENT
   add_experiment_command(app);
 #endif
+  add_quiet_flags(app);  // -q/--quiet on every command (issue 20)
   try {
     app.parse(argc, argv);
   } catch (const steadymap::cli::ExitCode& e) {

@@ -27,7 +27,7 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_flag("--raw-png", o->raw_png, "Write the raw .png scans even where the preset does not (demo)");
   auto* days_option = cmd->add_option("--days", o->days, "Number of days (default: the preset's; first and last day get the mapping traversals)");
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)");
-  cmd->add_flag("--quiet", o->quiet, "No progress lines");
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress lines");
   cmd->callback([o, days_option] {
     if (days_option->count() > 0 && o->days < 1) {
       throw InputError("--days: expected a number of days >= 1, found " + std::to_string(o->days));
