@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
 #endif
 #ifdef STEADYMAP_WITH_PIPELINE
   add_pipeline_commands(app);
+  add_config_command(app);
 #endif
 #ifdef STEADYMAP_WITH_INSPECTORS
   add_inspect_command(app);

@@ -14,9 +14,18 @@ steadymap_add_library(localize
   PUBLIC_LINK steadymap::formats steadymap::partition steadymap::localizer
   PRIVATE_LINK yaml-cpp)
 
+# The shipped build defaults, compiled in for `config dump build`.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/config/build_default.yaml STEADYMAP_BUILD_DEFAULT_YAML)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/config/build_default.yaml)
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/build_default_yaml.cc
+     CONTENT "// Generated from pipeline/config/build_default.yaml.\nnamespace steadymap {\nextern const char* const kBuildDefaultYaml;\nconst char* const kBuildDefaultYaml = R\"steadymap_yaml(@STEADYMAP_BUILD_DEFAULT_YAML@)steadymap_yaml\";\n}  // namespace steadymap\n"
+     @ONLY)
+
 steadymap_add_library(pipeline
   SOURCES
+    ${CMAKE_CURRENT_BINARY_DIR}/build_default_yaml.cc
     src/build_metadata.cc
+    src/config_dump.cc
     src/build_plan.cc
     src/checkpoint.cc
     src/localize_job.cc

@@ -26,6 +26,7 @@ void add_simulate_command(CLI::App& app);
 
 // pipeline_*.cc: build, partition-score, localize
 void add_pipeline_commands(CLI::App& app);
+void add_config_command(CLI::App& app);  ///< config dump build|localize|experiment
 
 // experiment_*.cc
 void add_experiment_command(CLI::App& app);
