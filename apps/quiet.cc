@@ -9,7 +9,7 @@ void add_quiet_flags(CLI::App& app) {
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
     if (sub->get_option_no_throw("--quiet") == nullptr) {
       sub->add_flag_callback(
-          "-q,--quiet",
+          sub->get_option_no_throw("-q") == nullptr ? "-q,--quiet" : "--quiet",
           [] {
             std::cout.flush();
             std::fflush(stdout);

@@ -10,11 +10,13 @@ steadymap_add_library(inspectors
     src/export_cells.cc
     src/export_ellipsoids.cc
     src/inspect.cc
+    src/isolate.cc
     src/render.cc
     src/render_caption.cc
     src/render_font.cc
     src/render_image.cc
     src/render_raster.cc
+    src/verify.cc
   PUBLIC_LINK steadymap::formats steadymap::converters
   PRIVATE_LINK nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
 target_include_directories(steadymap_inspectors SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})

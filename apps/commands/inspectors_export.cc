@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "inspectors_isolate.h"
 #include "steadymap/inspectors/exporters.h"
 
 namespace steadymap::cli {
@@ -23,11 +24,15 @@ void add_export_command(CLI::App& app) {
   cmd->add_option("--frame", args->frame,
                   "frd (the archive's: x forward, y right, z down) or flu (x forward, y left, z up: ROS REP-103)")
       ->capture_default_str();
-  cmd->callback([args] {
+  const auto isolate = add_isolate_option(cmd);
+  cmd->callback([args, isolate] {
     const ExportFormat format = parse_export_format(args->format);
-    const ExportStats stats = export_map(args->map, args->out, format, parse_cell_selection(args->cells),
-                                         parse_map_frame(args->frame, "--frame"), args->sigma);
-    std::cout << export_stats_to_text(stats, to_string(format), args->out);
+    const CellSelection cells = parse_cell_selection(args->cells);
+    const MapFrame frame = parse_map_frame(args->frame, "--frame");
+    run_maybe_isolated(*isolate, args->map, [&] {
+      const ExportStats stats = export_map(args->map, args->out, format, cells, frame, args->sigma);
+      std::cout << export_stats_to_text(stats, to_string(format), args->out);
+    });
   });
 }
 

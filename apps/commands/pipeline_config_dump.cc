@@ -1,44 +1,18 @@
-// steadymap config dump build|localize|experiment: the defaults as commented YAML (issue 20).
+// steadymap config dump build|localize|experiment: the defaults as commented YAML (issue 20), printed
+// by the configuration readers' own dumps (the config table), so a dump is a valid --config file.
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 
 #include "commands/commands.h"
+#include "steadymap/formats/error.h"
+#include "steadymap/pipeline/localize_config.h"
+#include "steadymap/pipeline/mapper_config.h"
 #ifdef STEADYMAP_WITH_EXPERIMENT
 #include "steadymap/experiment/config.h"
 #endif
-#include "steadymap/formats/error.h"
-#include "steadymap/pipeline/config_dump.h"
 
 namespace steadymap::cli {
-namespace {
-
-#ifdef STEADYMAP_WITH_EXPERIMENT
-std::string list(const std::vector<std::string>& items) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
-  return out + "]";
-}
-
-std::string experiment_defaults() {
-  const ExperimentConfig c;
-  std::ostringstream out;
-  out << "# steadymap experiment --config: every key with its default (ExperimentConfig,\n"
-      << "# experiment/include/steadymap/experiment/config.h); configs/experiment.yaml is the paper's matrix.\n"
-      << "data_dir: DATA_DIR                      # output folder of `steadymap simulate` (relative to this file; or --data)\n"
-      << "map_types: " << list(c.map_types) << "          # maps built per mapping traversal: baseline, static\n"
-      << "methods: " << list(c.methods) << "  # localisation methods (Table I)\n"
-      << "particles: " << c.particles << "                          # NDT-MCL particles per localisation run\n"
-      << "seed: " << c.seed << "                                 # base seed; run k uses seed + 1000*k\n"
-      << "threads_per_job: " << c.threads_per_job << "                      # --threads of each job (0: the job's default)\n"
-      << "build_args: " << list(c.build_args) << "                          # extra arguments for `steadymap build`\n"
-      << "localize_args: " << list(c.localize_args) << "                       # extra arguments for `steadymap localize`\n";
-  return out.str();
-}
-#endif
-
-}  // namespace
 
 void add_config_command(CLI::App& app) {
   auto* config = app.add_subcommand("config", "Configuration defaults");
@@ -47,12 +21,17 @@ void add_config_command(CLI::App& app) {
   auto which = std::make_shared<std::string>();
   dump->add_option("which", *which, "build | localize | experiment")->required();
   dump->callback([which] {
-    if (*which == "build") std::cout << build_config_defaults_yaml();
-    else if (*which == "localize") std::cout << localize_config_to_commented_yaml();
+    if (*which == "build") {
+      std::cout << dump_mapper_config_yaml(MapperConfig{});
+    } else if (*which == "localize") {
+      std::cout << dump_localize_config_yaml(LocalizeConfig{});
 #ifdef STEADYMAP_WITH_EXPERIMENT
-    else if (*which == "experiment") std::cout << experiment_defaults();
+    } else if (*which == "experiment") {
+      std::cout << dump_experiment_config_yaml(ExperimentConfig{});
 #endif
-    else throw InputError("config dump: expected build, localize or experiment, found '" + *which + "'");
+    } else {
+      throw InputError("config dump: expected build, localize or experiment, found '" + *which + "'");
+    }
   });
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <optional>
 
 namespace steadymap {
 
@@ -23,7 +24,7 @@ std::vector<SubmapInfo> NdtMap::index() const {
   std::vector<SubmapInfo> out;
   out.reserve(submaps.size());
   for (const Submap& s : submaps) {
-    out.push_back({s.key, metadata.tiling.tile_min(s.key), metadata.tiling.tile_max(s.key), s.cells.size()});
+    out.push_back({s.key, metadata.tiling.tile_min(s.key), metadata.tiling.tile_max(s.key), s.cells.size(), std::nullopt});
   }
   std::sort(out.begin(), out.end(), [](const SubmapInfo& a, const SubmapInfo& b) { return a.key < b.key; });
   return out;

@@ -2,8 +2,6 @@
 // map builder from numpy points and poses, and NDT-MCL. Frames: the archive's world frame is FRD;
 // the array accessors take frame="flu" for REP-103 (formats/frame.h, the lossless cell mapping).
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -128,25 +126,11 @@ Eigen::Isometry3d isometry(const Eigen::Matrix4d& T) {
 }
 
 /// A config dict as the `localizer:` section of a localize YAML file (JSON is YAML), read by the
-/// one loader (load_localize_config), so keys, defaults and errors are the CLI's.
+/// one loader (parse_localize_config), so keys, defaults and errors are the CLI's.
 NdtMclConfig mcl_config(const py::object& config) {
   if (config.is_none()) return {};
   const std::string text = py::module_::import("json").attr("dumps")(py::dict(py::arg("localizer") = config)).cast<std::string>();
-  const std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                     ("steadymap-python-config-" + std::to_string(reinterpret_cast<std::uintptr_t>(&text)) + ".yaml");
-  {
-    std::ofstream out(path);
-    out << text;
-  }
-  LocalizeConfig loaded;
-  try {
-    loaded = load_localize_config(path.string());
-  } catch (...) {
-    std::filesystem::remove(path);
-    throw;
-  }
-  std::filesystem::remove(path);
-  return loaded.mcl;
+  return parse_localize_config(text, "NdtMcl config").mcl;
 }
 
 NdtOmConfig builder_config(const py::object& config) {

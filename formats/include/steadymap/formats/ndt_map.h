@@ -17,7 +17,8 @@ struct NdtMap {
 
   /// Sorts the submaps by tile key and the cells of each by cell key (what the archive stores).
   void normalize();
-  /// The index of the submaps as an archive reader gives it (tile extent, cell count), by key.
+  /// The index of the submaps as an archive reader gives it (tile extent, cell count; no digest:
+  /// the map is not a file), by key.
   std::vector<SubmapInfo> index() const;
   /// The submap of a tile, or nullptr.
   const Submap* find(const TileKey& key) const;
