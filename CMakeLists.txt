@@ -16,6 +16,8 @@ option(STEADYMAP_WERROR "Treat warnings of the project's own targets as errors" 
 option(STEADYMAP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STEADYMAP_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(STEADYMAP_LOCALIZER_ONLY "Build only formats + localizer (what embedding projects need)" OFF)
+option(STEADYMAP_BUILD_PYTHON "Build the Python module (pybind11) when pybind11 is installed" ON)
+set(STEADYMAP_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter for the module and its tests (Debian's, with numpy)")
 
 include(cmake/Ccache.cmake)
 include(cmake/ProjectWarnings.cmake)
@@ -25,6 +27,13 @@ include(cmake/Library.cmake)
 # Dependencies, all from Debian packages.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
+# The imported target (CMake >= 3.19), so that the installed package names hdf5::hdf5 instead of
+# this machine's library paths.
+if(TARGET hdf5::hdf5)
+  set(STEADYMAP_HDF5_LIBRARIES hdf5::hdf5)
+else()
+  set(STEADYMAP_HDF5_LIBRARIES ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
+endif()
 find_package(Threads REQUIRED)
 if(NOT STEADYMAP_LOCALIZER_ONLY)
   find_package(PCL 1.12 REQUIRED COMPONENTS common io kdtree search segmentation sample_consensus filters registration)
@@ -81,6 +90,18 @@ if(STEADYMAP_BUILD_TESTS AND NOT STEADYMAP_LOCALIZER_ONLY)
 endif()
 if(STEADYMAP_BUILD_BENCH AND NOT STEADYMAP_LOCALIZER_ONLY AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
+endif()
+
+# The Python module (after the tests: it adds its own) needs the map builder and the localize target (pipeline/).
+if(STEADYMAP_BUILD_PYTHON AND TARGET steadymap_ndt_om AND TARGET steadymap_localize)
+  set(Python3_EXECUTABLE ${STEADYMAP_PYTHON} CACHE FILEPATH "Python interpreter the module is built for" FORCE)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "pybind11 not found (Debian: pybind11-dev python3-pybind11 python3-dev): no Python module")
+  endif()
 endif()
 
 include(cmake/Install.cmake)

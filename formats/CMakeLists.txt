@@ -13,6 +13,8 @@ steadymap_add_library(formats
     src/dynamic_class.cc
     src/error.cc
     src/exclusive_lock.cc
+    src/frame.cc
+    src/ndt_map.cc
     src/hdf5_format2.cc
     src/hdf5_util.cc
     src/interrupt.cc
@@ -22,5 +24,5 @@ steadymap_add_library(formats
     src/tum.cc
     ${CMAKE_CURRENT_BINARY_DIR}/version.cc
   PUBLIC_LINK Eigen3::Eigen
-  PRIVATE_LINK ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
+  PRIVATE_LINK ${STEADYMAP_HDF5_LIBRARIES})
 target_include_directories(steadymap_formats SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
