@@ -26,8 +26,7 @@ def main():
     for name, argv in runs.items():
         for quiet in (False, True):
             proc = subprocess.run(argv + (["--quiet"] if quiet else []), stdin=subprocess.DEVNULL, capture_output=True, text=True)
-            if proc.returncode != 0:
-                sys.exit(f"{name}: exit {proc.returncode}\n{proc.stdout}\n{proc.stderr}")
+            assert proc.returncode == 0, f"{name}: exit {proc.returncode}\n{proc.stdout}\n{proc.stderr}"
             if "\r" in proc.stderr or "\r" in proc.stdout:
                 problems.append(f"{name}{' --quiet' if quiet else ''}: a carriage return in output to a pipe")
             lines = [l for l in proc.stderr.splitlines() if l.startswith(name + ": ")]
@@ -35,10 +34,9 @@ def main():
                 problems.append(f"{name} --quiet: progress lines {lines}")
             if not quiet and not any("/s" in l and "ETA" in l for l in lines):
                 problems.append(f"{name}: expected a progress line with rate and ETA, found stderr {proc.stderr!r}")
-    for p in problems:
-        print("FAIL", p)
-    print("progress_plain:", "OK" if not problems else f"{len(problems)} problems")
-    return 1 if problems else 0
+    assert not problems, "progress_plain FAILED:\n" + "\n".join(problems)
+    print("progress_plain: OK")
+    return 0
 
 
 if __name__ == "__main__":
