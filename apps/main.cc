@@ -7,12 +7,16 @@
 #include <CLI/CLI.hpp>
 
 #include "commands/commands.h"
+#include "quiet.h"
+#include "usage.h"
 #include "steadymap/formats/archive.h"
 #include "steadymap/formats/error.h"
+#include "steadymap/formats/interrupt.h"
 #include "steadymap/formats/version.h"
 
 int main(int argc, char** argv) {
   steadymap::skip_hdf5_exit_cleanup();  // a failed archive write must end in its error, not a crash
+  steadymap::install_interrupt_cleanup();  // SIGINT / SIGTERM: temporaries removed, exit 130 / 143
   std::signal(SIGXFSZ, SIG_IGN);         // over the file-size limit: a write error (EFBIG), not a kill
   CLI::App app{"steadymap: lidar maps of what does not move (NDT-OM) and NDT-MCL localisation in them"};
   app.set_version_flag("--version", steadymap::writer_version_string());
@@ -27,6 +31,7 @@ int main(int argc, char** argv) {
 #endif
 #ifdef STEADYMAP_WITH_PIPELINE
   add_pipeline_commands(app);
+  add_config_command(app);
 #endif
 #ifdef STEADYMAP_WITH_INSPECTORS
   add_inspect_command(app);
@@ -40,12 +45,13 @@ int main(int argc, char** argv) {
 #ifdef STEADYMAP_WITH_EXPERIMENT
   add_experiment_command(app);
 #endif
+  add_quiet_flags(app);  // -q/--quiet on every command (issue 20)
   try {
     app.parse(argc, argv);
   } catch (const steadymap::cli::ExitCode& e) {
     return e.code;
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+  } catch (const CLI::ParseError& e) {  // usage errors: 2 with the usage line (issue 20)
+    return usage_exit(app, e);
   } catch (const steadymap::InputError& e) {
     std::cerr << "steadymap: error: " << e.what() << "\n";
     return 2;

@@ -8,7 +8,9 @@ steadymap_add_library(experiment
   SOURCES
     src/config.cc
     src/findings.cc
+    src/fingerprint.cc
     src/plan.cc
+    src/plan_checks.cc
     src/plot.cc
     src/process.cc
     src/profiles.cc

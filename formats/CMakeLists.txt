@@ -12,13 +12,17 @@ steadymap_add_library(formats
     src/digest.cc
     src/dynamic_class.cc
     src/error.cc
+    src/exclusive_lock.cc
+    src/frame.cc
+    src/ndt_map.cc
     src/hdf5_format2.cc
     src/hdf5_util.cc
+    src/interrupt.cc
     src/ndt_cell.cc
     src/pose.cc
     src/superblock.cc
     src/tum.cc
     ${CMAKE_CURRENT_BINARY_DIR}/version.cc
   PUBLIC_LINK Eigen3::Eigen
-  PRIVATE_LINK ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
+  PRIVATE_LINK ${STEADYMAP_HDF5_LIBRARIES})
 target_include_directories(steadymap_formats SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})

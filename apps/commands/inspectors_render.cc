@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "inspectors_isolate.h"
+#include "number_checks.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/inspectors/render.h"
 
@@ -35,7 +36,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--trajectory", args->config.trajectories, "TUM trajectory to draw over the map (repeatable)");
   cmd->add_option("--diff", args->config.diff_map, "Second map: its occupied cells that MAP lacks are drawn red");
   cmd->add_option("--title", args->config.title, "Caption title (default: the map's file name)");
-  cmd->add_option("--max-pixels", args->config.max_pixels, "Refuse larger pictures")->capture_default_str();
+  checked(cmd->add_option("--max-pixels", args->config.max_pixels, "Refuse larger pictures (limit: 2^28, 16384 x 16384 px)"), {1, 268435456, "px", false, true})->capture_default_str();
   const auto isolate = add_isolate_option(cmd);
   cmd->callback([args, isolate] {
     if (!(args->config.resolution >= 0.0) || !std::isfinite(args->config.resolution)) {

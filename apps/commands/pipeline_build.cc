@@ -3,7 +3,9 @@
 #include <iostream>
 #include <memory>
 
+#include "progress.h"
 #include "commands.h"
+#include "number_checks.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/pipeline/map_build.h"
 
@@ -26,11 +28,15 @@ ClassSet map_classes(const BuildArgs& a) {
   return ClassSet::parse(a.classes);
 }
 
-void print_progress(const BuildProgress& p) {
-  std::fprintf(stderr, "\rbuild: %llu/%llu scans  %.0f scans/s  ETA %.0f s  %.2f M cells in memory  %zu submaps written   ",
-               static_cast<unsigned long long>(p.scans_done), static_cast<unsigned long long>(p.scans_total),
-               p.scans_per_second, p.eta_seconds, p.cells_in_memory / 1e6, p.submaps_written);
-  if (p.scans_done == p.scans_total) std::fprintf(stderr, "\n");
+/// The one progress display (progress.h) with the build's memory and output counts.
+ProgressFn progress_display(bool quiet) {
+  if (quiet) return {};
+  auto display = std::make_shared<Progress>("build", "scans", false);
+  return [display](const BuildProgress& p) {
+    char detail[96];
+    std::snprintf(detail, sizeof detail, "%.2f M cells in memory, %zu submaps written", p.cells_in_memory / 1e6, p.submaps_written);
+    display->update(p.scans_done, p.scans_total, detail);
+  };
 }
 
 }  // namespace
@@ -45,11 +51,11 @@ void add_build_command(CLI::App& app) {
   cmd->add_option("--poses", a->poses, "gt: converters' aligned radar ground truth (default); truth: simulator truth/poses_velodyne.tum");
   cmd->add_option("--config", a->config, "YAML configuration (see pipeline/config/build_default.yaml)");
   cmd->add_option("--extrinsics", a->extrinsics, "Extrinsics folder; default <traversal>/extrinsics, else the SDK values");
-  cmd->add_option("--threads", a->threads, "Ray-traversal threads, 1 or 2 (the map does not depend on it; reading and mapping already run on two threads)");
-  cmd->add_option("--checkpoint-every", a->checkpoint_every, "Write a checkpoint every N scans (0 = never)");
+  checked(cmd->add_option("--threads", a->threads, "Ray-traversal threads, 1 or 2 (the map does not depend on it; reading and mapping already run on two threads)"), {1, 256, "", false, true});
+  checked(cmd->add_option("--checkpoint-every", a->checkpoint_every, "Write a checkpoint every N scans (0 = never)"), NumberRange{0, 1e12, "", false, true});
   cmd->add_option("--checkpoint-dir", a->checkpoint_dir, "Checkpoint folder; default <output>.checkpoint");
   cmd->add_flag("--resume", a->resume, "Continue a killed build from its checkpoint (without one: start from the first scan)");
-  cmd->add_option("--max-scans", a->max_scans, "Use at most N scans per traversal (0 = all)");
+  checked(cmd->add_option("--max-scans", a->max_scans, "Use at most N scans per traversal (0 = all)"), NumberRange{0, 1e12, "", false, true});
   cmd->add_flag("-q,--quiet", a->quiet, "No progress display");
   cmd->add_option("-o,--output", a->output, "Output archive (.h5)")->required();
   cmd->callback([a, &app] {
@@ -72,7 +78,7 @@ void add_build_command(CLI::App& app) {
     if (!a->config.empty()) o.command_line += " --config " + a->config;
     if (!a->world_traversal.empty()) o.command_line += " --world-from " + a->world_traversal;
     (void)app;
-    const BuildSummary s = build_map(o, a->quiet ? ProgressFn{} : ProgressFn(print_progress));
+    const BuildSummary s = build_map(o, progress_display(a->quiet));
     std::printf("wrote %s: %zu submaps, %zu cells, δm = %s\n", s.output.c_str(), s.submaps, s.cells, o.map_classes.to_string().c_str());
     std::printf("scans %llu (%llu outside the poses' time span, not used), points %llu, fused %llu\n",
                 static_cast<unsigned long long>(s.scans), static_cast<unsigned long long>(s.scans_without_pose),

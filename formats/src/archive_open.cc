@@ -24,7 +24,7 @@ void identify_root(const std::string& path, hid_t file, ArchiveIdentity* id) {
     const std::string format = h5::read_attr_string(w, file, "/", "format");
     if (format != kArchiveFormatName) {
       id->kind = ArchiveKind::not_an_archive;
-      id->message = located(path, "/ attribute 'format'", std::string("expected '") + kArchiveFormatName + "', found '" + format + "'");
+      id->message = located(path, "/ attribute 'format'", std::string("expected '") + kArchiveFormatName + "', found " + quote_input(format));
       return;
     }
     const auto version = h5::read_attr_ints(w, file, "/", "format_version", 2);

@@ -2,11 +2,11 @@
 #include "steadymap/pipeline/localize_job.h"
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <memory>
 #include <sstream>
 
-#include "steadymap/converters/sensor_trajectory.h"
 #include "steadymap/converters/traversal.h"
 #include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/error.h"
@@ -15,8 +15,9 @@
 #include "steadymap/localizer/ndt_mcl.h"
 #include "steadymap/partition/partition.h"
 #include "steadymap/pipeline/localize_config.h"
+#include "steadymap/pipeline/map_distance.h"
 #include "steadymap/pipeline/mapper_config.h"
-#include "steadymap/pipeline/method_points.h"
+#include "steadymap/converters/sensor_trajectory.h"
 
 namespace steadymap {
 
@@ -33,7 +34,7 @@ SensorTrajectory read_odometry(const Traversal& t, const WorldFrame& world, cons
 }
 
 void require_labels(const Traversal& t, const std::vector<Timestamp>& stamps, LocalizeMethod method) {
-  if (!method_uses_labels(method)) return;
+  if (!needs_labels(method)) return;
   for (Timestamp s : stamps) {
     if (!t.has_labels(s)) {
       const char* uses = method == LocalizeMethod::kFiltered ? " uses the labelled dynamic filter" : " uses the semantic filter";
@@ -81,6 +82,26 @@ class SweepCompensator {
   const MapperConfig& mapper_;
   SweepTiming timing_;
   std::vector<Eigen::Vector3f> points_;
+};
+
+/// The method's points of one scan (sensor frame): the traversal's labels into the MethodFilter.
+class PointSelector {
+ public:
+  PointSelector(LocalizeMethod method, const MapperConfig& mapper)
+      : filter_(method, mapper.partition,
+                method == LocalizeMethod::kBaseline || mapper.label_table.empty() ? LabelTable::semantickitti()
+                                                                                  : LabelTable::load(mapper.label_table)) {}
+  /// points_velo: the scan's points (deskewed, file order) in the Velodyne frame at its stamp.
+  const std::vector<Eigen::Vector3f>& select(const Traversal& t, const VelodyneScan& scan, const std::vector<Eigen::Vector3f>& points_velo,
+                                             const Eigen::Isometry3d& T_world_velo) {
+    const bool labels = needs_labels(filter_.method());
+    if (labels) labels_ = t.read_scan_labels(scan.stamp_us, scan.size());
+    return filter_.select(scan.stamp_us, points_velo, T_world_velo, labels ? &labels_ : nullptr);
+  }
+
+ private:
+  MethodFilter filter_;
+  std::vector<std::uint32_t> labels_;
 };
 
 void count_status(LocalizationStatus s, LocalizeSummary* summary) {
@@ -148,9 +169,10 @@ void initialise(const LocalizeOptions& o, const Job& job, Timestamp first, NdtMc
   Eigen::Isometry3d T0 = job.odometry.T_world_sensor(first);
   summary->init_pose_source = "INS";
   if (!o.reference.empty() && read_tum(o.reference).at(first, &T0)) summary->init_pose_source = "reference " + o.reference;
+  summary->start_distance_to_map = distance_to_nearest_cell(o.map, T0.translation().head<2>());
   if (o.init == "gaussian") mcl->initialize_gaussian(T0);
   else if (o.init == "uniform") mcl->initialize_uniform(T0, uniform_init(o, T0));
-  else throw InputError("--init: expected uniform or gaussian, found '" + o.init + "'");
+  else throw InputError("--init: expected uniform or gaussian, found " + quote_input(o.init));
 }
 
 /// The scans in the order the vehicle sees them: all of them, or with `skip` scans cut out at
@@ -170,6 +192,19 @@ void log_line(std::ostream& out, Timestamp stamp, const LocalizationResult& r, s
       << r.match_fraction << ',' << r.scan_cells << ',' << points << ',' << ms << ",\"" << r.message << "\"\n";
 }
 
+/// Why the localisation did not work, or "" (see LocalizeSummary::failure).
+std::string localisation_failure(const LocalizeSummary& s) {
+  std::string why;
+  auto add = [&](const std::string& reason) { why += (why.empty() ? "" : "; ") + reason; };
+  if (s.tracking == 0) add("it never converged (no scan reached tracking)");
+  else if (s.final_status == to_string(LocalizationStatus::kLost)) add("it ended lost");
+  char distance[96];
+  std::snprintf(distance, sizeof distance, "the start is %.1f m from the nearest map cell", s.start_distance_to_map);
+  if (s.start_distance_to_map > kOutsideMapDistance) add(std::string(distance) + ", outside the map");
+  else if (!why.empty()) add(distance);
+  return why;
+}
+
 }  // namespace
 
 LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn& progress) {
@@ -179,7 +214,7 @@ LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn&
   const std::vector<Timestamp> stamps = usable_stamps(job.traversal, job.odometry, o.start_scan, o.max_scans,
                                                      &summary.scans_without_odometry);
   require_labels(job.traversal, stamps, o.method);
-  MethodPoints selector(o.method, job.mapper);
+  PointSelector selector(o.method, job.mapper);
   SweepCompensator compensator(job.mapper);
   NdtMcl mcl(job.config.mcl, job.map);
   initialise(o, job, stamps.front(), &mcl, &summary);
@@ -216,11 +251,19 @@ LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn&
   }
   summary.final_status = to_string(previous);
   const Trajectory estimate(std::move(estimates), o.output);
-  write_tum(o.output, estimate);
-  if (!o.log.empty()) write_text_atomically(o.log, [&](std::ostream& out) { out << log.str(); });
   summary.scans = order.size();
-  evaluate(o, estimate, &summary);
+  evaluate(o, estimate, &summary);  // before any output: a failed evaluation leaves nothing behind
+  summary.failure = localisation_failure(summary);
   summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  if (o.strict && !summary.failure.empty()) return summary;
+  write_tum(o.output, estimate);
+  try {
+    if (!o.log.empty()) write_text_atomically(o.log, [&](std::ostream& out) { out << log.str(); });
+  } catch (...) {
+    std::remove(o.output.c_str());  // ours: written just above
+    throw;
+  }
+  summary.written = true;
   return summary;
 }
 

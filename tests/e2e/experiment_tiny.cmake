@@ -7,10 +7,17 @@
 # Arguments: -DSTEADYMAP= -DWORK= -DPYTHON=
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
+# run(step cmd...): the command must exit 0 and, when the variable `expect` is set, print it.
 function(run step)
   execute_process(COMMAND ${ARGN} WORKING_DIRECTORY ${WORK} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "${step} failed (${rc}):\n${out}\n${err}")
+  endif()
+  if(DEFINED expect)
+    string(FIND "${out}" "${expect}" at)
+    if(at EQUAL -1)
+      message(FATAL_ERROR "${step}: expected '${expect}' in its output:\n${out}\n${err}")
+    endif()
   endif()
   message(STATUS "${step}:\n${out}")
 endfunction()
@@ -67,3 +74,28 @@ if(ate_static_combined_mm GREATER bound_mm)
   message(FATAL_ERROR "static map + combined (${ate_static_combined} m) is worse than baseline map + baseline "
                       "(${ate_baseline_baseline} m) by more than 0.1 m")
 endif()
+
+# Issue 24: no stale results. Each job stores a fingerprint (command line, tool version, inputs) beside
+# its result; a changed localize_args re-runs the 4 runs (the 2 maps, the score and the ground truth are reused), an
+# unchanged config reuses all 8, and a changed input (a map rewritten) re-runs the runs that read it.
+set(exp_cmd ${STEADYMAP} experiment --config ${WORK}/experiment.yaml --data ${WORK}/data --out ${WORK}/exp --jobs 2)
+file(WRITE ${WORK}/experiment.yaml "map_types: [baseline, static]\nmethods: [baseline, combined]\nparticles: 500\nseed: 1\nthreads_per_job: 1\nlocalize_args: [--max-scans, \"10\"]\n")
+set(expect "reused 4 job(s) (fingerprint unchanged), ran 4 (4 of them stale")
+run("experiment, localize_args changed" ${exp_cmd})
+file(READ ${WORK}/exp/runs/run_000/result.json result)
+string(REGEX MATCH "\"associated\": ([0-9]+)" _ "${result}")
+if(NOT CMAKE_MATCH_1 OR CMAKE_MATCH_1 GREATER 10)
+  message(FATAL_ERROR "run_000 after --max-scans 10: expected at most 10 associated poses (a fresh run), found:\n${result}")
+endif()
+set(expect "reused 8 job(s) (fingerprint unchanged), ran 0")
+run("experiment, unchanged" ${exp_cmd})
+# A rewritten map (new modification time) is a changed input of the 2 runs in it.
+file(GLOB maps ${WORK}/exp/data/maps/*_baseline.h5)  # <out>/<world>/maps: the world is the data folder's name
+execute_process(COMMAND ${CMAKE_COMMAND} -E sleep 0.01)
+file(TOUCH ${maps})
+set(expect "reused 6 job(s) (fingerprint unchanged), ran 2 (2 of them stale")
+run("experiment, a map touched" ${exp_cmd})
+set(expect "job run_000: reused (fingerprint unchanged)")
+run("experiment --job run_000" ${STEADYMAP} experiment --config ${WORK}/experiment.yaml --data ${WORK}/data --out ${WORK}/exp --job run_000)
+set(expect "job run_000: re-run")
+run("experiment --job run_000 --require-fresh" ${STEADYMAP} experiment --config ${WORK}/experiment.yaml --data ${WORK}/data --out ${WORK}/exp --job run_000 --require-fresh)

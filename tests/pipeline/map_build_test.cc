@@ -16,10 +16,11 @@
 #include "steadymap/converters/sensor_trajectory.h"
 #include "steadymap/formats/archive.h"
 #include "steadymap/formats/error.h"
+#include "steadymap/formats/exclusive_lock.h"
 #include "steadymap/pipeline/build_plan.h"
 #include "steadymap/pipeline/checkpoint.h"
 #include "steadymap/pipeline/map_build.h"
-#include "steadymap/pipeline/method_points.h"
+#include "steadymap/pipeline/localize_method.h"
 #include "steadymap/pipeline/partition_score.h"
 #include "steadymap/pipeline/scan_preparer.h"
 #include "steadymap/simulator/presets.h"
@@ -255,6 +256,40 @@ TEST(MapBuild, ABuildKilledWithSigkillAndResumedWritesTheSameArchive) {
   EXPECT_TRUE(test::no_temporary_files(dir));
 }
 
+TEST(MapBuild, TwoBuildsOfOneOutputAtOnceTheSecondRefuses) {
+  const std::string trav = tiny_traversal();
+  const fs::path dir = test::scratch_dir("mapper_one_writer");
+  const std::string out = (dir / "map.h5").string();
+  const std::vector<std::string> build = {STEADYMAP_CLI, "build", "--traversal", trav, "--map-type", "baseline", "-q",
+                                          "--max-scans", "240", "--checkpoint-every", "30", "-o", out};
+  const pid_t first = spawn(build);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(out + ".checkpoint") && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_TRUE(fs::exists(out + ".lock")) << "the first build holds no lock";
+  EXPECT_EQ(wait_exit(spawn(build)), 2) << "a second build of the same output must refuse";
+  EXPECT_EQ(wait_exit(first), 0) << "the first build must not be disturbed";
+  EXPECT_TRUE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out + ".lock"));
+  EXPECT_TRUE(test::no_temporary_files(dir));
+}
+
+TEST(MapBuild, ALockedOutputIsRefusedNamingTheHolder) {
+  const std::string trav = tiny_traversal();
+  const fs::path dir = test::scratch_dir("mapper_locked_output");
+  BuildOptions o = options(trav, (dir / "map.h5").string(), ClassSet::all());
+  o.max_scans = 20;
+  const ExclusiveLock holder(o.output, "output");
+  try {
+    build_map(o);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("pid " + std::to_string(getpid())), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(o.output));
+}
+
 TEST(MapBuild, ResumeRefusesACheckpointOfAnotherBuild) {
   const std::string trav = tiny_traversal();
   const fs::path dir = test::scratch_dir("mapper_resume_mismatch");
@@ -314,11 +349,12 @@ TEST(PartitionScore, TinyTraversalScoresAboveTheFloor) {
 // partition-score) do, so on the same scans both make the same dynamic-filter decision: the same
 // clusters, the same moving clusters and points. Filtered keeps every point but the moving ones
 // ({S, E}); before the fix it ran the filter without labels (every cluster movable).
-TEST(MethodPoints, FilteredAndCombinedSeeTheSameDynamicFilterDecision) {
+TEST(MethodFilter, FilteredAndCombinedSeeTheSameDynamicFilterDecision) {
   const Traversal t(tiny_traversal());
   const SensorTrajectory odometry = ins_odometry(t, world_frame_of(t), "");
   const MapperConfig mapper;
-  MethodPoints filtered(LocalizeMethod::kFiltered, mapper), combined(LocalizeMethod::kCombined, mapper);
+  ASSERT_TRUE(needs_labels(LocalizeMethod::kFiltered));  // the localize job reads them for filtered
+  MethodFilter filtered(LocalizeMethod::kFiltered, mapper.partition), combined(LocalizeMethod::kCombined, mapper.partition);
   ASSERT_NE(filtered.partitioner(), nullptr);
   EXPECT_FALSE(filtered.partitioner()->config().semantic_filter);
   EXPECT_TRUE(filtered.partitioner()->config().dynamic_filter);
@@ -327,8 +363,9 @@ TEST(MethodPoints, FilteredAndCombinedSeeTheSameDynamicFilterDecision) {
     if (!odometry.covers(s)) continue;
     const VelodyneScan scan = t.read_scan(s);
     const Eigen::Isometry3d T = odometry.T_world_sensor(s);
-    const std::size_t kept = filtered.select(t, scan, scan.points_sensor, T).size();
-    combined.select(t, scan, scan.points_sensor, T);
+    const std::vector<std::uint32_t> labels = t.read_scan_labels(s, scan.size());
+    const std::size_t kept = filtered.select(s, scan.points_sensor, T, &labels).size();
+    combined.select(s, scan.points_sensor, T, &labels);
     const DynamicFilterStats& a = filtered.dynamic_stats();
     const DynamicFilterStats& b = combined.dynamic_stats();
     ASSERT_EQ(a.clusters, b.clusters) << "scan " << s;

@@ -3,7 +3,8 @@
 //  - Point clouds of the cell means (world frame) with class, N and occupancy fields: PLY and PCD,
 //    written by the converters' point sinks (converters/point_sink.h).
 //  - beluga's NDT HDF5 layout (here): flat datasets `resolution`, `cells`, `means`, `covariances`.
-//  - OctoMap `.bt` (exporters.h, through the octomap library).
+//  - OctoMap `.bt` and `.ot` (exporters.h, through the octomap library).
+//  - NDT ellipsoids as a PLY triangle mesh (here).
 // This header and the PLY / beluga writers need no OctoMap; exporters.h does.
 #include <cstdint>
 #include <string>
@@ -11,6 +12,7 @@
 
 #include "steadymap/converters/point_sink.h"
 #include "steadymap/formats/archive.h"
+#include "steadymap/formats/frame.h"
 
 namespace steadymap {
 
@@ -38,11 +40,13 @@ struct ExportStats {
 std::string export_stats_to_text(const ExportStats& stats, const std::string& format, const std::string& path);
 
 /// Streams the selected cells of `reader` into `sink` (fields: cell_point_fields()) and finishes it.
-ExportStats export_cell_points(const ArchiveReader& reader, CellSelection selection, PointSink* sink);
+/// frame: the archive's FRD or REP-103 FLU (formats/frame.h: keys, means and covariances mapped).
+ExportStats export_cell_points(const ArchiveReader& reader, CellSelection selection, PointSink* sink,
+                               MapFrame frame = MapFrame::kFrd);
 
 /// PLY of the cell means (see cell_point_fields()).
 ExportStats export_ply(const std::string& map_path, const std::string& out_path,
-                       CellSelection selection = CellSelection::kWithPoints);
+                       CellSelection selection = CellSelection::kWithPoints, MapFrame frame = MapFrame::kFrd);
 
 /// beluga's 3-D NDT map (`beluga::io::load_from_hdf5`, beluga_tools NDTMap3D.from_hdf5): datasets
 /// `resolution` (float64 scalar, the voxel size), `cells` (int32 N×3, our cell keys = floor(p / v),
@@ -50,6 +54,14 @@ ExportStats export_ply(const std::string& map_path, const std::string& out_path,
 /// regularised as SCHEMA.md says). Only cells that are occupied (log-odds > 0) and have a Gaussian
 /// are written: beluga's map has no other kind of cell. Root attributes record the source map, its
 /// frame and georeference (beluga ignores them).
-ExportStats export_beluga(const std::string& map_path, const std::string& out_path);
+/// With frame flu the cells, means and covariances are REP-103 (z up; formats/frame.h).
+ExportStats export_beluga(const std::string& map_path, const std::string& out_path, MapFrame frame = MapFrame::kFrd);
+
+/// NDT ellipsoids for mesh viewers: a binary PLY mesh with one icosahedron (12 vertices, 20
+/// triangles, outward) per occupied cell with a Gaussian, scaled to `sigma` standard deviations
+/// along the covariance's principal axes (regularised as SCHEMA.md says) around the mean [m, world
+/// frame `frame`]. Vertices of cell k are 12k … 12k + 11, cells in archive order.
+ExportStats export_ellipsoids(const std::string& map_path, const std::string& out_path, double sigma = 2.0,
+                              MapFrame frame = MapFrame::kFrd);
 
 }  // namespace steadymap
