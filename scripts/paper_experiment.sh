@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Issue 17 §5: the paper's experiment at scale. NOT run by any test or by demo.sh (hours on 2 cores).
-#   1. particle sweep of the paper profile (500, 1000, 2000, 5000, 10000) on one demo world:
+#   1. particle sweep of the paper profile (500, 1000, 2000, 5000, 10000) on one demo world, maps
+#      of its first mapping traversal, baseline map + baseline method, its 3 localisation traversals:
 #      convergence rate, time to convergence and ATE against the count (results per count in
 #      OUT/sweep/pN/results.csv, columns converged, convergence_s, ate_truth, ate_gt);
 #   2. the demo matrix on 6 worlds (simulate seeds 9101..9106, used by no test) for both profiles;
 #   3. the paper preset with the paper profile: one mapping traversal's maps (baseline, static) ×
-#      4 methods × 7 traversals = 56 runs (the full 112 do not fit a session on 2 cores).
+#      4 methods × 7 traversals = 56 runs (`mapping_traversals: 1`; the full 112 do not fit a
+#      session on 2 cores).
 # Usage: scripts/paper_experiment.sh [OUT] [sweep|worlds|paper|all]   (default: paper_out all)
 # Resumable: every step is an `experiment` run, which skips finished jobs.
 set -euo pipefail
@@ -30,6 +32,7 @@ if [ "$STEP" = sweep ] || [ "$STEP" = all ]; then
     cat > "$OUT/sweep_p$n.yaml" <<YAML
 map_types: [baseline]
 methods: [baseline]
+mapping_traversals: 1
 localizers: {paper_p$n: $OUT/localizer_paper_p$n.yaml}
 seed: 1
 threads_per_job: 1
@@ -54,23 +57,10 @@ if [ "$STEP" = paper ] || [ "$STEP" = all ]; then
   cat > "$OUT/paper_preset.yaml" <<YAML
 map_types: [baseline, static]
 methods: [baseline, filtered, static, combined]
+mapping_traversals: 1
 localizers: {paper: $PWD/configs/localizer_paper.yaml}
 seed: 1
 threads_per_job: 1
 YAML
-  # One mapping traversal: the plan holds both; run the maps and runs of the first only.
-  "$BIN" experiment --config "$OUT/paper_preset.yaml" --data "$OUT/paper_world/p9201" --out "$OUT/paper_experiment" --plan-only
-  first=$(python3 -c "import json,sys; j=json.load(open('$OUT/paper_experiment/plan.json')); print(next(x['map_traversal'] for x in j if x['kind']=='run'))")
-  python3 - "$OUT/paper_experiment/plan.json" "$first" > "$OUT/paper_experiment/subset.txt" <<'PY'
-import json, sys
-jobs = json.load(open(sys.argv[1]))
-for j in jobs:
-    if j["kind"] == "score" or (j["kind"] == "map" and sys.argv[2] in j["id"]) or j["map_traversal"] == sys.argv[2]:
-        print(j["id"])
-PY
-  for kind in map_ score_ gt_ run_; do
-    grep "^$kind" "$OUT/paper_experiment/subset.txt" | xargs -P "$JOBS" -I{} \
-      "$BIN" experiment --config "$OUT/paper_preset.yaml" --data "$OUT/paper_world/p9201" --out "$OUT/paper_experiment" --job {}
-  done
-  "$BIN" experiment --config "$OUT/paper_preset.yaml" --data "$OUT/paper_world/p9201" --out "$OUT/paper_experiment" --report-only
+  "$BIN" experiment --config "$OUT/paper_preset.yaml" --data "$OUT/paper_world/p9201" --out "$OUT/paper_experiment" --jobs "$JOBS"
 fi

@@ -25,13 +25,15 @@ void add_list(Table* t, const std::string& key, std::vector<std::string>* list, 
 
 /// Every key of the experiment file (ExperimentConfig, config.h).
 Table table(ExperimentConfig& c, const std::string& path = "") {
-  Table t("known: data_dir, map_types, methods, particles, seed, threads_per_job, build_args, localize_args, localizers");
+  Table t("known: data_dir, map_types, methods, mapping_traversals, particles, seed, threads_per_job, build_args, localize_args, localizers");
   t.add("data_dir", &c.data_dir, "output folder of `steadymap simulate` (relative to this file)");
   add_list(&t, "map_types", &c.map_types, "maps built per mapping traversal", each_one_of({"baseline", "static"}));
   add_list(&t, "methods", &c.methods, "localisation methods", each_one_of({"baseline", "filtered", "static", "combined"}));
-  t.add("particles", &c.particles, "particles per localisation run", "", positive<int>());
+  t.add("mapping_traversals", &c.mapping_traversals, "maps from the first N mapping traversals of each world (0: all)", "",
+        in_range<int>(0, 1000));
+  t.add("particles", &c.particles, "particles per localisation run", "", in_range<int>(1, 1000000));
   t.add("seed", &c.seed, "base seed; each run derives its own from it and its index");
-  t.add("threads_per_job", &c.threads_per_job, "--threads given to each job (0: the job's default)");
+  t.add("threads_per_job", &c.threads_per_job, "--threads given to each job (0: the job's default)", "", in_range<int>(0, 256));
   add_list(&t, "build_args", &c.build_args, "extra arguments for `steadymap build`");
   add_list(&t, "localize_args", &c.localize_args, "extra arguments for `steadymap localize`");
   t.add_entry({"localizers", "localiser profiles {name: localize config file (relative to this file) or default}", "",

@@ -18,6 +18,19 @@ std::string kind_name(JobKind k) { return k == JobKind::kMap ? "map" : k == JobK
 
 }  // namespace
 
+namespace {
+
+/// The mapping traversals the plan builds maps from: the first config.mapping_traversals (0: all).
+std::vector<TraversalEntry> mapping_traversals(const ExperimentConfig& config, const std::vector<TraversalEntry>& traversals) {
+  std::vector<TraversalEntry> out;
+  for (const TraversalEntry& t : traversals) {
+    if (t.mapping && (config.mapping_traversals == 0 || static_cast<int>(out.size()) < config.mapping_traversals)) out.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace
+
 ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_dir) {
   ExperimentPlan plan;
   plan.out_dir = out_dir;
@@ -34,8 +47,7 @@ ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_
     const std::string world = world_name(worlds[w]);
     const std::vector<TraversalEntry>& traversals = traversals_of[w];
     const fs::path wout = out / world;
-    for (const TraversalEntry& m : traversals) {
-      if (!m.mapping) continue;
+    for (const TraversalEntry& m : mapping_traversals(config, traversals)) {
       for (const std::string& type : config.map_types) {
         ExperimentJob job;
         job.id = "map_" + world + "_" + m.name + "_" + type;
@@ -77,8 +89,7 @@ ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_
     const std::string world = world_name(worlds[w]);
     const std::vector<TraversalEntry>& traversals = traversals_of[w];
     for (const LocalizerProfile& profile : config.localizers) {
-      for (const TraversalEntry& m : traversals) {
-        if (!m.mapping) continue;
+      for (const TraversalEntry& m : mapping_traversals(config, traversals)) {
         for (const std::string& type : config.map_types) {
           const std::string map = (out / world / "maps" / (m.name + "_" + type + ".h5")).string();
           for (const std::string& method : config.methods) {

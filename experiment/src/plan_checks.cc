@@ -20,15 +20,6 @@ void refuse_empty_or_twice(const std::vector<std::string>& values, const char* k
 }  // namespace
 
 void refuse_degenerate_plan(const ExperimentConfig& config, const ExperimentPlan& plan) {
-  // Numbers the config reader does not bound yet (until the config tables check them where parsed).
-  if (config.threads_per_job < 0 || config.threads_per_job > 256) {
-    throw InputError("experiment config: threads_per_job: expected a whole number in [0, 256] (0: the job's default), found " +
-                     std::to_string(config.threads_per_job));
-  }
-  if (config.particles > 1000000) {
-    throw InputError("experiment config: particles: expected a whole number in [1, 1000000], found " +
-                     std::to_string(config.particles));
-  }
   refuse_empty_or_twice(config.map_types, "map_types");
   refuse_empty_or_twice(config.methods, "methods");
   for (const std::string& data_dir : world_dirs(config)) {

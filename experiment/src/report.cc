@@ -74,6 +74,17 @@ std::string ate_by_days(const std::vector<RunResult>& results) {
   return md.str();
 }
 
+/// The runs of each localiser profile, profiles in the order of their first run.
+std::vector<std::pair<std::string, std::vector<RunResult>>> by_profile(const std::vector<RunResult>& results) {
+  std::vector<std::pair<std::string, std::vector<RunResult>>> out;
+  for (const RunResult& r : results) {
+    auto it = std::find_if(out.begin(), out.end(), [&](const auto& p) { return p.first == r.job.localizer; });
+    if (it == out.end()) it = out.insert(out.end(), {r.job.localizer, {}});
+    it->second.push_back(r);
+  }
+  return out;
+}
+
 std::string filter_scores(const ExperimentPlan& plan) {
   std::ostringstream md;
   md << "| world | localisation traversal | dynamic filter SA | DA | AA | semantic filter semi-static recall |\n"
@@ -134,8 +145,11 @@ std::string write_reports(const ExperimentPlan& plan, const std::vector<RunResul
   std::ostringstream md;
   md << "# Experiment results\n\n" << results.size() << " runs. ATE / RPE RMSE in metres, variance across runs (n − 1).\n\n";
   md << "## Table III and the paper's findings, per localiser profile and reference\n\n" << statistics_report(results)
-     << "## Table III layout (every run, against the truth)\n\n" << table_iii(results) << "\n## Mean ATE by days between mapping and localisation\n\n"
-     << ate_by_days(results) << "\n## Filters against the simulator's truth\n\n" << filter_scores(plan)
+     << "## Table III layout, per localiser profile (every run, against the truth)\n\n";
+  for (const auto& [profile, runs] : by_profile(results)) md << "### Profile `" << profile << "`\n\n" << table_iii(runs) << "\n";
+  md << "## Mean ATE by days between mapping and localisation, per localiser profile\n\n";
+  for (const auto& [profile, runs] : by_profile(results)) md << "### Profile `" << profile << "`\n\n" << ate_by_days(runs) << "\n";
+  md << "## Filters against the simulator's truth\n\n" << filter_scores(plan)
      << "\nFigures: `fig3_<profile>.png` per localiser profile (ATE against the truth per method and map type, the 95 % "
         "CI of each mean marked), `fig3_boxplot.png` (the first profile's), `ate_vs_days.png`.\n";
   const std::string text = md.str();

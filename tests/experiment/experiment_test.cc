@@ -98,6 +98,32 @@ TEST(Experiment, PaperMatrixHas112RunsEachWithItsOwnCommandLine) {
   EXPECT_EQ(lines, 4 + 14 + 112);
 }
 
+// `mapping_traversals: 1`: the paper preset's stated subset, maps of the first mapping traversal only
+// (2 map types x 4 methods x 7 traversals = 56 runs); every localisation traversal keeps its scores.
+TEST(Experiment, MappingTraversalsKeepsTheFirstMapsOnly) {
+  const fs::path dir = test::scratch_dir("experiment_plan_subset");
+  make_dataset(dir / "data");
+  ExperimentConfig config;
+  config.data_dir = (dir / "data").string();
+  config.mapping_traversals = 1;
+  const ExperimentPlan plan = make_plan(config, (dir / "out").string());
+  int maps = 0, scores = 0, runs = 0;
+  for (const ExperimentJob& job : plan.jobs) {
+    maps += job.kind == JobKind::kMap;
+    scores += job.kind == JobKind::kScore;
+    runs += job.kind == JobKind::kRun;
+    if (job.kind == JobKind::kRun) {
+      EXPECT_EQ(job.map_traversal, "trav0");
+    }
+    if (job.kind == JobKind::kMap) {
+      EXPECT_NE(job.id.find("trav0"), std::string::npos) << job.id;
+    }
+  }
+  EXPECT_EQ(maps, 2);
+  EXPECT_EQ(scores, 7 + 7);
+  EXPECT_EQ(runs, 2 * 4 * 7);
+}
+
 TEST(Experiment, InterruptedExperimentCompletesOnlyTheMissingRuns) {
   const fs::path dir = test::scratch_dir("experiment_resume");
   make_dataset(dir / "data", 1);  // trav0 (mapping, day 0), trav1 (day 0), trav2 (day 1)

@@ -24,6 +24,9 @@ struct ExperimentConfig {
   std::vector<LocalizerProfile> localizers{{"steadymap", ""}};
   std::vector<std::string> map_types{"baseline", "static"};
   std::vector<std::string> methods{"baseline", "filtered", "static", "combined"};
+  /// Maps from the first N mapping traversals of each world (in preset.json order); 0: all. A
+  /// matrix that does not fit a session keeps every method, map type and localisation traversal.
+  int mapping_traversals = 0;
   int particles = 500;         ///< Particles per localisation run.
   std::uint64_t seed = 1;      ///< Base seed; each run derives its own from it and its index.
   int threads_per_job = 0;     ///< --threads given to each job (0: the job's default).
