@@ -17,22 +17,28 @@ double rmse(const std::vector<double>& v) {
 }
 
 // First index from which every error within `window` seconds stays under the threshold and the
-// trajectory does not leave it afterwards for longer than that window.
+// trajectory does not leave it afterwards for `window` seconds or longer. A run that drifts away
+// for good after a good start (the mean of a uniform start cloud sits on the known initial pose:
+// near the truth for the first seconds) has not converged; one that returns has, from its return.
 std::size_t convergence_index(const std::vector<double>& errors, const std::vector<Timestamp>& stamps,
                               const EvaluationConfig& config, bool* converged) {
   const auto window_us = static_cast<Timestamp>(config.convergence_window * 1e6);
-  std::size_t start = 0;
-  bool inside = false;
+  std::size_t inside_from = 0, outside_from = 0, start = 0;
+  bool inside = false, outside = false, found = false;
   for (std::size_t i = 0; i < errors.size(); ++i) {
-    if (errors[i] >= config.convergence_threshold) {
+    if (errors[i] < config.convergence_threshold) {
+      outside = false;
+      if (!inside) inside_from = i, inside = true;
+      if (!found && stamps[i] - stamps[inside_from] >= window_us) start = inside_from, found = true;
+    } else {
       inside = false;
-      continue;
+      if (!outside) outside_from = i, outside = true;
+      if (found && stamps[i] - stamps[outside_from] >= window_us) found = false;  // left it for good
     }
-    if (!inside) start = i, inside = true;
-    if (stamps[i] - stamps[start] >= window_us) {
-      *converged = true;
-      return start;
-    }
+  }
+  if (found) {
+    *converged = true;
+    return start;
   }
   *converged = false;
   return errors.size();

@@ -49,6 +49,29 @@ TEST(Evaluation, NeverConvergedWhenErrorStaysLarge) {
   EXPECT_NEAR(r.ate_rmse, 5.0, 1e-9);
 }
 
+// Issue 17: a uniform start cloud's mean sits on the known initial pose, near the truth for the first
+// seconds; a run that then drifts off for good has not converged. One that comes back has, from then.
+TEST(Evaluation, ConvergenceIsLostWhenTheErrorLeavesForAWindowAndRegainedOnReturn) {
+  std::vector<StampedPose> ref, good_then_gone, gone_then_back, short_excursion;
+  for (int k = 0; k <= 20; ++k) {
+    const double t = k;  // 1 Hz, 21 s
+    ref.push_back(at(t, t, 0));
+    good_then_gone.push_back(at(t, t, k < 5 ? 0.1 : 4.0));         // good for 0-4 s, then 4 m off to the end
+    gone_then_back.push_back(at(t, t, k < 5 ? 0.1 : k < 12 ? 4.0 : 0.2));  // good, off 5-11 s, back from 12 s
+    short_excursion.push_back(at(t, t, k == 8 || k == 9 ? 4.0 : 0.1));     // off for 2 s (< the 3 s window)
+  }
+  EvaluationConfig config;  // threshold 1 m, window 3 s
+  const Trajectory reference(ref);
+  EXPECT_FALSE(evaluate_trajectory(Trajectory(good_then_gone), reference, config).converged);
+  const EvaluationResult back = evaluate_trajectory(Trajectory(gone_then_back), reference, config);
+  EXPECT_TRUE(back.converged);
+  EXPECT_NEAR(back.convergence_time, 12.0, 1e-9);
+  EXPECT_NEAR(back.ate_rmse_converged, 0.2, 1e-9);
+  const EvaluationResult excursion = evaluate_trajectory(Trajectory(short_excursion), reference, config);
+  EXPECT_TRUE(excursion.converged);
+  EXPECT_NEAR(excursion.convergence_time, 0.0, 1e-9);
+}
+
 TEST(Evaluation, HorizontalAteLeavesTheHeightOut) {
   const Trajectory reference({at(0, 0, 0), at(1, 1, 0)});
   Eigen::Isometry3d T0 = to_isometry(Pose2{0.3, 0.4, 0}), T1 = to_isometry(Pose2{1.0, 0.0, 0});

@@ -12,7 +12,7 @@ namespace steadymap {
 
 struct EvaluationConfig {
   double convergence_threshold = 1.0;   ///< Translation error under which the filter counts as converged [m].
-  double convergence_window = 3.0;      ///< ... and must stay under it for this long [s].
+  double convergence_window = 3.0;      ///< ... and must stay under it for this long [s]; leaving it for this long undoes it.
 };
 
 struct EvaluationResult {
