@@ -11,6 +11,23 @@ Progress::Progress(std::string label, std::string unit, bool quiet)
     : label_(std::move(label)), unit_(std::move(unit)), quiet_(quiet), terminal_(isatty(fileno(stderr)) == 1),
       start_(std::chrono::steady_clock::now()), last_(start_) {}
 
+Progress::~Progress() {
+  if (bar_shown_) {
+    std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+}
+
+void Progress::line(const std::string& text) {
+  if (bar_shown_) {
+    std::fprintf(stderr, "\r\033[K");  // back to the start of the bar's line, cleared
+    bar_shown_ = false;
+    printed_ = false;  // the next update draws the bar again at once
+  }
+  std::fprintf(stderr, "%s\n", text.c_str());
+  std::fflush(stderr);
+}
+
 void Progress::update(std::uint64_t done, std::uint64_t total, const std::string& detail) {
   if (quiet_ || ended_) return;
   const auto now = std::chrono::steady_clock::now();
@@ -32,6 +49,7 @@ void Progress::update(std::uint64_t done, std::uint64_t total, const std::string
     std::fprintf(stderr, "\r%s [%s%s] %llu/%llu %s, %.1f %s/s, ETA %.0f s%s%s   ", label_.c_str(), std::string(filled, '#').c_str(),
                  std::string(kWidth - filled, '.').c_str(), n, m, unit_.c_str(), rate, unit_.c_str(), eta, sep, detail.c_str());
     if (last) std::fprintf(stderr, "\n");
+    bar_shown_ = !last;
   } else {
     std::fprintf(stderr, "%s: %llu/%llu %s (%.0f%%), %.1f %s/s, ETA %.0f s%s%s\n", label_.c_str(), n, m, unit_.c_str(),
                  100.0 * fraction, rate, unit_.c_str(), eta, sep, detail.c_str());

@@ -1,9 +1,11 @@
+#include <cstdio>
 #include <iostream>
 #include <string>
 #include <thread>
 
 #include "commands.h"
 #include "number_checks.h"
+#include "progress.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/simulator/presets.h"
 #include "steadymap/simulator/simulate.h"
@@ -28,7 +30,7 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_flag("--raw-png", o->raw_png, "Write the raw .png scans even where the preset does not (demo)");
   auto* days_option = cmd->add_option("--days", o->days, "Number of days (default: the preset's; first and last day get the mapping traversals)");
   checked(cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)"), {1, 256, "", false, true});
-  cmd->add_flag("-q,--quiet", o->quiet, "No progress lines");
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress display");
   cmd->callback([o, days_option] {
     if (days_option->count() > 0 && (o->days < 1 || o->days > 3650)) {
       throw InputError("--days: expected a number of days >= 1 (at most 3650), found " + std::to_string(o->days));
@@ -39,12 +41,23 @@ void add_simulate_command(CLI::App& app) {
     if (o->raw_png) config.raw_png = true;
     if (o->no_raw_png) config.raw_png = false;
     config.threads = o->threads;
-    const sim::ProgressFn progress = o->quiet ? sim::ProgressFn{} : [](const std::string& line) { std::cerr << line << "\n"; };
+    // The one progress display over the scans of all traversals (the ETA is the whole job's).
+    sim::ProgressFn progress;
+    if (!o->quiet) {
+      auto display = std::make_shared<Progress>("simulate", "scans", false);
+      progress = [display](const sim::SimulationProgress& p) { display->update(p.scans_done, p.scans_total, p.detail); };
+    }
     const sim::SimulationSummary s = sim::simulate(config, o->out, progress);
     std::size_t scans = 0, points = 0;
-    for (const auto& t : s.traversals) {
+    for (std::size_t i = 0; i < s.traversals.size(); ++i) {
+      const sim::TraversalSummary& t = s.traversals[i];
       scans += t.scans;
       points += t.points;
+      char line[256];
+      std::snprintf(line, sizeof line, "[%zu/%zu] %s: day %d%s, %zu scans (%.1f k points/scan), %.0f m, %.1f s, %.0f MB", i + 1,
+                    s.traversals.size(), t.name.c_str(), t.day, t.mapping ? " (mapping)" : "", t.scans,
+                    t.scans ? t.points / 1000.0 / t.scans : 0.0, t.length_m, t.seconds, t.bytes / 1e6);
+      std::cout << line << "\n";
     }
     std::cout << "simulated " << s.traversals.size() << " traversals (" << scans << " scans, "
               << (scans ? points / scans : 0) << " points/scan) in " << s.seconds << " s, " << s.bytes / 1000000

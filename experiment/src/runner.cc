@@ -92,21 +92,25 @@ std::string counts_line(const RunCounts& c) {
 }
 
 int run_plan(const ExperimentPlan& plan, const std::string& exe, int parallel_jobs, std::ostream& log, bool require_fresh,
-             RunCounts* counts) {
+             RunCounts* counts, const JobProgressFn& progress) {
   int failures = 0;
   RunCounts c;
   std::mutex mutex;
+  // Jobs to run: all of them until a phase finds some of its jobs fresh (reused).
+  std::size_t finished = 0, total = plan.jobs.size();
   for (JobKind phase : {JobKind::kMap, JobKind::kScore, JobKind::kRun}) {
     std::vector<const ExperimentJob*> pending;
     for (const ExperimentJob& job : plan.jobs) {
       if (job.kind != phase) continue;
-      if (!require_fresh && job_done(job)) ++c.reused;
+      if (!require_fresh && job_done(job)) ++c.reused, --total;
       else pending.push_back(&job);
     }
-    if (pending.empty()) continue;
+    if (pending.empty()) {
+      if (progress && finished > 0 && finished == total) progress(finished, total, "");  // the last phase reused all
+      continue;
+    }
     std::atomic<std::size_t> next{0};
-    std::size_t finished = 0;
-    const auto start = std::chrono::steady_clock::now();
+    std::size_t finished_in_phase = 0;
     auto worker = [&] {
       for (std::size_t i; (i = next++) < pending.size();) {
         std::string error;
@@ -117,22 +121,20 @@ int run_plan(const ExperimentPlan& plan, const std::string& exe, int parallel_jo
           error = e.what();
         }
         std::lock_guard<std::mutex> lock(mutex);
-        ++finished;
+        ++finished, ++finished_in_phase;
         if (error.empty()) {
           if (outcome == JobOutcome::kReused) ++c.reused;
           else ++c.ran, c.stale += outcome == JobOutcome::kRanStale;
-        }
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const double eta = elapsed / static_cast<double>(finished) * static_cast<double>(pending.size() - finished);
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "[experiment] %zu/%zu %-40s %s  (%.1f s elapsed, ETA %.0f s)", finished, pending.size(),
-                      pending[i]->id.c_str(), !error.empty() ? "FAILED" : outcome == JobOutcome::kRanStale ? "done (re-run: was stale)" : "done", elapsed, eta);
-        log << buf << "\n";
-        if (!error.empty()) {
-          log << "  " << error << "\n";
+        } else {
+          log << "[experiment] " << finished_in_phase << "/" << pending.size() << " " << pending[i]->id << " FAILED\n"
+              << "  " << error << "\n";
+          log.flush();
           ++failures;
         }
-        log.flush();
+        if (progress) {
+          progress(finished, total,
+                   pending[i]->id + (!error.empty() ? " FAILED" : outcome == JobOutcome::kRanStale ? " done (re-run: was stale)" : " done"));
+        }
       }
     };
     std::vector<std::thread> threads;

@@ -183,20 +183,27 @@ SimulationSummary simulate_into(const SimulationConfig& config, const std::strin
   const auto start = std::chrono::steady_clock::now();
   const Town town = build_checked_town(config);
   const std::vector<TraversalSpec> specs = traversal_specs(config);
+  // The scan count of every traversal first (building a traversal is cheap, casting its scans is
+  // not), so the progress counts over the whole data set.
+  std::vector<std::size_t> scans_before(specs.size() + 1, 0);
+  if (progress) {
+    for (std::size_t i = 0; i < specs.size(); ++i) scans_before[i + 1] = scans_before[i] + Traversal(town, config, specs[i]).scans().size();
+  }
   SimulationSummary summary;
   WorldFrame world;
   for (const TraversalSpec& spec : specs) {
     for (const std::string& path : {out_dir + "/" + spec.name, out_dir + "/" + spec.name + ".partial"})
       if (!fs::exists(path, ec)) created->push_back(path);
     const Traversal trav(town, config, spec);
-    const TraversalSummary s = write_traversal(trav, config, out_dir + "/" + spec.name, &world, spec.index == 0, progress);
+    const auto i = static_cast<std::size_t>(spec.index);
+    ProgressFn traversal_progress;
     if (progress) {
-      char buf[256];
-      std::snprintf(buf, sizeof buf, "simulate: [%d/%zu] wrote %s: day %d%s, %zu scans (%.1f k points/scan), %.0f m, %.1f s, %.0f MB",
-                    spec.index + 1, specs.size(), s.name.c_str(), s.day, s.mapping ? " (mapping)" : "", s.scans,
-                    s.scans ? s.points / 1000.0 / s.scans : 0.0, s.length_m, s.seconds, s.bytes / 1e6);
-      progress(buf);
+      const std::string detail = std::to_string(i + 1) + "/" + std::to_string(specs.size()) + " " + spec.name;
+      traversal_progress = [&progress, &scans_before, i, detail](const SimulationProgress& p) {
+        progress({scans_before[i] + p.scans_done, scans_before.back(), detail});
+      };
     }
+    const TraversalSummary s = write_traversal(trav, config, out_dir + "/" + spec.name, &world, spec.index == 0, traversal_progress);
     summary.bytes += s.bytes;
     summary.traversals.push_back(s);
   }

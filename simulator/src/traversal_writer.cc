@@ -49,17 +49,6 @@ std::size_t write_scan(const Traversal& trav, const SimulationConfig& config, co
   return order.size();
 }
 
-std::string progress_line(const Traversal& trav, std::size_t total_traversals, std::size_t done, std::size_t n,
-                          double elapsed) {
-  const double rate = elapsed > 0 ? done / elapsed : 0.0;
-  const double eta = rate > 0 ? (n - done) / rate : 0.0;
-  const double rest = rate > 0 ? (total_traversals - 1 - trav.spec().index) * n / rate : 0.0;
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "simulate: [%d/%zu] %s: %zu/%zu scans, %.0f scans/s, ETA %.0f s (all: ~%.0f s)",
-                trav.spec().index + 1, total_traversals, trav.spec().name.c_str(), done, n, rate, eta, eta + rest);
-  return buf;
-}
-
 // Casts and writes every scan with config.threads workers; the calling thread reports progress.
 std::vector<std::size_t> write_scans(const Traversal& trav, const SimulationConfig& config, const std::string& dir,
                                      const ProgressFn& progress) {
@@ -85,18 +74,13 @@ std::vector<std::size_t> write_scans(const Traversal& trav, const SimulationConf
   const unsigned threads = config.threads > 0 ? static_cast<unsigned>(config.threads) : std::max(1u, std::thread::hardware_concurrency());
   std::vector<std::thread> pool;
   for (unsigned i = 0; i < threads; ++i) pool.emplace_back(worker);
-  const auto start = std::chrono::steady_clock::now();
-  auto last = start;
   while (done < n && !failed) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    const auto now = std::chrono::steady_clock::now();
-    if (progress && now - last > std::chrono::seconds(2)) {
-      progress(progress_line(trav, config.schedule.size(), done, n, std::chrono::duration<double>(now - start).count()));
-      last = now;
-    }
+    if (progress && done < n && !failed) progress({done, n, trav.spec().name});
   }
   for (std::thread& t : pool) t.join();
   if (error) std::rethrow_exception(error);
+  if (progress) progress({n, n, trav.spec().name});
   return points;
 }
 

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/tum.h"
@@ -145,22 +147,36 @@ TEST(Experiment, ChangedJobsAndTheirDependantsAreReRunNotReused) {
   const std::string exe = make_fake_exe(dir);
   std::ostringstream log;
   RunCounts c;
-  ASSERT_EQ(run_plan(make_plan(config, (dir / "out").string()), exe, 2, log, false, &c), 0) << log.str();
+  // Issue 20: the progress counts the jobs that run (done / total, the last call done == total).
+  std::vector<std::pair<std::size_t, std::size_t>> calls;
+  const JobProgressFn progress = [&](std::size_t done, std::size_t total, const std::string& detail) {
+    calls.emplace_back(done, total);
+    EXPECT_NE(detail.find(" done"), std::string::npos) << detail;
+  };
+  ASSERT_EQ(run_plan(make_plan(config, (dir / "out").string()), exe, 2, log, false, &c, progress), 0) << log.str();
   EXPECT_EQ(c.ran, 14);
   EXPECT_EQ(c.stale, 0);
+  ASSERT_EQ(calls.size(), 14u);
+  for (std::size_t i = 0; i < calls.size(); ++i) EXPECT_EQ(calls[i], std::make_pair(i + 1, std::size_t{14}));
+  EXPECT_EQ(log.str(), "[experiment] " + counts_line(c) + "\n") << "no per-job lines when nothing failed";
 
   config.particles = 120;  // every run's command line changes; maps, scores and ground truths do not
   const ExperimentPlan plan = make_plan(config, (dir / "out").string());
-  ASSERT_EQ(run_plan(plan, exe, 2, log, false, &c), 0) << log.str();
+  calls.clear();
+  ASSERT_EQ(run_plan(plan, exe, 2, log, false, &c, progress), 0) << log.str();
+  ASSERT_FALSE(calls.empty());
+  EXPECT_EQ(calls.back(), std::make_pair(std::size_t{8}, std::size_t{8})) << "the 6 reused jobs are not counted";
   EXPECT_EQ(c.reused, 6);
   EXPECT_EQ(c.ran, 8);
   EXPECT_EQ(c.stale, 8);
   EXPECT_EQ(count_calls(dir, "localize"), 16);
   EXPECT_EQ(counts_line(c), "reused 6 job(s) (fingerprint unchanged), ran 8 (8 of them stale: command, version or inputs changed), 0 failed");
 
-  ASSERT_EQ(run_plan(plan, exe, 2, log, false, &c), 0);
+  calls.clear();
+  ASSERT_EQ(run_plan(plan, exe, 2, log, false, &c, progress), 0);
   EXPECT_EQ(c.reused, 14);
   EXPECT_EQ(c.ran, 0);
+  EXPECT_TRUE(calls.empty()) << "nothing to run, nothing to show";
 
   // A changed input: the baseline map rewritten (other size) re-runs the 4 runs that read it.
   test::write_text(fs::path(plan.jobs[0].output), "another map\n");

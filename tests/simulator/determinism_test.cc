@@ -2,6 +2,7 @@
 // Plus the INS status spans of a longer traversal and bad configs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 
@@ -53,6 +54,32 @@ TEST(Determinism, SameSeedSameBytesWhateverTheThreads) {
   }
   EXPECT_GT(bins, 10u);
   EXPECT_EQ(same_bins, 0u) << "another seed gives other scans";
+}
+
+// Issue 20: the progress counts the scans of all traversals (the ETA is the whole job's) and names
+// the traversal being written; the last call is the whole data set done.
+TEST(Determinism, ProgressCountsTheScansOfAllTraversals) {
+  const fs::path dir = test::scratch_dir("sim_progress");
+  std::vector<sim::SimulationProgress> calls;
+  const sim::SimulationSummary s =
+      sim::simulate(short_config(5, 2), dir.string(), [&](const sim::SimulationProgress& p) { calls.push_back(p); });
+  ASSERT_GE(s.traversals.size(), 2u);
+  std::size_t scans = 0;
+  for (const auto& t : s.traversals) scans += t.scans;
+  ASSERT_FALSE(calls.empty());
+  for (std::size_t i = 0; i < calls.size(); ++i) {
+    EXPECT_EQ(calls[i].scans_total, scans) << i;
+    if (i > 0) {
+      EXPECT_GE(calls[i].scans_done, calls[i - 1].scans_done) << i;
+    }
+  }
+  EXPECT_EQ(calls.back().scans_done, scans);
+  const std::string n = std::to_string(s.traversals.size());
+  EXPECT_EQ(calls.back().detail, n + "/" + n + " " + s.traversals.back().name);
+  EXPECT_EQ(calls.front().detail, "1/" + n + " " + s.traversals.front().name);
+  const auto first_done = std::find_if(calls.begin(), calls.end(), [&](const auto& p) { return p.scans_done == s.traversals[0].scans; });
+  ASSERT_NE(first_done, calls.end()) << "one call when the first traversal is complete";
+  EXPECT_EQ(first_done->detail, "1/" + n + " " + s.traversals.front().name);
 }
 
 TEST(NavFiles, LongerTraversalsHaveSpansThatAreNotGood) {

@@ -1,6 +1,8 @@
 #pragma once
 // Runs experiment jobs as child processes of the steadymap executable (one process per job, so a
 // crash stays in its job), in phases: maps, filter scores, localisation runs.
+#include <cstddef>
+#include <functional>
 #include <ostream>
 #include <string>
 
@@ -24,12 +26,19 @@ struct RunCounts {
 /// Throws InputError when the job fails (its log is named in the message).
 JobOutcome run_job(const ExperimentJob& job, const std::string& steadymap_exe, bool require_fresh = false);
 
+/// Progress of run_plan: `done` of `total` jobs that run (reused ones are not counted); `detail` names
+/// the job that just finished ("run_004 done"). Called under run_plan's lock, so one at a time. The
+/// total is an upper bound until the last phase: a later phase's reused jobs leave it when the phase
+/// starts (its fingerprints need the earlier phases' outputs); the last call has done == total.
+using JobProgressFn = std::function<void(std::size_t done, std::size_t total, const std::string& detail)>;
+
 /// Runs every job that is not fresh with up to `parallel_jobs` at once, phase by phase (a run's
-/// fingerprint is taken after the maps' phase, so a re-built map re-runs its runs), printing one
-/// progress line per finished job (count, rate, ETA) and one line with the counts at the end.
+/// fingerprint is taken after the maps' phase, so a re-built map re-runs its runs). `log` gets the
+/// events: a FAILED line per failed job with its error, and one line with the counts at the end; the
+/// periodic progress (jobs done / total) goes to `progress` (the CLI shows it with rate and ETA).
 /// Failed jobs are reported and counted; returns their number (also in `counts` when given).
 int run_plan(const ExperimentPlan& plan, const std::string& steadymap_exe, int parallel_jobs, std::ostream& log,
-             bool require_fresh = false, RunCounts* counts = nullptr);
+             bool require_fresh = false, RunCounts* counts = nullptr, const JobProgressFn& progress = {});
 
 /// "reused 3 jobs (fingerprint unchanged), ran 2 (1 of them stale: re-run), 0 failed".
 std::string counts_line(const RunCounts& counts);

@@ -38,8 +38,18 @@ struct SimulationSummary {
   std::uintmax_t bytes = 0;
 };
 
-/// One progress line (rate and ETA included).
-using ProgressFn = std::function<void(const std::string& line)>;
+/// Where a simulation is. simulate() counts the scans over ALL traversals of the data set (so a rate
+/// gives the ETA of the whole job) and names the current traversal in `detail` ("3/5 <name>");
+/// write_traversal() alone counts the scans of its traversal. No formatting here: the caller shows it
+/// (the CLI through its one progress display).
+struct SimulationProgress {
+  std::size_t scans_done = 0, scans_total = 0;
+  std::string detail;
+};
+
+/// Called often (about every 50 ms while scans are cast, and once when a traversal is complete); the
+/// last call of a successful simulate() has scans_done == scans_total. Throttling is the caller's.
+using ProgressFn = std::function<void(const SimulationProgress& progress)>;
 
 /// T_utm_world of the data set: the first INS pose (as written) of the first traversal.
 struct WorldFrame {
