@@ -1,12 +1,14 @@
 #pragma once
-// -q/--quiet on every command. Commands with their own (build, localize, simulate) keep it (no
-// progress display); every other command gets one that silences its standard output, so only
-// errors (stderr) and the exit status remain (e.g. `steadymap diff -q A B` like `cmp -s`).
+// -q/--quiet on every command. Commands with their own (build, localize, simulate, experiment) keep
+// it (no progress display); every other command gets one that silences its standard output, so only
+// errors (stderr) and the exit status remain (e.g. `steadymap diff -q A B` like `cmp -s`). The
+// silencing starts once the command line parsed: `-q --help` prints the help.
 #include <CLI/CLI.hpp>
 
 namespace steadymap::cli {
 
-/// Adds the flag to every subcommand (recursively) that has no --quiet yet. Call after registering.
+/// Adds the flag to every subcommand (recursively) that has no --quiet yet, and sets the root app's
+/// parse-complete callback (which silences stdout when one was given). Call after registering.
 void add_quiet_flags(CLI::App& app);
 
 }  // namespace steadymap::cli
