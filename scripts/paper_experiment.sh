@@ -4,11 +4,12 @@
 #      of its first mapping traversal, baseline map + baseline method, its 3 localisation traversals:
 #      convergence rate, time to convergence and ATE against the count (results per count in
 #      OUT/sweep/pN/results.csv, columns converged, convergence_s, ate_truth, ate_gt);
-#   2. the demo matrix on 6 worlds (simulate seeds 9101..9106, used by no test) for both profiles;
-#   3. the paper preset with the paper profile: one mapping traversal's maps (baseline, static) ×
+#   2. ablation: each steadymap addition switched off alone (the sweep's world and runs);
+#   3. the demo matrix on 6 worlds (simulate seeds 9101..9106, used by no test) for both profiles;
+#   4. the paper preset with the paper profile: one mapping traversal's maps (baseline, static) ×
 #      4 methods × 7 traversals = 56 runs (`mapping_traversals: 1`; the full 112 do not fit a
 #      session on 2 cores).
-# Usage: scripts/paper_experiment.sh [OUT] [sweep|worlds|paper|all]   (default: paper_out all)
+# Usage: scripts/paper_experiment.sh [OUT] [sweep|ablation|worlds|paper|all]   (default: paper_out all)
 # Resumable: every step is an `experiment` run, which skips finished jobs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -40,6 +41,41 @@ YAML
     echo "[paper_experiment] sweep: $n particles"
     "$BIN" experiment --config "$OUT/sweep_p$n.yaml" --data "$OUT/worlds/w9101" --out "$OUT/sweep/p$n" --jobs "$JOBS"
   done
+fi
+
+if [ "$STEP" = ablation ] || [ "$STEP" = all ]; then
+  # Each steadymap addition switched off alone (docs/LOCALIZER_PROFILES.md, "measured effect"):
+  # the same world, maps and runs as the sweep, baseline map + baseline method, 500 particles.
+  simulate demo 9101 "$OUT/worlds/w9101"
+  mkdir -p "$OUT/ablation"
+  profiles="steadymap: default"
+  while read -r name yaml; do
+    printf 'localizer:\n  num_particles: 500\n  %s\n' "$yaml" > "$OUT/ablation/$name.yaml"
+    profiles="$profiles, $name: $OUT/ablation/$name.yaml"
+  done <<'LIST'
+no_refinement refinement: {enabled: false}
+no_cloud_shift refinement: {shift_particles: false}
+no_z_fit refinement: {max_correction_z: 0}
+no_ground_following refinement: {ground_height_while_lost: false}
+no_search_particles search_particles: 0
+no_coarse_level measurement: {coarse_until_converged: false}
+no_roughening roughening: {enabled: false}
+no_search_resampling resampling: {every_update_while_searching: false}
+no_reseeding status: {recovery_enabled: false}
+no_scan_cell_cap measurement: {max_scan_cells: 0}
+no_shared_rotation measurement: {shared_rotation_max_yaw_std: 0}
+LIST
+  cat > "$OUT/ablation.yaml" <<YAML
+map_types: [baseline]
+methods: [baseline]
+mapping_traversals: 1
+localizers: {$profiles}
+particles: 500
+seed: 1
+threads_per_job: 1
+YAML
+  echo "[paper_experiment] ablation: each addition off alone"
+  "$BIN" experiment --config "$OUT/ablation.yaml" --data "$OUT/worlds/w9101" --out "$OUT/ablation_experiment" --jobs "$JOBS"
 fi
 
 if [ "$STEP" = worlds ] || [ "$STEP" = all ]; then
