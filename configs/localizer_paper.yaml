@@ -9,10 +9,12 @@
 # the scan NDT against the map cell that contains each scan cell mean, ESS-triggered systematic
 # resampling.
 localizer:
-  # The paper states no particle count. 500 is the upper end of the paper's references (100–500)
-  # and the count of the issue's preview; provisional until the particle sweep of
-  # scripts/paper_experiment.sh chooses it (docs/RESULTS.md).
-  num_particles: 500
+  # The paper states no particle count. Chosen from the particle sweep (scripts/paper_experiment.sh
+  # sweep, docs/RESULTS.md "Particle sweep", 2026-12-17): converged runs of 3 at 500 / 1000 / 2000 /
+  # 5000 / 10000 particles: 0 / 0 / 1 / 1 / 2, at ~10 s per 500 particles per 1200-scan run.
+  # 2000 is the smallest count at which the method converges at all; 10000 converges more often
+  # at 5x the cost, which the six-world matrix cannot afford on 2 cores (~4 h instead of ~30 min).
+  num_particles: 2000
   search_particles: 0                 # off: the search uses num_particles
   motion:                             # Table II: σ = trans·|Δt| + yaw·|Δψ| + offset
     x: {trans_coeff: 0.100, yaw_coeff: 0.05, offset: 0.005}

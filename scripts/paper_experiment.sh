@@ -5,7 +5,8 @@
 #      convergence rate, time to convergence and ATE against the count (results per count in
 #      OUT/sweep/pN/results.csv, columns converged, convergence_s, ate_truth, ate_gt);
 #   2. ablation: each steadymap addition switched off alone (the sweep's world and runs);
-#   3. the demo matrix on 6 worlds (simulate seeds 9101..9106, used by no test) for both profiles;
+#   3. the demo preset on 6 worlds (simulate seeds 9101..9106, used by no test): both profiles with
+#      baseline and combined, then the steadymap profile with all four methods;
 #   4. the paper preset with the paper profile: one mapping traversal's maps (baseline, static) ×
 #      4 methods × 7 traversals = 56 runs (`mapping_traversals: 1`; the full 112 do not fit a
 #      session on 2 cores).
@@ -84,8 +85,10 @@ if [ "$STEP" = worlds ] || [ "$STEP" = all ]; then
     simulate demo "$s" "$OUT/worlds/w$s"
     data+=(--data "$OUT/worlds/w$s")
   done
-  echo "[paper_experiment] 6 worlds x both profiles (configs/experiment.yaml)"
-  "$BIN" experiment --config configs/experiment.yaml "${data[@]}" --out "$OUT/worlds_experiment" --jobs "$JOBS"
+  echo "[paper_experiment] 6 worlds x both profiles, baseline and combined (configs/experiment_worlds.yaml)"
+  "$BIN" experiment --config configs/experiment_worlds.yaml "${data[@]}" --out "$OUT/worlds_experiment" --jobs "$JOBS"
+  echo "[paper_experiment] 6 worlds x steadymap profile, all four methods (configs/experiment_worlds_methods.yaml)"
+  "$BIN" experiment --config configs/experiment_worlds_methods.yaml "${data[@]}" --out "$OUT/worlds_methods_experiment" --jobs "$JOBS"
 fi
 
 if [ "$STEP" = paper ] || [ "$STEP" = all ]; then

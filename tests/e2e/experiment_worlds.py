@@ -15,9 +15,10 @@ combined x the day-1 traversal (its first 120 scans, 12 s, from the uniform +-20
     profile steadymap, reference truth) is the mean of the per-world differences of results.csv,
     with the same signs;
   - what the profiles do on these 12 s: every `steadymap` run converges (its search particles, coarse
-    level and re-seeding); no `paper` run does (500 particles spread over 40 m x 40 m x 2pi converge
-    later than 12 s, if at all): ATE above 2 m, converged 0. Measured (2026-12-17): paper 5.1-5.7 m,
-    steadymap 0.6-2.3 m with convergence after 0.5-1.4 s.
+    level and re-seeding); no `paper` run does (its 2000 particles spread over 40 m x 40 m x 2pi
+    converge later than 12 s, if at all): converged 0, ATE above the 1 m convergence threshold.
+    Measured (2026-12-17, 2000 particles): paper 1.97-2.19 m, steadymap 0.60-2.32 m with convergence
+    after 0.55-1.40 s (with 500 paper particles: 5.1-5.7 m).
 """
 import argparse
 import csv
@@ -84,7 +85,7 @@ def main():
         if r["localizer"] == "steadymap":
             check(r["converged"] == "1", f"{r['run']} (steadymap, {r['world']}, {r['method']}) did not converge")
         else:
-            check(r["converged"] == "0" and float(r["ate_truth"]) > 2.0,
+            check(r["converged"] == "0" and float(r["ate_truth"]) > 1.0,
                   f"{r['run']} (paper, {r['world']}, {r['method']}): converged {r['converged']}, ATE {r['ate_truth']} m; "
                   "expected no convergence within 12 s (update the test and docs/RESULTS.md if this improved)")
 

@@ -44,7 +44,7 @@ TEST(LocalizerProfiles, PaperProfileKeepsThePapersSettings) {
   EXPECT_EQ(c.measurement.model, ScoreModel::kD2dNdtMcl);
   EXPECT_EQ(c.measurement.neighbours, MapNeighbours::kContaining);
   EXPECT_EQ(c.resampling.ess_fraction, 0.5);
-  EXPECT_EQ(c.num_particles, 500u);
+  EXPECT_EQ(c.num_particles, 2000u);  // chosen from the particle sweep (the file says why)
   // The ±20 m × [0, 2π) start is the localize job's default (LocalizeOptions), not a config key.
   const UniformInit u;
   EXPECT_EQ(u.half_extent, 20.0);
