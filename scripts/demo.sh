@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # The README's main job on the embedded default: installs dependencies, builds, simulates the demo
-# preset (one world: a town over several days), builds baseline and static maps of the two mapping
-# days, localises every other traversal with the baseline and combined methods in each map with
-# both localiser profiles (paper: the paper's NDT-MCL; steadymap: with its additions;
+# preset (one world: a town over several days), builds baseline and static maps of its first mapping
+# traversal, localises every other traversal with the baseline and combined methods in each map with
+# both localiser profiles (paper: the paper's NDT-MCL, 2000 particles; steadymap: with its additions;
 # configs/experiment_demo.yaml), scores each run against the truth and the aligned radar ground
 # truth, and prints Table III with CIs and the paired findings per profile and reference, with the
-# figures' paths. Re-running resumes (finished work is kept). The many-world runs and the particle
-# sweep are scripts/paper_experiment.sh.
+# figures' paths. Re-running resumes (finished work is kept). The many-world runs, the particle
+# sweep and the ablation are scripts/paper_experiment.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_deps.sh

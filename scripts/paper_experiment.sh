@@ -7,9 +7,10 @@
 #   2. ablation: each steadymap addition switched off alone (the sweep's world and runs);
 #   3. the demo preset on 6 worlds (simulate seeds 9101..9106, used by no test): both profiles with
 #      baseline and combined, then the steadymap profile with all four methods;
-#   4. the paper preset with the paper profile: one mapping traversal's maps (baseline, static) ×
-#      4 methods × 7 traversals = 56 runs (`mapping_traversals: 1`; the full 112 do not fit a
-#      session on 2 cores).
+#   4. the paper preset, both profiles, a stated subset: its first two days (--days 2), the day-0
+#      mapping traversal's maps (baseline, static) × baseline, combined × the 2 localisation
+#      traversals = 8 runs per profile. The full 112 (or 56) paper-profile runs do not fit a
+#      session on 2 cores: ~5 min per run at 2000 particles on these 4200-scan traversals.
 # Usage: scripts/paper_experiment.sh [OUT] [sweep|ablation|worlds|paper|all]   (default: paper_out all)
 # Resumable: every step is an `experiment` run, which skips finished jobs.
 set -euo pipefail
@@ -23,8 +24,8 @@ SWEEP_COUNTS="500 1000 2000 5000 10000"
 mkdir -p "$OUT"
 OUT=$(cd "$OUT" && pwd)  # absolute: the generated configs name files by absolute path
 
-simulate() {  # preset seed folder
-  if [ ! -f "$3/preset.json" ]; then "$BIN" simulate --preset "$1" --seed "$2" --out "$3" --no-raw-png --quiet; fi
+simulate() {  # preset seed folder [simulate options]
+  if [ ! -f "$3/preset.json" ]; then "$BIN" simulate --preset "$1" --seed "$2" --out "$3" --no-raw-png --quiet "${@:4}"; fi
 }
 
 if [ "$STEP" = sweep ] || [ "$STEP" = all ]; then
@@ -85,19 +86,23 @@ if [ "$STEP" = worlds ] || [ "$STEP" = all ]; then
     simulate demo "$s" "$OUT/worlds/w$s"
     data+=(--data "$OUT/worlds/w$s")
   done
-  echo "[paper_experiment] 6 worlds x both profiles, baseline and combined (configs/experiment_worlds.yaml)"
-  "$BIN" experiment --config configs/experiment_worlds.yaml "${data[@]}" --out "$OUT/worlds_experiment" --jobs "$JOBS"
-  echo "[paper_experiment] 6 worlds x steadymap profile, all four methods (configs/experiment_worlds_methods.yaml)"
-  "$BIN" experiment --config configs/experiment_worlds_methods.yaml "${data[@]}" --out "$OUT/worlds_methods_experiment" --jobs "$JOBS"
+  echo "[paper_experiment] 6 worlds x both profiles, baseline and combined (configs/experiment_demo.yaml)"
+  "$BIN" experiment --config configs/experiment_demo.yaml "${data[@]}" --out "$OUT/worlds_experiment" --jobs "$JOBS"
+  echo "[paper_experiment] 6 worlds x steadymap profile, all four methods (configs/experiment_demo_methods.yaml)"
+  "$BIN" experiment --config configs/experiment_demo_methods.yaml "${data[@]}" --out "$OUT/worlds_methods_experiment" --jobs "$JOBS"
 fi
 
 if [ "$STEP" = paper ] || [ "$STEP" = all ]; then
-  simulate paper 9201 "$OUT/paper_world/p9201"
+  # The paper preset's town and traversals (4200 scans of ~23 k points each), its first two days
+  # only (--days 2: day 0 mapping + localisation, day 1 mapping + localisation; 9 GB instead of
+  # 20 GB), maps of the day-0 mapping traversal, baseline and combined, both profiles: 16 runs.
+  simulate paper 9201 "$OUT/paper_world/p9201" --days 2
   cat > "$OUT/paper_preset.yaml" <<YAML
 map_types: [baseline, static]
-methods: [baseline, filtered, static, combined]
+methods: [baseline, combined]
 mapping_traversals: 1
-localizers: {paper: $PWD/configs/localizer_paper.yaml}
+localizers: {paper: $PWD/configs/localizer_paper.yaml, steadymap: default}
+particles: 500
 seed: 1
 threads_per_job: 1
 YAML
