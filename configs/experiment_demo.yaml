@@ -3,8 +3,8 @@
 # `paper` is the paper's NDT-MCL with every steadymap addition off (configs/localizer_paper.yaml,
 # docs/LOCALIZER_PROFILES.md), `steadymap` the defaults with the additions. The maps of each world's
 # first mapping traversal (baseline, static), methods baseline and combined (finding 3, finding 1 for
-# both, finding 2 for combined): a paper-profile run costs ~6x a steadymap run (2000 particles, every
-# scan cell of every particle scored), and this keeps one demo world under 10 minutes on 2 cores.
+# both, finding 2 for combined): a paper-profile run costs ~4.7x a steadymap run (75 s against 16 s;
+# 2000 particles, every scan cell of every particle scored); this keeps one world under 10 min on 2 cores.
 # configs/experiment_demo_methods.yaml adds filtered and static for the steadymap profile.
 # Every run is scored against the truth (ate_truth) and the aligned radar ground truth (ate_gt).
 # Use with: steadymap experiment --config configs/experiment_demo.yaml --data W1 [--data W2 ...] --out OUT --jobs 2

@@ -13,7 +13,7 @@ localizer:
   # sweep, docs/RESULTS.md "Particle sweep", 2026-12-17): converged runs of 3 at 500 / 1000 / 2000 /
   # 5000 / 10000 particles: 0 / 0 / 1 / 1 / 2, at ~10 s per 500 particles per 1200-scan run.
   # 2000 is the smallest count at which the method converges at all; 10000 converges more often
-  # at 5x the cost, which the six-world matrix cannot afford on 2 cores (~4 h instead of ~30 min).
+  # at 5x the cost, which the six-world matrix cannot afford on 2 cores (~4 h instead of ~1 h).
   num_particles: 2000
   search_particles: 0                 # off: the search uses num_particles
   motion:                             # Table II: σ = trans·|Δt| + yaw·|Δψ| + offset

@@ -10,7 +10,7 @@
 #   4. the paper preset, both profiles, a stated subset: its first two days (--days 2), the day-0
 #      mapping traversal's maps (baseline, static) × baseline, combined × the 2 localisation
 #      traversals = 8 runs per profile. The full 112 (or 56) paper-profile runs do not fit a
-#      session on 2 cores: ~5 min per run at 2000 particles on these 4200-scan traversals.
+#      session on 2 cores: 400-660 s per run at 2000 particles on these 4200-scan traversals.
 # Usage: scripts/paper_experiment.sh [OUT] [sweep|ablation|worlds|paper|all]   (default: paper_out all)
 # Resumable: every step is an `experiment` run, which skips finished jobs.
 set -euo pipefail

@@ -55,18 +55,22 @@ for k, profile in enumerate(profiles):
         fig.savefig(os.path.join(out_dir, "fig3_boxplot.png"), dpi=110)
     plt.close(fig)
 
-fig, ax = plt.subplots(figsize=(6, 4))
-for t in map_types:
-    for m in methods:
-        sel = [r for r in rows if r["method"] == m and r["map_type"] == t]
-        days = sorted({int(r["days"]) for r in sel})
-        means = [sum(float(r["ate_truth"]) for r in sel if int(r["days"]) == d) /
-                 max(1, sum(1 for r in sel if int(r["days"]) == d)) for d in days]
-        ax.plot(days, means, marker="o", linestyle="-" if t == "static" else "--", label="%s map, %s" % (t, m))
-ax.set_xlabel("days between mapping and localisation")
-ax.set_ylabel("mean ATE RMSE [m]")
-ax.grid(alpha=0.3)
-ax.legend(fontsize=7)
+# ATE against days since mapping, one line per map type and method, one panel per profile (their
+# errors differ by an order of magnitude: one mean over both would say nothing).
+fig, axes = plt.subplots(1, len(profiles), figsize=(6 * len(profiles), 4), squeeze=False)
+for ax, profile in zip(axes[0], profiles):
+    for t in map_types:
+        for m in methods:
+            sel = [r for r in rows if r["method"] == m and r["map_type"] == t and r.get("localizer", "") == profile]
+            days = sorted({int(r["days"]) for r in sel})
+            means = [sum(float(r["ate_truth"]) for r in sel if int(r["days"]) == d) /
+                     max(1, sum(1 for r in sel if int(r["days"]) == d)) for d in days]
+            ax.plot(days, means, marker="o", linestyle="-" if t == "static" else "--", label="%s map, %s" % (t, m))
+    ax.set_title("Profile %s" % (profile or "all"))
+    ax.set_xlabel("days between mapping and localisation")
+    ax.set_ylabel("mean ATE RMSE against the truth [m]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
 fig.tight_layout()
 fig.savefig(os.path.join(out_dir, "ate_vs_days.png"), dpi=110)
 print("figures written to", out_dir)

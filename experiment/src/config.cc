@@ -31,8 +31,8 @@ Table table(ExperimentConfig& c, const std::string& path = "") {
   add_list(&t, "methods", &c.methods, "localisation methods", each_one_of({"baseline", "filtered", "static", "combined"}));
   t.add("mapping_traversals", &c.mapping_traversals, "maps from the first N mapping traversals of each world (0: all)", "",
         in_range<int>(0, 1000));
-  t.add("particles", &c.particles, "particles per localisation run", "", in_range<int>(1, 1000000));
-  t.add("seed", &c.seed, "base seed; each run derives its own from it and its index");
+  t.add("particles", &c.particles, "particles of the default profile's runs (a profile file sets its own)", "", in_range<int>(1, 1000000));
+  t.add("seed", &c.seed, "base seed; the k-th localisation traversal of a world runs with seed + 1000 k (paired)");
   t.add("threads_per_job", &c.threads_per_job, "--threads given to each job (0: the job's default)", "", in_range<int>(0, 256));
   add_list(&t, "build_args", &c.build_args, "extra arguments for `steadymap build`");
   add_list(&t, "localize_args", &c.localize_args, "extra arguments for `steadymap localize`");

@@ -75,6 +75,7 @@ std::string job_fingerprint(const ExperimentJob& job) {
     if (job.argv[i].find('/') != std::string::npos && fs::exists(job.argv[i], ec)) add(job.argv[i]);
   }
   add(job.reference);
+  add(job.reference_gt);  // the aligned ground truth behind ate_gt
   const nlohmann::json j = {{"id", job.id}, {"version", writer_version_string()}, {"command", job.argv}, {"inputs", inputs}};
   return j.dump();
 }

@@ -145,8 +145,9 @@ void write_plan_files(const ExperimentPlan& plan, const std::string& config_path
   }
   write_text_atomically((fs::path(plan.out_dir) / "plan.json").string(), [&](std::ostream& o) { o << j.dump(2) << "\n"; });
   write_text_atomically((fs::path(plan.out_dir) / "plan.txt").string(), [&](std::ostream& o) {
-    o << "# One job per line. Run every 'map' and 'score' line before the 'run' lines, e.g.\n"
-      << "#   grep -v '^#' plan.txt | grep -- '--job map_\\|--job score_' | parallel -j4 && grep -- '--job run_' plan.txt | parallel -j4\n";
+    o << "# One job per line. Run every 'map' line, then every 'score' and 'gt' line, before the 'run' lines, e.g.\n"
+      << "#   grep -- '--job map_' plan.txt | parallel -j4 && grep -- '--job score_\\|--job gt_' plan.txt | parallel -j4 &&\n"
+      << "#   grep -- '--job run_' plan.txt | parallel -j4\n";
     for (const ExperimentJob& job : plan.jobs) {
       o << exe << " experiment --config " << config_path << data
         << " --out " << plan.out_dir << " --job " << job.id << "\n";

@@ -123,7 +123,7 @@ std::vector<RunResult> collect_results(const ExperimentPlan& plan, std::vector<s
       RunResult r;
       r.job = job;
       r.ate_rmse = j.at("ate_rmse").get<double>();
-      r.ate_gt = j.contains("ate_gt") ? j.at("ate_gt").get<double>() : 0.0;
+      r.ate_gt = j.at("ate_gt").get<double>();  // no default: a missing reference is not 0 m
       r.rpe_rmse = j.at("rpe_rmse").get<double>();
       r.ate_max = j.at("ate_max").get<double>();
       r.converged = j.at("converged").get<bool>();

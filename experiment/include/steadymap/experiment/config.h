@@ -27,8 +27,10 @@ struct ExperimentConfig {
   /// Maps from the first N mapping traversals of each world (in preset.json order); 0: all. A
   /// matrix that does not fit a session keeps every method, map type and localisation traversal.
   int mapping_traversals = 0;
-  int particles = 500;         ///< Particles per localisation run.
-  std::uint64_t seed = 1;      ///< Base seed; each run derives its own from it and its index.
+  int particles = 500;         ///< Particles of the `default` profile's runs (a profile file sets its own).
+  /// Base seed: the k-th localisation traversal of a world runs with seed + 1000·k, whatever the map
+  /// type, method and profile (the pairs of a paired difference share it).
+  std::uint64_t seed = 1;
   int threads_per_job = 0;     ///< --threads given to each job (0: the job's default).
   std::vector<std::string> build_args;     ///< Extra arguments for `steadymap build`.
   std::vector<std::string> localize_args;  ///< Extra arguments for `steadymap localize`.

@@ -56,7 +56,8 @@ class MethodFilter {
   /// points_sensor: one scan (deskewed, file order) in the sensor frame at stamp_us [m];
   /// T_world_sensor: its odometry pose; labels: one per point, needed by static and combined
   /// (InputError when missing) and used by filtered as the dynamic filter's movability and motion
-  /// evidence (without them `filtered` runs the label-free motion filter: every cluster may move).
+  /// evidence (without them `filtered` runs the label-free motion filter: every cluster may move; the
+  /// localize job always reads them).
   /// Ignored by the baseline. Returns the kept points (valid until the next call; the input itself
   /// for the baseline).
   const std::vector<Eigen::Vector3f>& select(Timestamp stamp_us, const std::vector<Eigen::Vector3f>& points_sensor,
