@@ -20,40 +20,20 @@ combined x the day-1 traversal (its first 120 scans, 12 s, from the uniform +-20
     Measured (2026-12-17, 2000 particles): paper 1.97-2.19 m, steadymap 0.60-2.32 m with convergence
     after 0.55-1.40 s (with 500 paper particles: 5.1-5.7 m).
 """
-import argparse
 import csv
 import json
 import os
 import re
-import shutil
-import subprocess
 import sys
+
+from e2e_util import arguments, check, run
 
 COLUMNS = ["world", "localizer", "map_traversal", "map_type", "method", "loc_traversal", "days", "seed", "ate_truth",
            "ate_gt", "rpe", "converged", "convergence_s", "estimate", "run", "ate_max", "wall_time"]
 
 
-def run(argv):
-    proc = subprocess.run(argv, capture_output=True, text=True, errors="replace")
-    if proc.returncode != 0:
-        sys.exit(f"failed ({proc.returncode}): {' '.join(argv)}\n{proc.stdout}\n{proc.stderr}")
-    return proc.stdout
-
-
-def check(cond, message):
-    if not cond:
-        sys.exit("FAIL: " + message)
-
-
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--steadymap", required=True)
-    ap.add_argument("--data", required=True)
-    ap.add_argument("--source", required=True)
-    ap.add_argument("--work", required=True)
-    a = ap.parse_args()
-    shutil.rmtree(a.work, ignore_errors=True)
-    os.makedirs(a.work)
+    a = arguments("--source")
     world2 = os.path.join(a.work, "tiny_seed2")
     run([a.steadymap, "simulate", "--preset", "tiny", "--seed", "2", "--no-raw-png", "--out", world2, "--quiet"])
     config = os.path.join(a.work, "experiment.yaml")
@@ -68,11 +48,11 @@ def main():
 
     with open(os.path.join(out, "results.csv")) as f:
         reader = csv.DictReader(f)
-        check(reader.fieldnames == COLUMNS, f"results.csv columns {reader.fieldnames}, expected {COLUMNS}")
+        assert reader.fieldnames == COLUMNS, f"results.csv columns {reader.fieldnames}, expected {COLUMNS}"
         rows = list(reader)
-    check(len(rows) == 8, f"expected 8 runs (2 worlds x 2 profiles x 2 methods), found {len(rows)}")
-    check({r["world"] for r in rows} == set(worlds), f"worlds {sorted({r['world'] for r in rows})}")
-    check({r["localizer"] for r in rows} == {"paper", "steadymap"}, "profiles")
+    assert len(rows) == 8, f"expected 8 runs (2 worlds x 2 profiles x 2 methods), found {len(rows)}"
+    assert {r["world"] for r in rows} == set(worlds), f"worlds {sorted({r['world'] for r in rows})}"
+    assert {r["localizer"] for r in rows} == {"paper", "steadymap"}, "profiles"
 
     for r in rows:
         estimate = os.path.join(out, r["estimate"])
@@ -83,7 +63,7 @@ def main():
             check(abs(e["ate_rmse"] - float(r[column])) <= 6e-5,
                   f"{r['run']}: {column} {r[column]}, evaluate of {r['estimate']} gives {e['ate_rmse']:.6f}")
         if r["localizer"] == "steadymap":
-            check(r["converged"] == "1", f"{r['run']} (steadymap, {r['world']}, {r['method']}) did not converge")
+            assert r["converged"] == "1", f"{r['run']} (steadymap, {r['world']}, {r['method']}) did not converge"
         else:
             check(r["converged"] == "0" and float(r["ate_truth"]) > 1.0,
                   f"{r['run']} (paper, {r['world']}, {r['method']}): converged {r['converged']}, ATE {r['ate_truth']} m; "
@@ -97,11 +77,11 @@ def main():
     section = md.split("### Profile `steadymap`, reference: truth", 1)[1].split("###", 1)[0]
     m = re.search(r"\| 2: filtering helps \| static map \+ combined − static map \+ baseline \| (\d+) \| (-?[0-9.]+) \| "
                   r"\[(-?[0-9.]+), (-?[0-9.]+)\] \| (\d+) / (\d+) \|", section)
-    check(m is not None, "results.md: no finding-2 row for profile steadymap, reference truth:\n" + section)
+    assert m is not None, "results.md: no finding-2 row for profile steadymap, reference truth:\n" + section
     pairs, mean, better, worse = int(m.group(1)), float(m.group(2)), int(m.group(5)), int(m.group(6))
-    check(pairs == 2, f"finding 2: {pairs} pairs, expected 2 (one per world)")
-    check(abs(mean - sum(d) / len(d)) <= 2e-4, f"finding 2: mean {mean}, results.csv gives {sum(d) / len(d):.5f}")
-    check((better, worse) == (sum(x < 0 for x in d), sum(x > 0 for x in d)), f"finding 2: signs {better}/{worse}, differences {d}")
+    assert pairs == 2, f"finding 2: {pairs} pairs, expected 2 (one per world)"
+    assert abs(mean - sum(d) / len(d)) <= 2e-4, f"finding 2: mean {mean}, results.csv gives {sum(d) / len(d):.5f}"
+    assert (better, worse) == (sum(x < 0 for x in d), sum(x > 0 for x in d)), f"finding 2: signs {better}/{worse}, differences {d}"
     print(f"8 runs checked; finding 2 (steadymap, truth): differences {['%.4f' % x for x in d]}, mean {mean}")
     return 0
 

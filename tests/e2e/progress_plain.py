@@ -2,22 +2,16 @@
 in a pipe write plain lines with the rate and the ETA and never a carriage return; --quiet writes no
 progress at all (simulate and experiment: nothing on stderr). `-q --help` still prints the help, and
 -q on a command without its own silences its standard output."""
-import argparse
 import os
 import re
-import shutil
 import subprocess
 import sys
 
+from e2e_util import arguments
+
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--steadymap", required=True)
-    ap.add_argument("--data", required=True)
-    ap.add_argument("--work", required=True)
-    opts = ap.parse_args()
-    shutil.rmtree(opts.work, ignore_errors=True)
-    os.makedirs(opts.work)
+    opts = arguments()
     traversal = sorted(os.path.join(opts.data, d) for d in os.listdir(opts.data) if os.path.isdir(os.path.join(opts.data, d)))[0]
     map_h5 = os.path.join(opts.work, "map.h5")
     experiment_yaml = os.path.join(opts.work, "experiment.yaml")

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -60,6 +61,17 @@ std::string make_fake_exe(const fs::path& dir) {
   return exe.string();
 }
 
+/// Map, score (filter scores and ground truths) and run jobs of a plan.
+std::tuple<int, int, int> count_kinds(const ExperimentPlan& plan) {
+  int maps = 0, scores = 0, runs = 0;
+  for (const ExperimentJob& job : plan.jobs) {
+    maps += job.kind == JobKind::kMap;
+    scores += job.kind == JobKind::kScore;
+    runs += job.kind == JobKind::kRun;
+  }
+  return {maps, scores, runs};
+}
+
 int count_calls(const fs::path& dir, const std::string& command) {
   std::ifstream in(dir / "calls.log");
   int n = 0;
@@ -73,12 +85,7 @@ TEST(Experiment, PaperMatrixHas112RunsEachWithItsOwnCommandLine) {
   ExperimentConfig config;
   config.data_dir = (dir / "data").string();
   const ExperimentPlan plan = make_plan(config, (dir / "out").string());
-  int maps = 0, scores = 0, runs = 0;
-  for (const ExperimentJob& job : plan.jobs) {
-    maps += job.kind == JobKind::kMap;
-    scores += job.kind == JobKind::kScore;
-    runs += job.kind == JobKind::kRun;
-  }
+  const auto [maps, scores, runs] = count_kinds(plan);
   EXPECT_EQ(maps, 4);
   EXPECT_EQ(scores, 7 + 7);  // a filter score and an aligned ground truth per localisation traversal
   EXPECT_EQ(runs, 2 * 2 * 4 * 7);
@@ -109,11 +116,8 @@ TEST(Experiment, MappingTraversalsKeepsTheFirstMapsOnly) {
   config.data_dir = (dir / "data").string();
   config.mapping_traversals = 1;
   const ExperimentPlan plan = make_plan(config, (dir / "out").string());
-  int maps = 0, scores = 0, runs = 0;
+  const auto [maps, scores, runs] = count_kinds(plan);
   for (const ExperimentJob& job : plan.jobs) {
-    maps += job.kind == JobKind::kMap;
-    scores += job.kind == JobKind::kScore;
-    runs += job.kind == JobKind::kRun;
     if (job.kind == JobKind::kRun) {
       EXPECT_EQ(job.map_traversal, "trav0");
     }
