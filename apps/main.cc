@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   add_export_command(app);
   add_verify_command(app);
   add_migrate_command(app);
+  add_realism_command(app);
 #endif
 #ifdef STEADYMAP_WITH_EXPERIMENT
   add_experiment_command(app);

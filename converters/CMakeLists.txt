@@ -22,6 +22,7 @@ steadymap_add_library(converters
     src/text_reader.cc
     src/timestamps.cc
     src/traversal.cc
+    src/truth.cc
     src/velodyne_bin.cc
     src/velodyne_convert.cc
     src/velodyne_png.cc

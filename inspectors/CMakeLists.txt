@@ -1,4 +1,5 @@
-# inspectors: inspect, diff, render, export, evaluate. Reads archives through formats; diff, render
+# inspectors: inspect, diff, render, export, evaluate; realism (scan statistics, real vs simulated;
+# scans through the converters' readers). Reads archives through formats; diff, render
 # (PNG through converters/png.h), inspect's dataset sizes and the PLY / beluga exports (HDF5 through
 # formats/detail/hdf5_util.h; PLY / PCD through converters/point_sink.h).
 steadymap_add_library(inspectors
@@ -11,6 +12,10 @@ steadymap_add_library(inspectors
     src/export_ellipsoids.cc
     src/inspect.cc
     src/isolate.cc
+    src/realism.cc
+    src/realism_format.cc
+    src/realism_input.cc
+    src/realism_report.cc
     src/render.cc
     src/render_caption.cc
     src/render_font.cc
@@ -18,7 +23,7 @@ steadymap_add_library(inspectors
     src/render_raster.cc
     src/verify.cc
   PUBLIC_LINK steadymap::formats steadymap::converters
-  PRIVATE_LINK nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
+  PRIVATE_LINK nlohmann_json::nlohmann_json Threads::Threads ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
 target_include_directories(steadymap_inspectors SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 
 # steadymap_exporters: the export that needs OctoMap (.bt), kept out of steadymap_inspectors so that

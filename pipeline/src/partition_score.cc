@@ -2,12 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 #include <unordered_map>
 
 #include <nlohmann/json.hpp>
 
+#include "steadymap/converters/truth.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/partition/partition.h"
 #include "steadymap/pipeline/build_plan.h"
@@ -19,22 +18,6 @@ namespace {
 unsigned long long u(std::uint64_t v) { return static_cast<unsigned long long>(v); }
 
 double ratio(std::uint64_t a, std::uint64_t b) { return b ? static_cast<double>(a) / b : 0.0; }
-
-std::vector<std::uint8_t> read_truth_classes(const std::string& path, std::size_t expected) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(located(path, "", "cannot open the truth file (is this a simulated traversal?)"));
-  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), {});
-  if (bytes.size() != 3 * expected) {
-    throw InputError(located(path, "", "expected " + std::to_string(expected) + " records of 3 bytes (one per scan point), found " +
-                                           std::to_string(bytes.size()) + " bytes"));
-  }
-  std::vector<std::uint8_t> cls(expected);
-  for (std::size_t i = 0; i < expected; ++i) {
-    cls[i] = static_cast<std::uint8_t>(bytes[3 * i]);
-    if (cls[i] > 2) throw InputError(located(path, "byte " + std::to_string(3 * i), "expected a class 0, 1 or 2, found " + std::to_string(cls[i])));
-  }
-  return cls;
-}
 
 void finish(PartitionScore* s) {
   s->SA = ratio(s->static_kept, s->truth_static + s->truth_semi_static);
@@ -105,7 +88,7 @@ PartitionScore score_partition(const PartitionScoreOptions& o) {
     preparer.prepare(g, false, &ps);
     const std::size_t n = ps.scan.points_world.size();
     const std::vector<std::uint8_t> truth =
-        read_truth_classes(t.dir + "/truth/velodyne_left/" + std::to_string(ps.stamp_us) + ".truth", n);
+        read_truth_classes(truth_classes_path(t.dir, ps.stamp_us), n);
     for (std::size_t i = 0; i < n; ++i) {
       const bool moving = ps.scan.classes[i] == DynamicClass::kDynamic;
       const DynamicClass semantic = table.class_of(ps.labels[i]);

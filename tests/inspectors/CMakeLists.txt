@@ -2,7 +2,7 @@ add_test(NAME inspect_cli
   COMMAND ${CMAKE_COMMAND} -DSTEADYMAP=$<TARGET_FILE:steadymap> -DWRITER_SAMPLE=$<TARGET_FILE:write_sample_archive>
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/inspect_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/inspect_cli.cmake)
 steadymap_add_test(inspectors_tests
-  SOURCES evaluation_test.cc verify_test.cc
+  SOURCES evaluation_test.cc realism_test.cc verify_test.cc
   LIBS steadymap_inspectors)
 target_include_directories(inspectors_tests SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(inspectors_tests PRIVATE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
@@ -16,3 +16,8 @@ set_source_files_properties(export_test.cc PROPERTIES COMPILE_OPTIONS "-Wno-peda
 add_test(NAME inspectors_io_cli
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/io_cli_test.py $<TARGET_FILE:steadymap>
           $<TARGET_FILE:write_sample_archive> ${CMAKE_CURRENT_BINARY_DIR}/io_cli)
+
+# steadymap realism (issue 18): real SemanticKITTI scans against a simulated test traversal.
+add_test(NAME inspectors_realism_cli
+  COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/realism_cli_test.py $<TARGET_FILE:steadymap>
+          ${STEADYMAP_SHARED_DATA} ${CMAKE_CURRENT_BINARY_DIR}/realism_cli)
