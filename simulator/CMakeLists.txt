@@ -16,6 +16,7 @@ steadymap_add_library(simulator
     src/simulate.cc
     src/town.cc
     src/town_blocks.cc
+    src/town_facades.cc
     src/town_furniture.cc
     src/town_parking.cc
     src/traffic.cc

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "steadymap/simulator/rng.h"
 
@@ -107,6 +108,78 @@ bool intersect_cylinder(const Primitive& p, const Ray& ray, double t_max, RayHit
   return false;
 }
 
+// Cyrus–Beck clipping of the ray against the width slab and the profile's edge half-planes, in the
+// box's frame (u along yaw, v across, h up).
+bool intersect_profile(const Primitive& p, const Ray& ray, double t_max, RayHit* hit) {
+  const double dx = ray.origin.x() - p.cx, dy = ray.origin.y() - p.cy;
+  const Eigen::Vector3d& d = ray.direction;
+  const double ou = dx * p.cos_yaw + dy * p.sin_yaw, ov = -dx * p.sin_yaw + dy * p.cos_yaw;
+  const double oh = p.z_ground - ray.origin.z();
+  const double du = d.x() * p.cos_yaw + d.y() * p.sin_yaw, dv = -d.x() * p.sin_yaw + d.y() * p.cos_yaw, dh = -d.z();
+  double t0 = kEps, t1 = t_max;
+  int entry = -2;  // −1: the width slab; k ≥ 0: profile edge k
+  double entry_sign = 0.0;
+  if (std::abs(dv) < 1e-12) {
+    if (std::abs(ov) > p.half_y) return false;
+  } else {
+    double ta = (-p.half_y - ov) / dv, tb = (p.half_y - ov) / dv;
+    if (ta > tb) std::swap(ta, tb);
+    if (ta > t0) {
+      t0 = ta;
+      entry = -1;
+      entry_sign = dv > 0 ? -1.0 : 1.0;
+    }
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  const int n = p.profile_n;
+  for (int k = 0; k < n; ++k) {
+    const int j = (k + 1) % n;
+    // Outward normal of the counter-clockwise edge k → j: (dh_e, −du_e).
+    const double nu = p.profile_h[j] - p.profile_h[k], nh = -(p.profile_u[j] - p.profile_u[k]);
+    const double num = nu * (p.profile_u[k] - ou) + nh * (p.profile_h[k] - oh);  // n·(P − X0)
+    const double den = nu * du + nh * dh;
+    if (std::abs(den) < 1e-12) {
+      if (num < 0) return false;  // parallel and outside
+      continue;
+    }
+    const double t = num / den;
+    if (den < 0) {  // entering
+      if (t > t0) {
+        t0 = t;
+        entry = k;
+      }
+    } else {
+      t1 = std::min(t1, t);
+    }
+    if (t0 > t1) return false;
+  }
+  if (entry == -2 || t0 >= t_max) return false;  // origin inside, or entry before kEps
+  Eigen::Vector3d normal;
+  if (entry == -1) {
+    normal = Eigen::Vector3d(-p.sin_yaw, p.cos_yaw, 0) * entry_sign;
+  } else {
+    const int j = (entry + 1) % n;
+    const double nu = p.profile_h[j] - p.profile_h[entry], nh = -(p.profile_u[j] - p.profile_u[entry]);
+    const double len = std::hypot(nu, nh);
+    normal = Eigen::Vector3d(nu * p.cos_yaw / len, nu * p.sin_yaw / len, -nh / len);
+  }
+  // Distance from the hit to the nearest other boundary: the slab sides and the other edges.
+  const double u = ou + t0 * du, v = ov + t0 * dv, h = oh + t0 * dh;
+  double edge = entry == -1 ? 1e9 : p.half_y - std::abs(v);
+  for (int k = 0; k < n; ++k) {
+    if (k == entry) continue;
+    const int j = (k + 1) % n;
+    const double nu = p.profile_h[j] - p.profile_h[k], nh = -(p.profile_u[j] - p.profile_u[k]);
+    edge = std::min(edge, (nu * (p.profile_u[k] - u) + nh * (p.profile_h[k] - h)) / std::hypot(nu, nh));
+  }
+  hit->t = t0;
+  hit->normal = normal;
+  hit->edge_distance = std::max(0.0, edge);
+  hit->surface = p.surface;
+  return true;
+}
+
 bool intersect_ellipsoid(const Primitive& p, const Ray& ray, double t_max, std::uint64_t key, RayHit* hit) {
   const double zc = 0.5 * (p.z_top + p.z_bottom), b = 0.5 * (p.z_bottom - p.z_top), a = p.half_x;
   const double s = a / b;
@@ -137,7 +210,7 @@ bool intersect_ellipsoid(const Primitive& p, const Ray& ray, double t_max, std::
 }  // namespace
 
 double Primitive::footprint_radius() const {
-  return shape == Shape::kBox ? std::hypot(half_x, half_y) : half_x;
+  return shape == Shape::kBox || shape == Shape::kProfile ? std::hypot(half_x, half_y) : half_x;
 }
 
 Primitive make_box(const Eigen::Vector2d& centre, double yaw, double length, double width, double z_top,
@@ -172,11 +245,34 @@ Primitive make_ellipsoid(const Eigen::Vector2d& centre, double z_centre, double 
   return p;
 }
 
+Primitive make_profiled_box(const Eigen::Vector2d& centre, double yaw, double width,
+                            const std::vector<Eigen::Vector2d>& profile, double z_ground, const Surface& surface) {
+  const int n = static_cast<int>(profile.size());
+  if (n < 3 || n > kMaxProfileVertices) throw std::invalid_argument("profiled box: 3 to 8 profile vertices");
+  double u_max = 0.0, h_min = 1e9, h_max = -1e9;
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Vector2d e1 = profile[(k + 1) % n] - profile[k], e2 = profile[(k + 2) % n] - profile[(k + 1) % n];
+    if (e1.x() * e2.y() - e1.y() * e2.x() < -1e-9) throw std::invalid_argument("profiled box: profile not convex counter-clockwise");
+    u_max = std::max(u_max, std::abs(profile[k].x()));
+    h_min = std::min(h_min, profile[k].y());
+    h_max = std::max(h_max, profile[k].y());
+  }
+  Primitive p = make_box(centre, yaw, 2 * u_max, width, z_ground - h_max, z_ground - h_min, z_ground, surface);
+  p.shape = Shape::kProfile;
+  p.profile_n = static_cast<std::uint8_t>(n);
+  for (int k = 0; k < n; ++k) {
+    p.profile_u[k] = static_cast<float>(profile[k].x());
+    p.profile_h[k] = static_cast<float>(profile[k].y());
+  }
+  return p;
+}
+
 bool intersect(const Primitive& primitive, const Ray& ray, double t_max, std::uint64_t ray_key, RayHit* hit) {
   switch (primitive.shape) {
     case Shape::kBox: return intersect_box(primitive, ray, t_max, ray_key, hit);
     case Shape::kCylinder: return intersect_cylinder(primitive, ray, t_max, hit);
     case Shape::kEllipsoid: return intersect_ellipsoid(primitive, ray, t_max, ray_key, hit);
+    case Shape::kProfile: return intersect_profile(primitive, ray, t_max, hit);
   }
   return false;
 }

@@ -10,7 +10,7 @@ namespace {
 // Footprint bounding box of a primitive (frame L).
 void footprint_box(const Primitive& p, Eigen::Vector2d* lo, Eigen::Vector2d* hi) {
   double ex = p.half_x, ey = p.half_x;
-  if (p.shape == Shape::kBox) {
+  if (p.shape == Shape::kBox || p.shape == Shape::kProfile) {
     ex = std::abs(p.cos_yaw) * p.half_x + std::abs(p.sin_yaw) * p.half_y;
     ey = std::abs(p.sin_yaw) * p.half_x + std::abs(p.cos_yaw) * p.half_y;
   }

@@ -57,7 +57,7 @@ void build_streets(TownBuilder& b) {
     }
     for (const auto& run : cfg.sparse_streets) s.sparse = s.sparse || on_run(run[0], run[1], na, nb);
     for (int side = 0; side < 2; ++side) {
-      s.parking[side] = s.sparse || b.rng.bernoulli(cfg.kerbside_parking_share);
+      s.parking[side] = b.rng.bernoulli(s.sparse ? cfg.open_land_parking_share : cfg.kerbside_parking_share);
       s.trees[side] = !s.sparse && b.rng.bernoulli(cfg.tree_lined_share);
       s.half[side] = cfg.lane_width + (s.parking[side] ? cfg.parking_lane_width : cfg.shoulder);
     }

@@ -8,31 +8,14 @@
 namespace steadymap::sim::detail {
 namespace {
 
-void building(TownBuilder& b, const Frontage& f, double u, double width, double setback, double depth) {
-  const Eigen::Vector2d c = f.start + (u + 0.5 * width) * f.along + (setback + 0.5 * depth) * f.inward;
-  const double yaw = std::atan2(f.along.y(), f.along.x());
-  Surface s = b.surface(kitti::kBuilding, b.rng.bernoulli(0.75) ? kWindows : 0);
-  s.reflectivity = static_cast<std::uint8_t>(b.rng.uniform(30.0, 62.0));
-  const double tall = b.rng.bernoulli(0.15) ? 1.4 : 1.0;
-  const double height = std::min(b.cfg.building_height_max * 1.4,
-                                 tall * b.rng.uniform(b.cfg.building_height_min, b.cfg.building_height_max));
-  b.box(c, yaw, width, depth, height, s);
-}
-
-void hedge(TownBuilder& b, const Frontage& f, double u, double width, double offset) {
-  const Eigen::Vector2d c = f.start + (u + 0.5 * width) * f.along + offset * f.inward;
-  b.box(c, std::atan2(f.along.y(), f.along.x()), width, 0.8, b.rng.uniform(0.9, 1.5), b.surface(kitti::kVegetation));
-}
-
 // Buildings side by side along the frontage: mostly terraced, some gaps closed by fences.
 void building_row(TownBuilder& b, const Frontage& f) {
   const double max_depth = std::max(6.0, std::min(18.0, 0.5 * f.depth - 1.0));
   double u = b.rng.uniform(0.0, 3.0);
   while (u < f.length - 5.0) {
     const double width = std::min(b.rng.uniform(7.0, 24.0), f.length - u);
-    const double setback = b.rng.bernoulli(0.6) ? b.rng.uniform(0.2, 1.0) : b.rng.uniform(1.5, 4.0);
+    const double setback = b.rng.bernoulli(0.4) ? b.rng.uniform(0.2, 1.0) : b.rng.uniform(1.5, 5.0);
     building(b, f, u, width, setback, b.rng.uniform(std::min(8.0, max_depth), max_depth));
-    if (setback > 2.0 && b.rng.bernoulli(0.4)) hedge(b, f, u, width, 0.5 * setback);
     u += width;
     const double r = b.rng.uniform();
     const double gap = r < 0.62 ? b.rng.uniform(0.0, 0.8) : (r < 0.88 ? b.rng.uniform(2.0, 5.0) : b.rng.uniform(6.0, 14.0));
@@ -61,22 +44,110 @@ void scatter_trees(TownBuilder& b, const Block& blk, double area_per_tree, doubl
   }
 }
 
+// A park: trees on grass behind railings or a low wall with railings, entrances with piers every
+// 40–90 m, benches and bins along the edge path, shrubberies, and a shelter or kiosk.
 void park(TownBuilder& b, const Block& blk) {
   scatter_trees(b, blk, 160.0, 2.0);
   for (int e = 0; e < 4; ++e) {
     const Frontage f = b.frontage(blk, e);
-    if (f.street >= 0 && b.rng.bernoulli(0.5)) b.fence(f.start + 0.3 * f.inward, f.start + f.length * f.along + 0.3 * f.inward, 1.1);
+    if (f.street < 0) continue;
+    const bool wall = b.rng.bernoulli(0.5);
+    const Surface pier = b.surface(kitti::kOtherStructure);
+    for (double u = 0.0; u < f.length;) {
+      const double run = std::min(f.length - u, b.rng.uniform(40.0, 90.0));
+      if (wall) b.frontage_box(f, u, u + run, 0.1, 0.45, 0.6, pier);
+      b.fence(f.start + u * f.along + 0.3 * f.inward, f.start + (u + run) * f.along + 0.3 * f.inward, wall ? 1.5 : 1.1);
+      b.frontage_box(f, u + run - 0.35, u + run + 0.35, 0.0, 0.7, 1.8, pier);  // entrance piers
+      b.frontage_box(f, u + run + 2.6, u + run + 3.3, 0.0, 0.7, 1.8, pier);
+      u += run + 3.0;
+    }
+    for (double u = b.rng.uniform(5.0, 20.0); u < f.length - 5.0; u += b.rng.uniform(15.0, 35.0)) {
+      const Surface s = b.surface(kitti::kOtherObject);
+      if (b.rng.bernoulli(0.6)) b.frontage_box(f, u, u + 1.8, 2.0, 2.6, 0.85, s);  // bench
+      else b.frontage_box(f, u, u + 0.55, 2.0, 2.55, 1.0, s);                     // bin
+    }
+    for (int k = 0, n = b.rng.index(3); k < n; ++k) {  // shrubbery
+      const double u = b.rng.uniform(3.0, std::max(3.5, f.length - 8.0));
+      b.frontage_box(f, u, u + b.rng.uniform(3.0, 8.0), 1.0, b.rng.uniform(2.0, 4.0), b.rng.uniform(1.0, 2.0),
+                     b.surface(kitti::kVegetation));
+    }
+    if (b.rng.bernoulli(0.4) && f.length > 30.0) {  // a shelter, kiosk or toilet block
+      const double u = b.rng.uniform(5.0, f.length - 12.0);
+      b.frontage_box(f, u, u + b.rng.uniform(3.0, 7.0), 4.0, 4.0 + b.rng.uniform(2.5, 4.0), b.rng.uniform(2.5, 3.5),
+                     b.surface(kitti::kBuilding));
+    }
   }
 }
 
-// Open land: a long fence parallel to each street, set back, and a few distant trees. Along such
-// a street nothing marks the position along the direction of travel but the parked cars.
+// The roadside boundary of open land along a frontage from u0 to u1 at w (m into the block): a
+// hedge trimmed for the road's sight lines (1.0–2.0 m thick, 1.0–1.7 m tall) or a post-and-rail
+// fence, broken by field gates 3.5–5 m wide every 50–140 m. The ends of a hedge at a gate face
+// along the road.
+void field_boundary(TownBuilder& b, const Frontage& f, double u0, double u1, double w, bool hedge) {
+  const double thick = b.rng.uniform(1.0, 2.0), height = b.rng.uniform(1.0, 1.7);
+  const Surface green = b.surface(kitti::kVegetation);
+  double u = u0;
+  while (u < u1) {
+    const double run = std::min(u1 - u, b.rng.uniform(50.0, 140.0));
+    if (hedge) {
+      b.frontage_box(f, u, u + run, w, w + thick, height, green);
+      if (b.rng.bernoulli(0.3)) b.tree(f.start + (u + b.rng.uniform(0.0, run)) * f.along + (w + 0.5 * thick) * f.inward);
+    } else {
+      b.fence(f.start + u * f.along + w * f.inward, f.start + (u + run) * f.along + w * f.inward, b.rng.uniform(1.1, 1.5));
+    }
+    u += run + b.rng.uniform(3.5, 5.0);
+  }
+}
+
+// Allotments behind the roadside boundary: plots 8–12 m wide, most with a shed (1.8–2.5 m by
+// 1.5–2.5 m, 2.0–2.4 m tall) and compost bins near the path along the road.
+void allotments(TownBuilder& b, const Frontage& f, double back) {
+  for (double u = b.rng.uniform(1.0, 4.0); u < f.length - 8.0; u += b.rng.uniform(8.0, 12.0)) {
+    const double w = back + b.rng.uniform(2.5, 6.0);
+    if (b.rng.bernoulli(0.65)) {
+      const double len = b.rng.uniform(1.8, 2.5);
+      b.frontage_box(f, u, u + len, w, w + b.rng.uniform(1.5, 2.5), b.rng.uniform(2.0, 2.4),
+                     b.surface(kitti::kOtherStructure));
+    }
+    if (b.rng.bernoulli(0.4)) {
+      const double cu = u + b.rng.uniform(3.0, 6.0);
+      b.frontage_box(f, cu, cu + 1.0, w, w + 1.0, 1.0, b.surface(kitti::kOtherObject));
+    }
+  }
+}
+
+// Open land: fields or allotments behind a roadside hedge or fence. Fields are divided by
+// hedgerows left to grow (1.5–3 m thick, 2.0–3.5 m tall, standing above the trimmed roadside
+// hedge) and fences that meet the road every 30–90 m (paddocks and small fields at a town's
+// edge); the odd barn or shed is set back; a few trees. The sparse stretches: far less to see than
+// in the streets, but what the edge of a town has.
 void field(TownBuilder& b, const Block& blk) {
   for (int e = 0; e < 4; ++e) {
     const Frontage f = b.frontage(blk, e);
     if (f.street < 0) continue;
-    const double back = b.rng.uniform(3.0, 6.0);
-    b.fence(f.start + back * f.inward, f.start + f.length * f.along + back * f.inward, b.rng.uniform(1.3, 1.8));
+    const double back = b.rng.uniform(1.0, 5.0);
+    field_boundary(b, f, 0.0, f.length, back, b.rng.bernoulli(0.6));
+    if (f.depth > 25.0 && b.rng.bernoulli(0.4)) {
+      allotments(b, f, back + 1.0);
+      continue;
+    }
+    const double reach = std::min(0.5 * f.depth, 60.0);
+    for (double u = b.rng.uniform(10.0, 50.0); u < f.length - 10.0; u += b.rng.uniform(30.0, 90.0)) {
+      const Eigen::Vector2d from = f.start + u * f.along + (back + 1.0) * f.inward;
+      if (b.rng.bernoulli(0.6)) {
+        const double thick = b.rng.uniform(1.5, 3.0);
+        b.frontage_box(f, u - 0.5 * thick, u + 0.5 * thick, back + 1.0, back + reach, b.rng.uniform(2.0, 3.5),
+                       b.surface(kitti::kVegetation));
+      } else {
+        b.fence(from, from + reach * f.inward, b.rng.uniform(1.1, 1.5));
+      }
+    }
+    if (b.rng.bernoulli(0.35) && f.length > 40.0) {  // a barn or a shed
+      const double w = b.rng.uniform(8.0, 20.0), u = b.rng.uniform(5.0, f.length - w - 5.0);
+      const double set = back + b.rng.uniform(8.0, 25.0);
+      b.frontage_box(f, u, u + w, set, set + b.rng.uniform(6.0, 12.0), b.rng.uniform(4.0, 7.0),
+                     b.surface(kitti::kBuilding));
+    }
   }
   scatter_trees(b, blk, 2500.0, 15.0);
 }

@@ -75,6 +75,10 @@ struct TownBuilder {
     const double g = ground_z(c);
     town.primitives.push_back(make_cylinder(c, radius, g - height, g + 0.5, g, s));
   }
+  /// A box on a frontage from u0 to u1 along it and w0 to w1 into the block (m from the back of
+  /// the pavement), `height` tall, its base `lift` above the ground (0: standing on it).
+  void frontage_box(const Frontage& f, double u0, double u1, double w0, double w1, double height, const Surface& s,
+                    double lift = 0.0);
   void tree(const Eigen::Vector2d& c);
   void fence(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double height);
   Frontage frontage(const Block& b, int edge) const;
@@ -85,6 +89,9 @@ void paint_ground(TownBuilder& b);
 void add_street_furniture(TownBuilder& b);
 void add_kerbside_bays(TownBuilder& b);
 void build_blocks(TownBuilder& b);
+/// One building on a frontage from u to u + width along it, its street face `setback` behind the
+/// pavement (town_facades.cc): a terrace, shops or flats with what stands out of their walls.
+void building(TownBuilder& b, const Frontage& f, double u, double width, double setback, double depth);
 void build_parking_lot(TownBuilder& b, const Block& block);
 
 }  // namespace steadymap::sim::detail

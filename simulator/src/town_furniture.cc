@@ -66,6 +66,49 @@ void add_sign(TownBuilder& b, const Eigen::Vector2d& c, double facing) {
   b.town.primitives.push_back(make_box(c, facing, 0.05, 0.75, g - 3.3, g - 2.55, g, board));
 }
 
+// Things at the back of the pavement that stay for years: street cabinets (0.9 × 0.4 × 1.2 m),
+// post boxes, litter bins, and on the route a bus shelter (3–4 m long, 1.3 m deep, 2.4 m tall,
+// closed at both ends by opaque advertising panels).
+void add_pavement_objects(TownBuilder& b, const Street& s) {
+  const double sw = b.cfg.sidewalk_width;
+  auto place = [&](int side, double u, double from_kerb) { return s.a + u * s.dir() + (s.half[side] + from_kerb) * s.normal(side); };
+  for (double u = b.rng.uniform(10.0, 60.0); u < s.length; u += b.rng.uniform(30.0, 80.0)) {
+    if (near_junction(s, u, b.max_half() + 2.0)) continue;
+    const int side = b.rng.index(2);
+    const double r = b.rng.uniform();
+    const Surface obj = b.surface(kitti::kOtherObject);
+    if (r < 0.55) b.box(place(side, u, sw - 0.3), s.yaw, b.rng.uniform(0.6, 1.2), 0.4, b.rng.uniform(1.0, 1.4), obj);
+    else if (r < 0.75) b.pole(place(side, u, 0.5), 0.25, 1.55, obj);
+    else b.pole(place(side, u, 0.45), 0.3, 1.0, obj);
+  }
+  if (s.on_route && s.length > 50.0 && b.rng.bernoulli(0.6)) {
+    const int side = b.rng.index(2);
+    const double u = b.rng.uniform(20.0, s.length - 20.0), len = b.rng.uniform(3.0, 4.0), depth = 1.3;
+    const Surface panel = b.surface(kitti::kOtherStructure);
+    const Eigen::Vector2d n = s.normal(side), d = s.dir();
+    const Eigen::Vector2d back = place(side, u, sw - 0.2);
+    b.box(back, s.yaw, len, 0.06, 2.4, panel);
+    for (double end : {-0.5 * len, 0.5 * len}) b.box(back + end * d - 0.5 * depth * n, s.yaw + M_PI / 2, depth, 0.08, 2.4, panel);
+    const double g = b.ground_z(back);
+    b.town.primitives.push_back(make_box(back - 0.5 * depth * n, s.yaw, len + 0.2, depth + 0.2, g - 2.55, g - 2.4, g, panel));
+  }
+}
+
+// Bollards at a junction's corners, where the pavement meets the crossing.
+void add_bollards(TownBuilder& b, const Eigen::Vector2d& node) {
+  const double off = b.max_half() + 0.35;
+  for (double qx : {-1.0, 1.0}) {
+    for (double qy : {-1.0, 1.0}) {
+      if (!b.rng.bernoulli(0.4)) continue;
+      const Surface s = b.surface(kitti::kOtherObject);
+      for (int k = 0, n = 2 + b.rng.index(3); k < n; ++k) {
+        const Eigen::Vector2d c = node + Eigen::Vector2d(qx * (off + 1.2 * k), qy * off);
+        b.pole(c, 0.1, 0.95, s);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void add_street_furniture(TownBuilder& b) {
@@ -79,6 +122,7 @@ void add_street_furniture(TownBuilder& b) {
     }
     add_lamps(b, s);
     add_street_trees(b, s);
+    add_pavement_objects(b, s);
     if (!s.sparse && s.length > 60 && b.rng.bernoulli(0.5)) {  // a mid-street sign
       const int side = b.rng.index(2);
       add_sign(b, s.a + b.rng.uniform(20.0, s.length - 20.0) * s.dir() + (s.half[side] + 0.35) * s.normal(side), s.yaw);
@@ -88,6 +132,7 @@ void add_street_furniture(TownBuilder& b) {
     const double qx = b.rng.bernoulli(0.5) ? 1.0 : -1.0, qy = b.rng.bernoulli(0.5) ? 1.0 : -1.0;
     const double off = b.max_half() + 0.4;
     add_sign(b, n + Eigen::Vector2d(qx * off, qy * off), b.rng.bernoulli(0.5) ? 0.0 : M_PI / 2);
+    add_bollards(b, n);
   }
 }
 

@@ -21,8 +21,17 @@ VehicleShape draw_vehicle(Rng& rng, const VehicleMix& mix) {
     v = {VehicleType::kTruck, rng.uniform(6.5, 8.5), rng.uniform(2.3, 2.5), rng.uniform(2.9, 3.5), 0};
   } else if (u < mix.bus + mix.truck + mix.van) {
     v = {VehicleType::kVan, rng.uniform(4.8, 5.9), rng.uniform(1.9, 2.1), rng.uniform(1.9, 2.5), 0};
-  } else {
-    v = {VehicleType::kCar, rng.uniform(3.9, 4.9), rng.uniform(1.7, 1.9), rng.uniform(1.4, 1.6), 0};
+  } else {  // city car, hatchback, saloon, estate, SUV
+    const double r = rng.uniform();
+    if (r < 0.15) v = {VehicleType::kCar, rng.uniform(3.5, 3.9), rng.uniform(1.6, 1.7), rng.uniform(1.45, 1.55), 0};
+    else if (r < 0.5) v = {VehicleType::kCar, rng.uniform(3.9, 4.4), rng.uniform(1.7, 1.8), rng.uniform(1.42, 1.5), 0};
+    else if (r < 0.7) v = {VehicleType::kCar, rng.uniform(4.5, 4.95), rng.uniform(1.75, 1.85), rng.uniform(1.40, 1.48), 0};
+    else if (r < 0.85) v = {VehicleType::kCar, rng.uniform(4.5, 4.9), rng.uniform(1.75, 1.85), rng.uniform(1.45, 1.52), 0};
+    else v = {VehicleType::kCar, rng.uniform(4.3, 4.8), rng.uniform(1.8, 1.95), rng.uniform(1.6, 1.75), 0};
+    const bool saloon = r >= 0.5 && r < 0.7;
+    v.bonnet = rng.uniform(0.9, 1.2);
+    v.tail = saloon ? rng.uniform(1.0, 1.3) : rng.uniform(0.25, 0.55);  // boot lid, or a hatch / estate tailgate
+    v.tail_height = saloon ? rng.uniform(0.95, 1.05) : rng.uniform(0.85, 1.0);
   }
   v.reflectivity = static_cast<std::uint8_t>(rng.uniform(18.0, 80.0));
   return v;
@@ -39,18 +48,20 @@ void vehicle_primitives(const VehicleShape& v, const Eigen::Vector2d& centre, do
   const Eigen::Vector2d fwd(std::cos(yaw), std::sin(yaw));
   const double g = ground_z;  // z down: heights above the ground are g − h
   switch (v.type) {
-    case VehicleType::kCar: {
-      const double belt = 0.62 * v.height;
-      out->push_back(make_box(centre, yaw, v.length, v.width, g - belt, g - 0.30, g, s));
-      out->push_back(make_box(centre - 0.05 * v.length * fwd, yaw, 0.55 * v.length, v.width - 0.12, g - v.height,
-                              g - belt, g, s));
-      out->push_back(make_box(centre, yaw, v.length - 1.6, v.width - 0.3, g - 0.30, g - 0.12, g, s));
+    case VehicleType::kCar: {  // the convex hull of the side profile: bumper, bonnet + raked screen, roof, tail
+      const double L = 0.5 * v.length, H = v.height;
+      out->push_back(make_profiled_box(centre, yaw, v.width,
+                                       {{-L, 0.30}, {L, 0.30}, {L, 0.65}, {L - 0.2, 0.8}, {L - v.bonnet - 0.65, H},
+                                        {-L + v.tail, H}, {-L, v.tail_height}},
+                                       g, s));
+      out->push_back(make_box(centre, yaw, v.length - 1.6, v.width - 0.3, g - 0.30, g - 0.12, g, s));  // wheels
       break;
     }
-    case VehicleType::kVan: {
-      out->push_back(make_box(centre - 0.08 * v.length * fwd, yaw, 0.84 * v.length, v.width, g - v.height, g - 0.35,
-                              g, s));
-      out->push_back(make_box(centre + 0.42 * v.length * fwd, yaw, 0.16 * v.length, v.width, g - 1.05, g - 0.35, g, s));
+    case VehicleType::kVan: {  // short bonnet, steep screen, boxy load space, flat rear doors
+      const double L = 0.5 * v.length, H = v.height;
+      out->push_back(make_profiled_box(centre, yaw, v.width,
+                                       {{-L, 0.35}, {L, 0.35}, {L, 0.90}, {L - 1.1, H}, {-L, H}}, g,
+                                       s));
       out->push_back(make_box(centre, yaw, v.length - 1.8, v.width - 0.3, g - 0.35, g - 0.15, g, s));
       break;
     }

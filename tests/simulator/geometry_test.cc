@@ -39,6 +39,32 @@ TEST(Primitives, BoxHitDistanceNormalAndEdge) {
   EXPECT_NEAR(hit.normal.z(), -1.0, 1e-9);
 }
 
+TEST(Primitives, ProfiledBoxHitsItsRakedFaceAndItsSides) {
+  // A ridge 4 m long (x 8…12 at yaw 0), 2 m wide, ground z = 0: vertical end faces 1 m tall, then
+  // 45° slopes up to a ridge 3 m high over x = 10. Profile about the centre, counter-clockwise:
+  // (−2, 0) (2, 0) (2, 1) (0, 3) (−2, 1).
+  const Primitive wedge = make_profiled_box({10, 0}, 0.0, 2.0, {{-2, 0}, {2, 0}, {2, 1}, {0, 3}, {-2, 1}}, 0.0, surf(10));
+  RayHit hit;
+  ASSERT_TRUE(intersect(wedge, ray({0, 0, -0.5}, {1, 0, 0}), 100.0, 1, &hit));  // h = 0.5: the rear face
+  EXPECT_NEAR(hit.t, 8.0, 1e-9);
+  EXPECT_NEAR(hit.normal.x(), -1.0, 1e-9);
+  EXPECT_NEAR(hit.edge_distance, 0.5 / std::sqrt(2.0), 1e-9);  // nearest: the slope's line, then the bottom
+  ASSERT_TRUE(intersect(wedge, ray({0, 0, -2}, {1, 0, 0}), 100.0, 1, &hit));  // h = 2: the 45° rear slope
+  EXPECT_NEAR(hit.t, 9.0, 1e-9);
+  EXPECT_NEAR(hit.normal.x(), -std::sqrt(0.5), 1e-9);
+  EXPECT_NEAR(hit.normal.z(), -std::sqrt(0.5), 1e-9) << "z down: the slope faces up and back";
+  ASSERT_TRUE(intersect(wedge, ray({10.5, -5, -0.5}, {0, 1, 0}), 100.0, 1, &hit));  // from the side
+  EXPECT_NEAR(hit.t, 4.0, 1e-9);
+  EXPECT_NEAR(hit.normal.y(), -1.0, 1e-9);
+  ASSERT_TRUE(intersect(wedge, ray({0, 0, -2.9}, {1, 0, 0}), 100.0, 1, &hit));
+  EXPECT_NEAR(hit.t, 9.9, 1e-9) << "h = 2.9: just below the ridge";
+  EXPECT_FALSE(intersect(wedge, ray({0, 0, -3.1}, {1, 0, 0}), 100.0, 1, &hit)) << "over the ridge";
+  ASSERT_TRUE(intersect(wedge, ray({10, 0, -10}, {0, 0, 1}), 100.0, 1, &hit));
+  EXPECT_NEAR(hit.t, 7.0, 1e-9) << "straight down onto the ridge";
+  EXPECT_THROW(make_profiled_box({0, 0}, 0.0, 2.0, {{-2, 0}, {0, 3}, {2, 0}}, 0.0, surf(10)), std::invalid_argument)
+      << "clockwise";
+}
+
 TEST(Primitives, CylinderSideAndTop) {
   const Primitive pole = make_cylinder({5, 0}, 0.5, -4.0, 0.0, 0.0, surf(80));
   RayHit hit;

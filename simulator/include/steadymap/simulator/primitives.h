@@ -1,10 +1,12 @@
 #pragma once
 // The solids the simulated world is made of, all in the local town frame L (x "north", y "east",
-// z DOWN, metres; see town.h): vertical boxes rotated about z (buildings, cars, fences, signs),
-// vertical cylinders (poles, trunks, people) and vertical-axis ellipsoids (tree canopies), each
+// z DOWN, metres; see town.h): vertical boxes rotated about z (buildings, fences, signs), vertical
+// cylinders (poles, trunks, people), vertical-axis ellipsoids (tree canopies) and profiled boxes
+// (a convex side profile extruded across the width: car and van bodies with raked screens), each
 // with the surface a lidar return from it carries (true SemanticKITTI id, dynamic class, object).
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -27,7 +29,10 @@ struct Surface {
   std::uint32_t object = 0;                            ///< object id, shared by the parts of one object
 };
 
-enum class Shape : std::uint8_t { kBox, kCylinder, kEllipsoid };
+enum class Shape : std::uint8_t { kBox, kCylinder, kEllipsoid, kProfile };
+
+/// Most vertices of a profiled box's side profile.
+constexpr int kMaxProfileVertices = 8;
 
 /// One solid in frame L (z down, so z_top < z_bottom).
 struct Primitive {
@@ -37,6 +42,10 @@ struct Primitive {
   double half_x = 0, half_y = 0;    ///< m, box half extents; cylinder / ellipsoid: radius in half_x
   double z_top = 0, z_bottom = 0;   ///< m, z range (z down)
   double z_ground = 0;              ///< m, ground z under the centre (facade heights are measured from it)
+  /// Profiled box: the side profile, a convex polygon counter-clockwise in (u, h): u m along the
+  /// box's x axis from its centre, h m above z_ground.
+  float profile_u[kMaxProfileVertices] = {}, profile_h[kMaxProfileVertices] = {};
+  std::uint8_t profile_n = 0;
   Surface surface;
   /// Radius (m) of a circle about (cx, cy) that holds the footprint.
   double footprint_radius() const;
@@ -50,6 +59,13 @@ Primitive make_cylinder(const Eigen::Vector2d& centre, double radius, double z_t
 /// Ellipsoid centred at (centre, z_centre) with horizontal radius and vertical semi-axis.
 Primitive make_ellipsoid(const Eigen::Vector2d& centre, double z_centre, double radius, double half_height,
                          double z_ground, const Surface& surface);
+
+/// A box of length × width in plan whose vertical section along its length (yaw) is the convex
+/// polygon `profile` (u along yaw from the centre, h above z_ground; counter-clockwise, at most
+/// kMaxProfileVertices points). Throws std::invalid_argument on a polygon that is not convex
+/// counter-clockwise or does not fit the length.
+Primitive make_profiled_box(const Eigen::Vector2d& centre, double yaw, double width,
+                            const std::vector<Eigen::Vector2d>& profile, double z_ground, const Surface& surface);
 
 /// A ray in frame L: origin and unit direction.
 struct Ray {

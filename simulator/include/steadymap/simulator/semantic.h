@@ -23,6 +23,7 @@ constexpr std::uint16_t kTrunk = 71;
 constexpr std::uint16_t kTerrain = 72;
 constexpr std::uint16_t kPole = 80;
 constexpr std::uint16_t kTrafficSign = 81;
+constexpr std::uint16_t kOtherObject = 99;
 constexpr std::uint16_t kMovingCar = 252;
 constexpr std::uint16_t kMovingPerson = 254;
 constexpr std::uint16_t kMovingBus = 257;

@@ -4,8 +4,8 @@
 // north-east-down (zone 30U, Oxford). Streets run along the lines of a grid of blocks; the route
 // is a loop through grid nodes, every street off it is a branch (inner streets, or stubs that end
 // at the edge of the town). Blocks hold buildings, a parking lot, a park or an open field; the
-// streets along open fields are the "sparse" stretches where only parked cars break the view
-// along the direction of travel.
+// streets along open land (fields, allotments) are the "sparse" stretches: hedges, gates, sheds
+// and field boundaries, few parked cars, far less to see than in a built-up street.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -34,6 +34,9 @@ struct TownConfig {
   double sidewalk_width = 2.5;           ///< m
   double kerb_height = 0.12;             ///< m, sidewalks stand this much above the road
   double kerbside_parking_share = 0.5;   ///< share of street sides (branches and route) with kerbside bays
+  /// Share of the sides of streets along open land with kerbside bays: no homes or shops there to
+  /// park for, so far fewer than along built-up streets.
+  double open_land_parking_share = 0.25;
   double tree_lined_share = 0.5;         ///< share of street sides with a row of trees
   double building_height_min = 5.0;      ///< m
   double building_height_max = 17.0;     ///< m

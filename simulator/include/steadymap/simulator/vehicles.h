@@ -19,6 +19,11 @@ struct VehicleShape {
   double width = 1.8;              ///< m
   double height = 1.5;             ///< m
   std::uint8_t reflectivity = 40;  ///< paint (intensity scale)
+  // Car side profile (the convex hull of a real car's): bonnet length in front of the screen, the
+  // run of the tail from the roof's end to the rear face, and the height where the rear face starts.
+  double bonnet = 1.0;       ///< m
+  double tail = 0.4;         ///< m (hatchback / estate 0.25–0.55, saloon boot 1.0–1.3)
+  double tail_height = 0.9;  ///< m above the ground
   /// True SemanticKITTI id when parked (car 10, truck 18, bus 13); vans are cars.
   std::uint16_t semantic() const;
 };
