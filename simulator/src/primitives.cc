@@ -110,7 +110,7 @@ bool intersect_cylinder(const Primitive& p, const Ray& ray, double t_max, RayHit
 
 // Cyrus–Beck clipping of the ray against the width slab and the profile's edge half-planes, in the
 // box's frame (u along yaw, v across, h up).
-bool intersect_profile(const Primitive& p, const Ray& ray, double t_max, RayHit* hit) {
+bool intersect_profile(const Primitive& p, const Ray& ray, double t_max, std::uint64_t key, RayHit* hit) {
   const double dx = ray.origin.x() - p.cx, dy = ray.origin.y() - p.cy;
   const Eigen::Vector3d& d = ray.direction;
   const double ou = dx * p.cos_yaw + dy * p.sin_yaw, ov = -dx * p.sin_yaw + dy * p.cos_yaw;
@@ -166,6 +166,15 @@ bool intersect_profile(const Primitive& p, const Ray& ray, double t_max, RayHit*
   }
   // Distance from the hit to the nearest other boundary: the slab sides and the other edges.
   const double u = ou + t0 * du, v = ov + t0 * dv, h = oh + t0 * dh;
+  if (p.glass_above > 0.0f && h > p.glass_above) {  // glass: no return, or one from the inside
+    if (hash_uniform(key, p.surface.object, 19) < 0.55) return false;
+    const double t_in = std::min(t0 + 0.3 + 1.2 * hash_uniform(key, p.surface.object, 20), std::max(t0, t1 - 0.05));
+    hit->t = t_in;
+    hit->normal = normal;
+    hit->edge_distance = 0.0;
+    hit->surface = p.surface;
+    return true;
+  }
   double edge = entry == -1 ? 1e9 : p.half_y - std::abs(v);
   for (int k = 0; k < n; ++k) {
     if (k == entry) continue;
@@ -272,7 +281,7 @@ bool intersect(const Primitive& primitive, const Ray& ray, double t_max, std::ui
     case Shape::kBox: return intersect_box(primitive, ray, t_max, ray_key, hit);
     case Shape::kCylinder: return intersect_cylinder(primitive, ray, t_max, hit);
     case Shape::kEllipsoid: return intersect_ellipsoid(primitive, ray, t_max, ray_key, hit);
-    case Shape::kProfile: return intersect_profile(primitive, ray, t_max, hit);
+    case Shape::kProfile: return intersect_profile(primitive, ray, t_max, ray_key, hit);
   }
   return false;
 }

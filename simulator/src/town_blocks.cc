@@ -8,17 +8,40 @@
 namespace steadymap::sim::detail {
 namespace {
 
-// Buildings side by side along the frontage: mostly terraced, some gaps closed by fences.
+// Buildings side by side along the frontage, in one of three characters a street front has: a
+// terrace (one building after another, few gaps), semi-detached pairs (9–14 m wide, 2.5–5 m apart:
+// the side walls and the gaps between pairs face along the street) or a mixed front of shops,
+// flats and houses with gaps of every size. Gaps are closed by fences or gates on some plots.
 void building_row(TownBuilder& b, const Frontage& f) {
   const double max_depth = std::max(6.0, std::min(18.0, 0.5 * f.depth - 1.0));
+  const double r_character = b.rng.uniform();
+  const int character = r_character < 0.35 ? 0 : (r_character < 0.7 ? 1 : 2);  // terrace, semis, mixed
+  const double street_setback = b.rng.uniform(1.5, 5.0);  // houses of one street keep one building line
   double u = b.rng.uniform(0.0, 3.0);
   while (u < f.length - 5.0) {
-    const double width = std::min(b.rng.uniform(7.0, 24.0), f.length - u);
-    const double setback = b.rng.bernoulli(0.4) ? b.rng.uniform(0.2, 1.0) : b.rng.uniform(1.5, 5.0);
-    building(b, f, u, width, setback, b.rng.uniform(std::min(8.0, max_depth), max_depth));
-    u += width;
+    double width = 0.0, setback = 0.0, gap = 0.0;
     const double r = b.rng.uniform();
-    const double gap = r < 0.62 ? b.rng.uniform(0.0, 0.8) : (r < 0.88 ? b.rng.uniform(2.0, 5.0) : b.rng.uniform(6.0, 14.0));
+    switch (character) {
+      case 0:
+        width = b.rng.uniform(15.0, 40.0);
+        setback = street_setback + b.rng.uniform(-0.3, 0.3);
+        gap = r < 0.7 ? 0.0 : b.rng.uniform(1.0, 4.0);
+        break;
+      case 1:
+        width = b.rng.uniform(9.0, 14.0);
+        setback = street_setback + b.rng.uniform(-0.8, 0.8);
+        gap = b.rng.uniform(2.5, 5.0);
+        break;
+      default:
+        width = b.rng.uniform(7.0, 24.0);
+        setback = b.rng.bernoulli(0.4) ? b.rng.uniform(0.2, 1.0) : b.rng.uniform(1.5, 5.0);
+        gap = r < 0.62 ? b.rng.uniform(0.0, 0.8) : (r < 0.88 ? b.rng.uniform(2.0, 5.0) : b.rng.uniform(6.0, 14.0));
+        break;
+    }
+    width = std::min(width, f.length - u);
+    building(b, f, u, width, std::max(0.2, setback), b.rng.uniform(std::min(8.0, max_depth), max_depth),
+             character == 2 ? BuildingKind::kAny : BuildingKind::kHouses);
+    u += width;
     if (gap > 1.5 && b.rng.bernoulli(0.6)) {
       b.fence(f.start + u * f.along + 0.3 * f.inward, f.start + (u + gap) * f.along + 0.3 * f.inward,
               b.rng.uniform(1.2, 2.0));

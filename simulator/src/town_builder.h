@@ -89,9 +89,12 @@ void paint_ground(TownBuilder& b);
 void add_street_furniture(TownBuilder& b);
 void add_kerbside_bays(TownBuilder& b);
 void build_blocks(TownBuilder& b);
+/// What a building on a frontage may be: houses (a terrace or a semi-detached pair) or any use.
+enum class BuildingKind { kHouses, kAny };
 /// One building on a frontage from u to u + width along it, its street face `setback` behind the
-/// pavement (town_facades.cc): a terrace, shops or flats with what stands out of their walls.
-void building(TownBuilder& b, const Frontage& f, double u, double width, double setback, double depth);
+/// pavement (town_facades.cc): houses, shops or flats with what stands out of their walls.
+void building(TownBuilder& b, const Frontage& f, double u, double width, double setback, double depth,
+              BuildingKind kind);
 void build_parking_lot(TownBuilder& b, const Block& block);
 
 }  // namespace steadymap::sim::detail

@@ -74,8 +74,8 @@ void garden_clutter(TownBuilder& b, const Frontage& f, double u0, double u1, dou
   }
 }
 
-// A terrace: houses 4.5–7 m wide under one roof line, each a little in or out of line, with bay
-// windows, porches and front gardens.
+// Houses 4.5–7 m wide under one roof line (a terrace, or a semi-detached pair), each a little in or
+// out of line, with bay windows, porches and front gardens.
 void terrace(TownBuilder& b, const Frontage& f, double u0, double width, double setback, double depth) {
   const double roof = b.rng.uniform(b.cfg.building_height_min, std::min(b.cfg.building_height_max, 10.0));
   const bool bays = b.rng.bernoulli(0.65), two_storey_bays = b.rng.bernoulli(0.4);
@@ -164,9 +164,10 @@ void TownBuilder::frontage_box(const Frontage& f, double u0, double u1, double w
   town.primitives.push_back(make_box(c, yaw_of(f), u1 - u0, w1 - w0, g - lift - height, g - lift, g, s));
 }
 
-void building(TownBuilder& b, const Frontage& f, double u, double width, double setback, double depth) {
+void building(TownBuilder& b, const Frontage& f, double u, double width, double setback, double depth,
+              BuildingKind kind) {
   const double r = b.rng.uniform();
-  if (r < 0.55 && setback > 0.3) {
+  if ((kind == BuildingKind::kHouses || r < 0.55) && setback > 0.3) {
     terrace(b, f, u, width, setback, depth);
   } else if (r < 0.8 && setback < 2.5) {
     shops(b, f, u, width, setback, depth);

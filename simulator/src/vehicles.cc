@@ -1,5 +1,7 @@
 #include "steadymap/simulator/vehicles.h"
 
+#include <algorithm>
+
 #include "steadymap/simulator/semantic.h"
 
 namespace steadymap::sim {
@@ -54,6 +56,7 @@ void vehicle_primitives(const VehicleShape& v, const Eigen::Vector2d& centre, do
                                        {{-L, 0.30}, {L, 0.30}, {L, 0.65}, {L - 0.2, 0.8}, {L - v.bonnet - 0.65, H},
                                         {-L + v.tail, H}, {-L, v.tail_height}},
                                        g, s));
+      out->back().glass_above = static_cast<float>(std::min(v.tail_height, 1.0));  // windows above the belt line
       out->push_back(make_box(centre, yaw, v.length - 1.6, v.width - 0.3, g - 0.30, g - 0.12, g, s));  // wheels
       break;
     }

@@ -46,6 +46,10 @@ struct Primitive {
   /// box's x axis from its centre, h m above z_ground.
   float profile_u[kMaxProfileVertices] = {}, profile_h[kMaxProfileVertices] = {};
   std::uint8_t profile_n = 0;
+  /// Profiled box: m above z_ground where its glass starts (a car's belt line: side windows,
+  /// screens); 0 = no glass. Glass returns like a facade's windows: most rays pass, the rest come
+  /// back from the inside.
+  float glass_above = 0.0f;
   Surface surface;
   /// Radius (m) of a circle about (cx, cy) that holds the footprint.
   double footprint_radius() const;
