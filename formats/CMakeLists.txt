@@ -3,6 +3,7 @@ configure_file(src/version.cc.in ${CMAKE_CURRENT_BINARY_DIR}/version.cc @ONLY)
 steadymap_add_library(formats
   SOURCES
     src/archive.cc
+    src/archive_compare.cc
     src/archive_metadata.cc
     src/archive_migrate.cc
     src/archive_open.cc

@@ -18,14 +18,14 @@
 #include <vector>
 
 #include "steadymap/formats/archive.h"
+#include "steadymap/formats/archive_compare.h"
 #include "steadymap/inspectors/export.h"
 
 namespace steadymap {
 
-struct DiffConfig {
-  double origin_tolerance_m = 1e-3;      ///< Georeference origins closer than this are the same [m].
-  double rotation_tolerance_rad = 1e-6;  ///< ... and origin roll/pitch/yaw closer than this [rad].
-};
+/// Georeference origins closer than origin_tolerance_m (1 mm) and roll/pitch/yaw closer than
+/// rotation_tolerance_rad (1e-6 rad) are the same frame (formats/archive_compare.h).
+using DiffConfig = FrameTolerance;
 
 /// Tallies of one submap or of the whole map. Means of the sums are taken over their counts.
 struct DiffCounts {
