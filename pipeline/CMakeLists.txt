@@ -22,6 +22,7 @@ steadymap_add_library(pipeline
     src/localize_job.cc
     src/map_distance.cc
     src/map_build.cc
+    src/map_merge.cc
     src/mapper_config.cc
     src/partition_score.cc
     src/scan_preparer.cc

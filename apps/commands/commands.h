@@ -27,7 +27,7 @@ void add_converters_commands(CLI::App& app);
 // simulator_*.cc
 void add_simulate_command(CLI::App& app);
 
-// pipeline_*.cc: build, partition-score, localize
+// pipeline_*.cc: build, partition-score, localize, merge
 void add_pipeline_commands(CLI::App& app);
 void add_config_command(CLI::App& app);  ///< config dump build|localize|experiment
 

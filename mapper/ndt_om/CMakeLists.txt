@@ -3,6 +3,7 @@ steadymap_add_library(ndt_om
   SOURCES
     src/block_map.cc
     src/map_builder.cc
+    src/map_merge.cc
     src/free_space.cc
     src/ndt_om_builder.cc
     src/ndt_om_carve.cc

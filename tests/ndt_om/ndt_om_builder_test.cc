@@ -12,13 +12,8 @@
 namespace steadymap {
 namespace {
 
+using test::base_config;
 using test::Box;
-
-NdtOmConfig base_config() {
-  NdtOmConfig c;
-  c.num_threads = 1;
-  return c;
-}
 
 TEST(NdtOmBuilder, PointsFromAKnownGaussianInOneCellGiveItsMeanAndCovariance) {
   std::mt19937 rng(7);

@@ -12,6 +12,13 @@
 
 namespace steadymap::test {
 
+/// The builder's defaults on one traversal thread (what the mapper tests start from).
+inline NdtOmConfig base_config() {
+  NdtOmConfig c;
+  c.num_threads = 1;
+  return c;
+}
+
 struct Box {
   Eigen::Vector3d lo, hi;  ///< [m, world]
   DynamicClass cls = DynamicClass::kStatic;

@@ -126,7 +126,7 @@ void NdtOmBuilder::Impl::apply_free(CarveWorker* w) {
       }
       const double delta = cell.gaussian >= 0 ? static_cast<double>(lb.fixed[c]) / kFixedPointScale : cell.weight * miss;
       blk.log_odds[c] = clamp(blk.log_odds[c] + delta);
-      if (config.drop_statistics_when_free && blk.log_odds[c] <= 0.0f) {
+      if (drops_statistics(blk.log_odds[c], config)) {
         const std::uint32_t released = map.detach_stats(mb, c);
         if (released != BlockMap::kNone) w->released.push_back(released);
       }

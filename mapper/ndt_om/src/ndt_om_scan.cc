@@ -22,10 +22,13 @@ CellKey checked_key(const Eigen::Vector3d& p_world, double voxel_size) {
 
 }  // namespace
 
-float NdtOmBuilder::Impl::clamp(double log_odds) const {
-  const double c = config.occupancy.clamp;
-  return static_cast<float>(std::clamp(log_odds, -c, c));
+float clamp_log_odds(double log_odds, const OccupancyParams& occupancy) {
+  return static_cast<float>(std::clamp(log_odds, -occupancy.clamp, occupancy.clamp));
 }
+
+bool drops_statistics(float log_odds, const NdtOmConfig& config) { return config.drop_statistics_when_free && log_odds <= 0.0f; }
+
+float NdtOmBuilder::Impl::clamp(double log_odds) const { return clamp_log_odds(log_odds, config.occupancy); }
 
 void NdtOmBuilder::Impl::bin(const MapScan& scan) {
   scan_index.clear();

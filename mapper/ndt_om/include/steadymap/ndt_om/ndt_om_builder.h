@@ -52,6 +52,13 @@ struct NdtOmConfig {
   std::string validate() const;
 };
 
+/// The builder's clamping of an updated log-odds to [−occupancy.clamp, +occupancy.clamp] (after
+/// every scan's free-space and hit updates; `steadymap merge` after every fused map).
+float clamp_log_odds(double log_odds, const OccupancyParams& occupancy);
+/// Whether a cell with this (updated) log-odds loses its statistics: drop_statistics_when_free and
+/// log-odds ≤ 0 (the reference drops the Gaussian of a cell that became free).
+bool drops_statistics(float log_odds, const NdtOmConfig& config);
+
 /// One scan ready for the map; every position in the world frame.
 struct MapScan {
   Eigen::Vector3d origin_world = Eigen::Vector3d::Zero();  ///< Sensor origin at the scan time [m, world].
