@@ -2,6 +2,8 @@
 # Use with: steadymap experiment --config configs/experiment.yaml --data DATA_DIR --out OUT_DIR --jobs 2
 # where DATA_DIR was written by `steadymap simulate --preset demo|paper --out DATA_DIR`.
 # Several worlds: --data D1 --data D2 ... (the folder names name the worlds).
+# On a cluster: --emit slurm DIR (then DIR/submit.sh) or --emit parallel DIR (then DIR/run.sh); the
+# resources per task are the `cluster:` keys (`steadymap config dump experiment` lists them).
 # Two localiser profiles (issue 17): `paper` is the paper's NDT-MCL with every steadymap addition
 # off (configs/localizer_paper.yaml, docs/LOCALIZER_PROFILES.md); `steadymap` the defaults, with
 # the additions (refinement, search particles, coarse level, roughening, re-seeding, ...).

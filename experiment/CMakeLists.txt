@@ -7,8 +7,10 @@ endif()
 steadymap_add_library(experiment
   SOURCES
     src/config.cc
+    src/emit.cc
     src/findings.cc
     src/fingerprint.cc
+    src/map_build_plan.cc
     src/plan.cc
     src/plan_checks.cc
     src/plot.cc

@@ -8,6 +8,11 @@
 #include "number_checks.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/pipeline/map_build.h"
+#ifdef STEADYMAP_WITH_EXPERIMENT
+#include "experiment_plan_modes.h"
+#include "steadymap/experiment/map_build_plan.h"
+#include "steadymap/experiment/process.h"
+#endif
 
 namespace steadymap::cli {
 namespace {
@@ -18,6 +23,11 @@ struct BuildArgs {
   int threads = 0;
   std::uint64_t checkpoint_every = 0, max_scans = 0;
   bool resume = false, quiet = false;
+#ifdef STEADYMAP_WITH_EXPERIMENT
+  PlanModeArgs plan;
+  std::string plan_dir;
+  int jobs = 0;  ///< --jobs N (0: not given: one build of every traversal)
+#endif
 };
 
 ClassSet map_classes(const BuildArgs& a) {
@@ -39,6 +49,57 @@ ProgressFn progress_display(bool quiet) {
   };
 }
 
+#ifdef STEADYMAP_WITH_EXPERIMENT
+/// The options every traversal's build of a plan gets (all but the traversals, the output and the plan's own).
+std::vector<std::string> forwarded_options(const BuildArgs& a) {
+  std::vector<std::string> out;
+  auto add = [&](const char* flag, const std::string& value) {
+    if (!value.empty()) out.insert(out.end(), {flag, value});
+  };
+  add("--map-type", a.map_type);
+  add("--classes", a.classes);
+  add("--poses", a.poses);
+  add("--config", a.config);
+  add("--extrinsics", a.extrinsics);
+  if (a.max_scans) add("--max-scans", std::to_string(a.max_scans));
+  if (a.checkpoint_every) add("--checkpoint-every", std::to_string(a.checkpoint_every));
+  return out;
+}
+
+/// build --plan-only / --job / --emit / --jobs N: a job per traversal and their merge (map_build_plan.h).
+void run_build_plan(const BuildArgs& a) {
+  if (!a.checkpoint_dir.empty() || a.resume) {
+    throw InputError("build: --checkpoint-dir and --resume are per build; a plan's builds keep checkpoints with --checkpoint-every");
+  }
+  MapBuildRequest r;
+  r.traversals = a.traversals;
+  r.world_from = a.world_traversal;
+  const std::vector<std::string> options = forwarded_options(a);
+  r.build_args = options;
+  if (a.checkpoint_every) r.build_args.push_back("--resume");  // a task killed and run again continues its build
+  r.output = a.output;
+  r.plan_dir = a.plan_dir;
+  r.threads = a.threads;
+  const ClusterRunConfig cluster = checked_cluster(a.plan, ClusterRunConfig{});
+  ExperimentPlan plan = make_map_build_plan(r);
+  plan.rerun = {"build"};
+  for (const std::string& t : a.traversals) plan.rerun.insert(plan.rerun.end(), {"--traversal", t});
+  if (!a.world_traversal.empty()) plan.rerun.insert(plan.rerun.end(), {"--world-from", a.world_traversal});
+  plan.rerun.insert(plan.rerun.end(), options.begin(), options.end());
+  if (a.threads > 0) plan.rerun.insert(plan.rerun.end(), {"--threads", std::to_string(a.threads)});
+  plan.rerun.insert(plan.rerun.end(), {"-o", a.output, "--plan-dir", plan.out_dir});
+  const std::string exe = self_executable();
+  write_plan_files(plan, exe);
+  if (handle_plan_modes(plan, a.plan, cluster, exe, false)) return;
+  RunCounts counts;
+  const int failed = run_with_display(plan, exe, a.jobs, false, a.quiet, &counts);
+  std::cout << "jobs: " << counts_line(counts) << "\n";
+  if (failed > 0) throw InputError("build: " + std::to_string(failed) + " job(s) failed; re-run to retry them (logs beside their maps)");
+  std::cout << "wrote " << a.output << ": the merge of " << a.traversals.size() << " per-traversal maps (plan and maps in " << plan.out_dir
+            << ")\n";
+}
+#endif
+
 }  // namespace
 
 void add_build_command(CLI::App& app) {
@@ -58,7 +119,21 @@ void add_build_command(CLI::App& app) {
   checked(cmd->add_option("--max-scans", a->max_scans, "Use at most N scans per traversal (0 = all)"), NumberRange{0, 1e12, "", false, true});
   cmd->add_flag("-q,--quiet", a->quiet, "No progress display");
   cmd->add_option("-o,--output", a->output, "Output archive (.h5)")->required();
+#ifdef STEADYMAP_WITH_EXPERIMENT
+  add_plan_mode_options(cmd, &a->plan, "run `steadymap build ... --job ID` (one build per traversal, then the merge)");
+  cmd->add_option("--plan-dir", a->plan_dir, "With a plan: folder of plan.json, plan.txt and the per-traversal maps (default <output>.plan)");
+  checked(cmd->add_option("--jobs", a->jobs,
+                          "Build each traversal as its own job, N at once, then merge their maps into the output (the plan of "
+                          "--plan-only, run here; without it one build of all traversals)"),
+          {1, 1024, "", false, true});
+#endif
   cmd->callback([a, &app] {
+#ifdef STEADYMAP_WITH_EXPERIMENT
+    if (plan_mode_requested(a->plan) || a->jobs > 0) {
+      run_build_plan(*a);
+      return;
+    }
+#endif
     BuildOptions o;
     o.traversals = a->traversals;
     o.world_traversal = a->world_traversal;

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
@@ -17,15 +18,43 @@ namespace {
 
 using Table = ConfigTable<YAML::Node, YAML::Emitter>;
 
+ConfigCheck<std::string> matches_slurm_memory() {
+  return [](const std::string& v) -> std::string {
+    return std::regex_match(v, std::regex("[0-9]+[KMGT]?")) ? "" : "expected a size such as 4G or 500M, found '" + v + "'";
+  };
+}
+
+ConfigCheck<std::string> matches_slurm_time() {
+  return [](const std::string& v) -> std::string {
+    return std::regex_match(v, std::regex("([0-9]+-)?[0-9]+(:[0-9]{1,2}){0,2}")) ? ""
+                                                                                : "expected a time such as 04:00:00, 1-00:00:00 or 90, found '" + v + "'";
+  };
+}
+
 /// A list of strings, written in flow style: [a, b].
 void add_list(Table* t, const std::string& key, std::vector<std::string>* list, const std::string& doc,
               ConfigCheck<std::vector<std::string>> check = {}) {
   t->add(key, list, doc, "", std::move(check)).write = [list](YAML::Emitter& e) { e << YAML::Flow << *list; };
 }
 
+/// The `cluster:` section (ClusterRunConfig).
+void add_cluster_keys(Table* t, ClusterRunConfig* c) {
+  t->set_section_doc("cluster", "--emit slurm|parallel: one task per job of the plan");
+  t->add("cluster.max_running", &c->max_running, "tasks of a stage at once: Slurm array %N, parallel -j N (0: Slurm unthrottled, parallel per core)",
+         "", in_range<int>(0, 100000));
+  t->add("cluster.cpus", &c->cpus, "CPUs per task (0: what the jobs keep busy: a run threads_per_job or 2, a build one more than threads_per_job)", "", in_range<int>(0, 1024));
+  t->add("cluster.memory", &c->memory, "memory per task (Slurm --mem), e.g. 4G", "", matches_slurm_memory());
+  t->add("cluster.time", &c->time, "wall-time limit per task (Slurm --time), [D-]HH:MM:SS or minutes", "", matches_slurm_time());
+  t->add("cluster.partition", &c->partition, "Slurm partition (empty: the cluster's default)");
+  add_list(t, "cluster.sbatch_args", &c->sbatch_args, "further sbatch options for every stage, e.g. [--account=lab]");
+  t->add("cluster.max_array_size", &c->max_array_size, "the cluster's MaxArraySize: larger stages go in as several arrays", "",
+         in_range<int>(1, 4000001));
+}
+
 /// Every key of the experiment file (ExperimentConfig, config.h).
 Table table(ExperimentConfig& c, const std::string& path = "") {
-  Table t("known: data_dir, map_types, methods, mapping_traversals, particles, seed, threads_per_job, build_args, localize_args, localizers");
+  Table t("known: data_dir, map_types, methods, mapping_traversals, particles, seed, threads_per_job, build_args, localize_args, localizers, "
+          "cluster");
   t.add("data_dir", &c.data_dir, "output folder of `steadymap simulate` (relative to this file)");
   add_list(&t, "map_types", &c.map_types, "maps built per mapping traversal", each_one_of({"baseline", "static"}));
   add_list(&t, "methods", &c.methods, "localisation methods", each_one_of({"baseline", "filtered", "static", "combined"}));
@@ -43,6 +72,7 @@ Table table(ExperimentConfig& c, const std::string& path = "") {
                  for (const LocalizerProfile& p : c.localizers) e << YAML::Key << p.name << YAML::Value << (p.config.empty() ? "default" : p.config);
                  e << YAML::EndMap;
                }});
+  add_cluster_keys(&t, &c.cluster);
   return t;
 }
 
@@ -61,6 +91,15 @@ ExperimentConfig read_experiment_config(const std::string& path, bool require_da
   if (c.data_dir.empty() && require_data_dir) throw InputError(located(path, "key 'data_dir'", "required: the folder written by `steadymap simulate`"));
   if (!c.data_dir.empty() && fs::path(c.data_dir).is_relative()) c.data_dir = (fs::path(path).parent_path() / c.data_dir).lexically_normal().string();
   return c;
+}
+
+std::string ClusterRunConfig::validate() const {
+  if (max_running < 0) return "cluster.max_running must be >= 0";
+  if (cpus < 0) return "cluster.cpus must be >= 0";
+  if (max_array_size < 1) return "cluster.max_array_size must be >= 1";
+  if (std::string e = matches_slurm_memory()(memory); !e.empty()) return "cluster.memory: " + e;
+  if (std::string e = matches_slurm_time()(time); !e.empty()) return "cluster.time: " + e;
+  return "";
 }
 
 std::string dump_experiment_config_yaml(const ExperimentConfig& config) {

@@ -1,5 +1,6 @@
 #include "steadymap/experiment/plan.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -8,13 +9,16 @@
 
 #include "steadymap/experiment/fingerprint.h"
 #include "steadymap/formats/atomic_file.h"
+#include "shell.h"
 
 namespace steadymap {
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string kind_name(JobKind k) { return k == JobKind::kMap ? "map" : k == JobKind::kScore ? "score" : "run"; }
+std::string kind_name(JobKind k) {
+  return k == JobKind::kMap ? "map" : k == JobKind::kScore ? "score" : k == JobKind::kRun ? "run" : "merge";
+}
 
 }  // namespace
 
@@ -39,6 +43,10 @@ ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_
     if (config.threads_per_job > 0) argv.insert(argv.end(), {"--threads", std::to_string(config.threads_per_job)});
     return argv;
   };
+  // Cores a job keeps busy: a build reads scans on a thread of its own beside its traversal threads
+  // (1 by default); localize scores on threads_per_job threads (2 by default).
+  const int build_cpus = 1 + std::max(1, config.threads_per_job);
+  const int run_cpus = config.threads_per_job > 0 ? config.threads_per_job : 2;
   const std::vector<std::string> worlds = world_dirs(config);
   std::vector<std::vector<TraversalEntry>> traversals_of;
   for (const std::string& dir : worlds) traversals_of.push_back(read_dataset_index(dir));
@@ -57,6 +65,7 @@ ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_
         // Every map in the world frame of the data set's first traversal (that of the truth, eq. 3).
         job.argv = threads({"build", "--traversal", m.path, "--world-from", traversals.front().path, "--map-type", type, "-o", job.output});
         job.argv.insert(job.argv.end(), config.build_args.begin(), config.build_args.end());
+        job.cpus = build_cpus;
         plan.jobs.push_back(job);
       }
     }
@@ -119,6 +128,7 @@ ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_
               if (profile.config.empty()) job.argv.insert(job.argv.end(), {"--particles", std::to_string(config.particles)});
               else job.argv.insert(job.argv.end(), {"--config", profile.config});
               job.argv.insert(job.argv.end(), config.localize_args.begin(), config.localize_args.end());
+              job.cpus = run_cpus;
               plan.jobs.push_back(job);
               ++index;
             }
@@ -130,10 +140,29 @@ ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_
   return plan;
 }
 
-void write_plan_files(const ExperimentPlan& plan, const std::string& config_path, const std::vector<std::string>& data_overrides,
-                      const std::string& exe) {
-  std::string data;
-  for (const std::string& d : data_overrides) data += " --data " + d;
+std::vector<std::string> experiment_rerun(const std::string& config_path, const std::vector<std::string>& data_overrides,
+                                          const std::string& out_dir) {
+  std::vector<std::string> rerun = {"experiment", "--config", config_path};
+  for (const std::string& d : data_overrides) rerun.insert(rerun.end(), {"--data", d});
+  rerun.insert(rerun.end(), {"--out", out_dir});
+  return rerun;
+}
+
+std::vector<PlanStage> plan_stages(const ExperimentPlan& plan) {
+  std::vector<PlanStage> stages = {{"prepare", {}, 1}, {"runs", {}, 1}, {"merge", {}, 1}};
+  for (const ExperimentJob& job : plan.jobs) {
+    PlanStage& s = stages[job.kind == JobKind::kMap || job.kind == JobKind::kScore ? 0 : job.kind == JobKind::kRun ? 1 : 2];
+    s.jobs.push_back(&job);
+    s.cpus = std::max(s.cpus, job.cpus);
+  }
+  std::vector<PlanStage> out;
+  for (PlanStage& s : stages) {
+    if (!s.jobs.empty()) out.push_back(std::move(s));
+  }
+  return out;
+}
+
+void write_plan_files(const ExperimentPlan& plan, const std::string& exe) {
   fs::create_directories(plan.out_dir);
   nlohmann::json j = nlohmann::json::array();
   for (const ExperimentJob& job : plan.jobs) {
@@ -141,16 +170,23 @@ void write_plan_files(const ExperimentPlan& plan, const std::string& config_path
                  {"world", job.world}, {"localizer", job.localizer}, {"seed", job.seed}, {"reference_gt", job.reference_gt},
                  {"map_traversal", job.map_traversal}, {"map_type", job.map_type}, {"method", job.method},
                  {"localization_traversal", job.localization_traversal}, {"days_between", job.days_between},
-                 {"reference", job.reference}});
+                 {"reference", job.reference}, {"cpus", job.cpus}});
   }
   write_text_atomically((fs::path(plan.out_dir) / "plan.json").string(), [&](std::ostream& o) { o << j.dump(2) << "\n"; });
+  const std::vector<PlanStage> stages = plan_stages(plan);
   write_text_atomically((fs::path(plan.out_dir) / "plan.txt").string(), [&](std::ostream& o) {
-    o << "# One job per line. Run every 'map' line, then every 'score' and 'gt' line, before the 'run' lines, e.g.\n"
-      << "#   grep -- '--job map_' plan.txt | parallel -j4 && grep -- '--job score_\\|--job gt_' plan.txt | parallel -j4 &&\n"
-      << "#   grep -- '--job run_' plan.txt | parallel -j4\n";
-    for (const ExperimentJob& job : plan.jobs) {
-      o << exe << " experiment --config " << config_path << data
-        << " --out " << plan.out_dir << " --job " << job.id << "\n";
+    std::size_t line = 3 + stages.size() + (plan.report.empty() ? 0 : 1);  // the first job's line
+    o << "# One job per line, in " << stages.size() << " stage(s): every line of a stage must finish before the next one starts\n"
+      << "# (e.g. sed -n " << line << "," << line + (stages.empty() ? 0 : stages.front().jobs.size()) - 1
+      << "p plan.txt | parallel -j4 for stage 1; --emit slurm|parallel DIR writes the scripts).\n";
+    for (std::size_t s = 0; s < stages.size(); ++s) {
+      o << "#   " << s + 1 << ". " << stages[s].name << ": " << stages[s].jobs.size() << " job(s), lines " << line << "-"
+        << line + stages[s].jobs.size() - 1 << "\n";
+      line += stages[s].jobs.size();
+    }
+    if (!plan.report.empty()) o << "# then: " << shell_words({exe}) << " " << shell_words(plan.report) << "\n";
+    for (const PlanStage& stage : stages) {
+      for (const ExperimentJob* job : stage.jobs) o << shell_words({exe}) << " " << shell_words(plan.rerun) << " --job " << job->id << "\n";
     }
   });
 }

@@ -60,7 +60,7 @@ JobOutcome run_job(const ExperimentJob& job, const std::string& exe, bool requir
   // A stale result must not survive a failed re-run: remove it and its fingerprint first.
   fs::remove(fingerprint_path(job));
   fs::remove(job.output);
-  const fs::path dir = fs::path(job.output).parent_path();
+  const fs::path dir = fs::path(job.output).parent_path().empty() ? fs::path(".") : fs::path(job.output).parent_path();
   fs::create_directories(dir);
   const std::string log_path = (dir / (job.id + ".log")).string();
   fs::remove(log_path);
@@ -98,13 +98,16 @@ int run_plan(const ExperimentPlan& plan, const std::string& exe, int parallel_jo
   std::mutex mutex;
   // Jobs to run: all of them until a phase finds some of its jobs fresh (reused).
   std::size_t finished = 0, total = plan.jobs.size();
-  for (JobKind phase : {JobKind::kMap, JobKind::kScore, JobKind::kRun}) {
+  for (JobKind phase : {JobKind::kMap, JobKind::kScore, JobKind::kRun, JobKind::kMerge}) {
     std::vector<const ExperimentJob*> pending;
+    bool in_plan = false;  // a plan without merges (an experiment's) skips that phase, and so on
     for (const ExperimentJob& job : plan.jobs) {
       if (job.kind != phase) continue;
+      in_plan = true;
       if (!require_fresh && job_done(job)) ++c.reused, --total;
       else pending.push_back(&job);
     }
+    if (!in_plan) continue;
     if (pending.empty()) {
       if (progress && finished > 0 && finished == total) progress(finished, total, "");  // the last phase reused all
       continue;
@@ -140,7 +143,7 @@ int run_plan(const ExperimentPlan& plan, const std::string& exe, int parallel_jo
     std::vector<std::thread> threads;
     for (int t = 0; t < std::max(1, parallel_jobs); ++t) threads.emplace_back(worker);
     for (std::thread& t : threads) t.join();
-    if (failures > 0 && phase != JobKind::kRun) break;  // runs need the maps
+    if (failures > 0) break;  // runs need the maps, a merge its maps
   }
   c.failed = failures;
   log << "[experiment] " << counts_line(c) << "\n";

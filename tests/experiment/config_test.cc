@@ -50,7 +50,7 @@ TEST(ExperimentConfig, BadFilesNameTheKeyAndTheLine) {
   EXPECT_EQ(error_of(file, "seed: 1\nparticles: 5\nseed: 2\n"), f + ": seed (line 3): key given twice, on lines 1 and 3");
   EXPECT_EQ(error_of(file, "particels: 3\n"),
             f + ": particels (line 1): unknown key (known: data_dir, map_types, methods, mapping_traversals, particles, seed, threads_per_job, "
-                "build_args, localize_args, localizers)");
+                "build_args, localize_args, localizers, cluster)");
   EXPECT_EQ(error_of(file, "particles: many\n"), f + ": particles (line 1): expected an integer, found 'many'");
   EXPECT_EQ(error_of(file, "particles: 0\n"), f + ": particles (line 1): expected a value in [1, 1000000], found 0");
   EXPECT_EQ(error_of(file, "map_types: [static, nosuchmap]\n"), f + ": map_types (line 1): expected baseline or static, found 'nosuchmap'");

@@ -17,31 +17,13 @@
 #include "steadymap/experiment/plan_checks.h"
 #include "steadymap/experiment/report.h"
 #include "steadymap/experiment/runner.h"
+#include "dataset_index.h"
 #include "test_util.h"
 
 namespace steadymap {
 namespace {
 namespace fs = std::filesystem;
-
-// A data set index like `simulate --preset paper` writes: 9 traversals over 7 days, two on the first
-// and the last day; the first traversal of those days is a mapping traversal.
-fs::path make_dataset(const fs::path& dir, int days_with_two_traversals_first_and_last = 7) {
-  const int days[] = {0, 0, 1, 2, 4, 5, 6, 8, 8};
-  const bool mapping[] = {true, false, false, false, false, false, false, true, false};
-  std::ostringstream json;
-  json << "{\"preset\": \"paper\", \"traversals\": [";
-  for (int i = 0; i < 9 && i < days_with_two_traversals_first_and_last + 2; ++i) {
-    const std::string name = "trav" + std::to_string(i);
-    fs::create_directories(dir / name / "truth");
-    Trajectory gt({{1000000, to_isometry(Pose2{0, 0, 0})}, {2000000, to_isometry(Pose2{1, 0, 0})}});
-    write_tum((dir / name / "truth" / "poses_velodyne.tum").string(), gt);
-    json << (i ? "," : "") << "{\"name\": \"" << name << "\", \"day\": " << days[i] << ", \"mapping\": "
-         << (mapping[i] ? "true" : "false") << "}";
-  }
-  json << "]}";
-  test::write_text(dir / "preset.json", json.str());
-  return dir;
-}
+using test::make_dataset;
 
 // Stands in for the steadymap executable: logs each call, writes the job's output.
 std::string make_fake_exe(const fs::path& dir) {
@@ -100,7 +82,9 @@ TEST(Experiment, PaperMatrixHas112RunsEachWithItsOwnCommandLine) {
   EXPECT_EQ(plan.jobs[18].seed, 1u);
   EXPECT_EQ(plan.jobs[18 + 7].seed, 1u);  // the next method, the same traversal
   EXPECT_EQ(plan.jobs[19].seed, 1001u);
-  write_plan_files(plan, "exp.yaml", {}, "/usr/bin/steadymap");
+  ExperimentPlan with_command = plan;
+  with_command.rerun = experiment_rerun("exp.yaml", {}, (dir / "out").string());
+  write_plan_files(with_command, "/usr/bin/steadymap");
   std::ifstream txt(dir / "out" / "plan.txt");
   int lines = 0;
   for (std::string line; std::getline(txt, line);) lines += line.rfind("/usr/bin/steadymap experiment", 0) == 0;

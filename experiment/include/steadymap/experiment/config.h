@@ -14,6 +14,25 @@ struct LocalizerProfile {
   std::string config;
 };
 
+/// How `--emit slurm|parallel` runs a plan's jobs (YAML section `cluster:`); one task is one job.
+struct ClusterRunConfig {
+  /// Tasks of a stage at once: Slurm's array throttle %N, GNU parallel's -j N. 0: Slurm does not
+  /// throttle; parallel runs one task per cpus-per-task cores of the machine.
+  int max_running = 0;
+  /// CPUs per task (Slurm --cpus-per-task). 0: what the stage's jobs keep busy (a run threads_per_job,
+  /// 2 when unset; a build one more than threads_per_job: it reads scans on a thread of its own).
+  int cpus = 0;
+  std::string memory = "4G";      ///< Memory per task (Slurm --mem: a number with K, M, G or T).
+  std::string time = "04:00:00";  ///< Wall-time limit per task (Slurm --time: [D-]HH:MM:SS, or minutes).
+  std::string partition;          ///< Slurm partition (--partition); empty: the cluster's default.
+  std::vector<std::string> sbatch_args;  ///< Further sbatch options for every stage, e.g. [--account=lab].
+  /// The cluster's MaxArraySize (`scontrol show config`): a stage with more tasks goes in as several
+  /// arrays of at most this many.
+  int max_array_size = 1001;
+  /// Empty when valid, else a message naming the first bad field.
+  std::string validate() const;
+};
+
 struct ExperimentConfig {
   std::string data_dir;        ///< Output folder of `steadymap simulate` (holds preset.json).
   /// Several worlds (data sets of `steadymap simulate`), each a folder; empty: {data_dir}. The
@@ -34,6 +53,7 @@ struct ExperimentConfig {
   int threads_per_job = 0;     ///< --threads given to each job (0: the job's default).
   std::vector<std::string> build_args;     ///< Extra arguments for `steadymap build`.
   std::vector<std::string> localize_args;  ///< Extra arguments for `steadymap localize`.
+  ClusterRunConfig cluster;                   ///< --emit slurm|parallel: resources and throttle per task.
 };
 
 /// The worlds of a config: data_dirs, else {data_dir}; names (folder names) must differ.

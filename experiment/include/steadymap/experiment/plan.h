@@ -1,8 +1,8 @@
 #pragma once
 // The paper's experiment (§V): mapping traversals × map types × localisation methods × localisation
 // traversals. The plan is a list of independent jobs, each runnable as its own command line
-// (`steadymap experiment --config C --out D --job ID`), so GNU parallel, xargs or a Slurm array can
-// spread them; finished jobs leave a result file and a fingerprint of what made it, and are skipped when the
+// (`steadymap experiment --config C --out D --job ID`), so GNU parallel or a Slurm array can spread
+// them (emit.h writes the scripts); finished jobs leave a result file and a fingerprint of what made it, and are skipped when the
 // experiment is run again unless the fingerprint changed (then they and their dependants are re-run).
 #include <cstdint>
 #include <string>
@@ -12,7 +12,9 @@
 
 namespace steadymap {
 
-enum class JobKind { kMap, kScore, kRun };
+/// Maps (a build), scores (partition scores and aligned ground truths), localisation runs, and the
+/// merge of per-traversal maps (a city-scale build plan, map_build_plan.h).
+enum class JobKind { kMap, kScore, kRun, kMerge };
 
 struct ExperimentJob {
   std::string id;                  ///< Unique and filesystem-safe, e.g. "run_003".
@@ -28,6 +30,7 @@ struct ExperimentJob {
   std::string reference_gt;        ///< Its aligned radar ground truth (ate_gt, the paper's protocol).
   int days_between = 0;
   std::uint64_t seed = 0;          ///< The same for every map type, method and profile of one traversal (pairs).
+  int cpus = 1;                    ///< Cores the job keeps busy (the CPUs its cluster task asks for).
 };
 
 struct ExperimentPlan {
@@ -35,17 +38,33 @@ struct ExperimentPlan {
   /// Maps first, then filter scores and ground-truth alignments (kind kScore), then localisation
   /// runs; per world, the runs world × profile × map traversal × map type × method × traversal.
   std::vector<ExperimentJob> jobs;
+  /// The steadymap arguments that make this plan again: job ID runs as `steadymap <rerun...> --job ID`
+  /// (plan.txt and the scripts of --emit). The caller sets it: it knows its own command line.
+  std::vector<std::string> rerun;
+  /// The report after every job (the experiment's: rerun + --report-only); empty: none.
+  std::vector<std::string> report;
 };
+
+/// Jobs of a plan that may all run at once, once every job of the stages before has finished.
+struct PlanStage {
+  std::string name;                        ///< "prepare" (maps, partition scores, ground truths), "runs" or "merge".
+  std::vector<const ExperimentJob*> jobs;  ///< Into plan.jobs, in plan order.
+  int cpus = 1;                            ///< The most cores any of its jobs keeps busy.
+};
+
+/// The plan's stages in order, empty ones left out: prepare (kMap, kScore), runs (kRun), merge (kMerge).
+std::vector<PlanStage> plan_stages(const ExperimentPlan& plan);
 
 /// Builds the plan for a configuration; output paths under out_dir (out_dir/<world>/maps, scores,
 /// gt; out_dir/runs/<id>). Run seeds: seed + 1000·k for the k-th localisation traversal of a world,
 /// so that the runs a paired difference compares share their seed.
 ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_dir);
-/// Writes plan.json (every job with its command) and plan.txt (one shell line per job, phases in
-/// order: all map jobs must finish before the runs start).
-/// `data_overrides` (may be empty) are passed on as --data in plan.txt.
-void write_plan_files(const ExperimentPlan& plan, const std::string& config_path, const std::vector<std::string>& data_overrides,
-                      const std::string& steadymap_exe);
+/// `experiment --config C [--data D]... --out O`: the rerun arguments of an experiment's plan.
+std::vector<std::string> experiment_rerun(const std::string& config_path, const std::vector<std::string>& data_overrides,
+                                          const std::string& out_dir);
+/// Writes plan.json (every job with its command) and plan.txt (one shell line per job,
+/// `steadymap_exe <plan.rerun> --job ID`, stages in order: see plan_stages in emit.h).
+void write_plan_files(const ExperimentPlan& plan, const std::string& steadymap_exe);
 
 /// True when the job's result file exists and its stored fingerprint (fingerprint.h) is that of the job
 /// as it would run now: same command line, tool version and inputs. A stale result is not done.

@@ -1,7 +1,7 @@
 #pragma once
 // Runs experiment jobs as child processes of the steadymap executable (one process per job, so a
 // crash stays in its job), in phases: maps, then filter scores and aligned ground truths, then
-// localisation runs.
+// localisation runs, then merges (of a city-scale build plan's per-traversal maps).
 #include <cstddef>
 #include <functional>
 #include <ostream>

@@ -1,0 +1,4 @@
+map_types: [baseline]
+methods: [baseline]
+cluster:
+  memory: 4 GB
