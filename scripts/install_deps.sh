@@ -11,6 +11,7 @@ PACKAGES=(
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libtbb-dev libpng-dev
   python3-numpy python3-h5py python3-matplotlib
   pybind11-dev python3-pybind11 python3-dev
+  slurm-wlm munge parallel   # the cluster tests: a one-node Slurm cluster, GNU parallel (tests/e2e/cluster_engines.py)
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -31,3 +31,19 @@ add_test(NAME e2e_progress_plain
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/progress_plain.py --steadymap $<TARGET_FILE:steadymap>
           --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/progress_plain)
 set_tests_properties(e2e_progress_plain PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 600 LABELS e2e)
+# Issue 22: the experiment and a city-scale build plan through the scripts of --emit, on a one-node
+# Slurm cluster the test starts (slurm-wlm, munge) and on GNU parallel, against the same plans run
+# here with --jobs 2 (the fixture, which also checks the merge against one build of both traversals).
+# The engine tests skip (77) only when their packages are not installed (scripts/install_deps.sh).
+add_test(NAME e2e_cluster_local
+  COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/cluster_local.py --steadymap $<TARGET_FILE:steadymap>
+          --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/cluster_local)
+set_tests_properties(e2e_cluster_local PROPERTIES FIXTURES_REQUIRED tiny_data FIXTURES_SETUP cluster_reference TIMEOUT 300 LABELS e2e)
+foreach(engine slurm parallel)
+  add_test(NAME e2e_cluster_${engine}
+    COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/cluster_engines.py --engine ${engine} --steadymap $<TARGET_FILE:steadymap>
+            --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/cluster_${engine} --reference ${CMAKE_CURRENT_BINARY_DIR}/cluster_local)
+  set_tests_properties(e2e_cluster_${engine} PROPERTIES FIXTURES_REQUIRED "tiny_data;cluster_reference" SKIP_RETURN_CODE 77
+                       TIMEOUT 300 LABELS e2e)
+endforeach()
+set_tests_properties(e2e_cluster_local e2e_cluster_slurm e2e_cluster_parallel PROPERTIES RESOURCE_LOCK e2e_timing)
