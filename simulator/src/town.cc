@@ -187,8 +187,8 @@ Town build_town(const TownConfig& cfg, std::uint64_t seed) {
   town.ground.finish_painting();
   detail::make_routes(b);
   detail::add_street_furniture(b);
+  detail::build_blocks(b);       // before the kerbside bays: driveways keep their kerb clear
   detail::add_kerbside_bays(b);
-  detail::build_blocks(b);
   for (std::size_t k = 0; k < town.bays.size(); ++k) town.bays[k].long_stay = b.rng.bernoulli(cfg.long_stay_share);
   return town;
 }

@@ -43,6 +43,14 @@ struct Frontage {
   int street = -1;
 };
 
+/// A stretch of kerb where no one parks (a dropped kerb in front of a driveway): street, side and
+/// the span along the street (m from its node a).
+struct KerbGap {
+  int street = -1;
+  int side = kLeft;
+  double u0 = 0.0, u1 = 0.0;
+};
+
 struct TownBuilder {
   TownBuilder(const TownConfig& c, std::uint64_t seed, Town* t) : cfg(c), rng(seed), town(*t) {}
   const TownConfig& cfg;
@@ -51,6 +59,7 @@ struct TownBuilder {
   std::vector<double> X, Y;  ///< grid line positions
   std::vector<Street> streets;
   std::vector<Block> blocks;
+  std::vector<KerbGap> kerb_gaps;
   std::uint32_t next_object = 1;
 
   double max_half() const { return cfg.lane_width + cfg.parking_lane_width; }
@@ -79,6 +88,8 @@ struct TownBuilder {
   /// the pavement), `height` tall, its base `lift` above the ground (0: standing on it).
   void frontage_box(const Frontage& f, double u0, double u1, double w0, double w1, double height, const Surface& s,
                     double lift = 0.0);
+  /// No kerbside parking in front of u0…u1 of the frontage (on its street's side).
+  void add_kerb_gap(const Frontage& f, double u0, double u1);
   void tree(const Eigen::Vector2d& c);
   void fence(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double height);
   Frontage frontage(const Block& b, int edge) const;

@@ -39,12 +39,11 @@ void garden_divider(TownBuilder& b, const Frontage& f, double u, double wall_w) 
   }
 }
 
-// The low wall along the pavement with a gate gap, or a hedge, or nothing (an open front).
-void front_boundary(TownBuilder& b, const Frontage& f, double u0, double u1) {
+// The low wall along the pavement with a gap from g0 to g0 + gate (a gate or a driveway), or a
+// hedge, or nothing (an open front).
+void front_boundary(TownBuilder& b, const Frontage& f, double u0, double u1, double g0, double gate) {
   const double r = b.rng.uniform();
   if (r < 0.3) return;
-  const double gate = b.rng.uniform(0.9, 3.0);  // a gate, or a driveway
-  const double g0 = u0 + b.rng.uniform(0.3, std::max(0.4, u1 - u0 - gate - 0.3));
   if (r < 0.75) {
     const Surface wall = b.surface(kitti::kOtherStructure);
     const double h = b.rng.uniform(0.5, 1.1);
@@ -101,8 +100,23 @@ void terrace(TownBuilder& b, const Frontage& f, double u0, double width, double 
     }
     if (face > 1.2) {
       garden_divider(b, f, u, face);
-      garden_clutter(b, f, u, u + w, face);
-      front_boundary(b, f, u + 0.15, u + w - 0.15);
+      // A front garden deep enough for a car (a 4.8 m car and a step) is often paved as a
+      // driveway behind a dropped kerb: no parking on the street in front of it.
+      const bool driveway = face > 5.3 && w > 4.4 && b.rng.bernoulli(0.55);
+      const double gate = driveway ? b.rng.uniform(2.6, 3.2) : b.rng.uniform(0.9, 1.2);
+      const double g0 = door_left ? u + w - 0.3 - gate : u + 0.3;
+      if (driveway) {
+        ParkingBay bay;
+        bay.centre = at(f, g0 + 0.5 * gate, 0.5 * face);
+        bay.yaw = std::atan2(f.inward.y(), f.inward.x());
+        bay.length = face - 0.5;
+        bay.width = gate;
+        b.town.bays.push_back(bay);
+        b.add_kerb_gap(f, g0 - 0.6, g0 + gate + 0.6);
+      } else {
+        garden_clutter(b, f, u, u + w, face);
+      }
+      front_boundary(b, f, u + 0.15, u + w - 0.15, g0, gate);
     }
     u += w;
   }
@@ -143,7 +157,7 @@ void flats(TownBuilder& b, const Frontage& f, double u0, double width, double se
       b.frontage_box(f, u, u + bw, setback - proj, setback, 1.1, parapet, floor * kStorey - 0.2);
     }
   }
-  if (setback > 2.0) front_boundary(b, f, u0 + 0.15, u0 + width - 0.15);
+  if (setback > 2.0) front_boundary(b, f, u0 + 0.15, u0 + width - 0.15, u0 + 0.5 * width - 1.0, 2.0);
   if (setback > 1.6) {
     const double eu = u0 + b.rng.uniform(1.0, std::max(1.1, width - 4.0));
     b.frontage_box(f, eu, eu + 3.0, setback - 1.5, setback + 0.1, b.rng.uniform(2.8, 3.4), facade_surface(b, false));
@@ -162,6 +176,14 @@ void TownBuilder::frontage_box(const Frontage& f, double u0, double u1, double w
   }
   const double g = ground_z(c);
   town.primitives.push_back(make_box(c, yaw_of(f), u1 - u0, w1 - w0, g - lift - height, g - lift, g, s));
+}
+
+void TownBuilder::add_kerb_gap(const Frontage& f, double u0, double u1) {
+  if (f.street < 0) return;
+  const Street& s = streets[static_cast<std::size_t>(f.street)];
+  const Eigen::Vector2d p0 = at(f, u0, 0.0) - s.a, p1 = at(f, u1, 0.0) - s.a;
+  const double a = p0.dot(s.dir()), c = p1.dot(s.dir());
+  kerb_gaps.push_back({f.street, p0.dot(s.normal(kLeft)) > 0 ? kLeft : kRight, std::min(a, c), std::max(a, c)});
 }
 
 void building(TownBuilder& b, const Frontage& f, double u, double width, double setback, double depth,

@@ -1,4 +1,5 @@
 // Street furniture (lamps, trees, signs), fences and kerbside parking bays.
+#include <algorithm>
 #include <cmath>
 
 #include "town_builder.h"
@@ -136,23 +137,31 @@ void add_street_furniture(TownBuilder& b) {
   }
 }
 
+// Kerbside spaces are not marked: cars stand nose to tail at irregular gaps, one space 5.2–7.0 m
+// of kerb, none in front of a driveway or near a junction.
 void add_kerbside_bays(TownBuilder& b) {
-  const double bay = 6.0;
-  for (const Street& s : b.streets) {
+  for (std::size_t si = 0; si < b.streets.size(); ++si) {
+    const Street& s = b.streets[si];
     for (int side = 0; side < 2; ++side) {
       if (!s.parking[side]) continue;
       const double clear = b.max_half() + 6.0;
-      const int n = static_cast<int>((s.length - 2 * clear) / bay);
-      if (n <= 0) continue;
-      const double u0 = 0.5 * (s.length - n * bay) + 0.5 * bay;
-      for (int k = 0; k < n; ++k) {
-        ParkingBay p;
-        p.centre = s.a + (u0 + k * bay) * s.dir() + (b.cfg.lane_width + 0.5 * b.cfg.parking_lane_width) * s.normal(side);
-        p.yaw = side == kLeft ? s.yaw : s.yaw + M_PI;  // parked facing the traffic of that side
-        p.length = bay;
-        p.width = b.cfg.parking_lane_width;
-        p.kerbside = true;
-        b.town.bays.push_back(p);
+      for (double u = clear + b.rng.uniform(0.0, 2.0);;) {
+        const double bay = b.rng.uniform(5.2, 7.0);
+        if (u + bay > s.length - clear) break;
+        const bool blocked = std::any_of(b.kerb_gaps.begin(), b.kerb_gaps.end(), [&](const KerbGap& g) {
+          return g.street == static_cast<int>(si) && g.side == side && g.u0 < u + bay && g.u1 > u;
+        });
+        if (!blocked) {
+          ParkingBay p;
+          p.centre = s.a + (u + 0.5 * bay) * s.dir() +
+                     (b.cfg.lane_width + 0.5 * b.cfg.parking_lane_width) * s.normal(side);
+          p.yaw = side == kLeft ? s.yaw : s.yaw + M_PI;  // parked facing the traffic of that side
+          p.length = bay;
+          p.width = b.cfg.parking_lane_width;
+          p.kerbside = true;
+          b.town.bays.push_back(p);
+        }
+        u += bay;
       }
     }
   }

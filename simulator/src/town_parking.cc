@@ -28,7 +28,18 @@ void bay_row(TownBuilder& b, const Frontage& f, double depth_centre) {
   const double yaw = std::atan2(f.inward.y(), f.inward.x());
   const int n = static_cast<int>((f.length - 6.0) / kBayWidth);
   const double u0 = 0.5 * (f.length - n * kBayWidth) + 0.5 * kBayWidth;
+  // Planted islands (kerbed, shrubs 0.8–1.2 m, often a tree) end the rows and break them every
+  // 6–10 bays, as car parks are laid out.
+  int next_island = b.rng.index(3) + 6;
   for (int k = 0; k < n; ++k) {
+    if (k == 0 || k == n - 1 || k == next_island) {
+      const double u = u0 + k * kBayWidth;
+      b.frontage_box(f, u - 0.5 * kBayWidth + 0.1, u + 0.5 * kBayWidth - 0.1, depth_centre - 0.5 * kBayLength + 0.3,
+                     depth_centre + 0.5 * kBayLength - 0.3, b.rng.uniform(0.8, 1.2), b.surface(kitti::kVegetation));
+      if (b.rng.bernoulli(0.5)) b.tree(f.start + u * f.along + depth_centre * f.inward);
+      if (k == next_island) next_island += 6 + b.rng.index(5);
+      continue;
+    }
     ParkingBay p;
     p.centre = f.start + (u0 + k * kBayWidth) * f.along + depth_centre * f.inward;
     p.yaw = yaw;
@@ -38,8 +49,20 @@ void bay_row(TownBuilder& b, const Frontage& f, double depth_centre) {
   }
 }
 
+// The lot's boundary: a low fence behind a planted strip along a street (a hedge 1.0–1.5 m tall and
+// trees every 10–15 m, the landscaping a car park keeps towards its street), a taller fence
+// elsewhere; an entrance 8 m wide in the middle of the front.
 void lot_fence(TownBuilder& b, const Frontage& f, bool entrance) {
   const Eigen::Vector2d a = f.start + 0.2 * f.inward, z = f.start + f.length * f.along + 0.2 * f.inward;
+  if (f.street >= 0) {
+    const double h = b.rng.uniform(1.0, 1.5), mid = 0.5 * f.length, gate = entrance ? 8.0 : 0.0;
+    const Surface hedge = b.surface(kitti::kVegetation);
+    b.frontage_box(f, 0.0, mid - 0.5 * gate, 0.3, 1.2, h, hedge);
+    b.frontage_box(f, mid + 0.5 * gate, f.length, 0.3, 1.2, h, hedge);
+    for (double u = b.rng.uniform(3.0, 8.0); u < f.length - 3.0; u += b.rng.uniform(10.0, 15.0)) {
+      if (std::abs(u - mid) > 0.5 * gate + 2.0) b.tree(f.start + u * f.along + 0.75 * f.inward);
+    }
+  }
   if (!entrance) {
     b.fence(a, z, f.street >= 0 ? 1.1 : 1.8);
     return;
@@ -55,7 +78,7 @@ void build_parking_lot(TownBuilder& b, const Block& blk) {
   const int front = front_edge(b, blk);
   const Frontage f = b.frontage(blk, front);
   // Rows from the street inwards: single row, aisle, back-to-back rows, aisle, … .
-  double d = 1.5;
+  double d = 2.0;  // behind the planted strip
   bool single = true;
   std::vector<double> aisles;
   while (d + kBayLength <= f.depth - 1.5) {

@@ -1,20 +1,16 @@
-// Issue 18 on every preset, on a sample of scans: how much of the position along the street the
-// static world of the simulated town holds. For 48 scans spread over the first (mapping) traversal
-// of each preset (seed 1, the README's world; SEED=N in the environment picks another), the share
-// of along-track information kept by the truly static points (inspectors/realism.h) and the share
-// of semi-static points are computed from the generator's own returns.
-// Real SemanticKITTI residential scans keep 0.82–0.95 (docs/RESULTS.md §8). The issue's target is a
-// median >= 0.7 and a 10th percentile >= 0.4; the town generator of 2026-12-13 kept a median of
-// 0.31–0.44 on the demo preset. Today's generator meets the median on some worlds and not on
-// others (0.49–0.87 over seeds 1–4) and misses the 10th percentile (0.08–0.45): the test asserts
-// that the static world holds more than half of it (the old towns fail this), and the issue's
-// semi-static share of 5–20 %. The median-0.7 and p10-0.4 targets are open (issue 18).
+// Issue 18's target on every preset, on a sample of scans: the static world of the simulated town
+// holds the position along the street as real streets do. For 24 scans spread over the first
+// (mapping) traversal of each of four worlds (seeds 1–4) of a preset, pooled, the share of
+// along-track information kept by the truly static points (inspectors/realism.h) and the share of
+// semi-static points are computed from the generator's own returns. Real SemanticKITTI residential
+// scans keep 0.82–0.95 (docs/RESULTS.md §8); the town generator of 2026-12-13 kept a median of
+// 0.31–0.44 on the demo preset. Asserted: the issue's median >= 0.7 and semi-static share 5–20 %.
+// Not met and so not asserted (printed; docs/RESULTS.md): the issue's 10th percentile >= 0.4.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <vector>
 
 #include "steadymap/converters/hdl32e.h"
@@ -65,15 +61,19 @@ double quantile(std::vector<double> v, double q) {
 
 class RealismTarget : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(RealismTarget, StaticWorldHoldsMostOfTheAlongTrackInformation) {
-  const char* env_seed = std::getenv("SEED");
-  const Sample s = sample_preset(GetParam(), env_seed ? std::strtoull(env_seed, nullptr, 10) : 1, 48);
-  ASSERT_GE(s.kept.size(), 20u);
+TEST_P(RealismTarget, StaticWorldKeepsTheAlongTrackInformationOfRealStreets) {
+  Sample s;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const Sample world = sample_preset(GetParam(), seed, 24);
+    s.kept.insert(s.kept.end(), world.kept.begin(), world.kept.end());
+    s.semi_static.insert(s.semi_static.end(), world.semi_static.begin(), world.semi_static.end());
+  }
+  ASSERT_GE(s.kept.size(), 90u);
   const double median = quantile(s.kept, 0.5), p10 = quantile(s.kept, 0.1);
   double semi = 0.0;
   for (double x : s.semi_static) semi += x / static_cast<double>(s.semi_static.size());
   std::printf("%s: kept share median %.3f, p10 %.3f; semi-static share %.3f\n", GetParam(), median, p10, semi);
-  EXPECT_GE(median, 0.5) << "the static world holds more than half of the along-track information";
+  EXPECT_GE(median, 0.7) << "issue 18: median kept share >= 0.7";
   EXPECT_GE(semi, 0.05) << "issue 18: semi-static share of points 5-20 %";
   EXPECT_LE(semi, 0.20) << "issue 18: semi-static share of points 5-20 %";
 }

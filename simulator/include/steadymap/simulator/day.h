@@ -19,8 +19,11 @@ struct ParkingConfig {
   double jitter_along = 0.3;            ///< m (1σ) of the vehicle's position along its bay
   double jitter_across = 0.1;           ///< m (1σ) across its bay
   double jitter_yaw = 0.03;             ///< rad (1σ)
-  VehicleMix kerbside_mix{0.18, 0.06, 0.0};  ///< vans, trucks along streets
-  VehicleMix lot_mix{0.15, 0.0, 0.0};        ///< vans in lots
+  /// Vans, lorries along streets: Great Britain's licensed fleet is ~81 % cars, ~11 % light goods
+  /// vehicles, ~1.3 % heavy goods vehicles (DfT vehicle licensing statistics, table VEH0101, 2023);
+  /// a lorry parked at the kerb of a street is rarer still.
+  VehicleMix kerbside_mix{0.11, 0.01, 0.0};
+  VehicleMix lot_mix{0.11, 0.0, 0.0};  ///< vans in lots and driveways
 };
 
 struct ParkedVehicle {
