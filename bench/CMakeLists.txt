@@ -25,3 +25,12 @@ if(TARGET steadymap_pipeline AND TARGET steadymap_test_support)
   steadymap_target_options(bench_localization)
 endif()
 # ---- end bench_localization -------------------------------------------------------------------
+
+# bench_auto_labels: the auto labeller's car recall and static precision on the real SemanticKITTI
+# scans (docs/RESULTS.md, "Label-free partition").
+if(TARGET steadymap_pipeline)
+  add_executable(bench_auto_labels bench_auto_labels.cc)
+  target_link_libraries(bench_auto_labels PRIVATE steadymap::pipeline)
+  target_compile_definitions(bench_auto_labels PRIVATE STEADYMAP_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+  steadymap_target_options(bench_auto_labels)
+endif()

@@ -16,9 +16,11 @@ steadymap_add_library(localize
 
 steadymap_add_library(pipeline
   SOURCES
+    src/auto_label_score.cc
     src/build_metadata.cc
     src/build_plan.cc
     src/checkpoint.cc
+    src/labels.cc
     src/localize_job.cc
     src/map_distance.cc
     src/map_build.cc

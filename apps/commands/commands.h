@@ -26,6 +26,11 @@ void add_converters_commands(CLI::App& app);
 // simulator_*.cc
 void add_simulate_command(CLI::App& app);
 
+/// The help of --labels (build, localize, partition-score); pipeline/labels.h parses the choice.
+inline constexpr const char* kLabelsHelp =
+    "Per-point labels: auto (from geometry: vehicles, ground, the rest static), DIR (a folder of <stamp>.label "
+    "files) or none; default: the traversal's velodyne_left_labels/ if present, else auto";
+
 // pipeline_*.cc: build, partition-score, localize
 void add_pipeline_commands(CLI::App& app);
 void add_config_command(CLI::App& app);  ///< config dump build|localize|experiment

@@ -14,7 +14,7 @@ namespace {
 
 struct BuildArgs {
   std::vector<std::string> traversals;
-  std::string map_type, classes, poses = "gt", world_traversal, config, extrinsics, output, checkpoint_dir;
+  std::string map_type, classes, poses = "gt", world_traversal, config, extrinsics, output, checkpoint_dir, labels;
   int threads = 0;
   std::uint64_t checkpoint_every = 0, max_scans = 0;
   bool resume = false, quiet = false;
@@ -46,7 +46,8 @@ void add_build_command(CLI::App& app) {
   auto a = std::make_shared<BuildArgs>();
   cmd->add_option("--traversal", a->traversals, "Traversal folder (repeatable; the first defines the world frame)")->required();
   cmd->add_option("--world-from", a->world_traversal, "Traversal whose first INS pose defines the world frame (default: the first --traversal)");
-  cmd->add_option("--map-type", a->map_type, "baseline (δm = S,E,D) or static (δm = S, needs labels)");
+  cmd->add_option("--map-type", a->map_type, "baseline (δm = S,E,D) or static (δm = S, needs labels: see --labels)");
+  cmd->add_option("--labels", a->labels, kLabelsHelp);
   cmd->add_option("--classes", a->classes, "δm as letters, e.g. S or S,E (instead of --map-type)");
   cmd->add_option("--poses", a->poses, "gt: converters' aligned radar ground truth (default); truth: simulator truth/poses_velodyne.tum");
   cmd->add_option("--config", a->config, "YAML configuration (see pipeline/config/build_default.yaml)");
@@ -64,6 +65,7 @@ void add_build_command(CLI::App& app) {
     o.world_traversal = a->world_traversal;
     o.output = a->output;
     o.map_classes = map_classes(*a);
+    o.labels = LabelSelection::parse(a->labels);
     o.poses = parse_pose_source(a->poses);
     o.extrinsics_dir = a->extrinsics;
     if (!a->config.empty()) o.config = load_mapper_config(a->config);
@@ -77,6 +79,7 @@ void add_build_command(CLI::App& app) {
     o.command_line += " --classes " + o.map_classes.to_string() + " --poses " + a->poses + " -o " + a->output;
     if (!a->config.empty()) o.command_line += " --config " + a->config;
     if (!a->world_traversal.empty()) o.command_line += " --world-from " + a->world_traversal;
+    if (!a->labels.empty()) o.command_line += " --labels " + a->labels;
     (void)app;
     const BuildSummary s = build_map(o, progress_display(a->quiet));
     std::printf("wrote %s: %zu submaps, %zu cells, δm = %s\n", s.output.c_str(), s.submaps, s.cells, o.map_classes.to_string().c_str());

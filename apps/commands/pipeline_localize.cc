@@ -17,6 +17,7 @@ namespace {
 struct Args {
   LocalizeOptions options;
   std::string method = "combined";
+  std::string labels;
 };
 
 /// The one progress display (progress.h) with the filter's status.
@@ -54,9 +55,10 @@ void add_localize_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("localize", "NDT-MCL localisation of a traversal in a map (paper §V, Table I methods)");
   LocalizeOptions& o = args->options;
   cmd->add_option("--map", o.map, "Map archive (.h5)")->required();
-  cmd->add_option("--traversal", o.traversal, "Traversal folder (velodyne_left, gps/ins.csv; labels for filtered/static/combined)")->required();
+  cmd->add_option("--traversal", o.traversal, "Traversal folder (velodyne_left, gps/ins.csv; labels for filtered/static/combined: see --labels)")->required();
   cmd->add_option("--method", args->method, "baseline (all points), filtered (dynamic filter), static (semantic filter), combined (both)")
       ->capture_default_str();
+  cmd->add_option("--labels", args->labels, kLabelsHelp);
   checked(cmd->add_option("--particles", o.particles, "Particles (default: config, 500)"), {1, 1e6, "", false, true});
   CLI::Option* seed = checked(cmd->add_option("--seed", o.seed, "Random seed (default: config, 1)"), {0, 1.8e19, "", false, true});
   checked(cmd->add_option("--threads", o.threads, "Threads for scoring (default: config, 2); results do not depend on it"), {1, 256, "", false, true});
@@ -88,6 +90,7 @@ void add_localize_command(CLI::App& app) {
   }, "Print the effective configuration (defaults, --config, --particles, --threads, --seed) as YAML and exit");
   cmd->callback([args, seed] {
     args->options.method = parse_localize_method(args->method);
+    args->options.labels = LabelSelection::parse(args->labels);
     args->options.seed_given = seed->count() > 0;
     const LocalizeSummary summary = run_localize(args->options, args->options.quiet ? LocalizeProgressFn{} : progress_printer());
     if (summary.written) print_summary(args->options, summary);

@@ -11,12 +11,13 @@ namespace steadymap::cli {
 void add_partition_score_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("partition-score", "Score the partition f_d (dynamic and semantic filters) against a simulated traversal's truth");
   struct Args {
-    std::string traversal, poses = "gt", config, extrinsics;
+    std::string traversal, poses = "gt", config, extrinsics, labels;
     std::uint64_t max_scans = 0;
     bool json = false;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("--traversal", a->traversal, "Simulated traversal folder (with velodyne_left_labels/ and truth/)")->required();
+  cmd->add_option("--traversal", a->traversal, "Simulated traversal folder (with truth/; labels: see --labels)")->required();
+  cmd->add_option("--labels", a->labels, kLabelsHelp);
   cmd->add_option("--poses", a->poses, "gt (aligned radar ground truth, default) or truth (simulator poses)");
   cmd->add_option("--config", a->config, "YAML configuration (partition/ground/cluster/tracker keys apply)");
   cmd->add_option("--extrinsics", a->extrinsics, "Extrinsics folder; default <traversal>/extrinsics, else the SDK values");
@@ -26,6 +27,7 @@ void add_partition_score_command(CLI::App& app) {
     PartitionScoreOptions o;
     o.traversal = a->traversal;
     o.poses = parse_pose_source(a->poses);
+    o.labels = LabelSelection::parse(a->labels);
     o.extrinsics_dir = a->extrinsics;
     if (!a->config.empty()) o.config = load_mapper_config(a->config);
     o.max_scans = a->max_scans;

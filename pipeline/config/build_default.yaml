@@ -32,6 +32,28 @@ partition:                  # the partition f_d (mapper/partition/include/steady
   label_table: ""           # label -> class YAML; "" = built-in SemanticKITTI (mapper/partition/config/labels_semantickitti.yaml)
   movable_fraction: 0.5     # a cluster is movable when this share of its body points (seed heights) has a movable label
   unlabelled_movable: true  # without labels every cluster may be a moving object
+auto_labels:                # labels from geometry for traversals without a network's (--labels auto; auto_labels.h).
+  # Vehicle size priors from real dimensions: width <= 2.55 m (EU Council Directive 96/53/EC, Annex I
+  # 1.2), small car to long van 3.5-6.5 m long, roofs 1.2 m (sports car) to 2.8 m (high-roof van).
+  # A scan shows a vehicle from one side: the visible box is bounded from above only.
+  vehicle_max_length: 6.5           # longest vehicle (long-wheelbase van) [m]
+  vehicle_max_width: 2.55           # widest vehicle (EU Directive 96/53/EC, Annex I) [m]
+  vehicle_max_car_height: 2         # highest passenger car (large SUV); taller ones are vans ... [m]
+  vehicle_min_van_length: 4.5       # ... which must show at least this much of their side [m]
+  vehicle_min_visible_top: 0.8      # lowest visible top: a low car's beltline (glass passes the beam) [m]
+  vehicle_max_height: 2.8           # highest vehicle roof above the ground (high-roof van) [m]
+  vehicle_min_visible_side: 1.5     # the longer visible side is at least a narrow car's width [m]
+  vehicle_max_clearance: 0.6        # a vehicle's lowest points lie at most this above the ground [m]
+  persons: false                    # also label standing persons (30); off: unreliable (docs/RESULTS.md)
+  person_min_height: 1.4            # lowest head above the ground [m]
+  person_max_height: 2              # highest head above the ground [m]
+  person_max_side: 1                # longest side of a person's footprint [m]
+  person_max_clearance: 0.5         # a person's lowest points lie at most this above the ground [m]
+  size_tolerance: 0.3               # slack on every size bound (ground-line error, beam width, mirrors) [m]
+  min_points: 5                     # smaller clusters are never vehicles or persons
+  angle_step_deg: 1                 # heading resolution of the footprint fit (Zhang et al. 2017) [deg]
+  box_margin: 0.1                   # points this close to a vehicle's footprint and below its top are part of it [m]
+  split_cell_size: 0.2              # clusters larger than any vehicle are clustered again on this grid (0 = never) [m]
 ground:                     # ground removal (ground_segmentation.h)
   sectors: 360              # azimuth sectors
   bin_length: 1             # range bin [m]

@@ -9,7 +9,7 @@ namespace fs = std::filesystem;
 std::string fingerprint(const BuildOptions& o) {
   // Without num_threads: the map does not depend on it, so a resume may use another count.
   std::string f = "classes=" + o.map_classes.to_string() + "\nposes=" + std::to_string(static_cast<int>(o.poses)) +
-                  "\nextrinsics=" + o.extrinsics_dir + "\nmax_scans=" + std::to_string(o.max_scans) + "\n";
+                  "\nextrinsics=" + o.extrinsics_dir + "\nmax_scans=" + std::to_string(o.max_scans) + "\nlabels=" + o.labels.to_string() + "\n";
   for (const std::string& t : o.traversals) f += "traversal=" + fs::absolute(t).lexically_normal().string() + "\n";
   return f + mapper_config_to_yaml(o.config, false);
 }
@@ -29,7 +29,7 @@ ArchiveMetadata make_metadata(const BuildOptions& o, const Plan& plan, const Ndt
         "world = UTM north-east-down axes, origin at the first GPS fix of the reference traversal (it has no ins.csv)";
   }
   m.georeference.frame_definition += " (" + plan.world.source + ")";
-  std::string poses, partition;
+  std::string poses, partition, labels;
   std::uint64_t without_pose = 0;
   for (const TraversalPlan& t : plan.traversals) {
     m.sources.push_back({t.name, t.stamps.front(), t.stamps.back()});
@@ -37,11 +37,13 @@ ArchiveMetadata make_metadata(const BuildOptions& o, const Plan& plan, const Ndt
     const bool semantic = o.config.partition.semantic_filter && t.labelled;
     partition += t.name + ": semantic filter " + (semantic ? "on" : "off (no labels)") + ", dynamic filter " +
                  (o.config.partition.dynamic_filter ? "on" : "off") + "\n";
+    labels += t.name + ": " + (t.labelled ? "" : "not used, incomplete: ") + t.labels.description + "\n";
     without_pose += t.without_pose;
   }
   m.extra["created_by"] = "steadymap build";
   m.extra["command_line"] = o.command_line;
   m.extra["poses"] = poses;
+  m.extra["labels"] = labels;
   m.extra["partition"] = partition + "label table: " + (o.config.label_table.empty() ? "built-in " + table.name() : o.config.label_table);
   m.extra["free_space"] = mc.carve_with_all_rays
                               ? "carved by every ray, also rays ending on points outside the map classes (they prove the space before them empty)"

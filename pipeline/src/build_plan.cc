@@ -98,8 +98,6 @@ Plan make_plan(const BuildOptions& options) {
     p.name = p.traversal.name();
     set_poses(options, reference, &p);
     set_odometry(options, plan.world, &p);
-    std::size_t missing = 0;
-    std::vector<std::string> missing_files;
     for (Timestamp s : p.traversal.velodyne_stamps()) {
       if (!p.poses.covers(s)) {
         ++p.without_pose;
@@ -107,20 +105,15 @@ Plan make_plan(const BuildOptions& options) {
       }
       if (options.max_scans && p.stamps.size() >= options.max_scans) break;
       p.stamps.push_back(s);
-      if (!p.traversal.has_labels(s)) {
-        if (missing_files.size() < 3) missing_files.push_back(p.traversal.labels_path(s));
-        ++missing;
-      }
     }
     if (p.stamps.empty()) throw InputError(located(dir, "", "no scan lies within the poses' time span"));
-    p.labelled = missing == 0;
+    p.labels = resolve_labels(options.labels, p.traversal, p.stamps, options.config.auto_labels);
+    p.labelled = p.labels.complete();
     if (!p.labelled && options.map_classes != ClassSet::all()) {
-      std::string list;
-      for (const std::string& f : missing_files) list += (list.empty() ? "" : ", ") + f;
-      throw InputError(located(dir, "velodyne_left_labels/",
-                               "map classes " + options.map_classes.to_string() + " need a label file for every scan; " +
-                                   std::to_string(missing) + " of " + std::to_string(p.stamps.size()) +
-                                   " are missing, e.g. " + list + " (only a baseline map, --map-type baseline, can be built)"));
+      const std::string need = "map classes " + options.map_classes.to_string() + " need a label for every scan";
+      const std::string where = p.labels.kind == TraversalLabels::Kind::kFiles ? p.labels.dir : dir;
+      throw InputError(located(where, "", p.labels.why_incomplete(p.stamps.size(), need) +
+                                              " (only a baseline map, --map-type baseline, can be built)"));
     }
     plan.total_scans += p.stamps.size();
   }

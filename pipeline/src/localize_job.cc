@@ -33,15 +33,18 @@ SensorTrajectory read_odometry(const Traversal& t, const WorldFrame& world, cons
   return ins_odometry(t, world, extrinsics_dir);
 }
 
-void require_labels(const Traversal& t, const std::vector<Timestamp>& stamps, LocalizeMethod method) {
-  if (!needs_labels(method)) return;
-  for (Timestamp s : stamps) {
-    if (!t.has_labels(s)) {
-      const char* uses = method == LocalizeMethod::kFiltered ? " uses the labelled dynamic filter" : " uses the semantic filter";
-      throw InputError(located(t.labels_path(s), "", std::string("method ") + to_string(method) + uses +
-                                                         " and needs a label file per scan; this one is missing"));
-    }
+/// The method's labels for the scans: refused naming the reason when some scan has none.
+TraversalLabels method_labels(const LocalizeOptions& o, const Traversal& t, const std::vector<Timestamp>& stamps,
+                              const MapperConfig& mapper) {
+  if (!needs_labels(o.method)) return {};
+  const TraversalLabels labels = resolve_labels(o.labels, t, stamps, mapper.auto_labels);
+  if (!labels.complete()) {
+    const char* uses = o.method == LocalizeMethod::kFiltered ? " uses the labelled dynamic filter" : " uses the semantic filter";
+    const std::string need = std::string("method ") + to_string(o.method) + uses + " and needs a label per scan";
+    throw InputError(located(labels.kind == TraversalLabels::Kind::kFiles ? labels.examples.front() : t.dir(), "",
+                             labels.why_incomplete(stamps.size(), need)));
   }
+  return labels;
 }
 
 /// Scan stamps with odometry from the start-th one on, at most max_scans; *skipped counts those
@@ -84,24 +87,26 @@ class SweepCompensator {
   std::vector<Eigen::Vector3f> points_;
 };
 
-/// The method's points of one scan (sensor frame): the traversal's labels into the MethodFilter.
+/// The method's points of one scan (sensor frame): the scan's labels (labels.h) into the MethodFilter.
 class PointSelector {
  public:
-  PointSelector(LocalizeMethod method, const MapperConfig& mapper)
+  PointSelector(LocalizeMethod method, const MapperConfig& mapper, const TraversalLabels& labels)
       : filter_(method, mapper.partition,
                 method == LocalizeMethod::kBaseline || mapper.label_table.empty() ? LabelTable::semantickitti()
-                                                                                  : LabelTable::load(mapper.label_table)) {}
+                                                                                  : LabelTable::load(mapper.label_table)) {
+    if (needs_labels(method)) labels_ = std::make_unique<ScanLabels>(labels, mapper);
+  }
   /// points_velo: the scan's points (deskewed, file order) in the Velodyne frame at its stamp.
-  const std::vector<Eigen::Vector3f>& select(const Traversal& t, const VelodyneScan& scan, const std::vector<Eigen::Vector3f>& points_velo,
+  const std::vector<Eigen::Vector3f>& select(const VelodyneScan& scan, const std::vector<Eigen::Vector3f>& points_velo,
                                              const Eigen::Isometry3d& T_world_velo) {
-    const bool labels = needs_labels(filter_.method());
-    if (labels) labels_ = t.read_scan_labels(scan.stamp_us, scan.size());
-    return filter_.select(scan.stamp_us, points_velo, T_world_velo, labels ? &labels_ : nullptr);
+    if (labels_) labels_->read(scan.stamp_us, scan.size(), points_velo, T_world_velo, &scan_labels_);
+    return filter_.select(scan.stamp_us, points_velo, T_world_velo, labels_ ? &scan_labels_ : nullptr);
   }
 
  private:
   MethodFilter filter_;
-  std::vector<std::uint32_t> labels_;
+  std::unique_ptr<ScanLabels> labels_;
+  std::vector<std::uint32_t> scan_labels_;
 };
 
 void count_status(LocalizationStatus s, LocalizeSummary* summary) {
@@ -213,8 +218,7 @@ LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn&
   LocalizeSummary summary;
   const std::vector<Timestamp> stamps = usable_stamps(job.traversal, job.odometry, o.start_scan, o.max_scans,
                                                      &summary.scans_without_odometry);
-  require_labels(job.traversal, stamps, o.method);
-  PointSelector selector(o.method, job.mapper);
+  PointSelector selector(o.method, job.mapper, method_labels(o, job.traversal, stamps, job.mapper));
   SweepCompensator compensator(job.mapper);
   NdtMcl mcl(job.config.mcl, job.map);
   initialise(o, job, stamps.front(), &mcl, &summary);
@@ -227,7 +231,7 @@ LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn&
     const std::size_t k = order[i];
     const VelodyneScan scan = job.traversal.read_scan(stamps[k]);
     const Eigen::Isometry3d T_odo = job.odometry.T_world_sensor(stamps[k]);
-    const std::vector<Eigen::Vector3f>& points = selector.select(job.traversal, scan, compensator.apply(scan, job.odometry), T_odo);
+    const std::vector<Eigen::Vector3f>& points = selector.select(scan, compensator.apply(scan, job.odometry), T_odo);
     summary.points += scan.size();
     summary.points_kept += points.size();
     const auto f0 = Clock::now();

@@ -62,6 +62,26 @@ Table table(MapperConfig& c) {
   t.add("partition.label_table", &c.label_table, "label -> class YAML; \"\" = the built-in SemanticKITTI table");
   t.add("partition.movable_fraction", &d.movable_fraction, "a cluster is movable when this share of its body points has a movable label");
   t.add("partition.unlabelled_movable", &d.unlabelled_movable, "without labels every cluster may be a moving object");
+  t.set_section_doc("auto_labels", "labels from geometry for traversals without a network's (auto_labels.h)");
+  AutoLabelConfig& a = c.auto_labels;
+  t.add("auto_labels.vehicle_max_length", &a.vehicle.max_length, "longest vehicle (long-wheelbase van)", "m");
+  t.add("auto_labels.vehicle_max_width", &a.vehicle.max_width, "widest vehicle (EU Directive 96/53/EC, Annex I)", "m");
+  t.add("auto_labels.vehicle_max_car_height", &a.vehicle.max_car_height, "highest passenger car (large SUV); taller ones are vans ...", "m");
+  t.add("auto_labels.vehicle_min_van_length", &a.vehicle.min_van_length, "... which must show at least this much of their side", "m");
+  t.add("auto_labels.vehicle_min_visible_top", &a.vehicle.min_visible_top, "lowest visible top: a low car's beltline (glass passes the beam)", "m");
+  t.add("auto_labels.vehicle_max_height", &a.vehicle.max_height, "highest vehicle roof above the ground (high-roof van)", "m");
+  t.add("auto_labels.vehicle_min_visible_side", &a.vehicle.min_visible_side, "the longer visible side is at least a narrow car's width", "m");
+  t.add("auto_labels.vehicle_max_clearance", &a.vehicle.max_clearance, "a vehicle's lowest points lie at most this above the ground", "m");
+  t.add("auto_labels.persons", &a.persons, "also label standing persons (30)");
+  t.add("auto_labels.person_min_height", &a.person.min_height, "lowest head above the ground", "m");
+  t.add("auto_labels.person_max_height", &a.person.max_height, "highest head above the ground", "m");
+  t.add("auto_labels.person_max_side", &a.person.max_side, "longest side of a person's footprint", "m");
+  t.add("auto_labels.person_max_clearance", &a.person.max_clearance, "a person's lowest points lie at most this above the ground", "m");
+  t.add("auto_labels.size_tolerance", &a.size_tolerance, "slack on every size bound", "m");
+  t.add("auto_labels.min_points", &a.min_points, "smaller clusters are never vehicles or persons");
+  t.add("auto_labels.angle_step_deg", &a.angle_step_deg, "heading resolution of the footprint fit", "deg");
+  t.add("auto_labels.box_margin", &a.box_margin, "points this close to a vehicle's footprint and below its top are part of it", "m");
+  t.add("auto_labels.split_cell_size", &a.split_cell_size, "clusters larger than any vehicle are clustered again on this grid (0 = never)", "m");
   t.set_section_doc("ground", "ground removal (ground_segmentation.h)");
   t.add("ground.sectors", &d.ground.sectors, "azimuth sectors");
   t.add("ground.bin_length", &d.ground.bin_length, "range bin", "m");
@@ -117,6 +137,7 @@ Table table(MapperConfig& c) {
 std::string MapperConfig::validate() const {
   if (std::string e = map.validate(); !e.empty()) return e;
   if (std::string e = partition.validate(); !e.empty()) return e;
+  if (std::string e = auto_labels.validate(); !e.empty()) return e;
   if (!(scan_period > 0.0 && scan_period < 1.0)) return "build.scan_period must be in (0, 1) s";
   return "";
 }

@@ -20,28 +20,13 @@ unsigned long long u(std::uint64_t v) { return static_cast<unsigned long long>(v
 
 double ratio(std::uint64_t a, std::uint64_t b) { return b ? static_cast<double>(a) / b : 0.0; }
 
-std::vector<std::uint8_t> read_truth_classes(const std::string& path, std::size_t expected) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(located(path, "", "cannot open the truth file (is this a simulated traversal?)"));
-  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), {});
-  if (bytes.size() != 3 * expected) {
-    throw InputError(located(path, "", "expected " + std::to_string(expected) + " records of 3 bytes (one per scan point), found " +
-                                           std::to_string(bytes.size()) + " bytes"));
-  }
-  std::vector<std::uint8_t> cls(expected);
-  for (std::size_t i = 0; i < expected; ++i) {
-    cls[i] = static_cast<std::uint8_t>(bytes[3 * i]);
-    if (cls[i] > 2) throw InputError(located(path, "byte " + std::to_string(3 * i), "expected a class 0, 1 or 2, found " + std::to_string(cls[i])));
-  }
-  return cls;
-}
-
 void finish(PartitionScore* s) {
   s->SA = ratio(s->static_kept, s->truth_static + s->truth_semi_static);
   s->DA = ratio(s->dynamic_removed, s->truth_dynamic);
   s->AA = std::sqrt(s->SA * s->DA);
   s->semi_static_recall = ratio(s->semi_static_removed, s->truth_semi_static);
   s->static_kept_by_semantic = ratio(s->static_labelled_static, s->truth_static);
+  s->static_label_precision = ratio(s->static_labelled_static, s->labelled_static);
   s->combined_static_kept_rate = ratio(s->combined_static_kept, s->truth_static);
   s->combined_nonstatic_removed_rate = ratio(s->combined_nonstatic_removed, s->truth_semi_static + s->truth_dynamic);
 }
@@ -83,6 +68,31 @@ void tally_misses(const DynamicFilter& filter, const std::vector<std::uint8_t>& 
 
 }  // namespace
 
+ScanTruth read_scan_truth(const std::string& path, std::size_t expected) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(located(path, "", "cannot open the truth file (is this a simulated traversal?)"));
+  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), {});
+  if (bytes.size() != 3 * expected) {
+    throw InputError(located(path, "", "expected " + std::to_string(expected) + " records of 3 bytes (one per scan point), found " +
+                                           std::to_string(bytes.size()) + " bytes"));
+  }
+  ScanTruth truth;
+  truth.classes.resize(expected);
+  truth.ids.resize(expected);
+  for (std::size_t i = 0; i < expected; ++i) {
+    truth.classes[i] = static_cast<std::uint8_t>(bytes[3 * i]);
+    if (truth.classes[i] > 2) {
+      throw InputError(located(path, "byte " + std::to_string(3 * i), "expected a class 0, 1 or 2, found " + std::to_string(truth.classes[i])));
+    }
+    truth.ids[i] = static_cast<std::uint8_t>(bytes[3 * i + 1]) | static_cast<std::uint32_t>(static_cast<std::uint8_t>(bytes[3 * i + 2])) << 8;
+  }
+  return truth;
+}
+
+std::string scan_truth_path(const std::string& traversal_dir, Timestamp stamp) {
+  return traversal_dir + "/truth/velodyne_left/" + std::to_string(stamp) + ".truth";
+}
+
 PartitionScore score_partition(const PartitionScoreOptions& o) {
   BuildOptions bo;
   bo.traversals = {o.traversal};
@@ -90,6 +100,7 @@ PartitionScore score_partition(const PartitionScoreOptions& o) {
   bo.extrinsics_dir = o.extrinsics_dir;
   bo.max_scans = o.max_scans;
   bo.map_classes = ClassSet::static_only();  // demands labels for every scan
+  bo.labels = o.labels;
   bo.config = o.config;
   bo.config.partition.semantic_filter = false;  // classes from the dynamic filter alone; labels still gate movability
   bo.config.partition.dynamic_filter = true;
@@ -100,16 +111,17 @@ PartitionScore score_partition(const PartitionScoreOptions& o) {
   const build::TraversalPlan& t = plan.traversals.front();
   PartitionScore s;
   s.poses_used = t.poses_used;
+  s.labels_used = t.labels.description;
   build::PreparedScan ps;
   for (std::uint64_t g = 0; g < plan.total_scans; ++g) {
     preparer.prepare(g, false, &ps);
     const std::size_t n = ps.scan.points_world.size();
-    const std::vector<std::uint8_t> truth =
-        read_truth_classes(t.dir + "/truth/velodyne_left/" + std::to_string(ps.stamp_us) + ".truth", n);
+    const std::vector<std::uint8_t> truth = read_scan_truth(scan_truth_path(t.dir, ps.stamp_us), n).classes;
     for (std::size_t i = 0; i < n; ++i) {
       const bool moving = ps.scan.classes[i] == DynamicClass::kDynamic;
       const DynamicClass semantic = table.class_of(ps.labels[i]);
       const bool kept_static_map = !moving && semantic == DynamicClass::kStatic;
+      s.labelled_static += semantic == DynamicClass::kStatic;
       switch (truth[i]) {
         case 0:
           ++s.truth_static;
@@ -146,18 +158,18 @@ std::string partition_score_to_text(const PartitionScore& s) {
   std::snprintf(buf, sizeof buf,
                 "scans %llu, points %llu (truth: static %llu, semi-static %llu, dynamic %llu)\n"
                 "dynamic filter:  SA %.4f  DA %.4f  AA %.4f   (semi-static counts as static)\n"
-                "semantic filter: semi-static recall %.4f, static points labelled static %.4f\n"
+                "semantic filter: semi-static recall %.4f, static points labelled static %.4f, precision of static labels %.4f\n"
                 "combined (S):    static kept %.4f, semi-static + dynamic removed %.4f\n"
                 "dynamic kept:    no ground estimate %llu, beyond cluster range %llu, ground %llu, unclustered %llu,\n"
                 "                 not movable %llu, not moving %llu\n"
                 "static removed:  false tracks %llu, beside dynamic points %llu\n"
                 "partition time:  %.2f ms per scan on average, %.2f ms at most\n",
                 u(s.scans), u(s.points), u(s.truth_static), u(s.truth_semi_static), u(s.truth_dynamic), s.SA, s.DA, s.AA,
-                s.semi_static_recall, s.static_kept_by_semantic, s.combined_static_kept_rate, s.combined_nonstatic_removed_rate,
+                s.semi_static_recall, s.static_kept_by_semantic, s.static_label_precision, s.combined_static_kept_rate, s.combined_nonstatic_removed_rate,
                 u(s.misses.no_ground_estimate), u(s.misses.beyond_cluster_range), u(s.misses.ground), u(s.misses.unclustered),
                 u(s.misses.not_movable), u(s.misses.not_moving), u(s.misses.static_removed_false_track),
                 u(s.misses.static_removed_beside_dynamic), s.partition_ms_mean, s.partition_ms_max);
-  return std::string(buf) + "poses: " + s.poses_used + "\n";
+  return std::string(buf) + "poses: " + s.poses_used + "\nlabels: " + s.labels_used + "\n";
 }
 
 std::string partition_score_to_json(const PartitionScore& s) {
@@ -166,6 +178,7 @@ std::string partition_score_to_json(const PartitionScore& s) {
       {"scans", s.scans}, {"points", s.points}, {"truth_static", s.truth_static},
       {"truth_semi_static", s.truth_semi_static}, {"truth_dynamic", s.truth_dynamic}, {"SA", s.SA}, {"DA", s.DA},
       {"AA", s.AA}, {"semi_static_recall", s.semi_static_recall}, {"static_kept_by_semantic", s.static_kept_by_semantic},
+      {"static_label_precision", s.static_label_precision},
       {"combined_static_kept", s.combined_static_kept_rate}, {"combined_nonstatic_removed", s.combined_nonstatic_removed_rate},
       {"partition_ms_mean", s.partition_ms_mean}, {"partition_ms_max", s.partition_ms_max},
       {"dynamic_kept", {{"no_ground_estimate", m.no_ground_estimate}, {"beyond_cluster_range", m.beyond_cluster_range},

@@ -3,8 +3,6 @@
 #include <chrono>
 #include <cmath>
 
-#include "steadymap/converters/semantickitti.h"
-
 namespace steadymap::build {
 ScanPreparer::ScanPreparer(const Plan& plan, const MapperConfig& config, const LabelTable& table)
     : plan_(plan), config_(config), table_(table) {}
@@ -14,6 +12,7 @@ Partitioner& ScanPreparer::partitioner_for(std::size_t traversal) {
     PartitionConfig pc = config_.partition;
     pc.semantic_filter = pc.semantic_filter && plan_.traversals[traversal].labelled;
     partitioner_ = std::make_unique<Partitioner>(pc, table_);
+    labels_ = std::make_unique<ScanLabels>(plan_.traversals[traversal].labels, config_);
     current_ = traversal;
   }
   return *partitioner_;
@@ -47,15 +46,17 @@ void ScanPreparer::prepare(std::uint64_t global, bool snapshot, PreparedScan* ou
   timing_.compute(scan, config_.scan_period);
   deskew(t, scan, &out->scan);
   const bool labels = t.labelled;
-  out->labels.clear();
-  if (labels) out->labels = t.traversal.read_scan_labels(out->stamp_us, scan.size());
-  out->scan.classes.clear();
   const PartitionConfig& pc = partition.config();
-  if (pc.semantic_filter || pc.dynamic_filter) {
-    const auto start = std::chrono::steady_clock::now();
-    // The partition sees the points deskewed with the odometry, in the mid-sweep sensor frame.
-    const Eigen::Isometry3d T_mid = t.odometry_pose(out->stamp_us + static_cast<Timestamp>(config_.scan_period * 5e5));
-    deskew_to_mid(t, scan, T_mid);
+  const bool partitioned = pc.semantic_filter || pc.dynamic_filter;
+  const auto start = std::chrono::steady_clock::now();
+  // The partition and the auto labeller see the points deskewed with the odometry, in the
+  // mid-sweep sensor frame.
+  const Eigen::Isometry3d T_mid = t.odometry_pose(out->stamp_us + static_cast<Timestamp>(config_.scan_period * 5e5));
+  if (partitioned || (labels && labels_->is_auto())) deskew_to_mid(t, scan, T_mid);
+  out->labels.clear();
+  if (labels) labels_->read(out->stamp_us, scan.size(), p_mid_, T_mid, &out->labels);
+  out->scan.classes.clear();
+  if (partitioned) {
     PartitionScan ps;
     ps.stamp_us = out->stamp_us;
     ps.points_sensor = &p_mid_;

@@ -1,7 +1,7 @@
 # The jobs: the build's configuration and checkpoints, then end to end on simulated data, the
 # real sample and the CLI (kill and resume, `steadymap localize`).
 steadymap_add_test(pipeline_tests
-  SOURCES mapper_config_test.cc localize_config_test.cc checkpoint_test.cc localize_method_test.cc localizer_profiles_test.cc
+  SOURCES mapper_config_test.cc labels_test.cc localize_config_test.cc checkpoint_test.cc localize_method_test.cc localizer_profiles_test.cc
   LIBS steadymap::pipeline)
 
 if(TARGET steadymap_simulator AND TARGET steadymap)

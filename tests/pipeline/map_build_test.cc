@@ -17,9 +17,11 @@
 #include "steadymap/formats/archive.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/exclusive_lock.h"
+#include "steadymap/pipeline/auto_label_score.h"
 #include "steadymap/pipeline/build_plan.h"
 #include "steadymap/pipeline/checkpoint.h"
 #include "steadymap/pipeline/map_build.h"
+#include "steadymap/pipeline/localize_job.h"
 #include "steadymap/pipeline/localize_method.h"
 #include "steadymap/pipeline/partition_score.h"
 #include "steadymap/pipeline/scan_preparer.h"
@@ -308,12 +310,25 @@ TEST(MapBuild, ResumeRefusesACheckpointOfAnotherBuild) {
   }
 }
 
-TEST(MapBuild, RealSampleGetsABaselineMapAndAStaticMapIsRefusedNamingTheLabels) {
+/// InputError text of a build that must fail; the output must not exist afterwards.
+std::string build_error(const BuildOptions& o) {
+  try {
+    build_map(o);
+  } catch (const InputError& e) {
+    EXPECT_FALSE(fs::exists(o.output));
+    return e.what();
+  }
+  ADD_FAILURE() << "no error";
+  return "";
+}
+
+TEST(MapBuild, RealSampleGetsABaselineAndAStaticMapFromAutoLabelsAndNoneIsRefused) {
   const std::string real = test::shared_data("oxford_radar_robotcar_2019-01-10-14-36-48-partial").string();
   const fs::path dir = test::scratch_dir("mapper_real");
   BuildOptions o = options(real, (dir / "baseline.h5").string(), ClassSet::all());
   const BuildSummary s = build_map(o);
   EXPECT_EQ(s.scans, 65u);
+  EXPECT_EQ(s.points_fused, s.points);
   const ArchiveReader r(o.output);
   EXPECT_GT(r.total_cells(), 5000u);
   EXPECT_EQ(r.metadata().georeference.utm_zone, "30U");
@@ -321,16 +336,132 @@ TEST(MapBuild, RealSampleGetsABaselineMapAndAStaticMapIsRefusedNamingTheLabels) 
   ASSERT_EQ(r.metadata().sources.size(), 1u);
   EXPECT_EQ(r.metadata().sources[0].name, "oxford_radar_robotcar_2019-01-10-14-36-48-partial");
   EXPECT_NE(r.metadata().extra.at("poses").find("align-gt"), std::string::npos);
+  // The sample has no labels: the default is the auto labeller, whose cars stay out of a static map.
   BuildOptions st = options(real, (dir / "static.h5").string(), ClassSet::static_only());
+  const BuildSummary ss = build_map(st);
+  EXPECT_EQ(ss.scans, 65u);
+  EXPECT_LT(ss.points_fused, 0.99 * ss.points);
+  EXPECT_GT(ss.points_fused, 0.9 * ss.points);
+  const ArchiveReader rs(st.output);
+  EXPECT_EQ(rs.metadata().map_classes, ClassSet::static_only());
+  EXPECT_LT(rs.total_cells(), r.total_cells());
+  EXPECT_NE(rs.metadata().extra.at("labels").find("auto: steadymap's geometric labeller"), std::string::npos);
+  EXPECT_NE(rs.metadata().extra.at("labels").find("the traversal has no labels"), std::string::npos);
+  EXPECT_NE(rs.metadata().extra.at("partition").find("semantic filter on"), std::string::npos);
+  // --labels none: as without the auto labeller, a static map is refused, naming why.
+  st.output = (dir / "none.h5").string();
+  st.labels = LabelSelection::parse("none");
+  const std::string what = build_error(st);
+  EXPECT_NE(what.find("--labels none gives no labels"), std::string::npos) << what;
+  EXPECT_NE(what.find("map classes S need a label for every scan"), std::string::npos) << what;
+}
+
+/// The traversal without its labels: every entry but velodyne_left_labels/ linked into `dir`.
+std::string unlabelled_copy(const std::string& traversal, const fs::path& dir) {
+  const fs::path out = dir / fs::path(traversal).filename();
+  fs::create_directories(out);
+  for (const auto& e : fs::directory_iterator(traversal)) {
+    if (e.path().filename() != "velodyne_left_labels") fs::create_symlink(fs::absolute(e.path()), out / e.path().filename());
+  }
+  return out.string();
+}
+
+TEST(MapBuild, ATraversalWithoutLabelsGetsAStaticMapFromAutoLabels) {
+  const std::string trav = tiny_traversal();
+  const fs::path dir = test::scratch_dir("mapper_auto_labels");
+  const std::string bare = unlabelled_copy(trav, dir / "bare");
+  BuildOptions automatic = options(bare, (dir / "auto.h5").string(), ClassSet::static_only());
+  automatic.max_scans = 60;
+  automatic.labels = LabelSelection::parse("auto");
+  const BuildSummary s = build_map(automatic);
+  BuildOptions by_default = automatic;  // no labels: the default is auto
+  by_default.labels = {};
+  by_default.output = (dir / "default.h5").string();
+  build_map(by_default);
+  expect_same_cells(automatic.output, by_default.output);
+  BuildOptions labelled = automatic;  // --labels auto ignores the traversal's label files
+  labelled.traversals = {trav};
+  labelled.output = (dir / "labelled_auto.h5").string();
+  build_map(labelled);
+  expect_same_cells(automatic.output, labelled.output);
+  BuildOptions network = labelled;  // the traversal's network-like labels give another map
+  network.labels = {};
+  network.output = (dir / "network.h5").string();
+  const BuildSummary n = build_map(network);
+  EXPECT_NE(s.points_fused, n.points_fused);
+  EXPECT_LT(s.points_fused, 0.95 * s.points);  // the tiny world's parked cars are ~20 % of its points
+  EXPECT_NE(ArchiveReader(automatic.output).metadata().extra.at("labels").find("auto:"), std::string::npos);
+  EXPECT_NE(ArchiveReader(network.output).metadata().extra.at("labels").find("velodyne_left_labels (60 of 60 scans)"),
+            std::string::npos);
+  // Against the simulator's truth: most parked-car points are labelled car, few static ones are.
+  PartitionScoreOptions score;
+  score.traversal = bare;
+  score.max_scans = 60;
+  score.labels = LabelSelection::parse("auto");
+  const LabelAgreement a = score_labels_against_truth(score);
+  std::printf("auto labels, first 60 scans: car recall %.3f of %llu, static recall %.3f, static precision %.4f\n", a.car_recall(),
+              static_cast<unsigned long long>(a.car), a.static_recall(), a.static_precision());
+  EXPECT_GT(a.car, 10000u);
+  EXPECT_GT(a.car_recall(), 0.6);
+  EXPECT_GT(a.static_recall(), 0.85);
+}
+
+TEST(MapBuild, LabelsNoneOrAFolderMissingAFileRefuseAStaticMap) {
+  const std::string trav = tiny_traversal();
+  const fs::path dir = test::scratch_dir("mapper_label_folder");
+  BuildOptions o = options(trav, (dir / "none.h5").string(), ClassSet::static_only());
+  o.max_scans = 10;
+  o.labels = LabelSelection::parse("none");
+  const std::string none = build_error(o);
+  EXPECT_NE(none.find("--labels none gives no labels"), std::string::npos) << none;
+  // A folder of the traversal's label files, all but the 5th scan's.
+  const fs::path labels = dir / "labels";
+  fs::create_directories(labels);
+  const Traversal t(trav);
+  const Timestamp fifth = t.velodyne_stamps()[4];
+  for (std::size_t k = 0; k < 10; ++k) {
+    const Timestamp stamp = t.velodyne_stamps()[k];
+    if (stamp != fifth) fs::create_symlink(fs::absolute(t.labels_path(stamp)), labels / (std::to_string(stamp) + ".label"));
+  }
+  o.labels = LabelSelection::parse(labels.string());
+  o.output = (dir / "folder.h5").string();
+  const std::string missing = build_error(o);
+  EXPECT_NE(missing.find((labels / (std::to_string(fifth) + ".label")).string()), std::string::npos) << missing;
+  EXPECT_NE(missing.find("1 of 10 scans have no label file"), std::string::npos) << missing;
+  // With the file there, the folder gives the map of the traversal's own labels.
+  fs::create_symlink(fs::absolute(t.labels_path(fifth)), labels / (std::to_string(fifth) + ".label"));
+  build_map(o);
+  BuildOptions own = o;
+  own.labels = {};
+  own.output = (dir / "own.h5").string();
+  build_map(own);
+  expect_same_cells(o.output, own.output);
+}
+
+TEST(Localize, AMethodWithLabelsIsRefusedWithLabelsNone) {
+  const std::string trav = tiny_traversal();
+  const fs::path dir = test::scratch_dir("localize_labels_none");
+  BuildOptions b = options(trav, (dir / "map.h5").string(), ClassSet::all());
+  b.max_scans = 20;
+  build_map(b);
+  LocalizeOptions o;
+  o.map = b.output;
+  o.traversal = trav;
+  o.method = LocalizeMethod::kStatic;
+  o.output = (dir / "out.tum").string();
+  o.max_scans = 5;
+  o.labels = LabelSelection::parse("none");
   try {
-    build_map(st);
+    run_localize(o);
     FAIL() << "no error";
   } catch (const InputError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("velodyne_left_labels/1547131046710002.label"), std::string::npos) << what;
-    EXPECT_NE(what.find("65 of 65"), std::string::npos) << what;
+    EXPECT_NE(what.find("--labels none gives no labels"), std::string::npos) << what;
+    EXPECT_NE(what.find("method static uses the semantic filter"), std::string::npos) << what;
   }
-  EXPECT_FALSE(fs::exists(st.output));
+  EXPECT_FALSE(fs::exists(o.output));
+  o.labels = LabelSelection::parse("auto");  // the auto labeller gives them
+  EXPECT_EQ(run_localize(o).scans, 5u);
 }
 
 TEST(PartitionScore, TinyTraversalScoresAboveTheFloor) {

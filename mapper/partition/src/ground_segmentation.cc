@@ -75,6 +75,13 @@ std::string GroundConfig::validate() const {
   return "";
 }
 
+void level_points(const std::vector<Eigen::Vector3f>& p_sensor, const Eigen::Isometry3d& T_world_sensor,
+                  std::vector<Eigen::Vector3f>* p_level) {
+  const Eigen::Matrix3f R = T_world_sensor.linear().cast<float>();
+  p_level->resize(p_sensor.size());
+  for (std::size_t i = 0; i < p_sensor.size(); ++i) (*p_level)[i] = R * p_sensor[i];
+}
+
 void segment_ground(const std::vector<Eigen::Vector3f>& p_level, const GroundConfig& c, GroundResult* out) {
   const int n_bins = static_cast<int>(std::ceil(c.max_range / c.bin_length));
   const std::size_t n = p_level.size();

@@ -35,9 +35,7 @@ std::vector<DynamicFilter::LabelVotes> DynamicFilter::count_label_votes(const st
 
 void DynamicFilter::process(const PartitionScan& scan, std::vector<std::uint8_t>* moving, DynamicFilterStats* stats) {
   const std::vector<Eigen::Vector3f>& p = *scan.points_sensor;
-  const Eigen::Matrix3f R = scan.T_world_sensor.linear().cast<float>();
-  level_.resize(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) level_[i] = R * p[i];
+  steadymap::level_points(p, scan.T_world_sensor, &level_);
   segment_ground(level_, config_.ground, &ground_);
   if (scan.labels) {
     movable_.resize(p.size());

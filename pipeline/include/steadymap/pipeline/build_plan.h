@@ -8,6 +8,7 @@
 
 #include "steadymap/converters/ins_poses.h"
 #include "steadymap/converters/traversal.h"
+#include "steadymap/pipeline/labels.h"
 #include "steadymap/pipeline/map_build.h"
 #include "steadymap/converters/sensor_trajectory.h"
 
@@ -19,7 +20,8 @@ struct TraversalPlan {
   std::vector<Timestamp> stamps;  ///< Scans with a pose, in order.
   std::uint64_t without_pose = 0; ///< Scans outside the pose source's time span.
   SensorTrajectory poses;         ///< Pose source: T_world_velo(t) = T_world_body(t) · T_body_velo.
-  bool labelled = false;          ///< Every used scan has a label file.
+  TraversalLabels labels;         ///< Where the scans' labels come from (--labels).
+  bool labelled = false;          ///< Every used scan has a label (a file, or the auto labeller).
   std::string poses_used;         ///< In words, for the summary and provenance.
   /// Odometry for the dynamic filter (paper: cluster centroids placed with the odometry): the INS
   /// (6-DoF) when gps/ins.csv exists, else the map's poses.
@@ -41,7 +43,8 @@ struct Plan {
   std::pair<std::size_t, std::size_t> locate(std::uint64_t global) const;
 };
 
-/// Opens the traversals, computes their poses and checks that δm's label needs are met.
+/// Opens the traversals, computes their poses, resolves their labels and checks that δm's label
+/// needs are met.
 Plan make_plan(const BuildOptions& options);
 
 }  // namespace steadymap::build

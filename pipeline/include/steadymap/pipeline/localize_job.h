@@ -11,6 +11,7 @@
 #include <string>
 
 #include "steadymap/formats/dynamic_class.h"
+#include "steadymap/pipeline/labels.h"
 #include "steadymap/pipeline/localize_config.h"
 #include "steadymap/pipeline/localize_method.h"
 
@@ -20,6 +21,7 @@ struct LocalizeOptions {
   std::string map;        ///< Archive (.h5).
   std::string traversal;  ///< Traversal folder (velodyne_left, gps/ins.csv, labels for static/combined).
   LocalizeMethod method = LocalizeMethod::kCombined;
+  LabelSelection labels;  ///< --labels, for every method but baseline: the traversal's if present, else auto.
   std::string output;     ///< TUM file of the estimates.
   std::string config;     ///< Optional YAML (see localize_config.h).
   std::string reference;  ///< Optional TUM: initial pose and ATE. Without it the INS gives the initial pose.
@@ -83,7 +85,8 @@ using LocalizeProgressFn = std::function<void(const LocalizeProgress&)>;
 LocalizeConfig effective_localize_config(const LocalizeOptions& options);
 
 /// Runs the whole job. Throws InputError on bad input (missing files, a traversal without
-/// ins.csv, labels missing for filtered/static/combined, an INS in another UTM zone than the map).
+/// ins.csv, labels missing for filtered/static/combined (--labels none, or a label folder without
+/// some scan's file), an INS in another UTM zone than the map).
 LocalizeSummary run_localize(const LocalizeOptions& options, const LocalizeProgressFn& progress = {});
 
 }  // namespace steadymap

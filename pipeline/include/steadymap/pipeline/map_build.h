@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "steadymap/formats/dynamic_class.h"
+#include "steadymap/pipeline/labels.h"
 #include "steadymap/pipeline/mapper_config.h"
 
 namespace steadymap {
@@ -29,7 +30,8 @@ struct BuildOptions {
   /// (paper eq. 3), so that maps of several traversals of one data set share W with its truth.
   std::string world_traversal;
   std::string output;                       ///< Archive path (.h5).
-  ClassSet map_classes = ClassSet::all();   ///< δm. Anything but S,E,D needs label files for every scan.
+  ClassSet map_classes = ClassSet::all();   ///< δm. Anything but S,E,D needs a label for every scan.
+  LabelSelection labels;                    ///< --labels: the traversals' labels if present, else auto (labels.h).
   PoseSource poses = PoseSource::kGroundTruth;
   std::string extrinsics_dir;               ///< Empty: <traversal>/extrinsics, else the SDK values.
   MapperConfig config;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "steadymap/ndt_om/ndt_om_builder.h"
+#include "steadymap/partition/auto_labels.h"
 #include "steadymap/partition/partition.h"
 
 namespace steadymap {
@@ -18,6 +19,9 @@ struct MapperConfig {
   NdtOmConfig map;
   PartitionConfig partition;    ///< f_d for mapping. Default: semantic filter when labels exist, no dynamic filter (the paper's maps).
   std::string label_table;      ///< Label table file; empty = the built-in SemanticKITTI table.
+  /// The auto labeller (`--labels auto`, and the default for traversals without labels); it segments
+  /// and clusters with partition.dynamic's ground and cluster settings.
+  AutoLabelConfig auto_labels;
   bool deskew = true;           ///< Place each point with the pose at its own time (azimuth within the sweep).
   double scan_period = 0.05;    ///< Sweep duration used for deskewing [s] (HDL-32E at 20 Hz).
   MapperConfig() { partition.dynamic_filter = false; }

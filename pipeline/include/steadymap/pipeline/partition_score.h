@@ -5,10 +5,12 @@
 //   dynamic filter:  SA = static points kept / static points (truth S and E both count as static),
 //                    DA = dynamic points removed / dynamic points, AA = √(SA·DA);
 //   semantic filter: recall of semi-static points (truth E not labelled static, i.e. kept out of
-//                    a static map) and the share of truth-static points it keeps;
+//                    a static map), the share of truth-static points it keeps, and the precision
+//                    of its static class (truth S among the points labelled static);
 //   combined (δ = {S} after both filters): truth-static points kept, non-static points removed.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "steadymap/pipeline/map_build.h"
 
@@ -19,6 +21,7 @@ struct PartitionScoreOptions {
   PoseSource poses = PoseSource::kGroundTruth;
   std::string extrinsics_dir;
   MapperConfig config;       ///< The dynamic filter is always run; partition.* and the label table apply.
+  LabelSelection labels;     ///< --labels: the traversal's (network-like) labels by default, or auto, or a folder.
   std::uint64_t max_scans = 0;  ///< 0 = all
 };
 
@@ -45,7 +48,9 @@ struct PartitionScore {
   // Semantic filter.
   std::uint64_t semi_static_removed = 0;  ///< Truth E with a non-static label.
   std::uint64_t static_labelled_static = 0;
+  std::uint64_t labelled_static = 0;      ///< Points with a static label (any truth).
   double semi_static_recall = 0, static_kept_by_semantic = 0;
+  double static_label_precision = 0;      ///< static_labelled_static / labelled_static.
   // Combined.
   std::uint64_t combined_static_kept = 0, combined_nonstatic_removed = 0;
   double combined_static_kept_rate = 0, combined_nonstatic_removed_rate = 0;
@@ -53,9 +58,21 @@ struct PartitionScore {
   // Time of the dynamic filter per scan [ms].
   double partition_ms_mean = 0, partition_ms_max = 0;
   std::string poses_used;
+  std::string labels_used;
 };
 
-/// Throws InputError when the traversal has no labels or no truth files.
+/// The truth of one simulated scan: per point its true class (0 S, 1 E, 2 D) and SemanticKITTI id.
+struct ScanTruth {
+  std::vector<std::uint8_t> classes;
+  std::vector<std::uint32_t> ids;
+};
+/// Reads <traversal>/truth/velodyne_left/<stamp>.truth (3 bytes per point: uint8 class, uint16 LE
+/// id); InputError naming the file when it is missing, its size is not 3 · expected or a class > 2.
+ScanTruth read_scan_truth(const std::string& path, std::size_t expected);
+std::string scan_truth_path(const std::string& traversal_dir, Timestamp stamp);
+
+/// Throws InputError when the traversal has no labels (--labels none, or an incomplete folder) or no
+/// truth files.
 PartitionScore score_partition(const PartitionScoreOptions& options);
 std::string partition_score_to_text(const PartitionScore& score);
 std::string partition_score_to_json(const PartitionScore& score);

@@ -1,6 +1,7 @@
 #pragma once
-// The build's scan preparation: turns scan k of a build plan into a MapScan — read, labels,
-// partition f_d, deskew. Calls must come in increasing scan order (the dynamic filter keeps tracks).
+// The build's scan preparation: turns scan k of a build plan into a MapScan — read, labels (files or
+// the auto labeller, labels.h), partition f_d, deskew. Calls must come in increasing scan order (the
+// dynamic filter keeps tracks).
 #include <memory>
 #include <vector>
 
@@ -8,6 +9,7 @@
 #include "steadymap/ndt_om/ndt_om_builder.h"
 #include "steadymap/partition/partition.h"
 #include "steadymap/pipeline/build_plan.h"
+#include "steadymap/pipeline/labels.h"
 
 namespace steadymap::build {
 
@@ -24,7 +26,7 @@ struct PreparedScan {
   std::size_t traversal = 0;
   Timestamp stamp_us = 0;
   MapScan scan;
-  std::vector<std::uint32_t> labels;  ///< The scan's labels (empty when the traversal has none).
+  std::vector<std::uint32_t> labels;  ///< The scan's labels (files or auto; empty when the traversal has none).
   double partition_ms = 0.0;
   bool has_snapshot = false;  ///< Tracker state after this scan (when a checkpoint follows it).
   TrackerSnapshot snapshot;
@@ -51,6 +53,7 @@ class ScanPreparer {
   LabelTable table_;
   std::size_t current_ = ~std::size_t{0};
   std::unique_ptr<Partitioner> partitioner_;
+  std::unique_ptr<ScanLabels> labels_;     // of the current traversal
   std::vector<Eigen::Vector3f> p_mid_;     // deskewed points in the mid-sweep sensor frame
   SweepTiming timing_;                     // per point: its pose in the sweep
   std::vector<DynamicClass> classes_;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace steadymap {
 
@@ -31,6 +32,11 @@ struct GroundResult {
   std::vector<float> height_above_ground;  ///< Per point [m]; NaN where no ground estimate (beyond max_range).
   std::vector<std::uint8_t> is_ground;     ///< Per point: 1 = ground.
 };
+
+/// The points in the level frame: origin at the sensor, axes of the world frame (z down),
+/// p_level = R_world_sensor · p_sensor (only the rotation of T_world_sensor is used).
+void level_points(const std::vector<Eigen::Vector3f>& p_sensor, const Eigen::Isometry3d& T_world_sensor,
+                  std::vector<Eigen::Vector3f>* p_level);
 
 /// Segments points given in the level frame: origin at the sensor, axes of the world frame, z DOWN
 /// (every steadymap world frame is north-east-down-like), p_level = R_world_sensor · p_sensor.

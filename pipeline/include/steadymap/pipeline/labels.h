@@ -1,0 +1,72 @@
+#pragma once
+// Where the per-point labels of a traversal's scans come from: the one place `build`,
+// `partition-score` and `localize` resolve `--labels auto|DIR|none` and read or compute a scan's
+// labels (the scan preparer and the localize job's point selector call it).
+//   default  the traversal's labels (velodyne_left_labels/<stamp>.label) when it has any, else auto;
+//   auto     the auto labeller (partition/auto_labels.h): SemanticKITTI ids from geometry;
+//   DIR      a folder of <stamp>.label files (SemanticKITTI uint32, one per point, in .bin order);
+//   none     no labels: a static map or a labelled method is refused, as for a traversal without any.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "steadymap/converters/traversal.h"
+#include "steadymap/partition/auto_labels.h"
+#include "steadymap/pipeline/mapper_config.h"
+
+namespace steadymap {
+
+/// What the user asked for (`--labels`).
+struct LabelSelection {
+  enum class Kind { kDefault, kAuto, kDirectory, kNone };
+  Kind kind = Kind::kDefault;
+  std::string dir;  ///< For kDirectory.
+  /// "" → default, "auto", "none", anything else a folder (which must exist: InputError otherwise).
+  static LabelSelection parse(const std::string& text);
+  /// "default", "auto", "none" or the folder (the checkpoint fingerprint and provenance).
+  std::string to_string() const;
+};
+
+/// The selection resolved for one traversal's scans.
+struct TraversalLabels {
+  enum class Kind { kFiles, kAuto, kNone };
+  Kind kind = Kind::kNone;
+  std::string dir;                    ///< Folder of the label files (kFiles).
+  std::size_t missing = 0;            ///< Scans without a label file (kFiles).
+  std::vector<std::string> examples;  ///< The first missing files (at most 3).
+  std::string description;            ///< In words, for the archive's provenance.
+  /// A label for every scan.
+  bool complete() const { return kind == Kind::kAuto || (kind == Kind::kFiles && missing == 0); }
+  /// Why not complete: the --labels none choice, or how many files are missing and which, ending
+  /// with `need` (what needs them); "" when complete.
+  std::string why_incomplete(std::size_t scans, const std::string& need) const;
+  std::string label_path(Timestamp stamp) const;  ///< <dir>/<stamp>.label
+};
+
+/// Resolves `selection` for the scans `stamps` of `traversal` (auto_config: for the description).
+TraversalLabels resolve_labels(const LabelSelection& selection, const Traversal& traversal, const std::vector<Timestamp>& stamps,
+                               const AutoLabelConfig& auto_config);
+
+/// A traversal's scan labels, read from its label files or computed by the auto labeller. The
+/// auto labeller sees the scan as the partition does (deskewed points in the sensor frame, the
+/// odometry pose), so it must be asked in scan order.
+class ScanLabels {
+ public:
+  ScanLabels(const TraversalLabels& labels, const MapperConfig& config);
+  ~ScanLabels();
+  /// The labels of the scan at `stamp` with point_count points: from its file, or from the auto
+  /// labeller on points_sensor [m, sensor frame] with T_world_sensor (its odometry pose; both are
+  /// only read by the auto labeller). Throws InputError for kNone or a missing or short file.
+  void read(Timestamp stamp, std::size_t point_count, const std::vector<Eigen::Vector3f>& points_sensor,
+            const Eigen::Isometry3d& T_world_sensor, std::vector<std::uint32_t>* out);
+  bool is_auto() const { return labeller_ != nullptr; }
+
+ private:
+  TraversalLabels labels_;
+  std::unique_ptr<AutoLabeller> labeller_;
+};
+
+}  // namespace steadymap
