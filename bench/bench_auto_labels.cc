@@ -1,15 +1,43 @@
 // The auto labeller (mapper/partition/auto_labels.h) against real labels: every labelled
 // SemanticKITTI scan of ../shared/data/semantickitti, as a table (docs/RESULTS.md, "Label-free
-// partition"); with --traversal SIM, also a simulated traversal against its truth ids.
-// Usage: bench_auto_labels [DATA_DIR] [--traversal SIM_TRAVERSAL] (DATA_DIR default: the shared data folder).
+// partition"), then the three full scans without the split of oversize clusters and with persons;
+// with --traversal SIM, also a simulated traversal's auto and network-like labels against its truth.
+// Usage: bench_auto_labels [DATA_DIR] [--traversal SIM_TRAVERSAL] (DATA_DIR: the shared data folder).
+#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <string>
 
 #include "steadymap/pipeline/auto_label_score.h"
 
+namespace {
+
+using namespace steadymap;
+
+const char* const kScans[][2] = {{"spvnas_sample/000000", "spvnas_sample/000000"},
+                                 {"ssc_seq08_loop_pair/000720", "ssc_seq08_loop_pair/000720"},
+                                 {"ssc_seq08_loop_pair/001500", "ssc_seq08_loop_pair/001500"},
+                                 {"mmdet3d_tiny/sequences/00/velodyne/000000", "mmdet3d_tiny/sequences/00/labels/000000"}};
+
+/// Scores every scan (rows when `print`); returns the three full scans together.
+LabelAgreement score_scans(const std::string& kitti, const MapperConfig& config, bool print, double* ms_per_scan = nullptr) {
+  LabelAgreement full;
+  double ms = 0.0;
+  for (const auto& s : kScans) {
+    const auto start = std::chrono::steady_clock::now();
+    const LabelAgreement a = score_auto_labels_semantickitti(kitti + s[0] + ".bin", kitti + s[1] + ".label", config);
+    if (print) std::fputs(label_agreement_row(s[0], a).c_str(), stdout);
+    if (a.points < 1000) continue;  // the 50-point sample
+    full += a;
+    ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / 3.0;
+  }
+  if (ms_per_scan) *ms_per_scan = ms;
+  return full;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  using namespace steadymap;
   std::string data = STEADYMAP_SHARED_DATA, traversal;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -19,19 +47,19 @@ int main(int argc, char** argv) {
   const std::string kitti = data + "/semantickitti/";
   MapperConfig config;
   config.partition.dynamic.ground.sensor_height = kKittiSensorHeight;
-  const char* scans[][2] = {{"spvnas_sample/000000", "spvnas_sample/000000"},
-                            {"ssc_seq08_loop_pair/000720", "ssc_seq08_loop_pair/000720"},
-                            {"ssc_seq08_loop_pair/001500", "ssc_seq08_loop_pair/001500"},
-                            {"mmdet3d_tiny/sequences/00/velodyne/000000", "mmdet3d_tiny/sequences/00/labels/000000"}};
   try {
     std::fputs(label_agreement_header().c_str(), stdout);
-    LabelAgreement full;
-    for (const auto& s : scans) {
-      const LabelAgreement a = score_auto_labels_semantickitti(kitti + s[0] + ".bin", kitti + s[1] + ".label", config);
-      std::fputs(label_agreement_row(s[0], a).c_str(), stdout);
-      if (a.points > 1000) full += a;
-    }
-    std::fputs(label_agreement_row("the three full scans", full).c_str(), stdout);
+    double ms = 0.0;
+    std::fputs(label_agreement_row("the three full scans", score_scans(kitti, config, true, &ms)).c_str(), stdout);
+    MapperConfig no_split = config;
+    no_split.auto_labels.split_cell_size = 0.0;
+    std::fputs(label_agreement_row("the three, no split (split_cell_size 0)", score_scans(kitti, no_split, false)).c_str(), stdout);
+    MapperConfig persons = config;
+    persons.auto_labels.persons = true;
+    const LabelAgreement p = score_scans(kitti, persons, false);
+    std::fputs(label_agreement_row("the three, persons on", p).c_str(), stdout);
+    std::printf("persons on: person recall %.3f of %llu points, person precision %.3f; labeller %.0f ms per full scan (read, label, score)\n",
+                p.person_recall(), static_cast<unsigned long long>(p.person), p.person_precision(), ms);
     if (!traversal.empty()) {
       PartitionScoreOptions o;
       o.traversal = traversal;

@@ -76,14 +76,7 @@ LabelAgreement score_auto_labels_semantickitti(const std::string& bin_path, cons
 }
 
 LabelAgreement score_labels_against_truth(const PartitionScoreOptions& o) {
-  BuildOptions bo;
-  bo.traversals = {o.traversal};
-  bo.poses = o.poses;
-  bo.extrinsics_dir = o.extrinsics_dir;
-  bo.max_scans = o.max_scans;
-  bo.map_classes = ClassSet::static_only();  // demands labels for every scan
-  bo.labels = o.labels;
-  bo.config = o.config;
+  BuildOptions bo = scoring_build_options(o);
   bo.config.partition.semantic_filter = bo.config.partition.dynamic_filter = false;  // the labels only
   const build::Plan plan = build::make_plan(bo);
   build::ScanPreparer preparer(plan, bo.config, LabelTable::semantickitti());
@@ -102,13 +95,30 @@ std::string label_agreement_header() {
          "|---|---|---|---|---|---|---|\n";
 }
 
-std::string label_agreement_row(const std::string& name, const LabelAgreement& a) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, "| %s | %llu | %.3f (%llu) | %.3f (%llu) | %.4f | %.3f | %.3f |\n", name.c_str(),
-                static_cast<unsigned long long>(a.points), a.car_recall(), static_cast<unsigned long long>(a.car),
-                a.moving_car_recall(), static_cast<unsigned long long>(a.moving_car), a.static_precision(), a.static_recall(),
-                a.car_precision());
+namespace {
+
+/// "0.918 (3453)", or "– (0)" without reference points.
+std::string recall_cell(std::uint64_t found, std::uint64_t total) {
+  char buf[64];
+  if (total == 0) return "– (0)";
+  std::snprintf(buf, sizeof buf, "%.3f (%llu)", ratio(found, total), static_cast<unsigned long long>(total));
   return buf;
+}
+
+std::string ratio_cell(std::uint64_t a, std::uint64_t b, const char* format) {
+  char buf[32];
+  if (b == 0) return "–";
+  std::snprintf(buf, sizeof buf, format, ratio(a, b));
+  return buf;
+}
+
+}  // namespace
+
+std::string label_agreement_row(const std::string& name, const LabelAgreement& a) {
+  return "| " + name + " | " + std::to_string(a.points) + " | " + recall_cell(a.car_found, a.car) + " | " +
+         recall_cell(a.moving_car_found, a.moving_car) + " | " + ratio_cell(a.labelled_static_true, a.labelled_static, "%.4f") +
+         " | " + ratio_cell(a.labelled_static_true, a.truth_static, "%.3f") + " | " +
+         ratio_cell(a.labelled_car_true, a.labelled_car, "%.3f") + " |\n";
 }
 
 }  // namespace steadymap

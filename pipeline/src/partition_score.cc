@@ -93,7 +93,7 @@ std::string scan_truth_path(const std::string& traversal_dir, Timestamp stamp) {
   return traversal_dir + "/truth/velodyne_left/" + std::to_string(stamp) + ".truth";
 }
 
-PartitionScore score_partition(const PartitionScoreOptions& o) {
+BuildOptions scoring_build_options(const PartitionScoreOptions& o) {
   BuildOptions bo;
   bo.traversals = {o.traversal};
   bo.poses = o.poses;
@@ -102,6 +102,11 @@ PartitionScore score_partition(const PartitionScoreOptions& o) {
   bo.map_classes = ClassSet::static_only();  // demands labels for every scan
   bo.labels = o.labels;
   bo.config = o.config;
+  return bo;
+}
+
+PartitionScore score_partition(const PartitionScoreOptions& o) {
+  BuildOptions bo = scoring_build_options(o);
   bo.config.partition.semantic_filter = false;  // classes from the dynamic filter alone; labels still gate movability
   bo.config.partition.dynamic_filter = true;
   if (std::string e = bo.config.validate(); !e.empty()) throw InputError("partition-score config: " + e);

@@ -71,6 +71,9 @@ struct ScanTruth {
 ScanTruth read_scan_truth(const std::string& path, std::size_t expected);
 std::string scan_truth_path(const std::string& traversal_dir, Timestamp stamp);
 
+/// The build options that read a scored traversal as the build does, demanding a label per scan.
+BuildOptions scoring_build_options(const PartitionScoreOptions& options);
+
 /// Throws InputError when the traversal has no labels (--labels none, or an incomplete folder) or no
 /// truth files.
 PartitionScore score_partition(const PartitionScoreOptions& options);
