@@ -11,11 +11,17 @@ namespace {
 
 constexpr double kEps = 1e-6;
 
-// Window grid of a facade: u along the wall, v height above the ground (m).
-bool is_window(double u, double v) {
+// Window grid of a facade: u along the wall, v height above the ground (m). Each building has its
+// own: window bays 2.4–4.2 m apart, windows filling 35–70 % of a bay, 1.1–1.7 m tall, storeys
+// 2.8–3.4 m, the grid shifted along the wall (drawn from the object id, so it is the same for every
+// ray and every day).
+bool is_window(double u, double v, std::uint32_t object) {
   if (v < 1.0) return false;
-  const double fv = std::fmod(v, 3.2), fu = std::fmod(u + 100.0, 3.6);
-  return fv > 0.9 && fv < 2.3 && fu > 0.8 && fu < 2.8;
+  const double bay = 2.4 + 1.8 * hash_uniform(object, 41), fill = 0.35 + 0.35 * hash_uniform(object, 42);
+  const double storey = 2.8 + 0.6 * hash_uniform(object, 43), tall = 1.1 + 0.6 * hash_uniform(object, 44);
+  const double sill = 0.8 + 0.3 * hash_uniform(object, 45), shift = bay * hash_uniform(object, 46);
+  const double fv = std::fmod(v, storey), fu = std::fmod(u + shift + 1000.0, bay);
+  return fv > sill && fv < sill + tall && std::abs(fu - 0.5 * bay) < 0.5 * fill * bay;
 }
 
 
@@ -53,7 +59,7 @@ bool intersect_box(const Primitive& p, const Ray& ray, double t_max, std::uint64
   if ((p.surface.flags & kWindows) && axis < 2 && edge > 0.6) {
     const double u = axis == 0 ? local[1] : local[0];
     const double height = p.z_ground - (zc + local[2]);
-    if (is_window(u + p.cx + p.cy, height)) {
+    if (is_window(u + p.cx + p.cy, height, p.surface.object)) {
       // Glass: most rays give no return, the rest come back from the room behind.
       if (hash_uniform(key, p.surface.object, 17) < 0.55) return false;
       t = std::min(t + 0.5 + 4.0 * hash_uniform(key, p.surface.object, 18), std::max(t, t1 - 0.05));
