@@ -72,7 +72,7 @@ void add_sign(TownBuilder& b, const Eigen::Vector2d& c, double facing) {
 // closed at both ends by opaque advertising panels).
 void add_pavement_objects(TownBuilder& b, const Street& s) {
   const double sw = b.cfg.sidewalk_width;
-  auto place = [&](int side, double u, double from_kerb) { return s.a + u * s.dir() + (s.half[side] + from_kerb) * s.normal(side); };
+  auto place = [&](int side, double u, double from_kerb) -> Eigen::Vector2d { return s.a + u * s.dir() + (s.half[side] + from_kerb) * s.normal(side); };
   for (double u = b.rng.uniform(10.0, 60.0); u < s.length; u += b.rng.uniform(30.0, 80.0)) {
     if (near_junction(s, u, b.max_half() + 2.0)) continue;
     const int side = b.rng.index(2);

@@ -2,6 +2,8 @@
 // Plus the INS status spans of a longer traversal and bad configs.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <algorithm>
 #include <filesystem>
 #include <map>
@@ -124,6 +126,32 @@ TEST(Presets, BudgetsAndSchedules) {
   bad.town.route = {{1, 1}, {2, 2}, {1, 2}, {2, 1}};  // diagonal: not a street
   EXPECT_THROW(sim::simulate(bad, test::scratch_dir("sim_bad").string()), InputError);
   EXPECT_THROW(sim::set_days(&paper, 1), InputError);
+}
+
+// Every solid of every preset's town stands on the town's land, with finite coordinates and a
+// sensible size (a street object placed from a dangling expression once stood at 1e200 m).
+TEST(Presets, EveryPrimitiveStandsOnTheTownsLand) {
+  for (const std::string& name : sim::preset_names()) {
+    const sim::SimulationConfig c = sim::preset_config(name);
+    const sim::Town town = sim::build_town(c.town, c.seed);
+    ASSERT_GT(town.primitives.size(), 100u) << name;
+    for (std::size_t k = 0; k < town.primitives.size(); ++k) {
+      const sim::Primitive& p = town.primitives[k];
+      ASSERT_TRUE(std::isfinite(p.cx) && std::isfinite(p.cy) && std::isfinite(p.z_top) && std::isfinite(p.z_bottom))
+          << name << " primitive " << k;
+      EXPECT_GE(p.cx, town.min.x()) << name << " primitive " << k << " (semantic " << p.surface.semantic << ")";
+      EXPECT_LE(p.cx, town.max.x()) << name << " primitive " << k << " (semantic " << p.surface.semantic << ")";
+      EXPECT_GE(p.cy, town.min.y()) << name << " primitive " << k << " (semantic " << p.surface.semantic << ")";
+      EXPECT_LE(p.cy, town.max.y()) << name << " primitive " << k << " (semantic " << p.surface.semantic << ")";
+      EXPECT_LT(p.footprint_radius(), 100.0) << name << " primitive " << k;
+      EXPECT_LT(p.z_top, p.z_bottom) << name << " primitive " << k << " (z down: top above bottom)";
+    }
+    for (const sim::ParkingBay& bay : town.bays) {
+      EXPECT_TRUE(bay.centre.x() >= town.min.x() && bay.centre.x() <= town.max.x() && bay.centre.y() >= town.min.y() &&
+                  bay.centre.y() <= town.max.y())
+          << name << " bay at " << bay.centre.transpose();
+    }
+  }
 }
 
 }  // namespace
