@@ -1,6 +1,6 @@
 # converters: RobotCar logs and SemanticKITTI scans in, typed records, poses (world frame, INS,
 # chained radar ground truth aligned with Ceres), point clouds and the one PLY / PCD / PNG writer out.
-# No PCL or Ceres in the public headers; PCL I/O is confined to src/pcd_writer.cc, Ceres to
+# No PCL or Ceres in the public headers; PCL I/O (the PCD writer and reader) is confined to src/pcd_io.cc, Ceres to
 # src/gt_alignment.cc.
 steadymap_add_library(converters
   SOURCES
@@ -10,13 +10,14 @@ steadymap_add_library(converters
     src/gt_alignment.cc
     src/ins.cc
     src/ins_poses.cc
-    src/pcd_writer.cc
+    src/pcd_io.cc
     src/ply_io.cc
     src/png_write.cc
     src/point_cloud.cc
     src/point_sink.cc
     src/radar_odometry.cc
     src/semantickitti.cc
+    src/source.cc
     src/sensor_trajectory.cc
     src/sweep.cc
     src/text_reader.cc
@@ -30,5 +31,5 @@ steadymap_add_library(converters
   PUBLIC_LINK steadymap::formats
   PRIVATE_LINK PNG::PNG Ceres::ceres ${PCL_IO_LIBRARIES} ${PCL_COMMON_LIBRARIES})
 # PCL's I/O for the one PCD writer, as SYSTEM headers so its warnings do not fail our build.
-set_source_files_properties(src/pcd_writer.cc PROPERTIES COMPILE_OPTIONS "-Wno-pedantic")
+set_source_files_properties(src/pcd_io.cc PROPERTIES COMPILE_OPTIONS "-Wno-pedantic")
 target_include_directories(steadymap_converters SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

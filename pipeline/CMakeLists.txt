@@ -24,6 +24,7 @@ steadymap_add_library(pipeline
     src/localize_job.cc
     src/map_distance.cc
     src/map_build.cc
+    src/odometry_noise.cc
     src/mapper_config.cc
     src/partition_score.cc
     src/scan_preparer.cc

@@ -30,7 +30,13 @@ void add_simulate_command(CLI::App& app);
 /// The help of --labels (build, localize, partition-score); pipeline/labels.h parses the choice.
 inline constexpr const char* kLabelsHelp =
     "Per-point labels: auto (from geometry: vehicles, ground, the rest static), DIR (a folder of <stamp>.label "
-    "files) or none; default: the traversal's velodyne_left_labels/ if present, else auto";
+    "files; NNNNNN.label after the scan for kitti and pcd) or none; default: the source's labels if present "
+    "(velodyne_left_labels/, KITTI labels/, a PCD label field), else auto";
+
+/// The help of --format (every command that reads a sequence; converters/source.h).
+inline constexpr const char* kFormatHelp =
+    "Sequence layout: robotcar, kitti (velodyne/*.bin, times.txt, poses.txt + calib.txt) or pcd (*.pcd with VIEWPOINT); "
+    "default: detected from the folder";
 
 // pipeline_*.cc: build, partition-score, localize
 void add_pipeline_commands(CLI::App& app);

@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "number_checks.h"
 #include "steadymap/converters/ground_truth.h"
+#include "steadymap/converters/source.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/tum.h"
 
@@ -14,7 +15,7 @@ namespace steadymap::cli {
 namespace {
 
 struct AlignGtArgs {
-  std::string traversal, reference, odometry = "auto", extrinsics, loss = "none", output;
+  std::string traversal, format, poses, reference, odometry = "auto", extrinsics, loss = "none", output;
   double loss_scale_m = 2.0;
 };
 
@@ -52,6 +53,8 @@ void add_align_gt_command(CLI::App& app) {
   cmd->add_option("--traversal", args->traversal,
                   "Traversal folder (gt/radar_odometry.csv, gps/, velodyne_left.timestamps)")
       ->required();
+  cmd->add_option("--format", args->format, kFormatHelp);
+  cmd->add_option("--poses", args->poses, "KITTI/PCD: the sensor poses from this TUM file (z up) instead of poses.txt / VIEWPOINT");
   cmd->add_option("--reference-traversal", args->reference,
                   "Traversal whose first GOOD INS pose (else first GPS fix) is the world frame; default: --traversal");
   cmd->add_option("--odometry", args->odometry,
@@ -63,6 +66,19 @@ void add_align_gt_command(CLI::App& app) {
   checked(cmd->add_option("--loss-scale", args->loss_scale_m, "Scale of the robust loss (m)"), {0, 1e6, "m", /*lo_open=*/true});
   cmd->add_option("-o,--output", args->output, "Output TUM file of T_world_velo")->required();
   cmd->callback([args] {
+    SourceOptions source_options;
+    source_options.format = args->format;
+    source_options.poses_tum = args->poses;
+    const std::unique_ptr<Source> source = open_source(args->traversal, source_options);
+    if (!source->robotcar()) {  // a KITTI or PCD sequence: its own poses are the ground truth
+      const SensorTrajectory poses = source->poses();
+      std::vector<StampedPose> at_scans;
+      for (Timestamp s : source->stamps()) at_scans.push_back({s, poses.T_world_sensor(s)});
+      write_tum(args->output, Trajectory(std::move(at_scans), source->dir()));
+      std::printf("poses           %s\nsensor poses    %zu (T_world_sensor, z down)\nwrote           %s\n", source->poses_description().c_str(),
+                  source->stamps().size(), args->output.c_str());
+      return;
+    }
     const Traversal traversal(args->traversal);
     const Traversal reference(args->reference.empty() ? args->traversal : args->reference);
     if (!traversal.has_velodyne()) {

@@ -5,13 +5,14 @@
 
 #include "commands.h"
 #include "steadymap/converters/point_cloud.h"
+#include "steadymap/converters/source.h"
 #include "steadymap/formats/error.h"
 
 namespace steadymap::cli {
 namespace {
 
 struct CloudArgs {
-  std::string traversal, reference, poses = "gt", frame = "world", odometry = "auto", extrinsics, output;
+  std::string traversal, format, reference, poses = "gt", frame = "world", odometry = "auto", extrinsics, output;
   Timestamp from_us = 0, to_us = 0;
 };
 
@@ -22,9 +23,10 @@ void add_cloud_command(CLI::App& app) {
       "cloud", "Build a point cloud of Velodyne scans placed with GT or INS poses; write .pcd or .ply");
   auto args = std::make_shared<CloudArgs>();
   cmd->add_option("--traversal", args->traversal, "Traversal folder")->required();
+  cmd->add_option("--format", args->format, kFormatHelp);
   cmd->add_option("--from", args->from_us, "First scan stamp (µs, inclusive); default: the first scan");
   cmd->add_option("--to", args->to_us, "Last scan stamp (µs, inclusive); default: the last scan");
-  cmd->add_option("--poses", args->poses, "Poses: gt (aligned radar ground truth) or ins");
+  cmd->add_option("--poses", args->poses, "Poses: gt (RobotCar: aligned radar ground truth; KITTI/PCD: their own poses) or ins; KITTI/PCD: FILE.tum");
   cmd->add_option("--frame", args->frame, "Output frame: world, or sensor (the first scan's Velodyne frame, z down)");
   cmd->add_option("--reference-traversal", args->reference, "Traversal defining the world frame; default: --traversal");
   cmd->add_option("--odometry", args->odometry, "UTM odometry for the GT alignment: auto, ins or gps");
@@ -35,16 +37,19 @@ void add_cloud_command(CLI::App& app) {
       throw InputError("cloud: expected 0 ≤ --from ≤ --to, found --from " + std::to_string(args->from_us) + " --to " +
                        std::to_string(args->to_us));
     }
-    const Traversal traversal(args->traversal);
-    const Traversal reference(args->reference.empty() ? args->traversal : args->reference);
+    SourceOptions source_options;
+    source_options.format = args->format;
+    if (args->poses != "gt" && args->poses != "ins") source_options.poses_tum = args->poses;  // a KITTI/PCD source's TUM file
+    const std::unique_ptr<Source> source = open_source(args->traversal, source_options);
     CloudOptions options;
     options.from_us = args->from_us;
     options.to_us = args->to_us;
-    options.poses = parse_cloud_poses(args->poses);
+    options.poses = source->robotcar() ? parse_cloud_poses(args->poses) : CloudPoses::kGroundTruth;
     options.frame = parse_cloud_frame(args->frame);
     options.ground_truth.odometry = parse_odometry_source(args->odometry);
     options.ground_truth.extrinsics_dir = args->extrinsics;
-    const PointCloud cloud = build_point_cloud(traversal, reference, options);
+    const PointCloud cloud = source->robotcar() ? build_point_cloud(*source->robotcar(), Traversal(args->reference.empty() ? args->traversal : args->reference), options)
+                                                : build_point_cloud(*source, options);
     write_point_cloud(args->output, cloud);
     std::printf("wrote %zu points (frame %s) to %s\n", cloud.size(), cloud.frame.c_str(), args->output.c_str());
   });

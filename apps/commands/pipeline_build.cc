@@ -14,7 +14,7 @@ namespace {
 
 struct BuildArgs {
   std::vector<std::string> traversals;
-  std::string map_type, classes, poses = "gt", world_traversal, config, extrinsics, output, checkpoint_dir, labels;
+  std::string format, map_type, classes, poses = "gt", world_traversal, config, extrinsics, output, checkpoint_dir, labels;
   int threads = 0;
   std::uint64_t checkpoint_every = 0, max_scans = 0;
   bool resume = false, quiet = false;
@@ -49,7 +49,9 @@ void add_build_command(CLI::App& app) {
   cmd->add_option("--map-type", a->map_type, "baseline (δm = S,E,D) or static (δm = S, needs labels: see --labels)");
   cmd->add_option("--labels", a->labels, kLabelsHelp);
   cmd->add_option("--classes", a->classes, "δm as letters, e.g. S or S,E (instead of --map-type)");
-  cmd->add_option("--poses", a->poses, "gt: converters' aligned radar ground truth (default); truth: simulator truth/poses_velodyne.tum");
+  cmd->add_option("--format", a->format, kFormatHelp);
+  cmd->add_option("--poses", a->poses, "gt: RobotCar's aligned radar ground truth, a KITTI/PCD source's own poses (default); truth: simulator "
+                                       "truth/poses_velodyne.tum; FILE.tum: a KITTI/PCD source's sensor poses (z up, like VIEWPOINT)");
   cmd->add_option("--config", a->config, "YAML configuration (see pipeline/config/build_default.yaml)");
   cmd->add_option("--extrinsics", a->extrinsics, "Extrinsics folder; default <traversal>/extrinsics, else the SDK values");
   checked(cmd->add_option("--threads", a->threads, "Ray-traversal threads, 1 or 2 (the map does not depend on it; reading and mapping already run on two threads)"), {1, 256, "", false, true});
@@ -66,7 +68,8 @@ void add_build_command(CLI::App& app) {
     o.output = a->output;
     o.map_classes = map_classes(*a);
     o.labels = LabelSelection::parse(a->labels);
-    o.poses = parse_pose_source(a->poses);
+    o.source.format = a->format;
+    o.poses = parse_pose_argument(a->poses, &o.source);
     o.extrinsics_dir = a->extrinsics;
     if (!a->config.empty()) o.config = load_mapper_config(a->config);
     if (a->threads > 0) o.config.map.num_threads = a->threads;
@@ -80,6 +83,7 @@ void add_build_command(CLI::App& app) {
     if (!a->config.empty()) o.command_line += " --config " + a->config;
     if (!a->world_traversal.empty()) o.command_line += " --world-from " + a->world_traversal;
     if (!a->labels.empty()) o.command_line += " --labels " + a->labels;
+    if (!a->format.empty()) o.command_line += " --format " + a->format;
     (void)app;
     const BuildSummary s = build_map(o, progress_display(a->quiet));
     std::printf("wrote %s: %zu submaps, %zu cells, δm = %s\n", s.output.c_str(), s.submaps, s.cells, o.map_classes.to_string().c_str());

@@ -55,7 +55,12 @@ void add_localize_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("localize", "NDT-MCL localisation of a traversal in a map (paper §V, Table I methods)");
   LocalizeOptions& o = args->options;
   cmd->add_option("--map", o.map, "Map archive (.h5)")->required();
-  cmd->add_option("--traversal", o.traversal, "Traversal folder (velodyne_left, gps/ins.csv; labels for filtered/static/combined: see --labels)")->required();
+  cmd->add_option("--traversal", o.traversal, "Sequence folder: RobotCar traversal (velodyne_left, gps/ins.csv), KITTI sequence or PCD scans; labels: see --labels")->required();
+  cmd->add_option("--format", o.source.format, kFormatHelp);
+  cmd->add_option("--poses", o.source.poses_tum, "KITTI/PCD: the sensor poses from this TUM file (z up, like VIEWPOINT) instead of poses.txt / VIEWPOINT");
+  cmd->add_option("--odometry", o.odometry, "KITTI/PCD: odometry T_world_sensor (TUM, the project's z-down frames); default: the source's poses "
+                                            "with noise (2 % of the distance in x and y, yaw 0.001 rad/m + 2 % of the turn)");
+  checked(cmd->add_option("--odometry-seed", o.odometry_noise.seed, "Seed of the noise of the odometry derived from the poses (default 1)"), {0, 1.8e19, "", false, true});
   cmd->add_option("--method", args->method, "baseline (all points), filtered (dynamic filter), static (semantic filter), combined (both)")
       ->capture_default_str();
   cmd->add_option("--labels", args->labels, kLabelsHelp);

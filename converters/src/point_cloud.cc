@@ -1,9 +1,11 @@
 #include "steadymap/converters/point_cloud.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "steadymap/converters/ins_poses.h"
 #include "steadymap/converters/point_sink.h"
+#include "steadymap/converters/source.h"
 #include "steadymap/formats/error.h"
 
 namespace steadymap {
@@ -80,12 +82,14 @@ void append_scan(const VelodyneScan& scan, const Eigen::Isometry3d& T_out_velo, 
   cloud->intensity.insert(cloud->intensity.end(), scan.intensity.begin(), scan.intensity.end());
 }
 
-PointCloud build_point_cloud(const Traversal& traversal, const Traversal& reference, const CloudOptions& options) {
-  const std::vector<Timestamp> stamps = scans_in_range(traversal, options);
-  const bool single_sensor = options.frame == CloudFrame::kSensor && stamps.size() == 1;
-  const Trajectory T_world_velo = single_sensor ? Trajectory() : world_poses(traversal, reference, options, stamps);
+namespace {
+
+/// The scans at `stamps` placed with T_world_velo (empty: a single scan in its own frame).
+PointCloud place_scans(const std::vector<Timestamp>& stamps, const Trajectory& T_world_velo, const CloudOptions& options,
+                       const std::string& sensor_name, const std::function<VelodyneScan(Timestamp)>& read_scan) {
+  const bool single_sensor = T_world_velo.empty();
   PointCloud cloud;
-  cloud.frame = options.frame == CloudFrame::kWorld ? "world" : "velodyne_left@" + std::to_string(stamps.front());
+  cloud.frame = options.frame == CloudFrame::kWorld ? "world" : sensor_name + "@" + std::to_string(stamps.front());
   const Eigen::Isometry3d T_out_world =
       options.frame == CloudFrame::kWorld
           ? Eigen::Isometry3d::Identity()
@@ -94,9 +98,38 @@ PointCloud build_point_cloud(const Traversal& traversal, const Traversal& refere
     const bool same_frame = options.frame == CloudFrame::kSensor && i == 0;  // identity: copy exactly
     const Eigen::Isometry3d T_out_velo =
         same_frame ? Eigen::Isometry3d::Identity() : T_out_world * T_world_velo.poses()[i].T_world_body;
-    append_scan(traversal.read_scan(stamps[i]), T_out_velo, same_frame, &cloud);
+    append_scan(read_scan(stamps[i]), T_out_velo, same_frame, &cloud);
   }
   return cloud;
+}
+
+}  // namespace
+
+PointCloud build_point_cloud(const Traversal& traversal, const Traversal& reference, const CloudOptions& options) {
+  const std::vector<Timestamp> stamps = scans_in_range(traversal, options);
+  const bool single_sensor = options.frame == CloudFrame::kSensor && stamps.size() == 1;
+  const Trajectory T_world_velo = single_sensor ? Trajectory() : world_poses(traversal, reference, options, stamps);
+  return place_scans(stamps, T_world_velo, options, "velodyne_left", [&](Timestamp t) { return traversal.read_scan(t); });
+}
+
+PointCloud build_point_cloud(const Source& source, const CloudOptions& options) {
+  if (const Traversal* t = source.robotcar()) return build_point_cloud(*t, *t, options);
+  const std::vector<Timestamp>& all = source.stamps();
+  const Timestamp from = options.from_us != 0 ? options.from_us : all.front();
+  const Timestamp to = options.to_us != 0 ? options.to_us : all.back();
+  const std::vector<Timestamp> stamps(std::lower_bound(all.begin(), all.end(), from), std::upper_bound(all.begin(), all.end(), to));
+  if (stamps.empty()) {
+    throw InputError(located(source.dir(), "", "expected at least one scan stamp in [" + std::to_string(from) + ", " + std::to_string(to) +
+                                                   "], found none (scans span " + std::to_string(all.front()) + " … " + std::to_string(all.back()) + ")"));
+  }
+  Trajectory T_world_velo;
+  if (!(options.frame == CloudFrame::kSensor && stamps.size() == 1)) {
+    const SensorTrajectory poses = source.poses();
+    std::vector<StampedPose> p;
+    for (Timestamp s : stamps) p.push_back({s, poses.T_world_sensor(s)});
+    T_world_velo = Trajectory(std::move(p), source.dir());
+  }
+  return place_scans(stamps, T_world_velo, options, "sensor", [&](Timestamp t) { return source.read_scan(t); });
 }
 
 void write_pcd(const std::string& path, const PointCloud& cloud) {

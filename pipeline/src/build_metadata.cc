@@ -10,6 +10,8 @@ std::string fingerprint(const BuildOptions& o) {
   // Without num_threads: the map does not depend on it, so a resume may use another count.
   std::string f = "classes=" + o.map_classes.to_string() + "\nposes=" + std::to_string(static_cast<int>(o.poses)) +
                   "\nextrinsics=" + o.extrinsics_dir + "\nmax_scans=" + std::to_string(o.max_scans) + "\nlabels=" + o.labels.to_string() + "\n";
+  if (!o.source.format.empty()) f += "format=" + o.source.format + "\n";
+  if (!o.source.poses_tum.empty()) f += "poses_tum=" + fs::absolute(o.source.poses_tum).lexically_normal().string() + "\n";
   for (const std::string& t : o.traversals) f += "traversal=" + fs::absolute(t).lexically_normal().string() + "\n";
   return f + mapper_config_to_yaml(o.config, false);
 }

@@ -16,6 +16,15 @@ PoseSource parse_pose_source(const std::string& name) {
   throw InputError("--poses: expected 'gt' (aligned radar ground truth) or 'truth' (simulator truth), found " + quote_input(name));
 }
 
+PoseSource parse_pose_argument(const std::string& value, SourceOptions* source) {
+  if (value == "gt" || value == "truth") return parse_pose_source(value);
+  if (!std::filesystem::is_regular_file(value)) {
+    throw InputError("--poses: expected 'gt', 'truth' or a TUM file of the sensor poses (kitti, pcd), found " + quote_input(value));
+  }
+  source->poses_tum = value;
+  return PoseSource::kGroundTruth;
+}
+
 std::vector<std::string> missing_label_files(const std::string& traversal_dir, std::size_t limit, std::size_t* missing_count) {
   const Traversal t(traversal_dir);
   std::vector<std::string> out;
@@ -40,7 +49,25 @@ std::pair<std::size_t, std::size_t> Plan::locate(std::uint64_t global) const {
 
 namespace {
 
-void set_poses(const BuildOptions& options, const Traversal& reference, TraversalPlan* p) {
+SourceFormat detect_or_given(const std::string& dir, const SourceOptions& o) {
+  return o.format.empty() || o.format == "auto" ? detect_source_format(dir) : parse_source_format(o.format);
+}
+
+void set_poses(const BuildOptions& options, const Traversal* reference, TraversalPlan* p) {
+  const Traversal* robotcar = p->source->robotcar();
+  if (!robotcar) {
+    if (options.poses == PoseSource::kTruth) {
+      throw InputError(located(p->dir, "", std::string("--poses truth is the simulator's truth of a RobotCar-layout traversal; this is a ") +
+                                               to_string(p->source->format()) + " sequence (its own poses are the default)"));
+    }
+    if (!p->source->has_poses()) {
+      throw InputError(located(p->dir, "", "expected sensor poses to build a map (KITTI poses.txt with calib.txt, or --poses FILE.tum), found none"));
+    }
+    p->poses = p->source->poses();
+    p->poses_used = p->source->poses_description();
+    return;
+  }
+  if (!reference) throw InputError(located(p->dir, "", "a RobotCar traversal needs a RobotCar world frame (--world-from a RobotCar traversal)"));
   if (options.poses == PoseSource::kTruth) {
     const std::string tum = p->dir + "/truth/poses_velodyne.tum";
     if (!std::filesystem::exists(tum)) {
@@ -52,11 +79,11 @@ void set_poses(const BuildOptions& options, const Traversal& reference, Traversa
   }
   // The steps of align_ground_truth (converters), without its Velodyne-stamp check: scans outside
   // the ground truth's span are counted and left out here instead of failing the build.
-  const Traversal& t = p->traversal;
+  const Traversal& t = *robotcar;
   const Extrinsics extrinsics = load_extrinsics(t.dir(), options.extrinsics_dir);
   const OdometrySource source = t.has_ins() ? OdometrySource::kIns : OdometrySource::kGps;
   std::size_t not_good = 0;
-  const WorldFrame world = world_frame_of(reference);
+  const WorldFrame world = world_frame_of(*reference);
   const std::vector<StampedPosition> odometry = odometry_positions(t, source, world, extrinsics, &not_good);
   const Trajectory T_G_radar = chain_radar_odometry(t.read_radar_odometry());
   const AlignmentOptions alignment_options;
@@ -74,11 +101,11 @@ void set_poses(const BuildOptions& options, const Traversal& reference, Traversa
 }
 
 void set_odometry(const BuildOptions& options, const WorldFrame& world, TraversalPlan* p) {
-  const Traversal& t = p->traversal;
-  if (!t.has_ins()) {
+  if (!p->source->robotcar() || !p->source->robotcar()->has_ins()) {
     p->odometry_used = "the map's poses (no gps/ins.csv)";
     return;
   }
+  const Traversal& t = *p->source->robotcar();
   std::size_t not_good = 0;
   p->ins = ins_odometry(t, world, options.extrinsics_dir, &not_good);
   p->has_ins = true;
@@ -90,15 +117,21 @@ void set_odometry(const BuildOptions& options, const WorldFrame& world, Traversa
 Plan make_plan(const BuildOptions& options) {
   if (options.traversals.empty()) throw InputError("build: expected at least one --traversal");
   Plan plan;
-  const Traversal reference(options.world_traversal.empty() ? options.traversals.front() : options.world_traversal);
-  plan.world = world_frame_of(reference);
+  const std::string world_dir = options.world_traversal.empty() ? options.traversals.front() : options.world_traversal;
+  std::unique_ptr<Traversal> reference;
+  if (detect_or_given(world_dir, options.source) == SourceFormat::kRobotCar) {
+    reference = std::make_unique<Traversal>(world_dir);
+    plan.world = world_frame_of(*reference);
+  } else {
+    plan.world.source = "the sensor poses' own frame of " + world_dir + " (not georeferenced)";
+  }
   for (const std::string& dir : options.traversals) {
-    plan.traversals.emplace_back(dir);
+    plan.traversals.emplace_back(dir, options.source);
     TraversalPlan& p = plan.traversals.back();
-    p.name = p.traversal.name();
-    set_poses(options, reference, &p);
+    p.name = p.source->name();
+    set_poses(options, reference.get(), &p);
     set_odometry(options, plan.world, &p);
-    for (Timestamp s : p.traversal.velodyne_stamps()) {
+    for (Timestamp s : p.source->stamps()) {
       if (!p.poses.covers(s)) {
         ++p.without_pose;
         continue;
@@ -107,7 +140,7 @@ Plan make_plan(const BuildOptions& options) {
       p.stamps.push_back(s);
     }
     if (p.stamps.empty()) throw InputError(located(dir, "", "no scan lies within the poses' time span"));
-    p.labels = resolve_labels(options.labels, p.traversal, p.stamps, options.config.auto_labels);
+    p.labels = resolve_labels(options.labels, p.source, p.stamps, options.config.auto_labels);
     p.labelled = p.labels.complete();
     if (!p.labelled && options.map_classes != ClassSet::all()) {
       const std::string need = "map classes " + options.map_classes.to_string() + " need a label for every scan";

@@ -33,7 +33,14 @@ std::string LabelSelection::to_string() const {
   return "?";
 }
 
-std::string TraversalLabels::label_path(Timestamp stamp) const { return (fs::path(dir) / (std::to_string(stamp) + ".label")).string(); }
+std::string TraversalLabels::label_path(Timestamp stamp) const {
+  if (from_source) return source->labels_path(stamp);
+  return (fs::path(dir) / (source ? source->label_file_name(stamp) : std::to_string(stamp) + ".label")).string();
+}
+
+std::vector<std::uint32_t> TraversalLabels::read(Timestamp stamp, std::size_t point_count) const {
+  return from_source ? source->read_scan_labels(stamp, point_count) : read_labels(label_path(stamp), point_count);
+}
 
 std::string TraversalLabels::why_incomplete(std::size_t scans, const std::string& need) const {
   if (complete()) return "";
@@ -55,6 +62,11 @@ std::string auto_description(const AutoLabelConfig& c) {
 
 TraversalLabels resolve_labels(const LabelSelection& selection, const Traversal& traversal, const std::vector<Timestamp>& stamps,
                                const AutoLabelConfig& auto_config) {
+  return resolve_labels(selection, std::shared_ptr<const Source>(open_robotcar_source(traversal.dir())), stamps, auto_config);
+}
+
+TraversalLabels resolve_labels(const LabelSelection& selection, const std::shared_ptr<const Source>& source,
+                               const std::vector<Timestamp>& stamps, const AutoLabelConfig& auto_config) {
   using Kind = LabelSelection::Kind;
   TraversalLabels out;
   if (selection.kind == Kind::kNone) {
@@ -67,9 +79,11 @@ TraversalLabels resolve_labels(const LabelSelection& selection, const Traversal&
     return out;
   }
   out.kind = TraversalLabels::Kind::kFiles;
-  out.dir = selection.kind == Kind::kDirectory ? selection.dir : (fs::path(traversal.dir()) / "velodyne_left_labels").string();
+  out.source = source;
+  out.from_source = selection.kind != Kind::kDirectory;
+  out.dir = selection.kind == Kind::kDirectory ? selection.dir : stamps.empty() ? source->dir() : fs::path(out.label_path(stamps.front())).parent_path().string();
   for (Timestamp s : stamps) {
-    if (fs::is_regular_file(out.label_path(s))) continue;
+    if (out.from_source ? source->has_labels(s) : fs::is_regular_file(out.label_path(s))) continue;
     if (out.examples.size() < 3) out.examples.push_back(out.label_path(s));
     ++out.missing;
   }
@@ -79,7 +93,8 @@ TraversalLabels resolve_labels(const LabelSelection& selection, const Traversal&
     out.description = auto_description(auto_config) + " (the traversal has no labels)";
     return out;
   }
-  out.description = (selection.kind == Kind::kDirectory ? "--labels " : "the traversal's ") + out.dir + " (" +
+  const std::string where = source->format() == SourceFormat::kPcd && out.from_source ? "label fields of " + out.dir : out.dir;
+  out.description = (selection.kind == Kind::kDirectory ? "--labels " : "the traversal's ") + where + " (" +
                     std::to_string(stamps.size() - out.missing) + " of " + std::to_string(stamps.size()) + " scans)";
   return out;
 }
@@ -96,7 +111,7 @@ void ScanLabels::read(Timestamp stamp, std::size_t point_count, const std::vecto
                       const Eigen::Isometry3d& T_world_sensor, std::vector<std::uint32_t>* out) {
   if (labeller_) return labeller_->label(points_sensor, T_world_sensor, out);
   if (labels_.kind == TraversalLabels::Kind::kNone) throw InputError("scan " + std::to_string(stamp) + ": --labels none gives no labels");
-  *out = read_labels(labels_.label_path(stamp), point_count);
+  *out = labels_.read(stamp, point_count);
 }
 
 }  // namespace steadymap

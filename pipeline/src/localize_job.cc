@@ -7,7 +7,7 @@
 #include <memory>
 #include <sstream>
 
-#include "steadymap/converters/traversal.h"
+#include "steadymap/converters/source.h"
 #include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/tum.h"
@@ -27,21 +27,34 @@ using Clock = std::chrono::steady_clock;
 constexpr double kPi = 3.141592653589793;
 constexpr Timestamp kGapUs = 500000;  ///< INS samples further apart than this: an odometry gap.
 
-/// INS odometry of the Velodyne: T_world_velo(t) = T_world_ins(t) · T_ins_velo.
-SensorTrajectory read_odometry(const Traversal& t, const WorldFrame& world, const std::string& extrinsics_dir) {
-  if (!t.has_ins()) throw InputError(located(t.ins_path(), "", "localize needs the INS odometry (gps/ins.csv), found no file"));
-  return ins_odometry(t, world, extrinsics_dir);
+/// The sensor's odometry: a RobotCar traversal's INS, T_world_velo(t) = T_world_ins(t) · T_ins_velo;
+/// for other sources --odometry FILE.tum, else the poses with noise (odometry_noise.h).
+SensorTrajectory read_odometry(const LocalizeOptions& o, const Source& source, const NdtMapView& map, std::string* used) {
+  if (const Traversal* t = source.robotcar()) {
+    if (!t->has_ins()) throw InputError(located(t->ins_path(), "", "localize needs the INS odometry (gps/ins.csv), found no file"));
+    *used = "INS";
+    return ins_odometry(*t, world_frame_of_map(map.metadata(), o.map), o.extrinsics);
+  }
+  if (!o.odometry.empty()) {
+    *used = "odometry " + o.odometry;
+    return SensorTrajectory(read_tum(o.odometry), Eigen::Isometry3d::Identity());
+  }
+  if (!source.has_poses()) {
+    throw InputError(located(source.dir(), "", "localize needs odometry: --odometry FILE.tum, or sensor poses to derive it from, found neither"));
+  }
+  *used = "odometry from the poses with noise";
+  return SensorTrajectory(odometry_from_poses(source.poses(), source.stamps(), o.odometry_noise), Eigen::Isometry3d::Identity());
 }
 
 /// The method's labels for the scans: refused naming the reason when some scan has none.
-TraversalLabels method_labels(const LocalizeOptions& o, const Traversal& t, const std::vector<Timestamp>& stamps,
+TraversalLabels method_labels(const LocalizeOptions& o, const std::shared_ptr<const Source>& t, const std::vector<Timestamp>& stamps,
                               const MapperConfig& mapper) {
   if (!needs_labels(o.method)) return {};
   const TraversalLabels labels = resolve_labels(o.labels, t, stamps, mapper.auto_labels);
   if (!labels.complete()) {
     const char* uses = o.method == LocalizeMethod::kFiltered ? " uses the labelled dynamic filter" : " uses the semantic filter";
     const std::string need = std::string("method ") + to_string(o.method) + uses + " and needs a label per scan";
-    throw InputError(located(labels.kind == TraversalLabels::Kind::kFiles ? labels.examples.front() : t.dir(), "",
+    throw InputError(located(labels.kind == TraversalLabels::Kind::kFiles ? labels.examples.front() : t->dir(), "",
                              labels.why_incomplete(stamps.size(), need)));
   }
   return labels;
@@ -49,11 +62,11 @@ TraversalLabels method_labels(const LocalizeOptions& o, const Traversal& t, cons
 
 /// Scan stamps with odometry from the start-th one on, at most max_scans; *skipped counts those
 /// outside the INS span.
-std::vector<Timestamp> usable_stamps(const Traversal& t, const SensorTrajectory& odo, std::uint64_t start,
+std::vector<Timestamp> usable_stamps(const Source& t, const SensorTrajectory& odo, std::uint64_t start,
                                      std::uint64_t max_scans, std::uint64_t* skipped) {
   std::vector<Timestamp> out;
   std::uint64_t usable = 0;
-  for (Timestamp s : t.velodyne_stamps()) {
+  for (Timestamp s : t.stamps()) {
     if (!odo.covers(s)) {
       ++*skipped;
       continue;
@@ -64,9 +77,9 @@ std::vector<Timestamp> usable_stamps(const Traversal& t, const SensorTrajectory&
   }
   if (out.empty() && usable > 0) {
     throw InputError("--start-scan: expected less than the " + std::to_string(usable) +
-                     " scans within the INS time span, found " + std::to_string(start));
+                     " scans within the odometry's time span, found " + std::to_string(start));
   }
-  if (out.empty()) throw InputError(located(t.dir(), "velodyne_left.timestamps", "no scan lies within the INS time span"));
+  if (out.empty()) throw InputError(located(t.dir(), "scan stamps", "no scan lies within the odometry's time span"));
   return out;
 }
 
@@ -74,15 +87,16 @@ std::vector<Timestamp> usable_stamps(const Traversal& t, const SensorTrajectory&
 /// odometry when the mapper config says deskew, as the map was built).
 class SweepCompensator {
  public:
-  explicit SweepCompensator(const MapperConfig& mapper) : mapper_(mapper) {}
+  SweepCompensator(const MapperConfig& mapper, bool compensated) : mapper_(mapper), compensated_(compensated) {}
   const std::vector<Eigen::Vector3f>& apply(const VelodyneScan& scan, const SensorTrajectory& odometry) {
-    if (!mapper_.deskew) return scan.points_sensor;
+    if (!mapper_.deskew || compensated_) return scan.points_sensor;
     deskew_to_scan_stamp(scan, odometry, mapper_.scan_period, &timing_, &points_);
     return points_;
   }
 
  private:
   const MapperConfig& mapper_;
+  bool compensated_ = false;  ///< The source's scans are motion compensated already (kitti, pcd).
   SweepTiming timing_;
   std::vector<Eigen::Vector3f> points_;
 };
@@ -147,13 +161,14 @@ struct Job {
   explicit Job(const LocalizeOptions& o)
       : config(effective_localize_config(o)),
         mapper(config.mapper_yaml.empty() ? MapperConfig{} : parse_mapper_config(config.mapper_yaml, o.config)),
-        traversal(o.traversal) {
+        source(open_source(o.traversal, o.source)) {
     map = std::make_shared<NdtMapView>(o.map, config.mcl.map);
-    odometry = read_odometry(traversal, world_frame_of_map(map->metadata(), o.map), o.extrinsics);
+    odometry = read_odometry(o, *source, *map, &odometry_used);
   }
   LocalizeConfig config;
   MapperConfig mapper;
-  Traversal traversal;
+  std::shared_ptr<const Source> source;
+  std::string odometry_used;
   std::shared_ptr<NdtMapView> map;
   SensorTrajectory odometry;
 };
@@ -172,7 +187,7 @@ UniformInit uniform_init(const LocalizeOptions& o, const Eigen::Isometry3d& T0) 
 /// The paper's start: around the known initial pose (the reference's, else the INS').
 void initialise(const LocalizeOptions& o, const Job& job, Timestamp first, NdtMcl* mcl, LocalizeSummary* summary) {
   Eigen::Isometry3d T0 = job.odometry.T_world_sensor(first);
-  summary->init_pose_source = "INS";
+  summary->init_pose_source = job.odometry_used;
   if (!o.reference.empty() && read_tum(o.reference).at(first, &T0)) summary->init_pose_source = "reference " + o.reference;
   summary->start_distance_to_map = distance_to_nearest_cell(o.map, T0.translation().head<2>());
   if (o.init == "gaussian") mcl->initialize_gaussian(T0);
@@ -216,10 +231,10 @@ LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn&
   const auto start = Clock::now();
   Job job(o);
   LocalizeSummary summary;
-  const std::vector<Timestamp> stamps = usable_stamps(job.traversal, job.odometry, o.start_scan, o.max_scans,
+  const std::vector<Timestamp> stamps = usable_stamps(*job.source, job.odometry, o.start_scan, o.max_scans,
                                                      &summary.scans_without_odometry);
-  PointSelector selector(o.method, job.mapper, method_labels(o, job.traversal, stamps, job.mapper));
-  SweepCompensator compensator(job.mapper);
+  PointSelector selector(o.method, job.mapper, method_labels(o, job.source, stamps, job.mapper));
+  SweepCompensator compensator(job.mapper, job.source->motion_compensated());
   NdtMcl mcl(job.config.mcl, job.map);
   initialise(o, job, stamps.front(), &mcl, &summary);
   const std::vector<std::size_t> order = scan_order(stamps.size(), o.kidnap_at, o.kidnap_skip);
@@ -229,7 +244,7 @@ LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn&
   LocalizationStatus previous = LocalizationStatus::kInitializing;
   for (std::size_t i = 0; i < order.size(); ++i) {
     const std::size_t k = order[i];
-    const VelodyneScan scan = job.traversal.read_scan(stamps[k]);
+    const VelodyneScan scan = job.source->read_scan(stamps[k]);
     const Eigen::Isometry3d T_odo = job.odometry.T_world_sensor(stamps[k]);
     const std::vector<Eigen::Vector3f>& points = selector.select(scan, compensator.apply(scan, job.odometry), T_odo);
     summary.points += scan.size();

@@ -129,9 +129,8 @@ struct Run {
 
 build::TileSchedule make_schedule(const build::Plan& plan, const MapperConfig& config, const NdtOmConfig& mc) {
   std::vector<Eigen::Vector3d> origins;
-  const Timestamp half_sweep = static_cast<Timestamp>(config.scan_period * 5e5);
   for (const build::TraversalPlan& t : plan.traversals) {
-    for (Timestamp s : t.stamps) origins.push_back(t.pose(s + half_sweep).translation());
+    for (Timestamp s : t.stamps) origins.push_back(t.pose(t.sweep_stamp(s, config.scan_period)).translation());
   }
   return build::TileSchedule(origins, mc.tiling, mc.occupancy.max_ray_length + mc.voxel_size * std::sqrt(3.0) + 1e-3);
 }

@@ -23,16 +23,17 @@ void ScanPreparer::restore(const TrackerSnapshot& snap) {
 }
 
 void ScanPreparer::deskew(const TraversalPlan& t, const VelodyneScan& scan, MapScan* out) {
-  const Timestamp period = static_cast<Timestamp>(config_.scan_period * 1e6);
-  out->origin_world = t.pose(scan.stamp_us + period / 2).translation();
-  const Timestamp mid = scan.stamp_us + static_cast<Timestamp>(config_.scan_period * 5e5);
-  deskew_sweep(scan, timing_, [&](Timestamp s) { return t.pose(config_.deskew ? s : mid); }, &out->points_world);
+  const Timestamp mid = t.sweep_stamp(scan.stamp_us, config_.scan_period);
+  out->origin_world = t.pose(mid).translation();
+  const bool own_time = config_.deskew && !t.compensated;
+  deskew_sweep(scan, timing_, [&](Timestamp s) { return t.pose(own_time ? s : mid); }, &out->points_world);
 }
 
 void ScanPreparer::deskew_to_mid(const TraversalPlan& t, const VelodyneScan& scan, const Eigen::Isometry3d& T_world_mid) {
   const Eigen::Isometry3d T_mid_world = T_world_mid.inverse();
-  const Timestamp mid = scan.stamp_us + static_cast<Timestamp>(config_.scan_period * 5e5);
-  deskew_sweep(scan, timing_, [&](Timestamp s) { return T_mid_world * t.odometry_pose(config_.deskew ? s : mid); }, &p_mid_);
+  const Timestamp mid = t.sweep_stamp(scan.stamp_us, config_.scan_period);
+  const bool own_time = config_.deskew && !t.compensated;
+  deskew_sweep(scan, timing_, [&](Timestamp s) { return T_mid_world * t.odometry_pose(own_time ? s : mid); }, &p_mid_);
 }
 
 void ScanPreparer::prepare(std::uint64_t global, bool snapshot, PreparedScan* out) {
@@ -42,7 +43,7 @@ void ScanPreparer::prepare(std::uint64_t global, bool snapshot, PreparedScan* ou
   out->global_index = global;
   out->traversal = ti;
   out->stamp_us = t.stamps[si];
-  const VelodyneScan scan = t.traversal.read_scan(out->stamp_us);
+  const VelodyneScan scan = t.source->read_scan(out->stamp_us);
   timing_.compute(scan, config_.scan_period);
   deskew(t, scan, &out->scan);
   const bool labels = t.labelled;
@@ -51,7 +52,7 @@ void ScanPreparer::prepare(std::uint64_t global, bool snapshot, PreparedScan* ou
   const auto start = std::chrono::steady_clock::now();
   // The partition and the auto labeller see the points deskewed with the odometry, in the
   // mid-sweep sensor frame.
-  const Eigen::Isometry3d T_mid = t.odometry_pose(out->stamp_us + static_cast<Timestamp>(config_.scan_period * 5e5));
+  const Eigen::Isometry3d T_mid = t.odometry_pose(t.sweep_stamp(out->stamp_us, config_.scan_period));
   if (partitioned || (labels && labels_->is_auto())) deskew_to_mid(t, scan, T_mid);
   out->labels.clear();
   if (labels) labels_->read(out->stamp_us, scan.size(), p_mid_, T_mid, &out->labels);

@@ -40,6 +40,10 @@ struct CloudOptions {
 /// relative placement comes from the chained ground truth alone (no UTM odometry needed). Throws
 /// InputError when no scan lies in [from, to] or poses are missing.
 PointCloud build_point_cloud(const Traversal& traversal, const Traversal& reference, const CloudOptions& options);
+class Source;
+/// The same for any sequence (source.h): a RobotCar traversal as above (world = its own), a KITTI
+/// or PCD sequence with its own poses (world = theirs, z down), sensor frame = the first scan's.
+PointCloud build_point_cloud(const Source& source, const CloudOptions& options);
 /// The placement step alone: p_out = T_out_velo[i] · p of scan i.
 void append_scan(const VelodyneScan& scan, const Eigen::Isometry3d& T_out_velo, bool exact_copy, PointCloud* cloud);
 

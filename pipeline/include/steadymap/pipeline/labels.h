@@ -2,9 +2,11 @@
 // Where the per-point labels of a traversal's scans come from: the one place `build`,
 // `partition-score` and `localize` resolve `--labels auto|DIR|none` and read or compute a scan's
 // labels (the scan preparer and the localize job's point selector call it).
-//   default  the traversal's labels (velodyne_left_labels/<stamp>.label) when it has any, else auto;
+//   default  the source's labels when it has any (RobotCar velodyne_left_labels/<stamp>.label, KITTI
+//            labels/NNNNNN.label, a PCD `label` field: source.h), else auto;
 //   auto     the auto labeller (partition/auto_labels.h): SemanticKITTI ids from geometry;
-//   DIR      a folder of <stamp>.label files (SemanticKITTI uint32, one per point, in .bin order);
+//   DIR      a folder of label files (SemanticKITTI uint32, one per point, in scan order) named
+//            <stamp>.label (RobotCar) or after the scan, NNNNNN.label (KITTI, PCD);
 //   none     no labels: a static map or a labelled method is refused, as for a traversal without any.
 #include <cstdint>
 #include <memory>
@@ -13,6 +15,7 @@
 
 #include <Eigen/Geometry>
 
+#include "steadymap/converters/source.h"
 #include "steadymap/converters/traversal.h"
 #include "steadymap/partition/auto_labels.h"
 #include "steadymap/pipeline/mapper_config.h"
@@ -34,7 +37,11 @@ struct LabelSelection {
 struct TraversalLabels {
   enum class Kind { kFiles, kAuto, kNone };
   Kind kind = Kind::kNone;
-  std::string dir;                    ///< Folder of the label files (kFiles).
+  std::string dir;                    ///< Folder of the label files (kFiles; a pcd source's folder for its label fields).
+  /// The source the scans come from: names the label files; kFiles with from_source reads the
+  /// source's own labels through it (a PCD's label field, KITTI labels/).
+  std::shared_ptr<const Source> source;
+  bool from_source = false;
   std::size_t missing = 0;            ///< Scans without a label file (kFiles).
   std::vector<std::string> examples;  ///< The first missing files (at most 3).
   std::string description;            ///< In words, for the archive's provenance.
@@ -43,10 +50,16 @@ struct TraversalLabels {
   /// Why not complete: the --labels none choice, or how many files are missing and which, ending
   /// with `need` (what needs them); "" when complete.
   std::string why_incomplete(std::size_t scans, const std::string& need) const;
-  std::string label_path(Timestamp stamp) const;  ///< <dir>/<stamp>.label
+  /// The file holding the scan's labels: the source's (from_source), else <dir>/<the source's file name>.
+  std::string label_path(Timestamp stamp) const;
+  /// The labels of one scan from their file or the source; InputError when missing or short.
+  std::vector<std::uint32_t> read(Timestamp stamp, std::size_t point_count) const;
 };
 
-/// Resolves `selection` for the scans `stamps` of `traversal` (auto_config: for the description).
+/// Resolves `selection` for the scans `stamps` of `source` (auto_config: for the description).
+TraversalLabels resolve_labels(const LabelSelection& selection, const std::shared_ptr<const Source>& source,
+                               const std::vector<Timestamp>& stamps, const AutoLabelConfig& auto_config);
+/// The same for a RobotCar traversal.
 TraversalLabels resolve_labels(const LabelSelection& selection, const Traversal& traversal, const std::vector<Timestamp>& stamps,
                                const AutoLabelConfig& auto_config);
 

@@ -10,16 +10,24 @@
 #include <functional>
 #include <string>
 
+#include "steadymap/converters/source.h"
 #include "steadymap/formats/dynamic_class.h"
 #include "steadymap/pipeline/labels.h"
 #include "steadymap/pipeline/localize_config.h"
 #include "steadymap/pipeline/localize_method.h"
+#include "steadymap/pipeline/odometry_noise.h"
 
 namespace steadymap {
 
 struct LocalizeOptions {
   std::string map;        ///< Archive (.h5).
-  std::string traversal;  ///< Traversal folder (velodyne_left, gps/ins.csv, labels for static/combined).
+  std::string traversal;  ///< Sequence folder: a RobotCar traversal (velodyne_left, gps/ins.csv), a KITTI sequence or PCD scans.
+  SourceOptions source;   ///< --format, and a pcd/kitti --poses FILE.tum (source.h).
+  /// Odometry of a source without INS (kitti, pcd): this TUM file (T_world_sensor in the project's
+  /// frames, z down, like the estimates) when set, else derived from the source's poses with
+  /// odometry_noise (odometry_noise.h). A RobotCar traversal always uses its INS.
+  std::string odometry;
+  OdometryNoiseConfig odometry_noise;
   LocalizeMethod method = LocalizeMethod::kCombined;
   LabelSelection labels;  ///< --labels, for every method but baseline: the traversal's if present, else auto.
   std::string output;     ///< TUM file of the estimates.
@@ -61,7 +69,7 @@ struct LocalizeSummary {
   std::uint64_t lost_episodes = 0;     ///< Times the filter became lost.
   std::string final_status;            ///< After the last scan.
   double seconds = 0.0, filter_seconds = 0.0;  ///< Total, and in predict + update.
-  std::string init_pose_source;        ///< "reference <file>" or "INS".
+  std::string init_pose_source;        ///< "reference <file>", "INS" or the odometry used.
   bool has_evaluation = false;
   double ate_rmse = 0.0, ate_rmse_converged = 0.0, convergence_time = 0.0;
   double ate_rmse_last_quarter = 0.0;  ///< Over the last 25 % of the associated poses [m].

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "steadymap/converters/source.h"
 #include "steadymap/formats/dynamic_class.h"
 #include "steadymap/pipeline/labels.h"
 #include "steadymap/pipeline/mapper_config.h"
@@ -18,11 +19,16 @@
 namespace steadymap {
 
 enum class PoseSource {
-  kGroundTruth,  ///< "gt": align-gt of the converters (radar GT, SE(2), aligned to INS/GPS); the paper's choice.
+  /// "gt": RobotCar: align-gt of the converters (radar GT, SE(2), aligned to INS/GPS), the paper's
+  /// choice; kitti and pcd: the source's own poses (poses.txt, VIEWPOINT or the --poses TUM file).
+  kGroundTruth,
   kTruth,        ///< "truth": <traversal>/truth/poses_velodyne.tum, the simulator's exact 6-DoF poses.
 };
 /// "gt" | "truth"; InputError otherwise.
 PoseSource parse_pose_source(const std::string& name);
+/// --poses of build and partition-score: "gt", "truth", or a TUM file of a kitti or pcd source's
+/// sensor poses (set as source->poses_tum; the pose source is then gt, "the source's poses").
+PoseSource parse_pose_argument(const std::string& value, SourceOptions* source);
 
 struct BuildOptions {
   std::vector<std::string> traversals;      ///< Traversal folders; the first defines the world frame,
@@ -32,6 +38,7 @@ struct BuildOptions {
   std::string output;                       ///< Archive path (.h5).
   ClassSet map_classes = ClassSet::all();   ///< δm. Anything but S,E,D needs a label for every scan.
   LabelSelection labels;                    ///< --labels: the traversals' labels if present, else auto (labels.h).
+  SourceOptions source;                     ///< --format and a pcd/kitti --poses FILE.tum (source.h).
   PoseSource poses = PoseSource::kGroundTruth;
   std::string extrinsics_dir;               ///< Empty: <traversal>/extrinsics, else the SDK values.
   MapperConfig config;

@@ -1,0 +1,369 @@
+// The three sequence readers behind Source (source.h); PCL's part of the pcd reader is in pcd_io.cc.
+#include "steadymap/converters/source.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "steadymap/converters/semantickitti.h"
+#include "steadymap/formats/error.h"
+#include "steadymap/formats/tum.h"
+#include "text_reader.h"
+
+namespace fs = std::filesystem;
+
+namespace steadymap {
+
+const char* to_string(SourceFormat format) {
+  switch (format) {
+    case SourceFormat::kRobotCar: return "robotcar";
+    case SourceFormat::kKitti: return "kitti";
+    case SourceFormat::kPcd: return "pcd";
+  }
+  return "?";
+}
+
+SourceFormat parse_source_format(const std::string& name) {
+  if (name == "robotcar") return SourceFormat::kRobotCar;
+  if (name == "kitti") return SourceFormat::kKitti;
+  if (name == "pcd") return SourceFormat::kPcd;
+  throw InputError("--format: expected robotcar, kitti or pcd, found " + quote_input(name));
+}
+
+Eigen::Isometry3d z_up_to_z_down() {
+  Eigen::Isometry3d F = Eigen::Isometry3d::Identity();
+  F.linear() = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+  return F;
+}
+
+Source::Source(std::string dir) : dir_(std::move(dir)) {
+  while (dir_.size() > 1 && dir_.back() == '/') dir_.pop_back();
+}
+
+std::string Source::name() const { return fs::path(dir_).filename().string(); }
+
+SensorTrajectory Source::poses() const {
+  throw InputError(located(dir_, "", std::string("a ") + to_string(format()) + " source holds no sensor poses"));
+}
+
+std::size_t Source::index_of(Timestamp stamp) const {
+  const std::vector<Timestamp>& s = stamps();
+  const auto it = std::lower_bound(s.begin(), s.end(), stamp);
+  if (it == s.end() || *it != stamp) throw InputError(located(dir_, "", "no scan has the stamp " + std::to_string(stamp)));
+  return static_cast<std::size_t>(it - s.begin());
+}
+
+namespace {
+
+bool is_file(const fs::path& p) { return fs::is_regular_file(p); }
+
+/// The files of `dir` ending in `ext`, sorted by (length, name) so that unpadded numbers sort too.
+std::vector<std::string> files_with_extension(const fs::path& dir, const std::string& ext) {
+  std::vector<std::string> out;
+  if (!fs::is_directory(dir)) return out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.is_regular_file() && e.path().extension() == ext) out.push_back(e.path().string());
+  }
+  std::sort(out.begin(), out.end(), [](const std::string& a, const std::string& b) {
+    const std::string sa = fs::path(a).filename().string(), sb = fs::path(b).filename().string();
+    return sa.size() != sb.size() ? sa.size() < sb.size() : sa < sb;
+  });
+  return out;
+}
+
+std::string stem(const std::string& path) { return fs::path(path).stem().string(); }
+
+/// A trajectory in the project's frames from z-up T_world_lidar poses.
+Trajectory to_z_down(const std::vector<Timestamp>& stamps, const std::vector<Eigen::Isometry3d>& T_z_up, const std::string& source) {
+  const Eigen::Isometry3d F = z_up_to_z_down();
+  std::vector<StampedPose> poses(stamps.size());
+  for (std::size_t i = 0; i < stamps.size(); ++i) poses[i] = {stamps[i], F * T_z_up[i] * F};
+  return Trajectory(std::move(poses), source);
+}
+
+/// A z-up scan (x forward, y left, z up) into the project's sensor frame: (x, −y, −z).
+void to_sensor_frame(std::vector<Eigen::Vector3f>* points) {
+  for (Eigen::Vector3f& p : *points) p = Eigen::Vector3f(p.x(), -p.y(), -p.z());
+}
+
+// ---------------------------------------------------------------------------------------------
+class RobotCarSource final : public Source {
+ public:
+  explicit RobotCarSource(const std::string& dir) : Source(dir), t_(dir) {}
+  SourceFormat format() const override { return SourceFormat::kRobotCar; }
+  const std::vector<Timestamp>& stamps() const override { return t_.velodyne_stamps(); }
+  VelodyneScan read_scan(Timestamp stamp) const override { return t_.read_scan(stamp); }
+  std::string scan_path(Timestamp stamp) const override {
+    return is_file(t_.scan_path_bin(stamp)) ? t_.scan_path_bin(stamp) : t_.scan_path_png(stamp);
+  }
+  std::string labels_path(Timestamp stamp) const override { return t_.labels_path(stamp); }
+  bool has_labels(Timestamp stamp) const override { return t_.has_labels(stamp); }
+  std::vector<std::uint32_t> read_scan_labels(Timestamp stamp, std::size_t n) const override { return t_.read_scan_labels(stamp, n); }
+  std::string label_file_name(Timestamp stamp) const override { return std::to_string(stamp) + ".label"; }
+  const Traversal* robotcar() const override { return &t_; }
+
+ private:
+  Traversal t_;
+};
+
+// ---------------------------------------------------------------------------------------------
+class KittiSource final : public Source {
+ public:
+  KittiSource(const std::string& dir, const SourceOptions& o) : Source(dir) {
+    const fs::path root(this->dir());
+    scans_ = files_with_extension(root / "velodyne", ".bin");
+    if (scans_.empty()) {
+      throw InputError(located((root / "velodyne").string(), "", "expected KITTI scans velodyne/NNNNNN.bin, found none"));
+    }
+    const std::string times = (root / "times.txt").string();
+    if (!is_file(times)) throw InputError(located(times, "", "expected the KITTI scan times (s, one line per scan), found no such file"));
+    stamps_ = read_kitti_times(times);
+    if (stamps_.size() != scans_.size()) {
+      throw InputError(located(times, "line count", "expected " + std::to_string(scans_.size()) + " times (one per scan in velodyne/), found " +
+                                                        std::to_string(stamps_.size())));
+    }
+    if (!o.poses_tum.empty()) {
+      const Trajectory tum = read_tum(o.poses_tum);
+      std::vector<Timestamp> s;
+      std::vector<Eigen::Isometry3d> T;
+      for (const StampedPose& p : tum.poses()) s.push_back(p.stamp_us), T.push_back(p.T_world_body);
+      poses_ = SensorTrajectory(to_z_down(s, T, o.poses_tum), Eigen::Isometry3d::Identity());
+      has_poses_ = true;
+      poses_used_ = "TUM " + o.poses_tum + " (z up, converted to z down)";
+      return;
+    }
+    std::string poses = (root / "poses.txt").string();
+    if (!is_file(poses)) {  // the KITTI odometry layout: <root>/sequences/NN, <root>/poses/NN.txt
+      const fs::path odometry = root.parent_path().parent_path() / "poses" / (name() + ".txt");
+      if (is_file(odometry)) poses = odometry.string();
+    }
+    if (!is_file(poses)) return;  // no poses: scans only (localize with --odometry, no build)
+    const std::string calib = (root / "calib.txt").string();
+    if (!is_file(calib)) {
+      throw InputError(located(calib, "", "expected the KITTI calibration with Tr (lidar → camera 0) to read " + poses + ", found no such file"));
+    }
+    const std::vector<Eigen::Isometry3d> P = read_kitti_poses(poses);
+    if (P.size() != scans_.size()) {
+      throw InputError(located(poses, "line count", "expected " + std::to_string(scans_.size()) + " poses (one per scan in velodyne/), found " +
+                                                        std::to_string(P.size())));
+    }
+    const std::vector<Eigen::Isometry3d> T = kitti_lidar_poses(P, read_kitti_calib_tr(calib));
+    std::vector<StampedPose> sp(T.size());
+    for (std::size_t i = 0; i < T.size(); ++i) sp[i] = {stamps_[i], T[i]};
+    poses_ = SensorTrajectory(Trajectory(std::move(sp), poses), Eigen::Isometry3d::Identity());
+    has_poses_ = true;
+    poses_used_ = "KITTI " + poses + " with Tr of " + calib + " (T_world_lidar = inv(Tr)·P·Tr, converted to z down)";
+  }
+  SourceFormat format() const override { return SourceFormat::kKitti; }
+  const std::vector<Timestamp>& stamps() const override { return stamps_; }
+  VelodyneScan read_scan(Timestamp stamp) const override {
+    SemanticKittiScan k = read_semantickitti_bin(scan_path(stamp));
+    VelodyneScan scan;
+    scan.stamp_us = stamp;
+    scan.points_sensor = std::move(k.points_sensor);
+    to_sensor_frame(&scan.points_sensor);
+    scan.intensity = std::move(k.remission);
+    return scan;
+  }
+  std::string scan_path(Timestamp stamp) const override { return scans_[index_of(stamp)]; }
+  std::string labels_path(Timestamp stamp) const override { return (fs::path(dir()) / "labels" / label_file_name(stamp)).string(); }
+  bool has_labels(Timestamp stamp) const override { return is_file(labels_path(stamp)); }
+  std::vector<std::uint32_t> read_scan_labels(Timestamp stamp, std::size_t n) const override { return read_labels(labels_path(stamp), n); }
+  std::string label_file_name(Timestamp stamp) const override { return stem(scan_path(stamp)) + ".label"; }
+  bool has_poses() const override { return has_poses_; }
+  SensorTrajectory poses() const override { return has_poses_ ? poses_ : Source::poses(); }
+  std::string poses_description() const override { return poses_used_; }
+  bool motion_compensated() const override { return true; }
+
+ private:
+  std::vector<std::string> scans_;
+  std::vector<Timestamp> stamps_;
+  SensorTrajectory poses_;
+  bool has_poses_ = false;
+  std::string poses_used_;
+};
+
+// ---------------------------------------------------------------------------------------------
+fs::path pcd_folder(const fs::path& dir) {
+  return files_with_extension(dir, ".pcd").empty() && !files_with_extension(dir / "pcd", ".pcd").empty() ? dir / "pcd" : dir;
+}
+
+class PcdSource final : public Source {
+ public:
+  PcdSource(const std::string& dir, const SourceOptions& o) : Source(dir) {
+    const fs::path folder = pcd_folder(this->dir());
+    scans_ = files_with_extension(folder, ".pcd");
+    if (scans_.empty()) throw InputError(located(this->dir(), "", "expected PCD scans (*.pcd here or in pcd/), found none"));
+    std::vector<Eigen::Isometry3d> T;
+    if (!o.poses_tum.empty()) {
+      const Trajectory tum = read_tum(o.poses_tum);
+      if (tum.size() != scans_.size()) {
+        throw InputError(located(o.poses_tum, "line count", "expected " + std::to_string(scans_.size()) + " poses (one per PCD scan in " +
+                                                                folder.string() + "), found " + std::to_string(tum.size())));
+      }
+      for (const StampedPose& p : tum.poses()) stamps_.push_back(p.stamp_us), T.push_back(p.T_world_body);
+      poses_used_ = "TUM " + o.poses_tum + " (z up, converted to z down)";
+    } else {
+      for (const std::string& s : scans_) T.push_back(read_pcd_viewpoint(s));
+      const std::string times = (folder / "times.txt").string();
+      if (is_file(times)) {
+        stamps_ = read_kitti_times(times);
+        if (stamps_.size() != scans_.size()) {
+          throw InputError(located(times, "line count", "expected " + std::to_string(scans_.size()) + " times (one per PCD scan), found " +
+                                                            std::to_string(stamps_.size())));
+        }
+      } else {
+        for (std::size_t i = 0; i < scans_.size(); ++i) stamps_.push_back(std::llround(static_cast<double>(i) * o.scan_period_s * 1e6));
+      }
+      poses_used_ = "VIEWPOINT of each PCD in " + folder.string() + " (z up, converted to z down)" +
+                    (is_file(times) ? ", stamps from " + times : ", no times.txt: scan i at i·" + std::to_string(o.scan_period_s) + " s");
+    }
+    poses_ = SensorTrajectory(to_z_down(stamps_, T, folder.string()), Eigen::Isometry3d::Identity());
+  }
+  SourceFormat format() const override { return SourceFormat::kPcd; }
+  const std::vector<Timestamp>& stamps() const override { return stamps_; }
+  VelodyneScan read_scan(Timestamp stamp) const override {
+    PcdScan p = read_pcd_scan(scan_path(stamp));
+    VelodyneScan scan;
+    scan.stamp_us = stamp;
+    scan.points_sensor = std::move(p.points);
+    to_sensor_frame(&scan.points_sensor);
+    scan.intensity = p.intensity.empty() ? std::vector<float>(scan.points_sensor.size(), 0.0f) : std::move(p.intensity);
+    return scan;
+  }
+  std::string scan_path(Timestamp stamp) const override { return scans_[index_of(stamp)]; }
+  std::string labels_path(Timestamp stamp) const override { return scan_path(stamp); }
+  bool has_labels(Timestamp stamp) const override { return pcd_has_label_field(scan_path(stamp)); }
+  std::vector<std::uint32_t> read_scan_labels(Timestamp stamp, std::size_t n) const override {
+    const std::string path = scan_path(stamp);
+    PcdScan p = read_pcd_scan(path);
+    if (p.labels.empty()) throw InputError(located(path, "label", "expected a label field (one uint32 per point), found none"));
+    if (p.labels.size() != n) {
+      throw InputError(located(path, "label count", "expected " + std::to_string(n) + " labels (one per scan point), found " + std::to_string(p.labels.size())));
+    }
+    return std::move(p.labels);
+  }
+  std::string label_file_name(Timestamp stamp) const override { return stem(scan_path(stamp)) + ".label"; }
+  bool has_poses() const override { return true; }
+  SensorTrajectory poses() const override { return poses_; }
+  std::string poses_description() const override { return poses_used_; }
+  bool motion_compensated() const override { return true; }
+
+ private:
+  std::vector<std::string> scans_;
+  std::vector<Timestamp> stamps_;
+  SensorTrajectory poses_;
+  std::string poses_used_;
+};
+
+}  // namespace
+
+SourceFormat detect_source_format(const std::string& dir) {
+  const fs::path root(dir);
+  if (!fs::is_directory(root)) throw InputError(located(dir, "", "expected a sequence folder, found none"));
+  if (is_file(root / "velodyne_left.timestamps") || fs::is_directory(root / "velodyne_left")) return SourceFormat::kRobotCar;
+  if (!files_with_extension(root / "velodyne", ".bin").empty()) return SourceFormat::kKitti;
+  if (!files_with_extension(pcd_folder(root), ".pcd").empty()) return SourceFormat::kPcd;
+  throw InputError(located(dir, "", "expected a RobotCar traversal (velodyne_left.timestamps or velodyne_left/), a KITTI sequence "
+                                    "(velodyne/*.bin) or a PCD folder (*.pcd here or in pcd/), found none of them (use --format to say which)"));
+}
+
+std::unique_ptr<Source> open_robotcar_source(const std::string& dir) { return std::make_unique<RobotCarSource>(dir); }
+
+std::unique_ptr<Source> open_source(const std::string& dir, const SourceOptions& options) {
+  const SourceFormat f = options.format.empty() || options.format == "auto" ? detect_source_format(dir) : parse_source_format(options.format);
+  if (!fs::is_directory(dir)) throw InputError(located(dir, "", "expected a sequence folder, found none"));
+  switch (f) {
+    case SourceFormat::kRobotCar:
+      if (!options.poses_tum.empty()) throw InputError(located(options.poses_tum, "", "a TUM pose file is for kitti and pcd sources; " + dir + " is a RobotCar traversal"));
+      return open_robotcar_source(dir);
+    case SourceFormat::kKitti: return std::make_unique<KittiSource>(dir, options);
+    case SourceFormat::kPcd: return std::make_unique<PcdSource>(dir, options);
+  }
+  return nullptr;
+}
+
+// ---- KITTI text files ----
+
+namespace {
+
+/// `count` finite numbers separated by spaces from `text`; InputError at (path, line) otherwise.
+std::vector<double> numbers(const std::string& text, std::size_t count, const detail::LineReader& r, const std::string& what) {
+  std::istringstream in(text);
+  std::vector<double> v;
+  std::string token;
+  while (in >> token) {
+    double x = 0.0;
+    if (!detail::parse_finite(token, &x)) throw InputError(located(r.path(), r.where(), "expected a finite number in " + what + ", found " + quote_input(token)));
+    v.push_back(x);
+  }
+  if (v.size() != count) {
+    throw InputError(located(r.path(), r.where(), "expected " + std::to_string(count) + " numbers (" + what + "), found " + std::to_string(v.size())));
+  }
+  return v;
+}
+
+Eigen::Isometry3d matrix_3x4(const std::vector<double>& v) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) T.matrix()(r, c) = v[static_cast<std::size_t>(4 * r + c)];
+  return T;
+}
+
+}  // namespace
+
+Eigen::Isometry3d read_kitti_calib_tr(const std::string& path) {
+  detail::LineReader r(path, "KITTI calib.txt");
+  std::string line;
+  while (r.next(&line)) {
+    if (line.rfind("Tr:", 0) == 0) return matrix_3x4(numbers(line.substr(3), 12, r, "the 3×4 matrix Tr, row-major"));
+  }
+  throw InputError(located(path, "", "expected a line \"Tr: <12 numbers>\" (lidar → camera 0), found none"));
+}
+
+std::vector<Eigen::Isometry3d> read_kitti_poses(const std::string& path) {
+  detail::LineReader r(path, "KITTI poses.txt");
+  std::vector<Eigen::Isometry3d> out;
+  std::string line;
+  while (r.next(&line)) out.push_back(matrix_3x4(numbers(line, 12, r, "a 3×4 pose matrix, row-major")));
+  if (out.empty()) throw InputError(located(path, "", "expected one 3×4 pose per line, found an empty file"));
+  return out;
+}
+
+std::vector<Timestamp> read_kitti_times(const std::string& path) {
+  detail::LineReader r(path, "times.txt");
+  std::vector<Timestamp> out;
+  std::string line;
+  while (r.next(&line)) {
+    const Timestamp t = std::llround(numbers(line, 1, r, "the scan time in seconds")[0] * 1e6);
+    detail::check_increasing(path, r.where(), out.empty() ? 0 : out.back(), t, !out.empty());
+    out.push_back(t);
+  }
+  if (out.empty()) throw InputError(located(path, "", "expected one time (s) per line, found an empty file"));
+  return out;
+}
+
+std::vector<Eigen::Isometry3d> kitti_lidar_poses(const std::vector<Eigen::Isometry3d>& P, const Eigen::Isometry3d& Tr) {
+  const Eigen::Isometry3d F = z_up_to_z_down(), Tr_inv = Tr.inverse();
+  std::vector<Eigen::Isometry3d> out;
+  out.reserve(P.size());
+  for (const Eigen::Isometry3d& p : P) out.push_back(F * Tr_inv * p * Tr * F);
+  return out;
+}
+
+std::string kitti_matrix_line(const Eigen::Isometry3d& T) {
+  std::string line;
+  char buf[40];
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      std::snprintf(buf, sizeof buf, "%.17g", T.matrix()(r, c));
+      line += (line.empty() ? "" : " ") + std::string(buf);
+    }
+  }
+  return line;
+}
+
+}  // namespace steadymap
