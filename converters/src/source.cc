@@ -119,11 +119,14 @@ class KittiSource final : public Source {
       throw InputError(located((root / "velodyne").string(), "", "expected KITTI scans velodyne/NNNNNN.bin, found none"));
     }
     const std::string times = (root / "times.txt").string();
-    if (!is_file(times)) throw InputError(located(times, "", "expected the KITTI scan times (s, one line per scan), found no such file"));
-    stamps_ = read_kitti_times(times);
-    if (stamps_.size() != scans_.size()) {
-      throw InputError(located(times, "line count", "expected " + std::to_string(scans_.size()) + " times (one per scan in velodyne/), found " +
-                                                        std::to_string(stamps_.size())));
+    if (is_file(times)) {
+      stamps_ = read_kitti_times(times);
+      if (stamps_.size() != scans_.size()) {
+        throw InputError(located(times, "line count", "expected " + std::to_string(scans_.size()) + " times (one per scan in velodyne/), found " +
+                                                          std::to_string(stamps_.size())));
+      }
+    } else {  // no times.txt: scan i at i · scan_period_s
+      for (std::size_t i = 0; i < scans_.size(); ++i) stamps_.push_back(std::llround(static_cast<double>(i) * o.scan_period_s * 1e6));
     }
     if (!o.poses_tum.empty()) {
       const Trajectory tum = read_tum(o.poses_tum);
@@ -347,7 +350,9 @@ std::vector<Timestamp> read_kitti_times(const std::string& path) {
 }
 
 std::vector<Eigen::Isometry3d> kitti_lidar_poses(const std::vector<Eigen::Isometry3d>& P, const Eigen::Isometry3d& Tr) {
-  const Eigen::Isometry3d F = z_up_to_z_down(), Tr_inv = Tr.inverse();
+  // The full inverse: calib.txt's Tr is orthonormal to its 10 printed digits only, and P_0 = I
+  // must give the identity.
+  const Eigen::Isometry3d F = z_up_to_z_down(), Tr_inv(Tr.matrix().inverse());
   std::vector<Eigen::Isometry3d> out;
   out.reserve(P.size());
   for (const Eigen::Isometry3d& p : P) out.push_back(F * Tr_inv * p * Tr * F);

@@ -5,7 +5,7 @@
 //             ground-truth alignment (radar GT + INS/GPS) or the simulator's truth, odometry from
 //             gps/ins.csv: this source itself has no sensor poses.
 //   kitti     a (Semantic)KITTI sequence: velodyne/NNNNNN.bin (float32 x y z intensity,
-//             interleaved), optional labels/NNNNNN.label, times.txt (s), poses.txt (camera 0
+//             interleaved), optional labels/NNNNNN.label, times.txt (s; without it 0.1 s apart), poses.txt (camera 0
 //             frame, 12 floats a line) with calib.txt (Tr); T_world_lidar = inv(Tr)·P·Tr.
 //   pcd       a folder of PCD scans (PCL's reader: ascii, binary, binary_compressed; fields x y z,
 //             optional intensity and label), poses from each file's VIEWPOINT or a TUM file.
@@ -40,7 +40,7 @@ struct SourceOptions {
   /// pcd: one pose per scan, in scan order, its stamps become the scan stamps; kitti: a trajectory
   /// interpolated at the times.txt stamps.
   std::string poses_tum;
-  /// pcd without TUM poses and without times.txt: scan i is stamped i · scan_period_s [s].
+  /// kitti and pcd without times.txt (and pcd without TUM poses): scan i is stamped i · scan_period_s [s].
   double scan_period_s = 0.1;
 };
 
