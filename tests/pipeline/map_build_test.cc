@@ -7,13 +7,18 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
+#include <fstream>
 #include <filesystem>
 #include <map>
 #include <thread>
 
 #include "steadymap/converters/ground_truth.h"
+#include "steadymap/converters/semantickitti.h"
 #include "steadymap/converters/sensor_trajectory.h"
+#include "steadymap/converters/source.h"
+#include "steadymap/formats/tum.h"
 #include "steadymap/formats/archive.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/exclusive_lock.h"
@@ -181,6 +186,109 @@ TEST(MapBuild, StaticMapKeepsSemiStaticOutAndBaselineKeepsTheParkedCars) {
   EXPECT_EQ(unexplained, 0u);
   EXPECT_LT(nonstatic_s, 0.5 * nonstatic_b) << nonstatic_s << " of the baseline's " << nonstatic_b << "; label noise " << noise;
   EXPECT_GT(s.size(), 0.7 * b.size());
+}
+
+// ---- The same scans as a RobotCar traversal, a KITTI sequence and a PCD folder (source.h) ----
+
+/// The first `n` scans of `traversal` written as a KITTI sequence (z up, Tr of KITTI 00, camera
+/// poses) and a PCD folder (z up, labels in the scans, TUM poses at full precision), each scan
+/// stamped and posed at mid-sweep: the pose the RobotCar build places an undeskewed sweep with.
+void write_other_layouts(const std::string& traversal, std::size_t n, double scan_period, const fs::path& kitti, const fs::path& pcd) {
+  const std::unique_ptr<Source> rc = open_source(traversal);
+  const SensorTrajectory truth(read_tum(traversal + "/truth/poses_velodyne.tum"), Eigen::Isometry3d::Identity());
+  Eigen::Isometry3d Tr = Eigen::Isometry3d::Identity();  // KITTI 00's axes: camera z = lidar x, x = −y, y = −z
+  Tr.linear() << 0, -1, 0, 0, 0, -1, 1, 0, 0;
+  Tr.translation() = Eigen::Vector3d(-0.012, -0.054, -0.292);
+  const Eigen::Isometry3d F = z_up_to_z_down();
+  fs::create_directories(kitti / "velodyne");
+  fs::create_directories(kitti / "labels");
+  fs::create_directories(pcd);
+  std::string times, poses, tum;
+  char line[256];
+  for (std::size_t k = 0; k < n; ++k) {
+    const Timestamp stamp = rc->stamps()[k], mid = stamp + static_cast<Timestamp>(scan_period * 5e5);
+    const VelodyneScan scan = rc->read_scan(stamp);
+    const std::vector<std::uint32_t> labels = rc->read_scan_labels(stamp, scan.size());
+    char name[16];
+    std::snprintf(name, sizeof name, "%06zu", k);
+    PcdScan up;
+    for (const Eigen::Vector3f& p : scan.points_sensor) up.points.emplace_back(p.x(), -p.y(), -p.z());
+    up.intensity = scan.intensity;
+    up.labels = labels;
+    std::ofstream bin(kitti / "velodyne" / (std::string(name) + ".bin"), std::ios::binary);
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+      const float v[4] = {up.points[i].x(), up.points[i].y(), up.points[i].z(), scan.intensity[i]};
+      bin.write(reinterpret_cast<const char*>(v), 16);
+    }
+    write_labels((kitti / "labels" / (std::string(name) + ".label")).string(), labels);
+    write_pcd_scan((pcd / (std::string(name) + ".pcd")).string(), up, "binary");
+    const Eigen::Isometry3d T_up = F * truth.T_world_sensor(mid) * F;  // z-up world and sensor
+    std::snprintf(line, sizeof line, "%.6f\n", static_cast<double>(mid) * 1e-6);
+    times += line;
+    poses += kitti_matrix_line(Tr * T_up * Eigen::Isometry3d(Tr.matrix().inverse())) + "\n";
+    const Eigen::Quaterniond q(T_up.linear());
+    const Eigen::Vector3d t = T_up.translation();
+    std::snprintf(line, sizeof line, "%.6f %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", static_cast<double>(mid) * 1e-6, t.x(), t.y(), t.z(),
+                  q.x(), q.y(), q.z(), q.w());
+    tum += line;
+  }
+  test::write_text(kitti / "times.txt", times);
+  test::write_text(kitti / "poses.txt", poses);
+  test::write_text(kitti / "calib.txt", "Tr: " + kitti_matrix_line(Tr) + "\n");
+  test::write_text(pcd.parent_path() / "pcd_poses.tum", tum);
+}
+
+/// Cell by cell: the same keys, point counts and classes; means, scatters and log-odds within
+/// float tolerance. Returns the largest differences (mean [m], scatter [m²], log-odds).
+std::array<double, 3> expect_same_cells_within(const std::string& a, const std::string& b) {
+  const std::vector<Submap> sa = read_all(a), sb = read_all(b);
+  std::array<double, 3> worst{};
+  EXPECT_EQ(sa.size(), sb.size());
+  std::size_t cells = 0;
+  for (std::size_t i = 0; i < std::min(sa.size(), sb.size()); ++i) {
+    EXPECT_EQ(sa[i].keys, sb[i].keys) << "submap " << submap_group_name(sa[i].key);
+    if (sa[i].keys != sb[i].keys) continue;
+    for (std::size_t j = 0; j < sa[i].cells.size(); ++j) {
+      const NdtCell &x = sa[i].cells[j], &y = sb[i].cells[j];
+      EXPECT_EQ(x.n, y.n);
+      EXPECT_EQ(x.class_points, y.class_points);
+      for (int c = 0; c < 3; ++c) worst[0] = std::max(worst[0], static_cast<double>(std::abs(x.mean[c] - y.mean[c])));
+      for (int c = 0; c < 6; ++c) worst[1] = std::max(worst[1], static_cast<double>(std::abs(x.scatter[c] - y.scatter[c])));
+      worst[2] = std::max(worst[2], static_cast<double>(std::abs(x.log_odds - y.log_odds)));
+    }
+    cells += sa[i].cells.size();
+  }
+  EXPECT_GT(cells, 1000u);
+  EXPECT_LT(worst[0], 1e-5);
+  EXPECT_LT(worst[1], 1e-3);
+  EXPECT_LT(worst[2], 1e-4);
+  return worst;
+}
+
+TEST(MapBuild, TheSameScansAsRobotCarKittiAndPcdGiveTheSameMap) {
+  const std::string trav = tiny_traversal();
+  const fs::path dir = test::scratch_dir("same_map_three_layouts");
+  BuildOptions rc = options(trav, (dir / "robotcar.h5").string(), ClassSet::all());
+  rc.poses = PoseSource::kTruth;
+  rc.max_scans = 20;
+  rc.config.deskew = false;                   // KITTI and PCD scans are one pose per scan
+  rc.config.partition.dynamic_filter = false; // its odometry differs: RobotCar's INS, the others' poses
+  write_other_layouts(trav, 20, rc.config.scan_period, dir / "kitti", dir / "pcdseq" / "pcd");
+  build_map(rc);
+  BuildOptions kitti = rc, pcd = rc;
+  kitti.traversals = {(dir / "kitti").string()};
+  kitti.poses = PoseSource::kGroundTruth;
+  kitti.output = (dir / "kitti.h5").string();
+  pcd.traversals = {(dir / "pcdseq").string()};
+  pcd.poses = PoseSource::kGroundTruth;
+  pcd.source.poses_tum = (dir / "pcdseq" / "pcd_poses.tum").string();
+  pcd.output = (dir / "pcd.h5").string();
+  EXPECT_NE(build_map(kitti).poses_used.find("inv(Tr)"), std::string::npos);
+  build_map(pcd);
+  const std::array<double, 3> k = expect_same_cells_within(rc.output, kitti.output);
+  const std::array<double, 3> p = expect_same_cells_within(rc.output, pcd.output);
+  std::printf("robotcar vs kitti: max |Δmean| %.3g m, |Δscatter| %.3g m², |Δlog-odds| %.3g; vs pcd: %.3g m, %.3g m², %.3g\n", k[0], k[1], k[2],
+              p[0], p[1], p[2]);
 }
 
 TEST(MapBuild, OneAndTwoThreadsWriteTheSameCells) {
