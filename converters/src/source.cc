@@ -266,8 +266,10 @@ class PcdSource final : public Source {
 
 SourceFormat detect_source_format(const std::string& dir) {
   const fs::path root(dir);
-  if (!fs::is_directory(root)) throw InputError(located(dir, "", "expected a sequence folder, found none"));
+  if (!fs::is_directory(root)) throw InputError(located(dir, "", "expected a traversal folder, found none"));
   if (is_file(root / "velodyne_left.timestamps") || fs::is_directory(root / "velodyne_left")) return SourceFormat::kRobotCar;
+  // RobotCar logs without scans (ground truth or GPS only): the RobotCar reader names what is missing
+  if (fs::is_directory(root / "gt") || fs::is_directory(root / "gps")) return SourceFormat::kRobotCar;
   if (!files_with_extension(root / "velodyne", ".bin").empty()) return SourceFormat::kKitti;
   if (!files_with_extension(pcd_folder(root), ".pcd").empty()) return SourceFormat::kPcd;
   throw InputError(located(dir, "", "expected a RobotCar traversal (velodyne_left.timestamps or velodyne_left/), a KITTI sequence "
@@ -278,7 +280,7 @@ std::unique_ptr<Source> open_robotcar_source(const std::string& dir) { return st
 
 std::unique_ptr<Source> open_source(const std::string& dir, const SourceOptions& options) {
   const SourceFormat f = options.format.empty() || options.format == "auto" ? detect_source_format(dir) : parse_source_format(options.format);
-  if (!fs::is_directory(dir)) throw InputError(located(dir, "", "expected a sequence folder, found none"));
+  if (!fs::is_directory(dir)) throw InputError(located(dir, "", "expected a traversal folder, found none"));
   switch (f) {
     case SourceFormat::kRobotCar:
       if (!options.poses_tum.empty()) throw InputError(located(options.poses_tum, "", "a TUM pose file is for kitti and pcd sources; " + dir + " is a RobotCar traversal"));

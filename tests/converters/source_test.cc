@@ -220,7 +220,7 @@ TEST_F(PcdSource, RefusesAPcdWithoutXyz) {
 
 TEST_F(ScratchFiles, DetectionNamesTheFolderAndWhatWasLookedFor) {
   EXPECT_INPUT_ERROR(open_source(dir_.string()), dir_.string(), "velodyne_left.timestamps", "velodyne/*.bin", "*.pcd");
-  EXPECT_INPUT_ERROR(open_source((dir_ / "missing").string()), "missing", "expected a sequence folder");
+  EXPECT_INPUT_ERROR(open_source((dir_ / "missing").string()), "missing", "expected a traversal folder");
   EXPECT_INPUT_ERROR(parse_source_format("las"), "--format", "robotcar, kitti or pcd");
   fs::create_directories(dir_ / "pcd");
   PcdScan p;
