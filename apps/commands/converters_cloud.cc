@@ -39,7 +39,8 @@ void add_cloud_command(CLI::App& app) {
     }
     SourceOptions source_options;
     source_options.format = args->format;
-    if (args->poses != "gt" && args->poses != "ins") source_options.poses_tum = args->poses;  // a KITTI/PCD source's TUM file
+    const SourceFormat format = args->format.empty() ? detect_source_format(args->traversal) : parse_source_format(args->format);
+    if (format != SourceFormat::kRobotCar && args->poses != "gt") source_options.poses_tum = args->poses;  // a KITTI/PCD source's TUM file
     const std::unique_ptr<Source> source = open_source(args->traversal, source_options);
     CloudOptions options;
     options.from_us = args->from_us;
