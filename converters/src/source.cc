@@ -84,9 +84,14 @@ Trajectory to_z_down(const std::vector<Timestamp>& stamps, const std::vector<Eig
   return Trajectory(std::move(poses), source);
 }
 
-/// A z-up scan (x forward, y left, z up) into the project's sensor frame: (x, −y, −z).
-void to_sensor_frame(std::vector<Eigen::Vector3f>* points) {
-  for (Eigen::Vector3f& p : *points) p = Eigen::Vector3f(p.x(), -p.y(), -p.z());
+/// A z-up scan (x forward, y left, z up) as a scan in the project's sensor frame: (x, −y, −z).
+VelodyneScan z_up_scan(Timestamp stamp, std::vector<Eigen::Vector3f> points, std::vector<float> intensity) {
+  VelodyneScan scan;
+  scan.stamp_us = stamp;
+  scan.points_sensor = std::move(points);
+  for (Eigen::Vector3f& p : scan.points_sensor) p = Eigen::Vector3f(p.x(), -p.y(), -p.z());
+  scan.intensity = intensity.empty() ? std::vector<float>(scan.points_sensor.size(), 0.0f) : std::move(intensity);
+  return scan;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -110,9 +115,30 @@ class RobotCarSource final : public Source {
 };
 
 // ---------------------------------------------------------------------------------------------
-class KittiSource final : public Source {
+/// A folder of scan files (kitti, pcd): stamps, files and z-up poses converted to z down.
+class ScanFileSource : public Source {
  public:
-  KittiSource(const std::string& dir, const SourceOptions& o) : Source(dir) {
+  using Source::Source;
+  const std::vector<Timestamp>& stamps() const override { return stamps_; }
+  std::string scan_path(Timestamp stamp) const override { return scans_[index_of(stamp)]; }
+  std::string label_file_name(Timestamp stamp) const override { return stem(scan_path(stamp)) + ".label"; }
+  bool has_poses() const override { return has_poses_; }
+  SensorTrajectory poses() const override { return has_poses_ ? poses_ : Source::poses(); }
+  std::string poses_description() const override { return poses_used_; }
+  bool motion_compensated() const override { return true; }
+
+ protected:
+  std::vector<std::string> scans_;
+  std::vector<Timestamp> stamps_;
+  SensorTrajectory poses_;
+  bool has_poses_ = false;
+  std::string poses_used_;
+};
+
+// ---------------------------------------------------------------------------------------------
+class KittiSource final : public ScanFileSource {
+ public:
+  KittiSource(const std::string& dir, const SourceOptions& o) : ScanFileSource(dir) {
     const fs::path root(this->dir());
     scans_ = files_with_extension(root / "velodyne", ".bin");
     if (scans_.empty()) {
@@ -161,32 +187,13 @@ class KittiSource final : public Source {
     poses_used_ = "KITTI " + poses + " with Tr of " + calib + " (T_world_lidar = inv(Tr)·P·Tr, converted to z down)";
   }
   SourceFormat format() const override { return SourceFormat::kKitti; }
-  const std::vector<Timestamp>& stamps() const override { return stamps_; }
   VelodyneScan read_scan(Timestamp stamp) const override {
     SemanticKittiScan k = read_semantickitti_bin(scan_path(stamp));
-    VelodyneScan scan;
-    scan.stamp_us = stamp;
-    scan.points_sensor = std::move(k.points_sensor);
-    to_sensor_frame(&scan.points_sensor);
-    scan.intensity = std::move(k.remission);
-    return scan;
+    return z_up_scan(stamp, std::move(k.points_sensor), std::move(k.remission));
   }
-  std::string scan_path(Timestamp stamp) const override { return scans_[index_of(stamp)]; }
   std::string labels_path(Timestamp stamp) const override { return (fs::path(dir()) / "labels" / label_file_name(stamp)).string(); }
   bool has_labels(Timestamp stamp) const override { return is_file(labels_path(stamp)); }
   std::vector<std::uint32_t> read_scan_labels(Timestamp stamp, std::size_t n) const override { return read_labels(labels_path(stamp), n); }
-  std::string label_file_name(Timestamp stamp) const override { return stem(scan_path(stamp)) + ".label"; }
-  bool has_poses() const override { return has_poses_; }
-  SensorTrajectory poses() const override { return has_poses_ ? poses_ : Source::poses(); }
-  std::string poses_description() const override { return poses_used_; }
-  bool motion_compensated() const override { return true; }
-
- private:
-  std::vector<std::string> scans_;
-  std::vector<Timestamp> stamps_;
-  SensorTrajectory poses_;
-  bool has_poses_ = false;
-  std::string poses_used_;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -194,9 +201,9 @@ fs::path pcd_folder(const fs::path& dir) {
   return files_with_extension(dir, ".pcd").empty() && !files_with_extension(dir / "pcd", ".pcd").empty() ? dir / "pcd" : dir;
 }
 
-class PcdSource final : public Source {
+class PcdSource final : public ScanFileSource {
  public:
-  PcdSource(const std::string& dir, const SourceOptions& o) : Source(dir) {
+  PcdSource(const std::string& dir, const SourceOptions& o) : ScanFileSource(dir) {
     const fs::path folder = pcd_folder(this->dir());
     scans_ = files_with_extension(folder, ".pcd");
     if (scans_.empty()) throw InputError(located(this->dir(), "", "expected PCD scans (*.pcd here or in pcd/), found none"));
@@ -225,19 +232,13 @@ class PcdSource final : public Source {
                     (is_file(times) ? ", stamps from " + times : ", no times.txt: scan i at i·" + std::to_string(o.scan_period_s) + " s");
     }
     poses_ = SensorTrajectory(to_z_down(stamps_, T, folder.string()), Eigen::Isometry3d::Identity());
+    has_poses_ = true;
   }
   SourceFormat format() const override { return SourceFormat::kPcd; }
-  const std::vector<Timestamp>& stamps() const override { return stamps_; }
   VelodyneScan read_scan(Timestamp stamp) const override {
     PcdScan p = read_pcd_scan(scan_path(stamp));
-    VelodyneScan scan;
-    scan.stamp_us = stamp;
-    scan.points_sensor = std::move(p.points);
-    to_sensor_frame(&scan.points_sensor);
-    scan.intensity = p.intensity.empty() ? std::vector<float>(scan.points_sensor.size(), 0.0f) : std::move(p.intensity);
-    return scan;
+    return z_up_scan(stamp, std::move(p.points), std::move(p.intensity));
   }
-  std::string scan_path(Timestamp stamp) const override { return scans_[index_of(stamp)]; }
   std::string labels_path(Timestamp stamp) const override { return scan_path(stamp); }
   bool has_labels(Timestamp stamp) const override { return pcd_has_label_field(scan_path(stamp)); }
   std::vector<std::uint32_t> read_scan_labels(Timestamp stamp, std::size_t n) const override {
@@ -249,17 +250,6 @@ class PcdSource final : public Source {
     }
     return std::move(p.labels);
   }
-  std::string label_file_name(Timestamp stamp) const override { return stem(scan_path(stamp)) + ".label"; }
-  bool has_poses() const override { return true; }
-  SensorTrajectory poses() const override { return poses_; }
-  std::string poses_description() const override { return poses_used_; }
-  bool motion_compensated() const override { return true; }
-
- private:
-  std::vector<std::string> scans_;
-  std::vector<Timestamp> stamps_;
-  SensorTrajectory poses_;
-  std::string poses_used_;
 };
 
 }  // namespace
