@@ -17,6 +17,7 @@ namespace {
 struct Args {
   LocalizeOptions options;
   std::string method = "combined";
+  std::string labels;
 };
 
 /// The one progress display (progress.h) with the filter's status.
@@ -54,9 +55,15 @@ void add_localize_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("localize", "NDT-MCL localisation of a traversal in a map (paper §V, Table I methods)");
   LocalizeOptions& o = args->options;
   cmd->add_option("--map", o.map, "Map archive (.h5)")->required();
-  cmd->add_option("--traversal", o.traversal, "Traversal folder (velodyne_left, gps/ins.csv; labels for filtered/static/combined)")->required();
+  cmd->add_option("--traversal", o.traversal, "Sequence folder: RobotCar traversal (velodyne_left, gps/ins.csv), KITTI sequence or PCD scans; labels: see --labels")->required();
+  cmd->add_option("--format", o.source.format, kFormatHelp);
+  cmd->add_option("--poses", o.source.poses_tum, "KITTI/PCD: the sensor poses from this TUM file (z up, like VIEWPOINT) instead of poses.txt / VIEWPOINT");
+  cmd->add_option("--odometry", o.odometry, "KITTI/PCD: odometry T_world_sensor (TUM, the project's z-down frames); default: the source's poses "
+                                            "with noise (2 % of the distance in x and y, yaw 0.001 rad/m + 2 % of the turn)");
+  checked(cmd->add_option("--odometry-seed", o.odometry_noise.seed, "Seed of the noise of the odometry derived from the poses (default 1)"), {0, 1.8e19, "", false, true});
   cmd->add_option("--method", args->method, "baseline (all points), filtered (dynamic filter), static (semantic filter), combined (both)")
       ->capture_default_str();
+  cmd->add_option("--labels", args->labels, kLabelsHelp);
   checked(cmd->add_option("--particles", o.particles, "Particles (default: config, 500)"), {1, 1e6, "", false, true});
   CLI::Option* seed = checked(cmd->add_option("--seed", o.seed, "Random seed (default: config, 1)"), {0, 1.8e19, "", false, true});
   checked(cmd->add_option("--threads", o.threads, "Threads for scoring (default: config, 2); results do not depend on it"), {1, 256, "", false, true});
@@ -88,6 +95,7 @@ void add_localize_command(CLI::App& app) {
   }, "Print the effective configuration (defaults, --config, --particles, --threads, --seed) as YAML and exit");
   cmd->callback([args, seed] {
     args->options.method = parse_localize_method(args->method);
+    args->options.labels = LabelSelection::parse(args->labels);
     args->options.seed_given = seed->count() > 0;
     const LocalizeSummary summary = run_localize(args->options, args->options.quiet ? LocalizeProgressFn{} : progress_printer());
     if (summary.written) print_summary(args->options, summary);

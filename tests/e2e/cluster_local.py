@@ -10,7 +10,7 @@ Checks the merge against `build --traversal T0 --traversal T1`, one build (docs/
     hit) the two maps are the same cell by cell: the same cells, N and points per class, means within
     1e-6 m, scatter within 1e-5 and log-odds within 1e-5 relative (float rounding of the sums);
   - with the default carving they differ where one traversal's rays cross the other's cells; the
-    numbers are printed (docs/RESULTS.md §9), and the known facts asserted: the merge does not depend
+    numbers are printed (docs/RESULTS.md §10), and the known facts asserted: the merge does not depend
     on the input order (merge T1 T0 is bit-identical to merge T0 T1), one build does (T1 then T0
     differs from T0 then T1).
 """

@@ -7,7 +7,7 @@ also on a failure, SIGTERM (ctest's timeout) or SIGINT. Jobs still queued then a
         subprocess.run(["sbatch", ...], env=slurm.env)
         slurm.wait_idle(timeout=120)
 
-As a program, to try the scripts of `--emit slurm` on one machine (docs/RESULTS.md §9):
+As a program, to try the scripts of `--emit slurm` on one machine (docs/RESULTS.md §10):
 
     python3 tests/e2e/single_node_slurm.py SCRATCH COMMAND...
 

@@ -7,19 +7,26 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
+#include <fstream>
 #include <filesystem>
 #include <map>
 #include <thread>
 
 #include "steadymap/converters/ground_truth.h"
+#include "steadymap/converters/semantickitti.h"
 #include "steadymap/converters/sensor_trajectory.h"
+#include "steadymap/converters/source.h"
+#include "steadymap/formats/tum.h"
 #include "steadymap/formats/archive.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/exclusive_lock.h"
+#include "steadymap/pipeline/auto_label_score.h"
 #include "steadymap/pipeline/build_plan.h"
 #include "steadymap/pipeline/checkpoint.h"
 #include "steadymap/pipeline/map_build.h"
+#include "steadymap/pipeline/localize_job.h"
 #include "steadymap/pipeline/localize_method.h"
 #include "steadymap/pipeline/partition_score.h"
 #include "steadymap/pipeline/scan_preparer.h"
@@ -181,6 +188,109 @@ TEST(MapBuild, StaticMapKeepsSemiStaticOutAndBaselineKeepsTheParkedCars) {
   EXPECT_GT(s.size(), 0.7 * b.size());
 }
 
+// ---- The same scans as a RobotCar traversal, a KITTI sequence and a PCD folder (source.h) ----
+
+/// The first `n` scans of `traversal` written as a KITTI sequence (z up, Tr of KITTI 00, camera
+/// poses) and a PCD folder (z up, labels in the scans, TUM poses at full precision), each scan
+/// stamped and posed at mid-sweep: the pose the RobotCar build places an undeskewed sweep with.
+void write_other_layouts(const std::string& traversal, std::size_t n, double scan_period, const fs::path& kitti, const fs::path& pcd) {
+  const std::unique_ptr<Source> rc = open_source(traversal);
+  const SensorTrajectory truth(read_tum(traversal + "/truth/poses_velodyne.tum"), Eigen::Isometry3d::Identity());
+  Eigen::Isometry3d Tr = Eigen::Isometry3d::Identity();  // KITTI 00's axes: camera z = lidar x, x = −y, y = −z
+  Tr.linear() << 0, -1, 0, 0, 0, -1, 1, 0, 0;
+  Tr.translation() = Eigen::Vector3d(-0.012, -0.054, -0.292);
+  const Eigen::Isometry3d F = z_up_to_z_down();
+  fs::create_directories(kitti / "velodyne");
+  fs::create_directories(kitti / "labels");
+  fs::create_directories(pcd);
+  std::string times, poses, tum;
+  char line[256];
+  for (std::size_t k = 0; k < n; ++k) {
+    const Timestamp stamp = rc->stamps()[k], mid = stamp + static_cast<Timestamp>(scan_period * 5e5);
+    const VelodyneScan scan = rc->read_scan(stamp);
+    const std::vector<std::uint32_t> labels = rc->read_scan_labels(stamp, scan.size());
+    char name[16];
+    std::snprintf(name, sizeof name, "%06zu", k);
+    PcdScan up;
+    for (const Eigen::Vector3f& p : scan.points_sensor) up.points.emplace_back(p.x(), -p.y(), -p.z());
+    up.intensity = scan.intensity;
+    up.labels = labels;
+    std::ofstream bin(kitti / "velodyne" / (std::string(name) + ".bin"), std::ios::binary);
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+      const float v[4] = {up.points[i].x(), up.points[i].y(), up.points[i].z(), scan.intensity[i]};
+      bin.write(reinterpret_cast<const char*>(v), 16);
+    }
+    write_labels((kitti / "labels" / (std::string(name) + ".label")).string(), labels);
+    write_pcd_scan((pcd / (std::string(name) + ".pcd")).string(), up, "binary");
+    const Eigen::Isometry3d T_up = F * truth.T_world_sensor(mid) * F;  // z-up world and sensor
+    std::snprintf(line, sizeof line, "%.6f\n", static_cast<double>(mid) * 1e-6);
+    times += line;
+    poses += kitti_matrix_line(Tr * T_up * Eigen::Isometry3d(Tr.matrix().inverse())) + "\n";
+    const Eigen::Quaterniond q(T_up.linear());
+    const Eigen::Vector3d t = T_up.translation();
+    std::snprintf(line, sizeof line, "%.6f %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", static_cast<double>(mid) * 1e-6, t.x(), t.y(), t.z(),
+                  q.x(), q.y(), q.z(), q.w());
+    tum += line;
+  }
+  test::write_text(kitti / "times.txt", times);
+  test::write_text(kitti / "poses.txt", poses);
+  test::write_text(kitti / "calib.txt", "Tr: " + kitti_matrix_line(Tr) + "\n");
+  test::write_text(pcd.parent_path() / "pcd_poses.tum", tum);
+}
+
+/// Cell by cell: the same keys, point counts and classes; means, scatters and log-odds within
+/// float tolerance. Returns the largest differences (mean [m], scatter [m²], log-odds).
+std::array<double, 3> expect_same_cells_within(const std::string& a, const std::string& b) {
+  const std::vector<Submap> sa = read_all(a), sb = read_all(b);
+  std::array<double, 3> worst{};
+  EXPECT_EQ(sa.size(), sb.size());
+  std::size_t cells = 0;
+  for (std::size_t i = 0; i < std::min(sa.size(), sb.size()); ++i) {
+    EXPECT_EQ(sa[i].keys, sb[i].keys) << "submap " << submap_group_name(sa[i].key);
+    if (sa[i].keys != sb[i].keys) continue;
+    for (std::size_t j = 0; j < sa[i].cells.size(); ++j) {
+      const NdtCell &x = sa[i].cells[j], &y = sb[i].cells[j];
+      EXPECT_EQ(x.n, y.n);
+      EXPECT_EQ(x.class_points, y.class_points);
+      for (int c = 0; c < 3; ++c) worst[0] = std::max(worst[0], static_cast<double>(std::abs(x.mean[c] - y.mean[c])));
+      for (int c = 0; c < 6; ++c) worst[1] = std::max(worst[1], static_cast<double>(std::abs(x.scatter[c] - y.scatter[c])));
+      worst[2] = std::max(worst[2], static_cast<double>(std::abs(x.log_odds - y.log_odds)));
+    }
+    cells += sa[i].cells.size();
+  }
+  EXPECT_GT(cells, 1000u);
+  EXPECT_LT(worst[0], 1e-5);
+  EXPECT_LT(worst[1], 1e-3);
+  EXPECT_LT(worst[2], 1e-4);
+  return worst;
+}
+
+TEST(MapBuild, TheSameScansAsRobotCarKittiAndPcdGiveTheSameMap) {
+  const std::string trav = tiny_traversal();
+  const fs::path dir = test::scratch_dir("same_map_three_layouts");
+  BuildOptions rc = options(trav, (dir / "robotcar.h5").string(), ClassSet::all());
+  rc.poses = PoseSource::kTruth;
+  rc.max_scans = 20;
+  rc.config.deskew = false;                   // KITTI and PCD scans are one pose per scan
+  rc.config.partition.dynamic_filter = false; // its odometry differs: RobotCar's INS, the others' poses
+  write_other_layouts(trav, 20, rc.config.scan_period, dir / "kitti", dir / "pcdseq" / "pcd");
+  build_map(rc);
+  BuildOptions kitti = rc, pcd = rc;
+  kitti.traversals = {(dir / "kitti").string()};
+  kitti.poses = PoseSource::kGroundTruth;
+  kitti.output = (dir / "kitti.h5").string();
+  pcd.traversals = {(dir / "pcdseq").string()};
+  pcd.poses = PoseSource::kGroundTruth;
+  pcd.source.poses_tum = (dir / "pcdseq" / "pcd_poses.tum").string();
+  pcd.output = (dir / "pcd.h5").string();
+  EXPECT_NE(build_map(kitti).poses_used.find("inv(Tr)"), std::string::npos);
+  build_map(pcd);
+  const std::array<double, 3> k = expect_same_cells_within(rc.output, kitti.output);
+  const std::array<double, 3> p = expect_same_cells_within(rc.output, pcd.output);
+  std::printf("robotcar vs kitti: max |Δmean| %.3g m, |Δscatter| %.3g m², |Δlog-odds| %.3g; vs pcd: %.3g m, %.3g m², %.3g\n", k[0], k[1], k[2],
+              p[0], p[1], p[2]);
+}
+
 TEST(MapBuild, OneAndTwoThreadsWriteTheSameCells) {
   const std::string trav = tiny_traversal();
   const fs::path dir = test::scratch_dir("mapper_threads");
@@ -308,12 +418,25 @@ TEST(MapBuild, ResumeRefusesACheckpointOfAnotherBuild) {
   }
 }
 
-TEST(MapBuild, RealSampleGetsABaselineMapAndAStaticMapIsRefusedNamingTheLabels) {
+/// InputError text of a build that must fail; the output must not exist afterwards.
+std::string build_error(const BuildOptions& o) {
+  try {
+    build_map(o);
+  } catch (const InputError& e) {
+    EXPECT_FALSE(fs::exists(o.output));
+    return e.what();
+  }
+  ADD_FAILURE() << "no error";
+  return "";
+}
+
+TEST(MapBuild, RealSampleGetsABaselineAndAStaticMapFromAutoLabelsAndNoneIsRefused) {
   const std::string real = test::shared_data("oxford_radar_robotcar_2019-01-10-14-36-48-partial").string();
   const fs::path dir = test::scratch_dir("mapper_real");
   BuildOptions o = options(real, (dir / "baseline.h5").string(), ClassSet::all());
   const BuildSummary s = build_map(o);
   EXPECT_EQ(s.scans, 65u);
+  EXPECT_EQ(s.points_fused, s.points);
   const ArchiveReader r(o.output);
   EXPECT_GT(r.total_cells(), 5000u);
   EXPECT_EQ(r.metadata().georeference.utm_zone, "30U");
@@ -321,16 +444,132 @@ TEST(MapBuild, RealSampleGetsABaselineMapAndAStaticMapIsRefusedNamingTheLabels) 
   ASSERT_EQ(r.metadata().sources.size(), 1u);
   EXPECT_EQ(r.metadata().sources[0].name, "oxford_radar_robotcar_2019-01-10-14-36-48-partial");
   EXPECT_NE(r.metadata().extra.at("poses").find("align-gt"), std::string::npos);
+  // The sample has no labels: the default is the auto labeller, whose cars stay out of a static map.
   BuildOptions st = options(real, (dir / "static.h5").string(), ClassSet::static_only());
+  const BuildSummary ss = build_map(st);
+  EXPECT_EQ(ss.scans, 65u);
+  EXPECT_LT(ss.points_fused, 0.99 * ss.points);
+  EXPECT_GT(ss.points_fused, 0.9 * ss.points);
+  const ArchiveReader rs(st.output);
+  EXPECT_EQ(rs.metadata().map_classes, ClassSet::static_only());
+  EXPECT_LT(rs.total_cells(), r.total_cells());
+  EXPECT_NE(rs.metadata().extra.at("labels").find("auto: steadymap's geometric labeller"), std::string::npos);
+  EXPECT_NE(rs.metadata().extra.at("labels").find("the traversal has no labels"), std::string::npos);
+  EXPECT_NE(rs.metadata().extra.at("partition").find("semantic filter on"), std::string::npos);
+  // --labels none: as without the auto labeller, a static map is refused, naming why.
+  st.output = (dir / "none.h5").string();
+  st.labels = LabelSelection::parse("none");
+  const std::string what = build_error(st);
+  EXPECT_NE(what.find("--labels none gives no labels"), std::string::npos) << what;
+  EXPECT_NE(what.find("map classes S need a label for every scan"), std::string::npos) << what;
+}
+
+/// The traversal without its labels: every entry but velodyne_left_labels/ linked into `dir`.
+std::string unlabelled_copy(const std::string& traversal, const fs::path& dir) {
+  const fs::path out = dir / fs::path(traversal).filename();
+  fs::create_directories(out);
+  for (const auto& e : fs::directory_iterator(traversal)) {
+    if (e.path().filename() != "velodyne_left_labels") fs::create_symlink(fs::absolute(e.path()), out / e.path().filename());
+  }
+  return out.string();
+}
+
+TEST(MapBuild, ATraversalWithoutLabelsGetsAStaticMapFromAutoLabels) {
+  const std::string trav = tiny_traversal();
+  const fs::path dir = test::scratch_dir("mapper_auto_labels");
+  const std::string bare = unlabelled_copy(trav, dir / "bare");
+  BuildOptions automatic = options(bare, (dir / "auto.h5").string(), ClassSet::static_only());
+  automatic.max_scans = 60;
+  automatic.labels = LabelSelection::parse("auto");
+  const BuildSummary s = build_map(automatic);
+  BuildOptions by_default = automatic;  // no labels: the default is auto
+  by_default.labels = {};
+  by_default.output = (dir / "default.h5").string();
+  build_map(by_default);
+  expect_same_cells(automatic.output, by_default.output);
+  BuildOptions labelled = automatic;  // --labels auto ignores the traversal's label files
+  labelled.traversals = {trav};
+  labelled.output = (dir / "labelled_auto.h5").string();
+  build_map(labelled);
+  expect_same_cells(automatic.output, labelled.output);
+  BuildOptions network = labelled;  // the traversal's network-like labels give another map
+  network.labels = {};
+  network.output = (dir / "network.h5").string();
+  const BuildSummary n = build_map(network);
+  EXPECT_NE(s.points_fused, n.points_fused);
+  EXPECT_LT(s.points_fused, 0.95 * s.points);  // the tiny world's parked cars are ~20 % of its points
+  EXPECT_NE(ArchiveReader(automatic.output).metadata().extra.at("labels").find("auto:"), std::string::npos);
+  EXPECT_NE(ArchiveReader(network.output).metadata().extra.at("labels").find("velodyne_left_labels (60 of 60 scans)"),
+            std::string::npos);
+  // Against the simulator's truth: most parked-car points are labelled car, few static ones are.
+  PartitionScoreOptions score;
+  score.traversal = bare;
+  score.max_scans = 60;
+  score.labels = LabelSelection::parse("auto");
+  const LabelAgreement a = score_labels_against_truth(score);
+  std::printf("auto labels, first 60 scans: car recall %.3f of %llu, static recall %.3f, static precision %.4f\n", a.car_recall(),
+              static_cast<unsigned long long>(a.car), a.static_recall(), a.static_precision());
+  EXPECT_GT(a.car, 10000u);
+  EXPECT_GT(a.car_recall(), 0.6);
+  EXPECT_GT(a.static_recall(), 0.85);
+}
+
+TEST(MapBuild, LabelsNoneOrAFolderMissingAFileRefuseAStaticMap) {
+  const std::string trav = tiny_traversal();
+  const fs::path dir = test::scratch_dir("mapper_label_folder");
+  BuildOptions o = options(trav, (dir / "none.h5").string(), ClassSet::static_only());
+  o.max_scans = 10;
+  o.labels = LabelSelection::parse("none");
+  const std::string none = build_error(o);
+  EXPECT_NE(none.find("--labels none gives no labels"), std::string::npos) << none;
+  // A folder of the traversal's label files, all but the 5th scan's.
+  const fs::path labels = dir / "labels";
+  fs::create_directories(labels);
+  const Traversal t(trav);
+  const Timestamp fifth = t.velodyne_stamps()[4];
+  for (std::size_t k = 0; k < 10; ++k) {
+    const Timestamp stamp = t.velodyne_stamps()[k];
+    if (stamp != fifth) fs::create_symlink(fs::absolute(t.labels_path(stamp)), labels / (std::to_string(stamp) + ".label"));
+  }
+  o.labels = LabelSelection::parse(labels.string());
+  o.output = (dir / "folder.h5").string();
+  const std::string missing = build_error(o);
+  EXPECT_NE(missing.find((labels / (std::to_string(fifth) + ".label")).string()), std::string::npos) << missing;
+  EXPECT_NE(missing.find("1 of 10 scans have no label file"), std::string::npos) << missing;
+  // With the file there, the folder gives the map of the traversal's own labels.
+  fs::create_symlink(fs::absolute(t.labels_path(fifth)), labels / (std::to_string(fifth) + ".label"));
+  build_map(o);
+  BuildOptions own = o;
+  own.labels = {};
+  own.output = (dir / "own.h5").string();
+  build_map(own);
+  expect_same_cells(o.output, own.output);
+}
+
+TEST(Localize, AMethodWithLabelsIsRefusedWithLabelsNone) {
+  const std::string trav = tiny_traversal();
+  const fs::path dir = test::scratch_dir("localize_labels_none");
+  BuildOptions b = options(trav, (dir / "map.h5").string(), ClassSet::all());
+  b.max_scans = 20;
+  build_map(b);
+  LocalizeOptions o;
+  o.map = b.output;
+  o.traversal = trav;
+  o.method = LocalizeMethod::kStatic;
+  o.output = (dir / "out.tum").string();
+  o.max_scans = 5;
+  o.labels = LabelSelection::parse("none");
   try {
-    build_map(st);
+    run_localize(o);
     FAIL() << "no error";
   } catch (const InputError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("velodyne_left_labels/1547131046710002.label"), std::string::npos) << what;
-    EXPECT_NE(what.find("65 of 65"), std::string::npos) << what;
+    EXPECT_NE(what.find("--labels none gives no labels"), std::string::npos) << what;
+    EXPECT_NE(what.find("method static uses the semantic filter"), std::string::npos) << what;
   }
-  EXPECT_FALSE(fs::exists(st.output));
+  EXPECT_FALSE(fs::exists(o.output));
+  o.labels = LabelSelection::parse("auto");  // the auto labeller gives them
+  EXPECT_EQ(run_localize(o).scans, 5u);
 }
 
 TEST(PartitionScore, TinyTraversalScoresAboveTheFloor) {
