@@ -9,7 +9,8 @@
 // slurm:    DIR/<n>_<stage>.sbatch, one job array per stage (logs: DIR/logs/<stage>_<array job>_<task>.log),
 //           DIR/<n>_report.sbatch, and DIR/submit.sh, which submits them in order, each stage
 //           `--dependency=afterok` on the one before (a failed stage cancels the rest), throttled to
-//           cluster.max_running tasks at once (%N), with cluster.cpus / memory / time per task.
+//           cluster.max_running tasks at once (%N, per array: a stage split at max_array_size into
+//           k arrays runs up to k·N), with cluster.cpus / memory / time per task.
 // parallel: DIR/run.sh, GNU parallel per stage with --joblog DIR/<stage>.joblog --resume-failed
 //           (a stage stops the script when one of its jobs failed), then the report.
 #include <string>
