@@ -2,7 +2,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
@@ -18,16 +17,50 @@ namespace {
 
 using Table = ConfigTable<YAML::Node, YAML::Emitter>;
 
+bool all_digits(const std::string& s, std::size_t from, std::size_t to) {
+  if (from >= to) return false;
+  for (std::size_t i = from; i < to; ++i) {
+    if (s[i] < '0' || s[i] > '9') return false;
+  }
+  return true;
+}
+
+// Slurm's --mem: digits with an optional unit K, M, G or T.
+bool is_slurm_memory(const std::string& v) {
+  const bool unit = !v.empty() && std::string("KMGT").find(v.back()) != std::string::npos;
+  return all_digits(v, 0, v.size() - (unit ? 1 : 0));
+}
+
+// Slurm's --time: [days-]minutes[:seconds] or [days-]hours:minutes:seconds, fields of 1–2 digits
+// after the first.
+bool is_slurm_time(const std::string& v) {
+  const std::size_t dash = v.find('-');
+  std::size_t at = 0;
+  if (dash != std::string::npos) {
+    if (!all_digits(v, 0, dash)) return false;
+    at = dash + 1;
+  }
+  int fields = 0;
+  while (true) {
+    const std::size_t colon = v.find(':', at);
+    const std::size_t end = colon == std::string::npos ? v.size() : colon;
+    if (!all_digits(v, at, end) || (fields > 0 && end - at > 2)) return false;
+    ++fields;
+    if (colon == std::string::npos) break;
+    at = colon + 1;
+  }
+  return fields <= 3;
+}
+
 ConfigCheck<std::string> matches_slurm_memory() {
   return [](const std::string& v) -> std::string {
-    return std::regex_match(v, std::regex("[0-9]+[KMGT]?")) ? "" : "expected a size such as 4G or 500M, found '" + v + "'";
+    return is_slurm_memory(v) ? "" : "expected a size such as 4G or 500M, found '" + v + "'";
   };
 }
 
 ConfigCheck<std::string> matches_slurm_time() {
   return [](const std::string& v) -> std::string {
-    return std::regex_match(v, std::regex("([0-9]+-)?[0-9]+(:[0-9]{1,2}){0,2}")) ? ""
-                                                                                : "expected a time such as 04:00:00, 1-00:00:00 or 90, found '" + v + "'";
+    return is_slurm_time(v) ? "" : "expected a time such as 04:00:00, 1-00:00:00 or 90, found '" + v + "'";
   };
 }
 
