@@ -17,7 +17,10 @@ add_test(NAME inspectors_io_cli
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/io_cli_test.py $<TARGET_FILE:steadymap>
           $<TARGET_FILE:write_sample_archive> ${CMAKE_CURRENT_BINARY_DIR}/io_cli)
 
-# steadymap realism (issue 18): real SemanticKITTI scans against a simulated test traversal.
-add_test(NAME inspectors_realism_cli
-  COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/realism_cli_test.py $<TARGET_FILE:steadymap>
-          ${STEADYMAP_SHARED_DATA} ${CMAKE_CURRENT_BINARY_DIR}/realism_cli)
+# steadymap realism (issue 18): real SemanticKITTI scans against a simulated test traversal (needs
+# the CLI's simulate, so not in builds without the simulator, e.g. the sanitizer build).
+if(TARGET steadymap_simulator AND TARGET steadymap)
+  add_test(NAME inspectors_realism_cli
+    COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/realism_cli_test.py $<TARGET_FILE:steadymap>
+            ${STEADYMAP_SHARED_DATA} ${CMAKE_CURRENT_BINARY_DIR}/realism_cli)
+endif()
