@@ -27,7 +27,9 @@ BUILD_SCANS = "200"  # per traversal of the build plan
 def traversals(data):
     """The tiny data set's two traversals (day 0, day 1), as folders."""
     with open(os.path.join(data, "preset.json")) as f:
-        return [os.path.join(data, t["name"]) for t in json.load(f)["traversals"]]
+        names = [t["name"] for t in json.load(f)["traversals"]]
+    assert len(names) >= 2, f"{data}/preset.json lists {len(names)} traversals, the cases need two"
+    return [os.path.join(data, n) for n in names]
 
 
 def write_config(folder):
@@ -52,6 +54,7 @@ def result_rows(out):
     """results.csv rows without the wall time (the one column that differs between runs)."""
     with open(os.path.join(out, "results.csv")) as f:
         rows = list(csv.DictReader(f))
+    assert rows, f"{out}/results.csv has no runs"
     for r in rows:
         r.pop("wall_time")
     return rows
