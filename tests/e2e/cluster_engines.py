@@ -23,7 +23,7 @@ import subprocess
 import sys
 
 from cluster_case import build_args, experiment_args, result_rows, traversals, write_config
-from e2e_util import arguments, check, run
+from e2e_util import arguments, run
 
 SKIP = 77
 
@@ -58,7 +58,7 @@ def submit(slurm, script):
     for 4G a task by default; a one-core machine cannot give a build its two)."""
     small = ["--mem=500M"] + (["--cpus-per-task=1"] if os.cpu_count() < 2 else [])
     proc = subprocess.run([script] + small, capture_output=True, text=True, env=slurm.env)
-    check(proc.returncode == 0, f"{script} failed:\n{proc.stdout}\n{proc.stderr}")
+    assert proc.returncode == 0, f"{script} failed:\n{proc.stdout}\n{proc.stderr}"
     line = proc.stdout.strip().splitlines()[-1]  # steadymap: submitted prepare 1, runs 2, report 3
     return [word.strip(",").split(":")[-1] for word in line.split()[3::2]]
 
@@ -70,10 +70,9 @@ def run_slurm(a, jobs):
         slurm.wait_idle(timeout=240)
         for name in ("experiment", "build"):
             states = [slurm.job_states(i) for i in ids[name]]
-            check(all(s and set(s) == {"COMPLETED"} for s in states), f"{name}: stage states {states}:\n{slurm.logs()}")
+            assert all(s and set(s) == {"COMPLETED"} for s in states), f"{name}: stage states {states}:\n{slurm.logs()}"
         builds, merge = (slurm.job_states(i) for i in ids["failing"])
-        check(sorted(builds) == ["COMPLETED", "FAILED"] and merge == ["CANCELLED"],
-              f"a failed build must fail its task and cancel the merge (afterok): builds {builds}, merge {merge}")
+        assert sorted(builds) == ["COMPLETED", "FAILED"] and merge == ["CANCELLED"], f"a failed build must fail its task and cancel the merge (afterok): builds {builds}, merge {merge}"
         stamps = result_stamps("exp")
         for name in ("experiment", "build"):
             submit(slurm, jobs[name])
@@ -85,7 +84,7 @@ def run_parallel(a, jobs):
     for name in ("experiment", "build"):
         run([jobs[name]])
     proc = subprocess.run([jobs["failing"]], capture_output=True, text=True)
-    check(proc.returncode != 0, "run.sh of a plan whose build fails must exit non-zero")
+    assert proc.returncode != 0, "run.sh of a plan whose build fails must exit non-zero"
     stamps = result_stamps("exp")
     for name in ("experiment", "build"):
         run([jobs[name]])
@@ -110,15 +109,15 @@ def main():
     stamps = run_slurm(a, jobs) if a.engine == "slurm" else run_parallel(a, jobs)
 
     rows, reference = result_rows("exp"), result_rows(os.path.join(a.reference, "exp"))
-    check(len(rows) == 4 and rows == reference, f"results.csv differs from the --jobs 2 run:\n{rows}\n{reference}")
+    assert len(rows) == 4 and rows == reference, f"results.csv differs from the --jobs 2 run:\n{rows}\n{reference}"
     same = subprocess.run([exe, "diff", "city.h5", os.path.join(a.reference, "city.h5")], capture_output=True, text=True)
-    check(same.returncode == 0, f"the merged map differs from the --jobs 2 run's:\n{same.stdout}{same.stderr}")
-    check(not os.path.exists("failing.h5"), "a plan whose build failed must not write its merged map")
-    check(stamps == result_stamps("exp"), "the resumed run rewrote finished results")
+    assert same.returncode == 0, f"the merged map differs from the --jobs 2 run's:\n{same.stdout}{same.stderr}"
+    assert not os.path.exists("failing.h5"), "a plan whose build failed must not write its merged map"
+    assert stamps == result_stamps("exp"), "the resumed run rewrote finished results"
     if a.engine == "slurm":
         logs = sorted(glob.glob(os.path.join("scripts_exp", "logs", "*_*_*.log")))
         second = [l for l in logs if open(l).read().startswith("job ") and "reused" in open(l).read()]
-        check(len(second) == 8, f"the resubmitted experiment's 8 tasks must report their jobs reused, found {len(second)} of {logs}")
+        assert len(second) == 8, f"the resubmitted experiment's 8 tasks must report their jobs reused, found {len(second)} of {logs}"
     print(f"{a.engine}: results.csv ({len(rows)} runs) and the merged map equal the --jobs 2 run's; failure and resume as expected")
 
 

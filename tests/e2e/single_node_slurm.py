@@ -95,6 +95,10 @@ class SingleNodeSlurm:
         self._spawn("slurmctld", [program("slurmctld"), "-D", "-c", "-f", self.env["SLURM_CONF"]])
         self._spawn("slurmd", [program("slurmd"), "-D", "-N", self.host, "-f", self.env["SLURM_CONF"]])
         self._wait(lambda: self._node_state() in ("idle", "mixed", "allocated"), 60, "the node did not come up")
+        # The node is the one slurm.conf describes: this host, all its CPUs.
+        r = subprocess.run([program("sinfo"), "-h", "-N", "-o", "%N %c"], capture_output=True, text=True, env=self.env)
+        assert r.stdout.split() == [self.host, str(os.cpu_count())], f"sinfo reports {r.stdout!r}, expected {self.host} with {os.cpu_count()} CPUs"
+        assert not self.queued(), f"a new cluster's queue must be empty, found {self.queued()}"
 
     def _write_conf(self):
         d = self.dir

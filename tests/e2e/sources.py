@@ -9,7 +9,7 @@ import os
 import struct
 import sys
 
-from e2e_util import arguments, check, run
+from e2e_util import arguments, run
 
 SCANS = 60
 
@@ -94,18 +94,18 @@ def through_the_cli(opts, name, seq, fmt):
     exe, work = opts.steadymap, opts.work
     out = lambda f: os.path.join(work, f"{name}_{f}")
     build = run([exe, "build", "--traversal", seq, "-o", out("map.h5"), "--quiet"])
-    check("scans 60 " in build, f"{name}: build used every scan:\n{build}")
+    assert "scans 60 " in build, f"{name}: build used every scan:\n{build}"
     ref = run([exe, "align-gt", "--traversal", seq, "--format", fmt, "-o", out("gt.tum")])
-    check("sensor poses    60" in ref, f"{name}: align-gt wrote the source's poses:\n{ref}")
+    assert "sensor poses    60" in ref, f"{name}: align-gt wrote the source's poses:\n{ref}"
     loc = run([exe, "localize", "--map", out("map.h5"), "--traversal", seq, "--method", "baseline", "--init", "gaussian",
                "--reference", out("gt.tum"), "--particles", "200", "-o", out("est.tum"), "--quiet"])
-    check("odometry from the poses with noise" in loc or "reference" in loc, f"{name}: localize ran:\n{loc}")
+    assert "odometry from the poses with noise" in loc or "reference" in loc, f"{name}: localize ran:\n{loc}"
     ev = json.loads(run([exe, "evaluate", "--estimate", out("est.tum"), "--reference", out("gt.tum"), "--json"]))
     print(f"{name}: ATE RMSE {ev['ate_rmse']:.3f} m over {ev.get('associated', '?')} poses")
-    check(ev["ate_rmse"] < 0.5, f"{name}: ATE RMSE {ev['ate_rmse']:.3f} m, expected < 0.5 m in the map of its own scans")
+    assert ev["ate_rmse"] < 0.5, f"{name}: ATE RMSE {ev['ate_rmse']:.3f} m, expected < 0.5 m in the map of its own scans"
     # the label-free static map of the same sequence (auto labels)
     stat = run([exe, "build", "--traversal", seq, "--map-type", "static", "-o", out("static.h5"), "--quiet"])
-    check("δm = S" in stat, f"{name}: a static map from auto labels:\n{stat}")
+    assert "δm = S" in stat, f"{name}: a static map from auto labels:\n{stat}"
 
 
 def main():
@@ -117,7 +117,7 @@ def main():
     # partition-score needs the simulator's truth: a KITTI sequence is refused, naming it
     import subprocess
     p = subprocess.run([opts.steadymap, "partition-score", "--traversal", kitti], capture_output=True, text=True)
-    check(p.returncode == 2 and "needs the simulator's truth" in p.stderr and kitti in p.stderr, f"partition-score on KITTI: {p.returncode} {p.stderr}")
+    assert p.returncode == 2 and "needs the simulator's truth" in p.stderr and kitti in p.stderr, f"partition-score on KITTI: {p.returncode} {p.stderr}"
     return 0
 
 

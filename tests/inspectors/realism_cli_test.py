@@ -19,14 +19,12 @@ import sys
 
 def run(args, expect):
     p = subprocess.run(args, capture_output=True, text=True)
-    if p.returncode != expect:
-        sys.exit(f"{' '.join(args)}: exit {p.returncode}, expected {expect}\nstdout:\n{p.stdout}\nstderr:\n{p.stderr}")
+    assert p.returncode == expect, f"{' '.join(args)}: exit {p.returncode}, expected {expect}\nstdout:\n{p.stdout}\nstderr:\n{p.stderr}"
     return p
 
 
 def check(cond, message):
-    if not cond:
-        sys.exit("FAIL: " + message)
+    assert cond, "FAIL: " + message
 
 
 def png_only_copy(traversal, dest):
