@@ -40,7 +40,9 @@ void print_summary(const LocalizeOptions& o, const LocalizeSummary& s) {
   std::printf("status per scan: tracking %llu, initializing %llu, lost %llu (%llu episodes); final status %s\n",
               static_cast<unsigned long long>(s.tracking), static_cast<unsigned long long>(s.initializing),
               static_cast<unsigned long long>(s.lost), static_cast<unsigned long long>(s.lost_episodes), s.final_status.c_str());
-  std::printf("time %.1f s, filter %.2f ms per scan\n", s.seconds, s.scans ? 1e3 * s.filter_seconds / s.scans : 0.0);
+  const double per_scan = s.scans ? 1e3 / static_cast<double>(s.scans) : 0.0;
+  std::printf("time %.1f s (%.2f ms per scan), filter %.2f ms per scan, scan preparation %.2f ms per scan beside it\n", s.seconds,
+              s.seconds * per_scan, s.filter_seconds * per_scan, s.prepare_seconds * per_scan);
   if (s.has_evaluation) {
     std::printf("ATE RMSE %.3f m over %zu poses; converged %s", s.ate_rmse, s.associated, s.converged ? "yes" : "no");
     if (s.converged) std::printf(" after %.1f s, ATE RMSE from then on %.3f m", s.convergence_time, s.ate_rmse_converged);

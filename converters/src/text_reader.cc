@@ -1,5 +1,6 @@
 #include "text_reader.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -38,8 +39,21 @@ std::vector<char> read_file_bytes(const std::string& path, const std::string& wh
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(located(path, "", "cannot open " + what + ": " + std::strerror(errno)));
-  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(located(path, "", "read failed: " + std::string(std::strerror(errno))));
+  // In blocks, not byte by byte through an istreambuf_iterator (a tenth of a scan's decoding time).
+  std::vector<char> bytes(ec ? std::uintmax_t{1} << 16 : std::max<std::uintmax_t>(size, 1) + 1);
+  std::size_t used = 0;
+  for (;;) {
+    in.read(bytes.data() + used, static_cast<std::streamsize>(bytes.size() - used));
+    used += static_cast<std::size_t>(in.gcount());
+    if (in.bad()) throw InputError(located(path, "", "read failed: " + std::string(std::strerror(errno))));
+    if (used > max_bytes) {
+      throw InputError(located(path, "file size", "expected " + what + " of at most " + std::to_string(max_bytes) +
+                                                      " bytes, found more"));
+    }
+    if (!in) break;  // end of file
+    bytes.resize(2 * bytes.size());
+  }
+  bytes.resize(used);
   return bytes;
 }
 

@@ -1,4 +1,5 @@
 // Velodyne .bin (planar float32 4×N) reading and writing, ring recovery from the elevation.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -49,11 +50,19 @@ void decode_point(const std::string& path, const std::vector<char>& bytes, std::
 }  // namespace
 
 int hdl32_ring_of(const Eigen::Vector3f& p_sensor, double tolerance) {
-  const double el = std::atan2(static_cast<double>(p_sensor.z()) + kHdl32BaseToFire,
-                               std::hypot(static_cast<double>(p_sensor.x()), static_cast<double>(p_sensor.y())));
+  // x² + y² of float coordinates is exact in double, so the root differs from std::hypot by at
+  // most one rounding; hypot's overflow care costs as much as the rest of the point's decoding.
+  const double x = p_sensor.x(), y = p_sensor.y();
+  const double el = std::atan2(static_cast<double>(p_sensor.z()) + kHdl32BaseToFire, std::sqrt(x * x + y * y));
+  // The table ascends in steps of 0.0232–0.0234 rad, far wider than any tolerance in use: only the
+  // lasers around the evenly spaced guess can be within it.
+  constexpr double kStep = (kHdl32Elevations[kHdl32Lasers - 1] - kHdl32Elevations[0]) / (kHdl32Lasers - 1);
+  const double guess = std::floor((el - kHdl32Elevations[0]) / kStep);
+  const int from = std::isfinite(guess) && tolerance < 0.5 * kStep ? static_cast<int>(std::clamp(guess, -4.0, 40.0)) - 2 : 0;
+  const int to = std::isfinite(guess) && tolerance < 0.5 * kStep ? from + 5 : kHdl32Lasers - 1;
   int best = -1;
   double best_err = tolerance;
-  for (int k = 0; k < 32; ++k) {
+  for (int k = std::max(0, from); k <= std::min(kHdl32Lasers - 1, to); ++k) {
     const double err = std::abs(el - kHdl32Elevations[k]);
     if (err <= best_err) {
       best = k;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include "steadymap/converters/source.h"
 #include "steadymap/formats/atomic_file.h"
@@ -18,6 +19,7 @@
 #include "steadymap/pipeline/map_distance.h"
 #include "steadymap/pipeline/mapper_config.h"
 #include "steadymap/converters/sensor_trajectory.h"
+#include "scan_queue.h"
 
 namespace steadymap {
 
@@ -121,6 +123,14 @@ class PointSelector {
   MethodFilter filter_;
   std::unique_ptr<ScanLabels> labels_;
   std::vector<std::uint32_t> scan_labels_;
+};
+
+/// One scan as the filter takes it: the method's points, prepared on the thread beside the filter.
+struct SelectedScan {
+  std::size_t k = 0;            ///< Index into the usable stamps.
+  std::size_t points_total = 0;  ///< Points of the scan before the method's selection.
+  std::vector<Eigen::Vector3f> points_velo;  ///< The method's points, Velodyne frame at the scan stamp.
+  double prepare_seconds = 0.0;
 };
 
 void count_status(LocalizationStatus s, LocalizeSummary* summary) {
@@ -242,13 +252,31 @@ LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn&
   std::ostringstream log;
   log << "stamp_us,status,x,y,yaw,sd_xy,sd_yaw,match,scan_cells,points,filter_ms,message\n";
   LocalizationStatus previous = LocalizationStatus::kInitializing;
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    const std::size_t k = order[i];
-    const VelodyneScan scan = job.source->read_scan(stamps[k]);
-    const Eigen::Isometry3d T_odo = job.odometry.T_world_sensor(stamps[k]);
-    const std::vector<Eigen::Vector3f>& points = selector.select(scan, compensator.apply(scan, job.odometry), T_odo);
-    summary.points += scan.size();
+  // A thread of its own reads, deskews, labels and partitions the scans, in order, while this one
+  // runs the filter on the previous ones (the partition uses the odometry, never the estimate).
+  ScanQueue<SelectedScan> queue(4);
+  std::thread producer([&] {
+    queue.produce(
+        [&](std::uint64_t i, SelectedScan* out) {
+          const auto p0 = Clock::now();
+          const std::size_t k = order[i];
+          const VelodyneScan scan = job.source->read_scan(stamps[k]);
+          const Eigen::Isometry3d T_odo = job.odometry.T_world_sensor(stamps[k]);
+          out->k = k;
+          out->points_total = scan.size();
+          out->points_velo = selector.select(scan, compensator.apply(scan, job.odometry), T_odo);
+          out->prepare_seconds = std::chrono::duration<double>(Clock::now() - p0).count();
+        },
+        0, order.size());
+  });
+  JoinOnExit<SelectedScan> join(&queue, &producer);
+  SelectedScan selected;
+  for (std::size_t i = 0; queue.pop(&selected); ++i) {
+    const std::size_t k = selected.k;
+    const std::vector<Eigen::Vector3f>& points = selected.points_velo;
+    summary.points += selected.points_total;
     summary.points_kept += points.size();
+    summary.prepare_seconds += selected.prepare_seconds;
     const auto f0 = Clock::now();
     if (i > 0) {  // T_prev_curr in the Velodyne frame; after a kidnapping one ordinary step
       const std::size_t prev = order[i - 1], next = k == prev + 1 ? k : prev + 1;
@@ -268,6 +296,7 @@ LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn&
                 r.match_fraction});
     }
   }
+  join.finish();  // rethrows an error of the scan preparation
   summary.final_status = to_string(previous);
   const Trajectory estimate(std::move(estimates), o.output);
   summary.scans = order.size();

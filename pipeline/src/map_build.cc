@@ -207,12 +207,12 @@ BuildSummary build_map(const BuildOptions& options, const ProgressFn& progress) 
 
   // Producer thread: read, partition, deskew; this thread: the map.
   const std::uint64_t every = options.checkpoint_every;
-  build::ScanQueue queue(3);
+  ScanQueue<build::PreparedScan> queue(3);
   std::thread producer([&] {
     queue.produce([&](std::uint64_t g, build::PreparedScan* ps) { preparer.prepare(g, every && (g + 1) % every == 0, ps); },
                   first, plan.total_scans);
   });
-  build::JoinOnExit join(&queue, &producer);
+  JoinOnExit<build::PreparedScan> join(&queue, &producer);
   auto last_report = Clock::now();
   const auto run_start = Clock::now();
   build::PreparedScan ps;

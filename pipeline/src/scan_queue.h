@@ -1,7 +1,9 @@
 #pragma once
-// Internal: a bounded queue between the thread that prepares scans (read, partition, deskew) and
-// the thread that builds the map, so both cores work. Order is preserved; a producer error stops
-// the queue and is rethrown by JoinOnExit::finish.
+// Internal: a bounded queue between the thread that prepares scans and the thread that consumes
+// them, so both cores work: `build` (read, labels, partition, deskew → the map) and `localize`
+// (read, deskew, labels, partition → the filter). Order is preserved, and the producer does its
+// work in scan order exactly as one thread would, so the output does not depend on the overlap. A
+// producer error stops the queue and is rethrown by JoinOnExit::finish.
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -10,24 +12,23 @@
 #include <mutex>
 #include <thread>
 
-#include "steadymap/pipeline/scan_preparer.h"
+namespace steadymap {
 
-namespace steadymap::build {
-
+template <class Item>
 class ScanQueue {
  public:
   explicit ScanQueue(std::size_t capacity) : capacity_(capacity) {}
 
-  /// Producer side: prepares scans [first, end) in order and queues them.
-  void produce(const std::function<void(std::uint64_t, PreparedScan*)>& make, std::uint64_t first, std::uint64_t end) {
+  /// Producer side: makes items [first, end) in order and queues them.
+  void produce(const std::function<void(std::uint64_t, Item*)>& make, std::uint64_t first, std::uint64_t end) {
     try {
       for (std::uint64_t g = first; g < end; ++g) {
-        PreparedScan ps;
-        make(g, &ps);
+        Item item;
+        make(g, &item);
         std::unique_lock<std::mutex> lock(mutex_);
         changed_.wait(lock, [&] { return queue_.size() < capacity_ || cancelled_; });
         if (cancelled_) return;
-        queue_.push_back(std::move(ps));
+        queue_.push_back(std::move(item));
         changed_.notify_all();
       }
     } catch (...) {
@@ -38,8 +39,8 @@ class ScanQueue {
     done_ = true;
     changed_.notify_all();
   }
-  /// Consumer side: the next scan, or false when the producer finished (or failed).
-  bool pop(PreparedScan* out) {
+  /// Consumer side: the next item, or false when the producer finished (or failed).
+  bool pop(Item* out) {
     std::unique_lock<std::mutex> lock(mutex_);
     changed_.wait(lock, [&] { return !queue_.empty() || done_; });
     if (queue_.empty() || error_) return false;
@@ -62,15 +63,16 @@ class ScanQueue {
   std::size_t capacity_;
   std::mutex mutex_;
   std::condition_variable changed_;
-  std::deque<PreparedScan> queue_;
+  std::deque<Item> queue_;
   bool done_ = false, cancelled_ = false;
   std::exception_ptr error_;
 };
 
 /// Joins the producer on every exit path; finish() also rethrows its error.
+template <class Item>
 class JoinOnExit {
  public:
-  JoinOnExit(ScanQueue* queue, std::thread* thread) : queue_(queue), thread_(thread) {}
+  JoinOnExit(ScanQueue<Item>* queue, std::thread* thread) : queue_(queue), thread_(thread) {}
   ~JoinOnExit() {
     if (thread_->joinable()) {
       queue_->cancel();
@@ -85,8 +87,8 @@ class JoinOnExit {
   }
 
  private:
-  ScanQueue* queue_;
+  ScanQueue<Item>* queue_;
   std::thread* thread_;
 };
 
-}  // namespace steadymap::build
+}  // namespace steadymap

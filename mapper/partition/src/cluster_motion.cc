@@ -1,83 +1,105 @@
 #include "steadymap/partition/cluster_motion.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <Eigen/Cholesky>
 
-#include "steadymap/formats/flat_table.h"
 
 namespace steadymap {
 namespace {
 
-/// Points bucketed in square cells of `cell` metres for nearest-neighbour queries.
+/// Points bucketed in square cells of `cell` metres for nearest-neighbour queries: a dense grid
+/// over the points' bounding box (one ring of empty cells around it), each cell's points
+/// contiguous, in index order. A cluster spans a few metres, so the grid is small; a query is a
+/// few array lookups, not hash probes.
 class PointGrid {
  public:
-  PointGrid(const std::vector<Eigen::Vector2f>& points, double cell) : points_(points), inv_(1.0 / cell) {
+  PointGrid(const std::vector<Eigen::Vector2f>& points, double cell) {
+    Eigen::Vector2d lo = points.front().cast<double>(), hi = lo;
+    for (const Eigen::Vector2f& p : points) lo = lo.cwiseMin(p.cast<double>()), hi = hi.cwiseMax(p.cast<double>());
+    // A pathologically small cell for the extent is widened: cells ≥ the radius keep the 3×3 search exact.
+    constexpr double kMaxSide = 1024.0;
+    inv_ = 1.0 / std::max(cell, (hi - lo).maxCoeff() / (kMaxSide - 3.0));
+    x0_ = static_cast<std::int64_t>(std::floor(lo.x() * inv_)) - 1;
+    y0_ = static_cast<std::int64_t>(std::floor(lo.y() * inv_)) - 1;
+    nx_ = static_cast<std::int64_t>(std::floor(hi.x() * inv_)) - x0_ + 2;
+    ny_ = static_cast<std::int64_t>(std::floor(hi.y() * inv_)) - y0_ + 2;
     std::vector<std::uint32_t> cell_of(points.size());
-    bool inserted = false;
-    for (std::size_t i = 0; i < points.size(); ++i) cell_of[i] = index_.find_or_insert(key(points[i].cast<double>()), &inserted);
-    start_.assign(index_.size() + 1, 0);
-    for (std::uint32_t c : cell_of) ++start_[c + 1];
-    for (std::size_t c = 0; c < index_.size(); ++c) start_[c + 1] += start_[c];
+    start_.assign(static_cast<std::size_t>(nx_ * ny_) + 1, 0);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      cell_of[i] = static_cast<std::uint32_t>(index_of(cell_x(points[i].x()), cell_y(points[i].y())));
+      ++start_[cell_of[i] + 1];
+    }
+    for (std::size_t c = 0; c + 1 < start_.size(); ++c) start_[c + 1] += start_[c];
     order_.resize(points.size());
+    sorted_.resize(points.size());
     std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < points.size(); ++i) order_[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const std::uint32_t at = fill[cell_of[i]]++;
+      order_[at] = static_cast<std::uint32_t>(i);
+      sorted_[at] = points[i].cast<double>();
+    }
   }
-  /// Index of the nearest point within `radius` (≤ the cell size) of q, or −1.
+  /// Index of the nearest point within `radius` (≤ the cell size) of q, or −1 (ties: the last one
+  /// visited, cells in (dx, dy) order, points in index order within a cell).
   int nearest(const Eigen::Vector2d& q, double radius) const {
-    const CellKey k = unpack_key(key(q));
     double best = radius * radius;
     int found = -1;
-    for (int dx = -1; dx <= 1; ++dx) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        const std::uint32_t c = index_.find(pack_key({k.x + dx, k.y + dy, 0}));
-        if (c == FlatIndex::kNotFound) continue;
-        for (std::uint32_t j = start_[c]; j < start_[c + 1]; ++j) {
-          const Eigen::Vector2d p = points_[order_[j]].cast<double>();
-          const double d2 = (p - q).squaredNorm();
-          if (d2 <= best) {
-            best = d2;
-            found = static_cast<int>(order_[j]);
-          }
-        }
+    visit(q, [&](std::uint32_t j) {
+      const double d2 = (sorted_[j] - q).squaredNorm();
+      if (d2 <= best) {
+        best = d2;
+        found = static_cast<int>(order_[j]);
       }
-    }
+    });
     return found;
-  }
-
-  std::uint64_t key(const Eigen::Vector2d& p) const {
-    return pack_key({static_cast<std::int32_t>(std::floor(p.x() * inv_)), static_cast<std::int32_t>(std::floor(p.y() * inv_)), 0});
   }
   /// Calls f(index) for the points within `radius` (≤ the cell size) of q.
   template <class F>
   void within(const Eigen::Vector2d& q, double radius, F&& f) const {
-    const CellKey k = unpack_key(key(q));
-    for (int dx = -1; dx <= 1; ++dx) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        const std::uint32_t c = index_.find(pack_key({k.x + dx, k.y + dy, 0}));
-        if (c == FlatIndex::kNotFound) continue;
-        for (std::uint32_t j = start_[c]; j < start_[c + 1]; ++j) {
-          if ((points_[order_[j]].cast<double>() - q).squaredNorm() <= radius * radius) f(order_[j]);
-        }
+    visit(q, [&](std::uint32_t j) {
+      if ((sorted_[j] - q).squaredNorm() <= radius * radius) f(order_[j]);
+    });
+  }
+
+ private:
+  std::int64_t cell_x(double x) const { return static_cast<std::int64_t>(std::floor(x * inv_)) - x0_; }
+  std::int64_t cell_y(double y) const { return static_cast<std::int64_t>(std::floor(y * inv_)) - y0_; }
+  std::int64_t index_of(std::int64_t cx, std::int64_t cy) const { return cy * nx_ + cx; }
+  /// Calls f(slot) for the points of the 3×3 cells around q (slots into sorted_ / order_).
+  template <class F>
+  void visit(const Eigen::Vector2d& q, F&& f) const {
+    const double fx = std::floor(q.x() * inv_), fy = std::floor(q.y() * inv_);
+    // Queries far outside the grid (beyond int64 too) find nothing.
+    if (!(fx - x0_ >= -1.0 && fx - x0_ <= nx_ && fy - y0_ >= -1.0 && fy - y0_ <= ny_)) return;
+    const std::int64_t kx = static_cast<std::int64_t>(fx) - x0_, ky = static_cast<std::int64_t>(fy) - y0_;
+    for (std::int64_t cx = kx - 1; cx <= kx + 1; ++cx) {
+      if (cx < 0 || cx >= nx_) continue;
+      for (std::int64_t cy = ky - 1; cy <= ky + 1; ++cy) {
+        if (cy < 0 || cy >= ny_) continue;
+        const std::size_t c = static_cast<std::size_t>(index_of(cx, cy));
+        for (std::uint32_t j = start_[c]; j < start_[c + 1]; ++j) f(j);
       }
     }
   }
 
- private:
-  const std::vector<Eigen::Vector2f>& points_;
-  double inv_;
-  FlatIndex index_;
+  double inv_ = 1.0;
+  std::int64_t x0_ = 0, y0_ = 0, nx_ = 0, ny_ = 0;
   std::vector<std::uint32_t> start_, order_;
+  std::vector<Eigen::Vector2d> sorted_;  ///< The points in slot order.
 };
 
 /// Information of each target point: I (point to point) + line_weight · n nᵀ, n = the normal of
 /// the local line through its neighbours (point to line).
-std::vector<Eigen::Matrix2d> point_information(const std::vector<Eigen::Vector2f>& points, const PointGrid& grid,
-                                               double radius, double line_weight) {
+std::vector<Eigen::Matrix2d> point_information(const std::vector<Eigen::Vector2f>& points, double radius, double cell,
+                                               double line_weight) {
   std::vector<Eigen::Matrix2d> info(points.size(), Eigen::Matrix2d::Identity());
   if (line_weight <= 0.0) return info;
+  const PointGrid grid(points, cell);
   for (std::size_t i = 0; i < points.size(); ++i) {
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     Eigen::Matrix2d sum_sq = Eigen::Matrix2d::Zero();
@@ -108,18 +130,25 @@ Registration register_translation(const std::vector<Eigen::Vector2f>& before, co
   Registration r;
   r.shift = initial;
   if (before.empty() || after.empty()) return r;
-  const PointGrid grid(after, radius_start);
-  const std::vector<Eigen::Matrix2d> info = point_information(after, grid, std::min(0.3, radius_start), line_weight);
+  // The grid's cells are as wide as the search radius (rebuilt when it shrinks: a cheap O(n) pass),
+  // so a query visits the fewest points.
+  constexpr double kMinCell = 1e-3;  // m
+  const double info_radius = std::min(0.3, radius_start);
+  const std::vector<Eigen::Matrix2d> info =
+      point_information(after, info_radius, std::max(info_radius, kMinCell), line_weight);
+  std::optional<PointGrid> grid;
+  double grid_radius = -1.0;
   for (int it = 0; it < iterations; ++it) {
     const int shrink = std::max(1, iterations / 2 - 1);
     const double radius = it >= shrink ? radius_end : radius_start + (radius_end - radius_start) * it / shrink;
+    if (radius != grid_radius) grid.emplace(after, std::max(radius, kMinCell)), grid_radius = radius;
     // Normal equations: Σ H (q − (p + d + step)) = 0.
     Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
     Eigen::Vector2d b = Eigen::Vector2d::Zero();
     std::size_t matched = 0;
     for (const Eigen::Vector2f& p : before) {
       const Eigen::Vector2d moved = p.cast<double>() + r.shift;
-      const int q = grid.nearest(moved, radius);
+      const int q = grid->nearest(moved, radius);
       if (q < 0) continue;
       A += info[q];
       b += info[q] * (after[q].cast<double>() - moved);

@@ -69,6 +69,8 @@ struct LocalizeSummary {
   std::uint64_t lost_episodes = 0;     ///< Times the filter became lost.
   std::string final_status;            ///< After the last scan.
   double seconds = 0.0, filter_seconds = 0.0;  ///< Total, and in predict + update.
+  /// In reading, deskewing, labelling and partitioning the scans, on the thread beside the filter.
+  double prepare_seconds = 0.0;
   std::string init_pose_source;        ///< "reference <file>", "INS" or the odometry used.
   bool has_evaluation = false;
   double ate_rmse = 0.0, ate_rmse_converged = 0.0, convergence_time = 0.0;
