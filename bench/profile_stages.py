@@ -79,6 +79,7 @@ def main():
     ap.add_argument("--freq", type=int, default=499, help="samples per second and thread (default 499)")
     ap.add_argument("--scans", type=int, default=0, help="scans of the run (default: from its summary)")
     ap.add_argument("--keep", default="", help="keep perf's data in this file")
+    ap.add_argument("--detail", action="append", default=[], help="also list the leaf symbols of this stage")
     ap.add_argument("command", nargs=argparse.REMAINDER, help="-- the command")
     a = ap.parse_args()
     cmd = a.command[1:] if a.command[:1] == ["--"] else a.command
@@ -99,6 +100,7 @@ def main():
     per_stage = collections.Counter()
     threads = collections.defaultdict(set)
     other = collections.Counter()
+    leaves = collections.defaultdict(collections.Counter)
     tids = []
     total = 0
     for tid, frames in samples(data):
@@ -110,6 +112,7 @@ def main():
             stage = "other"
             other[frames[0] if frames else "?"] += 1
         per_stage[stage] += 1
+        leaves[stage][frames[0] if frames else "?"] += 1
         threads[stage].add(tids.index(tid))
     if not a.keep:
         os.remove(data)
@@ -121,6 +124,8 @@ def main():
     print("|---|---|---|---|")
     for name, n in per_stage.most_common():
         print(f"| {name} | {ms(n):.3f} | {100.0 * n / total:.1f} % | {', '.join(str(t) for t in sorted(threads[name]))} |")
+    for name in a.detail:
+        print(f"\n{name}, by leaf symbol: " + "; ".join(f"{s} {100.0 * n / total:.1f} %" for s, n in leaves[name].most_common(8)))
     if other:
         print("\nother, by leaf symbol: " + "; ".join(f"{s} {100.0 * n / total:.1f} %" for s, n in other.most_common(6)))
 

@@ -1,5 +1,6 @@
 // Velodyne .bin (planar float32 4×N) reading and writing, ring recovery from the elevation.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -53,16 +54,30 @@ int hdl32_ring_of(const Eigen::Vector3f& p_sensor, double tolerance) {
   // x² + y² of float coordinates is exact in double, so the root differs from std::hypot by at
   // most one rounding; hypot's overflow care costs as much as the rest of the point's decoding.
   const double x = p_sensor.x(), y = p_sensor.y();
-  const double el = std::atan2(static_cast<double>(p_sensor.z()) + kHdl32BaseToFire, std::sqrt(x * x + y * y));
-  // The table ascends in steps of 0.0232–0.0234 rad, far wider than any tolerance in use: only the
-  // lasers around the evenly spaced guess can be within it.
-  constexpr double kStep = (kHdl32Elevations[kHdl32Lasers - 1] - kHdl32Elevations[0]) / (kHdl32Lasers - 1);
-  const double guess = std::floor((el - kHdl32Elevations[0]) / kStep);
-  const int from = std::isfinite(guess) && tolerance < 0.5 * kStep ? static_cast<int>(std::clamp(guess, -4.0, 40.0)) - 2 : 0;
-  const int to = std::isfinite(guess) && tolerance < 0.5 * kStep ? from + 5 : kHdl32Lasers - 1;
+  const double horizontal = std::sqrt(x * x + y * y), height = static_cast<double>(p_sensor.z()) + kHdl32BaseToFire;
+  if (tolerance == kRingTolerance && horizontal > 0.0) {
+    // |atan(t) − e_k| ≤ tol  ⇔  tan(e_k − tol) ≤ t ≤ tan(e_k + tol), t = height / horizontal: the
+    // same test without an atan2 per point (a tenth of a scan's preparation). The table ascends in
+    // steps of ≥ 0.0232 rad, so the intervals are disjoint and sorted.
+    struct Bounds {
+      std::array<double, kHdl32Lasers> lo, hi;
+    };
+    static const Bounds bounds = [] {
+      Bounds b;
+      for (int k = 0; k < kHdl32Lasers; ++k) {
+        b.lo[k] = std::tan(kHdl32Elevations[k] - kRingTolerance);
+        b.hi[k] = std::tan(kHdl32Elevations[k] + kRingTolerance);
+      }
+      return b;
+    }();
+    const double t = height / horizontal;
+    const auto k = std::lower_bound(bounds.hi.begin(), bounds.hi.end(), t) - bounds.hi.begin();
+    return k < kHdl32Lasers && t >= bounds.lo[k] ? static_cast<int>(k) : -1;
+  }
+  const double el = std::atan2(height, horizontal);
   int best = -1;
   double best_err = tolerance;
-  for (int k = std::max(0, from); k <= std::min(kHdl32Lasers - 1, to); ++k) {
+  for (int k = 0; k < kHdl32Lasers; ++k) {
     const double err = std::abs(el - kHdl32Elevations[k]);
     if (err <= best_err) {
       best = k;

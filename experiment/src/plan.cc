@@ -44,8 +44,9 @@ ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_
     return argv;
   };
   // Cores a job keeps busy: a build reads scans on a thread of its own beside its traversal threads
-  // (1 by default); localize scores on threads_per_job threads (2 by default).
-  const int build_cpus = 1 + std::max(1, config.threads_per_job);
+  // (at most 2, 2 by default); localize scores on threads_per_job threads (2 by default) beside its
+  // scan preparation.
+  const int build_cpus = 1 + (config.threads_per_job > 0 ? std::min(2, config.threads_per_job) : 2);
   const int run_cpus = config.threads_per_job > 0 ? config.threads_per_job : 2;
   const std::vector<std::string> worlds = world_dirs(config);
   std::vector<std::vector<TraversalEntry>> traversals_of;

@@ -11,8 +11,8 @@ map:                        # the NDT-OM builder (mapper/ndt_om/include/steadyma
   track_free_cells: true    # keep the log-odds of cells crossed but never hit (dense NDT-OM semantics)
   drop_statistics_when_free: true  # a cell whose log-odds falls to <= 0 loses its points (reference: drops its Gaussian)
   export_free_cells: false  # also write cells without points to the archive
-  num_threads: 1            # ray traversal threads (at most 2 are used); the map does not depend on it. The build
-                            # already uses two cores: one thread prepares scans, one builds the map
+  num_threads: 2            # ray traversal threads (at most 2 are used); the map does not depend on it. A thread
+                            # of its own prepares the scans beside them
 occupancy:                  # CONVENTIONS §3; stored in the archive's /parameters
   hit_log_odds: 0.405465    # per point that ends in a cell: log(0.6/0.4)
   miss_log_odds_empty: -0.2 # per ray crossing a cell without a usable Gaussian

@@ -38,7 +38,7 @@ TEST(MapperConfig, OnlyTheGivenKeysChange) {
   const MapperConfig c = parse_mapper_config("tracker:\n  gate: 2.0\n", "partial.yaml");
   EXPECT_DOUBLE_EQ(c.partition.dynamic.tracker.gate, 2.0);
   EXPECT_DOUBLE_EQ(c.map.voxel_size, 0.6);
-  EXPECT_EQ(c.map.num_threads, 1);
+  EXPECT_EQ(c.map.num_threads, 2);
 }
 
 void expect_error(const std::string& yaml, const std::string& fragment) {

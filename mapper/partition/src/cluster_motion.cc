@@ -12,16 +12,16 @@
 namespace steadymap {
 namespace {
 
-/// Points bucketed in square cells of `cell` metres for nearest-neighbour queries: a dense grid
-/// over the points' bounding box (one ring of empty cells around it), each cell's points
-/// contiguous, in index order. A cluster spans a few metres, so the grid is small; a query is a
-/// few array lookups, not hash probes.
+/// Points bucketed in square cells of `cell` metres for neighbour queries: a dense grid over the
+/// points' bounding box (one ring of empty cells around it), each cell's points contiguous, in
+/// index order. A cluster spans a few metres, so the grid is small; a query is a few array
+/// lookups, not hash probes.
 class PointGrid {
  public:
   PointGrid(const std::vector<Eigen::Vector2f>& points, double cell) {
     Eigen::Vector2d lo = points.front().cast<double>(), hi = lo;
     for (const Eigen::Vector2f& p : points) lo = lo.cwiseMin(p.cast<double>()), hi = hi.cwiseMax(p.cast<double>());
-    // A pathologically small cell for the extent is widened: cells ≥ the radius keep the 3×3 search exact.
+    // A pathologically small cell for the extent is widened (the searches stay exact: wider cells, fewer rings).
     constexpr double kMaxSide = 1024.0;
     inv_ = 1.0 / std::max(cell, (hi - lo).maxCoeff() / (kMaxSide - 3.0));
     x0_ = static_cast<std::int64_t>(std::floor(lo.x() * inv_)) - 1;
@@ -44,18 +44,42 @@ class PointGrid {
       sorted_[at] = points[i].cast<double>();
     }
   }
-  /// Index of the nearest point within `radius` (≤ the cell size) of q, or −1 (ties: the last one
-  /// visited, cells in (dx, dy) order, points in index order within a cell).
+  /// Index of the nearest point within `radius` of q, or −1 (ties: the first one found). Cells are
+  /// searched in rings around q's, each skipped when its box is farther than the best point so far,
+  /// so a dense cluster costs a few points per query, not all points within the radius.
   int nearest(const Eigen::Vector2d& q, double radius) const {
+    const double ux = q.x() * inv_, uy = q.y() * inv_, fx = std::floor(ux), fy = std::floor(uy);
+    const int rings = std::max(1, static_cast<int>(std::ceil(radius * inv_)));
+    // Queries beyond the grid's reach (beyond int64 too) find nothing.
+    if (!(fx - x0_ >= -rings && fx - x0_ < nx_ + rings && fy - y0_ >= -rings && fy - y0_ < ny_ + rings)) return -1;
+    const std::int64_t kx = static_cast<std::int64_t>(fx) - x0_, ky = static_cast<std::int64_t>(fy) - y0_;
+    const double rx = ux - fx, ry = uy - fy, cell2 = 1.0 / (inv_ * inv_);  // q within its cell [0, 1)², cell² [m²]
+    // Distance [cells] from q to the cells `d` columns (rows) away along one axis.
+    const auto gap = [](int d, double r) { return d > 0 ? d - r : d < 0 ? r - (d + 1) : 0.0; };
     double best = radius * radius;
     int found = -1;
-    visit(q, [&](std::uint32_t j) {
-      const double d2 = (sorted_[j] - q).squaredNorm();
-      if (d2 <= best) {
-        best = d2;
-        found = static_cast<int>(order_[j]);
+    for (int ring = 0; ring <= rings; ++ring) {
+      if (ring >= 2 && (ring - 1) * (ring - 1) * cell2 > best) break;  // every cell of the ring is farther
+      for (int dx = -ring; dx <= ring; ++dx) {
+        const std::int64_t cx = kx + dx;
+        if (cx < 0 || cx >= nx_) continue;
+        for (int dy = -ring; dy <= ring; ++dy) {
+          if (std::max(std::abs(dx), std::abs(dy)) != ring) continue;
+          const std::int64_t cy = ky + dy;
+          if (cy < 0 || cy >= ny_) continue;
+          const double gx = gap(dx, rx), gy = gap(dy, ry);
+          if ((gx * gx + gy * gy) * cell2 > best) continue;
+          const std::size_t c = static_cast<std::size_t>(index_of(cx, cy));
+          for (std::uint32_t j = start_[c]; j < start_[c + 1]; ++j) {
+            const double d2 = (sorted_[j] - q).squaredNorm();
+            if (d2 < best || (found < 0 && d2 <= best)) {
+              best = d2;
+              found = static_cast<int>(order_[j]);
+            }
+          }
+        }
       }
-    });
+    }
     return found;
   }
   /// Calls f(index) for the points within `radius` (≤ the cell size) of q.
@@ -130,8 +154,8 @@ Registration register_translation(const std::vector<Eigen::Vector2f>& before, co
   Registration r;
   r.shift = initial;
   if (before.empty() || after.empty()) return r;
-  // The grid's cells are as wide as the search radius (rebuilt when it shrinks: a cheap O(n) pass),
-  // so a query visits the fewest points.
+  // The grid's cells are half the search radius (rebuilt when it shrinks: a cheap O(n) pass), so a
+  // query visits few points.
   constexpr double kMinCell = 1e-3;  // m
   const double info_radius = std::min(0.3, radius_start);
   const std::vector<Eigen::Matrix2d> info =
@@ -141,7 +165,7 @@ Registration register_translation(const std::vector<Eigen::Vector2f>& before, co
   for (int it = 0; it < iterations; ++it) {
     const int shrink = std::max(1, iterations / 2 - 1);
     const double radius = it >= shrink ? radius_end : radius_start + (radius_end - radius_start) * it / shrink;
-    if (radius != grid_radius) grid.emplace(after, std::max(radius, kMinCell)), grid_radius = radius;
+    if (radius != grid_radius) grid.emplace(after, std::max(0.5 * radius, kMinCell)), grid_radius = radius;
     // Normal equations: Σ H (q − (p + d + step)) = 0.
     Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
     Eigen::Vector2d b = Eigen::Vector2d::Zero();

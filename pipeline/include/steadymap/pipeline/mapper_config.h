@@ -13,9 +13,9 @@
 namespace steadymap {
 
 struct MapperConfig {
-  /// Voxels, submaps, occupancy, Gaussians, traversal threads. The build already keeps two cores
-  /// busy (one thread reads, partitions and deskews scans, one builds the map), so num_threads = 1
-  /// by default; 2 splits the ray traversal too (a gain only with cores to spare).
+  /// Voxels, submaps, occupancy, Gaussians, traversal threads. One thread reads, partitions and
+  /// deskews the scans while the map is built; the ray traversal, most of the building, is split on
+  /// num_threads = 2 threads by default (1.3× the scans per second of 1 on 2 cores, docs/RESULTS.md).
   NdtOmConfig map;
   PartitionConfig partition;    ///< f_d for mapping. Default: semantic filter when labels exist, no dynamic filter (the paper's maps).
   std::string label_table;      ///< Label table file; empty = the built-in SemanticKITTI table.
@@ -24,7 +24,10 @@ struct MapperConfig {
   AutoLabelConfig auto_labels;
   bool deskew = true;           ///< Place each point with the pose at its own time (azimuth within the sweep).
   double scan_period = 0.05;    ///< Sweep duration used for deskewing [s] (HDL-32E at 20 Hz).
-  MapperConfig() { partition.dynamic_filter = false; }
+  MapperConfig() {
+    partition.dynamic_filter = false;
+    map.num_threads = 2;
+  }
   std::string validate() const;
 };
 
