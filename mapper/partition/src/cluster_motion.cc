@@ -15,10 +15,17 @@ namespace {
 /// Points bucketed in square cells of `cell` metres for neighbour queries: a dense grid over the
 /// points' bounding box (one ring of empty cells around it), each cell's points contiguous, in
 /// index order. A cluster spans a few metres, so the grid is small; a query is a few array
-/// lookups, not hash probes.
+/// lookups, not hash probes. Sets of a few dozen points (most clusters) have no cells: a query
+/// scans them all, faster than any search.
 class PointGrid {
  public:
   PointGrid(const std::vector<Eigen::Vector2f>& points, double cell) {
+    if (points.size() <= kLinearScan) {  // no cells: every query scans the points in index order
+      order_.resize(points.size());
+      sorted_.resize(points.size());
+      for (std::size_t i = 0; i < points.size(); ++i) order_[i] = static_cast<std::uint32_t>(i), sorted_[i] = points[i].cast<double>();
+      return;
+    }
     Eigen::Vector2d lo = points.front().cast<double>(), hi = lo;
     for (const Eigen::Vector2f& p : points) lo = lo.cwiseMin(p.cast<double>()), hi = hi.cwiseMax(p.cast<double>());
     // A pathologically small cell for the extent is widened (the searches stay exact: wider cells, fewer rings).
@@ -44,40 +51,38 @@ class PointGrid {
       sorted_[at] = points[i].cast<double>();
     }
   }
-  /// Index of the nearest point within `radius` of q, or −1 (ties: the first one found). Cells are
-  /// searched in rings around q's, each skipped when its box is farther than the best point so far,
-  /// so a dense cluster costs a few points per query, not all points within the radius.
+  /// Index of the nearest point within `radius` of q, or −1 (ties: the first one found). q's own
+  /// cell is searched first, then the cells around it within the radius, each skipped (a whole
+  /// column at once) when its box is farther than the best point so far: a dense cluster costs a
+  /// few points per query, not all points within the radius.
   int nearest(const Eigen::Vector2d& q, double radius) const {
+    if (start_.empty()) return nearest_of(q, radius * radius, 0, static_cast<std::uint32_t>(sorted_.size()), -1);
     const double ux = q.x() * inv_, uy = q.y() * inv_, fx = std::floor(ux), fy = std::floor(uy);
-    const int rings = std::max(1, static_cast<int>(std::ceil(radius * inv_)));
+    const int reach = std::max(1, static_cast<int>(std::ceil(radius * inv_)));  // cells the radius spans
     // Queries beyond the grid's reach (beyond int64 too) find nothing.
-    if (!(fx - x0_ >= -rings && fx - x0_ < nx_ + rings && fy - y0_ >= -rings && fy - y0_ < ny_ + rings)) return -1;
+    if (!(fx - x0_ >= -reach && fx - x0_ < nx_ + reach && fy - y0_ >= -reach && fy - y0_ < ny_ + reach)) return -1;
     const std::int64_t kx = static_cast<std::int64_t>(fx) - x0_, ky = static_cast<std::int64_t>(fy) - y0_;
     const double rx = ux - fx, ry = uy - fy, cell2 = 1.0 / (inv_ * inv_);  // q within its cell [0, 1)², cell² [m²]
-    // Distance [cells] from q to the cells `d` columns (rows) away along one axis.
-    const auto gap = [](int d, double r) { return d > 0 ? d - r : d < 0 ? r - (d + 1) : 0.0; };
+    // Squared distance [m²] from q to the cells `d` columns (rows) away along one axis.
+    const auto gap2 = [cell2](int d, double r) {
+      const double g = d > 0 ? d - r : d < 0 ? r - (d + 1) : 0.0;
+      return g * g * cell2;
+    };
     double best = radius * radius;
     int found = -1;
-    for (int ring = 0; ring <= rings; ++ring) {
-      if (ring >= 2 && (ring - 1) * (ring - 1) * cell2 > best) break;  // every cell of the ring is farther
-      for (int dx = -ring; dx <= ring; ++dx) {
-        const std::int64_t cx = kx + dx;
-        if (cx < 0 || cx >= nx_) continue;
-        for (int dy = -ring; dy <= ring; ++dy) {
-          if (std::max(std::abs(dx), std::abs(dy)) != ring) continue;
-          const std::int64_t cy = ky + dy;
-          if (cy < 0 || cy >= ny_) continue;
-          const double gx = gap(dx, rx), gy = gap(dy, ry);
-          if ((gx * gx + gy * gy) * cell2 > best) continue;
-          const std::size_t c = static_cast<std::size_t>(index_of(cx, cy));
-          for (std::uint32_t j = start_[c]; j < start_[c + 1]; ++j) {
-            const double d2 = (sorted_[j] - q).squaredNorm();
-            if (d2 < best || (found < 0 && d2 <= best)) {
-              best = d2;
-              found = static_cast<int>(order_[j]);
-            }
-          }
-        }
+    const auto scan = [&](std::int64_t cx, std::int64_t cy) {
+      const std::size_t c = static_cast<std::size_t>(index_of(cx, cy));
+      found = nearest_of(q, best, start_[c], start_[c + 1], found, &best);
+    };
+    if (kx >= 0 && kx < nx_ && ky >= 0 && ky < ny_) scan(kx, ky);
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const std::int64_t cx = kx + dx;
+      const double gx2 = gap2(dx, rx);
+      if (cx < 0 || cx >= nx_ || gx2 > best) continue;
+      for (int dy = -reach; dy <= reach; ++dy) {
+        const std::int64_t cy = ky + dy;
+        if ((dx == 0 && dy == 0) || cy < 0 || cy >= ny_ || gx2 + gap2(dy, ry) > best) continue;
+        scan(cx, cy);
       }
     }
     return found;
@@ -97,6 +102,10 @@ class PointGrid {
   /// Calls f(slot) for the points of the 3×3 cells around q (slots into sorted_ / order_).
   template <class F>
   void visit(const Eigen::Vector2d& q, F&& f) const {
+    if (start_.empty()) {
+      for (std::uint32_t j = 0; j < sorted_.size(); ++j) f(j);
+      return;
+    }
     const double fx = std::floor(q.x() * inv_), fy = std::floor(q.y() * inv_);
     // Queries far outside the grid (beyond int64 too) find nothing.
     if (!(fx - x0_ >= -1.0 && fx - x0_ <= nx_ && fy - y0_ >= -1.0 && fy - y0_ <= ny_)) return;
@@ -109,6 +118,23 @@ class PointGrid {
         for (std::uint32_t j = start_[c]; j < start_[c + 1]; ++j) f(j);
       }
     }
+  }
+
+  /// Small sets are scanned whole: below this many points that is faster than any cell search.
+  static constexpr std::size_t kLinearScan = 48;
+  /// The nearest of slots [from, to) closer than `best` (or at it while none is found), or `found`;
+  /// *best_out gets the new best.
+  int nearest_of(const Eigen::Vector2d& q, double best, std::uint32_t from, std::uint32_t to, int found,
+                 double* best_out = nullptr) const {
+    for (std::uint32_t j = from; j < to; ++j) {
+      const double d2 = (sorted_[j] - q).squaredNorm();
+      if (d2 < best || (found < 0 && d2 <= best)) {
+        best = d2;
+        found = static_cast<int>(order_[j]);
+      }
+    }
+    if (best_out) *best_out = best;
+    return found;
   }
 
   double inv_ = 1.0;
@@ -154,8 +180,8 @@ Registration register_translation(const std::vector<Eigen::Vector2f>& before, co
   Registration r;
   r.shift = initial;
   if (before.empty() || after.empty()) return r;
-  // The grid's cells are half the search radius (rebuilt when it shrinks: a cheap O(n) pass), so a
-  // query visits few points.
+  // The grid's cells are as wide as the search radius (rebuilt when it shrinks: a cheap O(n) pass);
+  // half as wide costs more in cells visited than it saves in points (measured with callgrind).
   constexpr double kMinCell = 1e-3;  // m
   const double info_radius = std::min(0.3, radius_start);
   const std::vector<Eigen::Matrix2d> info =
@@ -165,7 +191,7 @@ Registration register_translation(const std::vector<Eigen::Vector2f>& before, co
   for (int it = 0; it < iterations; ++it) {
     const int shrink = std::max(1, iterations / 2 - 1);
     const double radius = it >= shrink ? radius_end : radius_start + (radius_end - radius_start) * it / shrink;
-    if (radius != grid_radius) grid.emplace(after, std::max(0.5 * radius, kMinCell)), grid_radius = radius;
+    if (radius != grid_radius) grid.emplace(after, std::max(radius, kMinCell)), grid_radius = radius;
     // Normal equations: Σ H (q − (p + d + step)) = 0.
     Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
     Eigen::Vector2d b = Eigen::Vector2d::Zero();
