@@ -9,8 +9,8 @@
 
 #include <array>
 #include <chrono>
-#include <fstream>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <thread>
 
@@ -578,6 +578,39 @@ TEST(Localize, AMethodWithLabelsIsRefusedWithLabelsNone) {
   EXPECT_FALSE(fs::exists(o.output));
   o.labels = LabelSelection::parse("auto");  // the auto labeller gives them
   EXPECT_EQ(run_localize(o).scans, 5u);
+}
+
+// Issue 23: a thread of its own prepares the scans (read, deskew, labels, partition) while the
+// filter runs. The estimate must not depend on how far ahead it gets (a filter that waits on every
+// fifth scan lets the queue fill; one that does not keeps them in step) nor on the scoring threads.
+TEST(Localize, TheEstimateDoesNotDependOnTheThreadsNorOnHowFarTheScanPreparationRunsAhead) {
+  const std::string trav = tiny_traversal();
+  const fs::path dir = test::scratch_dir("localize_threads");
+  BuildOptions b = options(trav, (dir / "map.h5").string(), ClassSet::parse("S"));
+  build_map(b);
+  const auto run = [&](std::uint64_t threads, bool filter_waits, const std::string& name) {
+    LocalizeOptions o;
+    o.map = b.output;
+    o.traversal = trav;
+    o.method = LocalizeMethod::kCombined;  // the dynamic filter keeps tracks from scan to scan
+    o.threads = threads;
+    o.particles = 200;
+    o.max_scans = 120;
+    o.init = "gaussian";
+    o.output = (dir / (name + ".tum")).string();
+    const LocalizeSummary s = run_localize(o, [&](const LocalizeProgress& p) {
+      if (filter_waits && p.scans_done % 5 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    });
+    EXPECT_TRUE(s.written);
+    EXPECT_EQ(s.scans, 120u);
+    EXPECT_LT(s.points_kept, s.points);  // the method dropped the semi-static and moving points
+    EXPECT_GT(s.prepare_seconds, 0.0);
+    return test::read_bytes(o.output);
+  };
+  const std::vector<char> two = run(2, false, "two"), two_waiting = run(2, true, "two_waiting"), one = run(1, true, "one");
+  ASSERT_FALSE(two.empty());
+  EXPECT_EQ(two_waiting, two);
+  EXPECT_EQ(one, two);
 }
 
 TEST(PartitionScore, TinyTraversalScoresAboveTheFloor) {
