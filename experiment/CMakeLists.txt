@@ -7,6 +7,7 @@ endif()
 steadymap_add_library(experiment
   SOURCES
     src/config.cc
+    src/dataset_index.cc
     src/emit.cc
     src/findings.cc
     src/fingerprint.cc
@@ -20,7 +21,7 @@ steadymap_add_library(experiment
     src/runner.cc
     src/statistics.cc
   PUBLIC_LINK steadymap::formats
-  PRIVATE_LINK steadymap_inspectors nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
+  PRIVATE_LINK steadymap_inspectors steadymap::converters nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
 
 # The plot script is found at run time at <exe_dir>/../share/steadymap/plot_experiment.py (plot.h):
 # in the build tree beside bin/ (copied at configure time, again whenever it changes), and installed.

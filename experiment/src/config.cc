@@ -1,9 +1,7 @@
 #include "steadymap/experiment/config.h"
 
 #include <filesystem>
-#include <fstream>
 
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "steadymap/formats/config_table.h"
@@ -88,7 +86,7 @@ void add_cluster_keys(Table* t, ClusterRunConfig* c) {
 Table table(ExperimentConfig& c, const std::string& path = "") {
   Table t("known: data_dir, map_types, methods, mapping_traversals, particles, seed, threads_per_job, build_args, localize_args, localizers, "
           "cluster");
-  t.add("data_dir", &c.data_dir, "output folder of `steadymap simulate` (relative to this file)");
+  t.add("data_dir", &c.data_dir, "data set folder with a preset.json: `steadymap simulate`'s output or one written by hand (relative to this file)");
   add_list(&t, "map_types", &c.map_types, "maps built per mapping traversal", each_one_of({"baseline", "static"}));
   add_list(&t, "methods", &c.methods, "localisation methods", each_one_of({"baseline", "filtered", "static", "combined"}));
   t.add("mapping_traversals", &c.mapping_traversals, "maps from the first N mapping traversals of each world (0: all)", "",
@@ -121,7 +119,7 @@ ExperimentConfig read_experiment_config(const std::string& path, bool require_da
   if (!root.IsMap()) throw InputError(located(path, "", "expected a YAML mapping of experiment settings"));
   ExperimentConfig c;
   table(c, path).read(root, path);
-  if (c.data_dir.empty() && require_data_dir) throw InputError(located(path, "key 'data_dir'", "required: the folder written by `steadymap simulate`"));
+  if (c.data_dir.empty() && require_data_dir) throw InputError(located(path, "key 'data_dir'", "required: a data set folder (`steadymap simulate`'s output, or a preset.json written by hand)"));
   if (!c.data_dir.empty() && fs::path(c.data_dir).is_relative()) c.data_dir = (fs::path(path).parent_path() / c.data_dir).lexically_normal().string();
   return c;
 }
@@ -138,34 +136,6 @@ std::string ClusterRunConfig::validate() const {
 std::string dump_experiment_config_yaml(const ExperimentConfig& config) {
   ExperimentConfig copy = config;
   return table(copy).dump("steadymap experiment configuration (--config): every setting with its effective value.");
-}
-
-std::vector<TraversalEntry> read_dataset_index(const std::string& data_dir) {
-  const std::string path = (fs::path(data_dir) / "preset.json").string();
-  std::ifstream in(path);
-  if (!in) throw InputError(located(path, "", "cannot open the data set index (run `steadymap simulate` first)"));
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(located(path, "", std::string("not valid JSON: ") + e.what()));
-  }
-  std::vector<TraversalEntry> out;
-  if (!j.contains("traversals") || !j["traversals"].is_array()) throw InputError(located(path, "traversals", "expected an array"));
-  for (std::size_t i = 0; i < j["traversals"].size(); ++i) {
-    const auto& t = j["traversals"][i];
-    try {
-      TraversalEntry e;
-      e.name = t.at("name").get<std::string>();
-      e.day = t.at("day").get<int>();
-      e.mapping = t.at("mapping").get<bool>();
-      e.path = (fs::path(data_dir) / e.name).string();
-      out.push_back(e);
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(located(path, "traversals[" + std::to_string(i) + "]", std::string("expected name, day, mapping: ") + e.what()));
-    }
-  }
-  return out;
 }
 
 }  // namespace steadymap

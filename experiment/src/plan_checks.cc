@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <set>
 
+#include "steadymap/experiment/dataset_index.h"
 #include "steadymap/formats/error.h"
 
 namespace steadymap {
@@ -30,8 +31,6 @@ void refuse_degenerate_plan(const ExperimentConfig& config, const ExperimentPlan
     int mapping = 0;
     for (const TraversalEntry& t : traversals) {
       if (!names.insert(t.name).second) throw InputError(located(index, "traversals", "'" + t.name + "' is listed twice"));
-      std::error_code ec;
-      if (!fs::is_directory(t.path, ec)) throw InputError(located(index, "traversals", "'" + t.name + "': no folder " + t.path));
       mapping += t.mapping;
     }
     if (mapping == 0) throw InputError(located(index, "traversals", "no mapping traversal (\"mapping\": true): no map to localise in"));

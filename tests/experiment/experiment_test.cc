@@ -2,8 +2,6 @@
 // interruption runs only the missing jobs (with a stand-in steadymap executable that logs its calls).
 #include <gtest/gtest.h>
 
-#include <sys/stat.h>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -24,24 +22,7 @@ namespace steadymap {
 namespace {
 namespace fs = std::filesystem;
 using test::make_dataset;
-
-// Stands in for the steadymap executable: logs each call, writes the job's output.
-std::string make_fake_exe(const fs::path& dir) {
-  const fs::path exe = dir / "fake_steadymap.sh";
-  test::write_text(exe,
-                   "#!/bin/sh\n"
-                   "echo \"$1\" >> " + (dir / "calls.log").string() + "\n"
-                   "cmd=$1; out=''; trav=''\n"
-                   "while [ $# -gt 0 ]; do case $1 in -o) out=$2; shift;; --traversal) trav=$2; shift;; esac; shift; done\n"
-                   "case $cmd in\n"
-                   "  build) echo map > $out;;\n"
-                   "  partition-score) echo '{\"SA\": 0.99, \"DA\": 0.95, \"AA\": 0.97, \"semi_static_recall\": 0.9}';;\n"
-                   "  localize) cp $trav/truth/poses_velodyne.tum $out;;\n"
-                   "  align-gt) cp $trav/truth/poses_velodyne.tum $out;;\n"
-                   "esac\n");
-  chmod(exe.c_str(), 0755);
-  return exe.string();
-}
+using test::make_fake_exe;
 
 /// Map, score (filter scores and ground truths) and run jobs of a plan.
 std::tuple<int, int, int> count_kinds(const ExperimentPlan& plan) {

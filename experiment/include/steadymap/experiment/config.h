@@ -1,6 +1,6 @@
 #pragma once
-// The experiment's settings (YAML, read at the edge) and the data set it runs on (the traversals of
-// `steadymap simulate`, from <data_dir>/preset.json).
+// The experiment's settings (YAML, read at the edge); the data sets it runs on, each a folder with
+// a preset.json, are read by dataset_index.h.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -34,8 +34,8 @@ struct ClusterRunConfig {
 };
 
 struct ExperimentConfig {
-  std::string data_dir;        ///< Output folder of `steadymap simulate` (holds preset.json).
-  /// Several worlds (data sets of `steadymap simulate`), each a folder; empty: {data_dir}. The
+  std::string data_dir;        ///< A data set: a folder with preset.json (dataset_index.h), e.g. `steadymap simulate`'s output.
+  /// Several worlds (data sets), each a folder with its preset.json; empty: {data_dir}. The
   /// world's name in the tables is its folder's name.
   std::vector<std::string> data_dirs;
   /// The profiles every run of the matrix is made with (YAML `localizers: {name: FILE | default}`,
@@ -66,15 +66,5 @@ std::string world_name(const std::string& data_dir);
 ExperimentConfig read_experiment_config(const std::string& path, bool require_data_dir = true);
 /// The settings as commented YAML (every key with its doc), which read_experiment_config reads back.
 std::string dump_experiment_config_yaml(const ExperimentConfig& config);
-
-struct TraversalEntry {
-  std::string name;   ///< e.g. 2019-01-10-11-46-21-radar-oxford-10k
-  std::string path;   ///< Folder of the traversal.
-  int day = 0;        ///< Days since the first traversal's day.
-  bool mapping = false;
-};
-
-/// The traversals of a simulated data set, from <data_dir>/preset.json.
-std::vector<TraversalEntry> read_dataset_index(const std::string& data_dir);
 
 }  // namespace steadymap

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "steadymap/experiment/config.h"
+#include "steadymap/experiment/dataset_index.h"
 
 namespace steadymap {
 

@@ -1,0 +1,132 @@
+// The experiment's data set index, <data_dir>/preset.json (dataset_index.h).
+#include "steadymap/experiment/dataset_index.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "steadymap/converters/source.h"
+#include "steadymap/formats/error.h"
+
+namespace steadymap {
+namespace fs = std::filesystem;
+
+namespace {
+
+/// What a JSON value is, for "found ..." in messages.
+std::string found(const nlohmann::json& v) {
+  const std::string text = v.dump();
+  return std::string(v.type_name()) + " " + quote_input(text, 60);
+}
+
+constexpr int kMaxDays = 1000000;  ///< |day| at most (a bound that keeps days_between an int).
+
+[[noreturn]] void refuse_entry(const std::string& index, std::size_t i, const std::string& why) {
+  throw InputError(located(index, "traversals[" + std::to_string(i) + "]", why));
+}
+
+/// One entry of "traversals", read with the messages of dataset_index.h.
+class EntryReader {
+ public:
+  EntryReader(const std::string& index, const std::string& data_dir, std::size_t i, const nlohmann::json& entry)
+      : index_(index), data_dir_(data_dir), i_(i), entry_(entry) {}
+
+  [[noreturn]] void refuse(const std::string& why) const { refuse_entry(index_, i_, why); }
+
+  bool has(const char* key) const { return entry_.contains(key); }
+
+  std::string text(const char* key) const {
+    const nlohmann::json& v = entry_.at(key);
+    if (!v.is_string() || v.get<std::string>().empty()) refuse(std::string(key) + ": expected a non-empty string, found " + found(v));
+    return v.get<std::string>();
+  }
+
+  /// A path of the entry (relative to the data set folder), which must exist as a file or folder.
+  std::string file(const char* key, bool folder) const {
+    const std::string path = (fs::path(data_dir_) / text(key)).string();
+    std::error_code ec;
+    if (folder ? !fs::is_directory(path, ec) : !fs::is_regular_file(path, ec))
+      refuse(std::string(key) + ": expected " + (folder ? "a folder" : "a file") + ", found none at " + path);
+    return path;
+  }
+
+  TraversalEntry read() const {
+    if (!entry_.is_object()) refuse("expected an object {name, day, mapping, ...}, found " + found(entry_));
+    for (const char* key : {"name", "day", "mapping"}) {
+      if (!has(key)) refuse(std::string("expected the key '") + key + "' (required: name, day, mapping)");
+    }
+    TraversalEntry e;
+    e.name = text("name");
+    const nlohmann::json& day = entry_.at("day");
+    if (!day.is_number_integer() || day.get<double>() < -kMaxDays || day.get<double>() > kMaxDays)
+      refuse("day: expected a whole number of days in [-" + std::to_string(kMaxDays) + ", " + std::to_string(kMaxDays) + "], found " + found(day));
+    e.day = day.get<int>();
+    const nlohmann::json& mapping = entry_.at("mapping");
+    if (!mapping.is_boolean()) refuse("mapping: expected true or false, found " + found(mapping));
+    e.mapping = mapping.get<bool>();
+    e.path = (fs::path(data_dir_) / (has("path") ? text("path") : e.name)).string();
+    std::error_code ec;
+    if (!fs::is_directory(e.path, ec)) refuse("'" + e.name + "': no folder " + e.path);
+    read_source(&e);
+    return e;
+  }
+
+ private:
+  void read_source(TraversalEntry* e) const {
+    e->format_given = has("format");
+    if (e->format_given) {
+      e->format = text("format");
+      if (e->format != "robotcar" && e->format != "kitti" && e->format != "pcd")
+        refuse("format: expected robotcar, kitti or pcd, found " + quote_input(e->format));
+    } else {
+      try {
+        e->format = to_string(detect_source_format(e->path));
+      } catch (const InputError& error) {
+        refuse(std::string("no \"format\" given and none detected: ") + error.what());
+      }
+    }
+    if (has("poses")) e->poses = file("poses", false);
+    if (has("odometry")) e->odometry = file("odometry", false);
+    if (e->format == "robotcar") {
+      if (!e->poses.empty() || !e->odometry.empty())
+        refuse("poses and odometry are for kitti and pcd traversals; '" + e->name + "' is a RobotCar traversal (its poses: the aligned "
+               "ground truth, its odometry: gps/ins.csv)");
+      const fs::path truth = fs::path(e->path) / "truth" / "poses_velodyne.tum";
+      std::error_code ec;
+      if (fs::is_regular_file(truth, ec)) e->truth = truth.string();
+    }
+  }
+
+  const std::string& index_;
+  const std::string& data_dir_;
+  std::size_t i_;
+  const nlohmann::json& entry_;
+};
+
+}  // namespace
+
+std::vector<TraversalEntry> read_dataset_index(const std::string& data_dir) {
+  const std::string path = (fs::path(data_dir) / "preset.json").string();
+  std::ifstream in(path);
+  if (!in) throw InputError(located(path, "", "cannot open the data set index (run `steadymap simulate` first, or write one: docs/CONVENTIONS.md §2.3)"));
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(located(path, "", std::string("not valid JSON: ") + e.what()));
+  }
+  if (!j.is_object() || !j.contains("traversals") || !j["traversals"].is_array()) throw InputError(located(path, "traversals", "expected an array"));
+  std::vector<TraversalEntry> out;
+  for (std::size_t i = 0; i < j["traversals"].size(); ++i) {
+    out.push_back(EntryReader(path, data_dir, i, j["traversals"][i]).read());
+    const TraversalEntry &first = out.front(), &e = out.back();
+    if ((e.format == "robotcar") != (first.format == "robotcar")) {
+      refuse_entry(path, i, "'" + e.name + "' is " + e.format + ", '" + first.name + "' " + first.format + ": a data set is one world "
+                   "frame, that of the first RobotCar traversal's INS or that of the KITTI/PCD poses; put them in separate data sets");
+    }
+  }
+  return out;
+}
+
+}  // namespace steadymap
