@@ -76,7 +76,13 @@ std::string job_fingerprint(const ExperimentJob& job) {
   }
   add(job.reference);
   add(job.reference_gt);  // the aligned ground truth behind ate_gt
-  const nlohmann::json j = {{"id", job.id}, {"version", writer_version_string()}, {"command", job.argv}, {"inputs", inputs}};
+  add(job.poses);         // a KITTI/PCD traversal's TUM poses and odometry (dataset_index.h)
+  add(job.odometry);
+  nlohmann::json j = {{"id", job.id}, {"version", writer_version_string()}, {"command", job.argv}, {"inputs", inputs}};
+  // The source of the job's traversal. A RobotCar traversal without poses or odometry files (every
+  // data set of `simulate`) keeps the fingerprint it had before sources, so its results are reused.
+  if ((!job.source_format.empty() && job.source_format != "robotcar") || !job.poses.empty() || !job.odometry.empty())
+    j["source"] = {{"format", job.source_format}, {"poses", job.poses}, {"odometry", job.odometry}};
   return j.dump();
 }
 

@@ -33,65 +33,114 @@ std::vector<TraversalEntry> mapping_traversals(const ExperimentConfig& config, c
   return out;
 }
 
+bool is_robotcar(const TraversalEntry& t) { return t.format == "robotcar"; }
+
+/// A job's traversal: `--traversal DIR`, then --format (a KITTI/PCD source, or a format the index
+/// names) and --poses (the index's TUM poses). A RobotCar traversal of `simulate`: `--traversal DIR`.
+std::vector<std::string> source_args(const TraversalEntry& t) {
+  std::vector<std::string> a = {"--traversal", t.path};
+  if (t.format_given || !is_robotcar(t)) a.insert(a.end(), {"--format", t.format});
+  if (!t.poses.empty()) a.insert(a.end(), {"--poses", t.poses});
+  return a;
+}
+
+/// A job of world `world` on traversal `t`, its command `command` + source_args(t) + `rest`.
+ExperimentJob source_job(const std::string& id, JobKind kind, const std::string& world, const TraversalEntry& t, const std::string& command,
+                         const std::vector<std::string>& rest) {
+  ExperimentJob job;
+  job.id = id;
+  job.kind = kind;
+  job.world = world;
+  job.source_format = t.format;
+  job.poses = t.poses;
+  job.argv = {command};
+  for (const std::vector<std::string>& part : {source_args(t), rest}) job.argv.insert(job.argv.end(), part.begin(), part.end());
+  return job;
+}
+
+/// The maps, filter scores and ground truths of one world (out/<world>/maps, scores, gt).
+void add_preparation(const ExperimentConfig& config, const std::string& world, const std::vector<TraversalEntry>& traversals,
+                     const fs::path& out, ExperimentPlan* plan) {
+  const fs::path wout = out / world;
+  // RobotCar: every map in the world frame of the data set's first traversal (that of the truth,
+  // eq. 3). KITTI, PCD: in their poses' frame, one for the data set (dataset_index.h).
+  const TraversalEntry& first = traversals.front();
+  const std::vector<std::string> world_from = is_robotcar(first) ? std::vector<std::string>{"--world-from", first.path} : std::vector<std::string>{};
+  for (const TraversalEntry& m : mapping_traversals(config, traversals)) {
+    for (const std::string& type : config.map_types) {
+      const std::string map = (wout / "maps" / (m.name + "_" + type + ".h5")).string();
+      std::vector<std::string> rest = world_from;
+      rest.insert(rest.end(), {"--map-type", type, "-o", map});
+      if (config.threads_per_job > 0) rest.insert(rest.end(), {"--threads", std::to_string(config.threads_per_job)});
+      rest.insert(rest.end(), config.build_args.begin(), config.build_args.end());
+      ExperimentJob job = source_job("map_" + world + "_" + m.name + "_" + type, JobKind::kMap, world, m, "build", rest);
+      job.output = map;
+      job.cpus = 1 + std::max(1, config.threads_per_job);  // a build reads scans on a thread of its own beside its traversal threads
+      plan->jobs.push_back(job);
+    }
+  }
+  for (const TraversalEntry& l : traversals) {
+    if (l.mapping || l.truth.empty()) continue;  // partition-score needs the simulator's truth
+    ExperimentJob job;
+    job.id = "score_" + world + "_" + l.name;
+    job.kind = JobKind::kScore;
+    job.world = world;
+    job.source_format = l.format;
+    job.output = (wout / "scores" / (l.name + ".json")).string();
+    job.argv = {"partition-score", "--traversal", l.path, "--json"};
+    job.stdout_is_output = true;
+    job.localization_traversal = l.name;
+    plan->jobs.push_back(job);
+  }
+  for (const TraversalEntry& l : traversals) {
+    if (l.mapping) continue;
+    // The paper's reference: the radar ground truth aligned as the maps' poses are; a KITTI or PCD
+    // traversal's: its own poses at the scan stamps, in the frame its maps are built in.
+    const std::string gt = (wout / "gt" / (l.name + ".tum")).string();
+    std::vector<std::string> rest = is_robotcar(l) ? std::vector<std::string>{"--reference-traversal", first.path} : std::vector<std::string>{};
+    rest.insert(rest.end(), {"-o", gt});
+    ExperimentJob job = source_job("gt_" + world + "_" + l.name, JobKind::kScore, world, l, "align-gt", rest);
+    job.output = gt;
+    job.localization_traversal = l.name;
+    plan->jobs.push_back(job);
+  }
+}
+
+/// The localisation run of traversal `l` in `map`: the job's fields and command but id and output.
+ExperimentJob localisation_job(const ExperimentConfig& config, const LocalizerProfile& profile, const std::string& map, const TraversalEntry& l,
+                               const std::string& method, std::uint64_t seed, const fs::path& dir) {
+  std::vector<std::string> rest;
+  if (!l.odometry.empty()) rest = {"--odometry", l.odometry};
+  else if (!is_robotcar(l)) rest = {"--odometry-seed", std::to_string(seed)};  // the derived odometry's noise: the run's seed
+  rest.insert(rest.end(), {"--method", method, "--seed", std::to_string(seed), "-o", (dir / "estimate.tum").string()});
+  if (config.threads_per_job > 0) rest.insert(rest.end(), {"--threads", std::to_string(config.threads_per_job)});
+  // A profile's file holds its own particle count; `particles` is the default profile's.
+  if (profile.config.empty()) rest.insert(rest.end(), {"--particles", std::to_string(config.particles)});
+  else rest.insert(rest.end(), {"--config", profile.config});
+  rest.insert(rest.end(), config.localize_args.begin(), config.localize_args.end());
+  ExperimentJob job = source_job("", JobKind::kRun, "", l, "localize", rest);
+  job.argv.insert(job.argv.begin() + 1, {"--map", map});
+  job.odometry = l.odometry;
+  job.localizer = profile.name;
+  job.method = method;
+  job.localization_traversal = l.name;
+  job.seed = seed;
+  job.output = (dir / "result.json").string();
+  job.cpus = config.threads_per_job > 0 ? config.threads_per_job : 2;  // localize scores on 2 threads by default
+  return job;
+}
+
 }  // namespace
 
 ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_dir) {
   ExperimentPlan plan;
   plan.out_dir = out_dir;
   const fs::path out(out_dir);
-  auto threads = [&](std::vector<std::string> argv) {
-    if (config.threads_per_job > 0) argv.insert(argv.end(), {"--threads", std::to_string(config.threads_per_job)});
-    return argv;
-  };
-  // Cores a job keeps busy: a build reads scans on a thread of its own beside its traversal threads
-  // (1 by default); localize scores on threads_per_job threads (2 by default).
-  const int build_cpus = 1 + std::max(1, config.threads_per_job);
-  const int run_cpus = config.threads_per_job > 0 ? config.threads_per_job : 2;
   const std::vector<std::string> worlds = world_dirs(config);
   std::vector<std::vector<TraversalEntry>> traversals_of;
   for (const std::string& dir : worlds) traversals_of.push_back(read_dataset_index(dir));
-  // Preparation: maps, filter scores and ground truths of every world.
   for (std::size_t w = 0; w < worlds.size(); ++w) {
-    const std::string world = world_name(worlds[w]);
-    const std::vector<TraversalEntry>& traversals = traversals_of[w];
-    const fs::path wout = out / world;
-    for (const TraversalEntry& m : mapping_traversals(config, traversals)) {
-      for (const std::string& type : config.map_types) {
-        ExperimentJob job;
-        job.id = "map_" + world + "_" + m.name + "_" + type;
-        job.kind = JobKind::kMap;
-        job.world = world;
-        job.output = (wout / "maps" / (m.name + "_" + type + ".h5")).string();
-        // Every map in the world frame of the data set's first traversal (that of the truth, eq. 3).
-        job.argv = threads({"build", "--traversal", m.path, "--world-from", traversals.front().path, "--map-type", type, "-o", job.output});
-        job.argv.insert(job.argv.end(), config.build_args.begin(), config.build_args.end());
-        job.cpus = build_cpus;
-        plan.jobs.push_back(job);
-      }
-    }
-    for (const TraversalEntry& l : traversals) {
-      if (l.mapping) continue;
-      ExperimentJob job;
-      job.id = "score_" + world + "_" + l.name;
-      job.kind = JobKind::kScore;
-      job.world = world;
-      job.output = (wout / "scores" / (l.name + ".json")).string();
-      job.argv = {"partition-score", "--traversal", l.path, "--json"};
-      job.stdout_is_output = true;
-      job.localization_traversal = l.name;
-      plan.jobs.push_back(job);
-    }
-    for (const TraversalEntry& l : traversals) {
-      if (l.mapping) continue;
-      ExperimentJob job;  // the paper's reference: the radar ground truth aligned as the maps' poses are
-      job.id = "gt_" + world + "_" + l.name;
-      job.kind = JobKind::kScore;
-      job.world = world;
-      job.output = (wout / "gt" / (l.name + ".tum")).string();
-      job.argv = {"align-gt", "--traversal", l.path, "--reference-traversal", traversals.front().path, "-o", job.output};
-      job.localization_traversal = l.name;
-      plan.jobs.push_back(job);
-    }
+    if (!traversals_of[w].empty()) add_preparation(config, world_name(worlds[w]), traversals_of[w], out, &plan);
   }
   int index = 0;
   for (std::size_t w = 0; w < worlds.size(); ++w) {
@@ -106,31 +155,16 @@ ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_
             for (const TraversalEntry& l : traversals) {
               if (l.mapping) continue;
               char id[32];
-              std::snprintf(id, sizeof id, "run_%03d", index);
-              ExperimentJob job;
+              std::snprintf(id, sizeof id, "run_%03d", index++);
+              ExperimentJob job = localisation_job(config, profile, map, l, method, config.seed + 1000u * k++, out / "runs" / id);
               job.id = id;
-              job.kind = JobKind::kRun;
               job.world = world;
-              job.localizer = profile.name;
               job.map_traversal = m.name;
               job.map_type = type;
-              job.method = method;
-              job.localization_traversal = l.name;
               job.days_between = std::abs(l.day - m.day);
-              job.seed = config.seed + 1000u * k++;
-              job.reference = (fs::path(l.path) / "truth" / "poses_velodyne.tum").string();
               job.reference_gt = (out / world / "gt" / (l.name + ".tum")).string();
-              const fs::path dir = out / "runs" / job.id;
-              job.output = (dir / "result.json").string();
-              job.argv = threads({"localize", "--map", map, "--traversal", l.path, "--method", method, "--seed",
-                                  std::to_string(job.seed), "-o", (dir / "estimate.tum").string()});
-              // A profile's file holds its own particle count; `particles` is the default profile's.
-              if (profile.config.empty()) job.argv.insert(job.argv.end(), {"--particles", std::to_string(config.particles)});
-              else job.argv.insert(job.argv.end(), {"--config", profile.config});
-              job.argv.insert(job.argv.end(), config.localize_args.begin(), config.localize_args.end());
-              job.cpus = run_cpus;
+              job.reference = l.truth.empty() ? job.reference_gt : l.truth;
               plan.jobs.push_back(job);
-              ++index;
             }
           }
         }
@@ -170,7 +204,8 @@ void write_plan_files(const ExperimentPlan& plan, const std::string& exe) {
                  {"world", job.world}, {"localizer", job.localizer}, {"seed", job.seed}, {"reference_gt", job.reference_gt},
                  {"map_traversal", job.map_traversal}, {"map_type", job.map_type}, {"method", job.method},
                  {"localization_traversal", job.localization_traversal}, {"days_between", job.days_between},
-                 {"reference", job.reference}, {"cpus", job.cpus}});
+                 {"reference", job.reference}, {"cpus", job.cpus}, {"source_format", job.source_format}, {"poses", job.poses},
+                 {"odometry", job.odometry}});
   }
   write_text_atomically((fs::path(plan.out_dir) / "plan.json").string(), [&](std::ostream& o) { o << j.dump(2) << "\n"; });
   const std::vector<PlanStage> stages = plan_stages(plan);

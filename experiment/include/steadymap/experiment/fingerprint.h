@@ -2,8 +2,10 @@
 // Job fingerprints (issue 24): what determines a job's result, stored beside the result, so a re-run of
 // the experiment reuses a result only when nothing that made it has changed. A fingerprint holds the
 // job's full command line, the tool's version (writer_version_string) and the identity of every input
-// the command names (each argument that is an existing file or folder, except the job's outputs, and a
-// run's reference): path, size and modification time of every regular file under it. A map job that is
+// the command names (each argument that is an existing file or folder, except the job's outputs, a
+// run's references, a KITTI/PCD traversal's poses and odometry files): path, size and modification
+// time of every regular file under it; for a KITTI/PCD traversal also its source (format, poses,
+// odometry: ExperimentJob). A map job that is
 // re-run rewrites its map, so the runs that read that map see a new identity and are re-run too.
 #include <string>
 

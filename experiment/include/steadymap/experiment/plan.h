@@ -24,11 +24,19 @@ struct ExperimentJob {
   std::string output;              ///< File whose existence means the job is done.
   bool stdout_is_output = false;   ///< The command prints its result; it is written atomically to `output`.
   std::string world;               ///< Name of the data set (folder name) the job belongs to.
+  // The job's traversal as a source (dataset_index.h), for maps, scores and runs:
+  std::string source_format;       ///< "robotcar", "kitti" or "pcd".
+  std::string poses;               ///< kitti, pcd: the TUM poses the command reads (--poses), or "".
+  std::string odometry;            ///< kitti, pcd runs: the TUM odometry (--odometry), or "" (derived, --odometry-seed).
   // Runs only:
   std::string map_traversal, map_type, method, localization_traversal;
   std::string localizer;           ///< Profile name (ExperimentConfig::localizers).
-  std::string reference;           ///< The simulator's truth of the localisation traversal (ate_truth).
-  std::string reference_gt;        ///< Its aligned radar ground truth (ate_gt, the paper's protocol).
+  /// The reference of ate_truth: the simulator's truth of the localisation traversal; a traversal
+  /// without one (KITTI, PCD, a real RobotCar drive) has its ground truth here, reference_gt.
+  std::string reference;
+  /// Its ground truth as `align-gt` writes it (ate_gt): RobotCar, the radar ground truth aligned as
+  /// the maps' poses are (the paper's protocol); KITTI, PCD, the source's own poses at the scan stamps.
+  std::string reference_gt;
   int days_between = 0;
   std::uint64_t seed = 0;          ///< The same for every map type, method and profile of one traversal (pairs).
   int cpus = 1;                    ///< Cores the job keeps busy (the CPUs its cluster task asks for).
@@ -58,7 +66,12 @@ std::vector<PlanStage> plan_stages(const ExperimentPlan& plan);
 
 /// Builds the plan for a configuration; output paths under out_dir (out_dir/<world>/maps, scores,
 /// gt; out_dir/runs/<id>). Run seeds: seed + 1000·k for the k-th localisation traversal of a world,
-/// so that the runs a paired difference compares share their seed.
+/// so that the runs a paired difference compares share their seed (and, for KITTI/PCD traversals
+/// without odometry, the noise of the odometry derived from their poses: --odometry-seed).
+/// Per source: RobotCar maps are built in the world frame of the data set's first traversal
+/// (--world-from), KITTI/PCD maps in their poses' frame; jobs of KITTI/PCD traversals pass --format
+/// (and --poses, --odometry where the index gives them), RobotCar ones only a --format the index
+/// names. Partition scores only for traversals with the simulator's truth.
 ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_dir);
 /// `experiment --config C [--data D]... --out O`: the rerun arguments of an experiment's plan.
 std::vector<std::string> experiment_rerun(const std::string& config_path, const std::vector<std::string>& data_overrides,
