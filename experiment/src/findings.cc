@@ -84,9 +84,11 @@ std::string findings(const std::vector<const RunResult*>& runs, const Reference&
   std::ostringstream md;
   md << "| finding | difference (a − b) | pairs | mean [m] | 95 % CI | a better / worse | sign test p |\n"
      << "|---|---|---|---|---|---|---|\n";
+  int rows = 0;
   auto row = [&](const char* finding, const std::string& ta, const std::string& ma, const std::string& tb, const std::string& mb) {
     const std::vector<double> d = differences(runs, ate, ta, ma, tb, mb);
     if (d.empty()) return;
+    ++rows;
     const PairedComparison c = compare_paired(d);
     md << "| " << finding << " | " << ta << " map + " << ma << " − " << tb << " map + " << mb << " | " << c.pairs << " | "
        << fixed4(c.mean) << " | " << ci(c.interval) << " | " << c.negative << " / " << c.positive << " | " << pvalue(c.p) << " |\n";
@@ -101,6 +103,10 @@ std::string findings(const std::vector<const RunResult*>& runs, const Reference&
   }
   if (has(types, "static") && has(types, "baseline") && has(methods, "combined") && has(methods, "baseline")) {
     row("3: static map + combined is best", "static", "combined", "baseline", "baseline");
+  }
+  if (rows == 0) {
+    return "Findings: not available (a finding pairs runs that differ in map type or method only: it needs both map types, or "
+           "the baseline method and another, with runs of the same world, traversals and seed).\n";
   }
   return md.str();
 }
@@ -160,9 +166,15 @@ std::string statistics_report(const std::vector<RunResult>& results) {
      << ", " << static_cast<int>(100 * kConfidenceLevel) << " %. Paired differences a − b over runs with the same world, "
      << "map traversal, localisation traversal and seed; negative = a has the lower ATE; sign test exact, two-sided, "
      << "ties left out.\n\n";
-  const std::vector<std::pair<const char*, Reference>> references = {
+  std::vector<std::pair<const char*, Reference>> references = {
       {"truth (the simulator's exact poses, ate_truth)", [](const RunResult& r) { return r.ate_rmse; }},
       {"radar ground truth aligned as the maps were built (the paper's protocol, ate_gt)", [](const RunResult& r) { return r.ate_gt; }}};
+  // Runs without the simulator's truth have one reference (ate_truth = ate_gt): one table, not two alike.
+  if (std::none_of(results.begin(), results.end(), [](const RunResult& r) { return r.job.reference != r.job.reference_gt; })) {
+    references = {{"ground truth as `align-gt` writes it (no simulator truth, ate_truth = ate_gt: a KITTI or PCD source's own poses, "
+                   "a RobotCar drive's aligned radar ground truth)",
+                   [](const RunResult& r) { return r.ate_gt; }}};
+  }
   for (const std::string& p : profiles) {
     std::vector<const RunResult*> runs;
     for (const RunResult& r : results) {

@@ -85,13 +85,24 @@ std::vector<std::pair<std::string, std::vector<RunResult>>> by_profile(const std
   return out;
 }
 
+bool is_partition_score(const ExperimentJob& job) {
+  // kScore jobs are also the ground-truth alignments (align-gt, a TUM file): only partition-score's.
+  return job.kind == JobKind::kScore && !job.argv.empty() && job.argv[0] == "partition-score";
+}
+
+/// Whether the plan scores the partition on world/traversal (only traversals with simulator truth).
+bool has_partition_score(const ExperimentPlan& plan, const std::string& world, const std::string& traversal) {
+  return std::any_of(plan.jobs.begin(), plan.jobs.end(), [&](const ExperimentJob& job) {
+    return is_partition_score(job) && job.world == world && job.localization_traversal == traversal;
+  });
+}
+
 std::string filter_scores(const ExperimentPlan& plan) {
   std::ostringstream md;
   md << "| world | localisation traversal | dynamic filter SA | DA | AA | semantic filter semi-static recall |\n"
      << "|---|---|---|---|---|---|\n";
   for (const ExperimentJob& job : plan.jobs) {
-    // kScore jobs are also the ground-truth alignments (align-gt, a TUM file): only partition-score's.
-    if (job.kind != JobKind::kScore || job.argv.empty() || job.argv[0] != "partition-score" || !job_done(job)) continue;
+    if (!is_partition_score(job) || !job_done(job)) continue;
     std::ifstream in(job.output);
     nlohmann::json j;
     try {
@@ -103,7 +114,25 @@ std::string filter_scores(const ExperimentPlan& plan) {
     md << "| " << job.world << " | " << job.localization_traversal << " | " << num("SA") << " | " << num("DA") << " | " << num("AA") << " | "
        << num("semi_static_recall") << " |\n";
   }
+  // A traversal without the simulator's truth (KITTI, PCD, a real drive) has its ground truth only.
+  for (const ExperimentJob& job : plan.jobs) {
+    if (job.kind != JobKind::kScore || is_partition_score(job) || has_partition_score(plan, job.world, job.localization_traversal)) continue;
+    md << "| " << job.world << " | " << job.localization_traversal << " | not available (no truth) | – | – | – |\n";
+  }
   return md.str();
+}
+
+/// The worlds whose runs are scored against their ground truth in place of the simulator's truth.
+std::string references_without_truth(const std::vector<RunResult>& results) {
+  std::vector<std::string> worlds;
+  for (const RunResult& r : results) {
+    if (r.job.reference == r.job.reference_gt && std::find(worlds.begin(), worlds.end(), r.job.world) == worlds.end()) worlds.push_back(r.job.world);
+  }
+  if (worlds.empty()) return "";
+  std::string out = "Without the simulator's truth (KITTI, PCD, real drives) the truth columns are the ground truth (ate_truth = ate_gt: ";
+  out += "the source's own poses, or the aligned radar ground truth of a RobotCar drive) in ";
+  for (std::size_t i = 0; i < worlds.size(); ++i) out += (i ? ", " : "") + worlds[i];
+  return out + ".\n\n";
 }
 
 }  // namespace
@@ -143,7 +172,9 @@ std::string write_reports(const ExperimentPlan& plan, const std::vector<RunResul
   write_results_csv(csv_path, results);
   write_cells_csv((out / "cells.csv").string(), results);
   std::ostringstream md;
-  md << "# Experiment results\n\n" << results.size() << " runs. ATE / RPE RMSE in metres, variance across runs (n − 1).\n\n";
+  md << "# Experiment results\n\n" << results.size() << " runs. ATE / RPE RMSE in metres, variance across runs (n − 1).\n\n"
+     << references_without_truth(results);
+  if (results.empty()) md << "Tables III and the findings: not available (no run has finished).\n\n";
   md << "## Table III and the paper's findings, per localiser profile and reference\n\n" << statistics_report(results)
      << "## Table III layout, per localiser profile (every run, against the truth)\n\n";
   for (const auto& [profile, runs] : by_profile(results)) md << "### Profile `" << profile << "`\n\n" << table_iii(runs) << "\n";

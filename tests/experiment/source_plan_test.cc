@@ -4,12 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "steadymap/experiment/fingerprint.h"
 #include "steadymap/experiment/plan.h"
 #include "steadymap/experiment/plan_checks.h"
+#include "steadymap/experiment/report.h"
+#include "steadymap/experiment/runner.h"
 #include "dataset_index.h"
 #include "test_util.h"
 
@@ -140,6 +143,40 @@ TEST(ExperimentSources, ChangedPosesOrFormatMakeTheJobStale) {
   const ExperimentJob after = job_named(make_plan(config, (dir / "out").string()), "run_000");
   EXPECT_EQ(after.source_format, "pcd");
   EXPECT_NE(job_fingerprint(after), rewritten);
+}
+
+TEST(ExperimentSources, KittiExperimentRunsAndItsReportSaysWhatIsNotAvailable) {
+  const fs::path dir = test::scratch_dir("experiment_kitti_run");
+  ExperimentConfig config;
+  config.data_dir = test::make_kitti_dataset(dir / "data").string();
+  config.methods = {"baseline", "combined"};
+  const ExperimentPlan plan = make_plan(config, (dir / "out").string());
+  std::ostringstream log;
+  ASSERT_EQ(run_plan(plan, test::make_fake_exe(dir), 2, log), 0) << log.str();
+  std::vector<std::string> missing;
+  const std::vector<RunResult> results = collect_results(plan, &missing);
+  ASSERT_EQ(results.size(), 4u);
+  EXPECT_TRUE(missing.empty());
+  EXPECT_NEAR(results[0].ate_rmse, 0.0, 1e-9);  // the stand-in localises exactly at the poses
+  std::ostringstream warnings;
+  const std::string md = write_reports(plan, results, warnings);
+  EXPECT_EQ(warnings.str(), "");
+  EXPECT_NE(md.find("| data | 01 | not available (no truth) | – | – | – |"), std::string::npos) << md;
+  EXPECT_NE(md.find("the truth columns are the ground truth (ate_truth = ate_gt"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1: static map helps |"), std::string::npos) << md;
+  // One reference, its ground truth: not two alike tables, neither called the simulator's truth.
+  EXPECT_NE(md.find("### Profile `steadymap`, reference: ground truth as `align-gt` writes it"), std::string::npos) << md;
+  EXPECT_EQ(md.find("reference: truth (the simulator's exact poses"), std::string::npos) << md;
+  EXPECT_TRUE(fs::exists(dir / "out" / "fig3_boxplot.png"));
+
+  // One map type and one method: no finding pairs two runs, and the report says so.
+  config.map_types = {"static"};
+  config.methods = {"combined"};
+  const ExperimentPlan one = make_plan(config, (dir / "out1").string());
+  ASSERT_EQ(run_plan(one, test::make_fake_exe(dir), 2, log), 0) << log.str();
+  const std::string md1 = write_reports(one, collect_results(one, &missing), warnings);
+  EXPECT_NE(md1.find("Findings: not available"), std::string::npos) << md1;
+  EXPECT_EQ(md1.find("| 1: static map helps |"), std::string::npos) << md1;
 }
 
 }  // namespace

@@ -25,15 +25,17 @@ void write_results_csv(const std::string& path, const std::vector<RunResult>& re
 /// cells.csv: per profile, reference (truth, gt), map type and method the n, mean, variance and
 /// the 95 % bootstrap CI of Table III (what the plot script marks on Fig. 3).
 void write_cells_csv(const std::string& path, const std::vector<RunResult>& results);
-/// results.md's statistics, per localiser profile and reference (truth, gt): Table III (mean,
-/// variance, 95 % bootstrap CI per cell) and the paired differences of the paper's three findings
-/// (CI, sign test). Pairs: same world, map traversal, localisation traversal and seed.
+/// results.md's statistics, per localiser profile and reference (truth, gt; runs of which none has
+/// the simulator's truth, KITTI/PCD ones, have the one, gt): Table III (mean, variance, 95 %
+/// bootstrap CI per cell) and the paired differences of the paper's three findings (CI, sign test;
+/// "not available" when no two runs pair). Pairs: same world, map traversal, localisation traversal and seed.
 std::string statistics_report(const std::vector<RunResult>& results);
 
 /// Reads the results of the finished runs (missing ones are listed in `missing`).
 std::vector<RunResult> collect_results(const ExperimentPlan& plan, std::vector<std::string>* missing);
 
-/// results.csv, results.md (Table III layout + filter scores) and the figures (via python3/matplotlib,
+/// results.csv, results.md (Table III layout + filter scores, "not available (no truth)" for the
+/// localisation traversals without the simulator's truth) and the figures (via python3/matplotlib,
 /// see make_figures: a missing plot script or interpreter is one line on `warnings`, the tables are
 /// written all the same). Returns the Markdown table text.
 std::string write_reports(const ExperimentPlan& plan, const std::vector<RunResult>& results, std::ostream& warnings);
