@@ -27,7 +27,8 @@ void add_experiment_command(CLI::App& app) {
   cmd->add_option("--config", args->config, "Experiment YAML (data_dir, map_types, methods, particles, seed, ...)")->required();
   cmd->add_option("--out", args->out, "Output folder (plan, maps, runs, results)")->required();
   cmd->add_option("--data", args->data,
-                  "Data set folder (written by `steadymap simulate`), once per world; overrides data_dir of the config");
+                  "Data set folder with a preset.json (written by `steadymap simulate`, or by hand for KITTI/PCD sequences: "
+                  "docs/CONVENTIONS.md §2.3), once per world; overrides data_dir of the config");
   checked(cmd->add_option("--jobs", args->jobs, "Jobs run at once on this machine"), {1, 1024, "", false, true})->capture_default_str();
   add_plan_mode_options(cmd, &args->plan, "run `steadymap experiment --config C --out D --job ID`, then the report,");
   cmd->add_flag("--require-fresh", args->require_fresh,
