@@ -49,7 +49,7 @@ ExperimentPlan make_map_build_plan(const MapBuildRequest& r) {
     if (r.threads > 0) job.argv.insert(job.argv.end(), {"--threads", std::to_string(r.threads)});
     job.argv.insert(job.argv.end(), r.build_args.begin(), r.build_args.end());
     job.argv.insert(job.argv.end(), {"-o", job.output, "-q"});
-    job.cpus = 1 + (r.threads > 0 ? std::min(2, r.threads) : 2);  // the reading thread beside the traversal threads (at most 2, 2 by default)
+    job.cpus = 1 + std::max(1, r.threads);  // the build's reading thread beside its traversal threads
     merge.argv.push_back(job.output);
     plan.jobs.push_back(job);
   }

@@ -75,8 +75,9 @@ void add_preparation(const ExperimentConfig& config, const std::string& world, c
       rest.insert(rest.end(), config.build_args.begin(), config.build_args.end());
       ExperimentJob job = source_job("map_" + world + "_" + m.name + "_" + type, JobKind::kMap, world, m, "build", rest);
       job.output = map;
-      // A build reads scans on a thread of its own beside its ray-traversal threads (at most 2, 2 by default).
-      job.cpus = 1 + (config.threads_per_job > 0 ? std::min(2, config.threads_per_job) : 2);
+      // A build reads scans on a thread of its own beside its ray-traversal threads (2 by default,
+      // which share a core with the map's own work): two cores by default, one more per extra thread.
+      job.cpus = 1 + std::max(1, config.threads_per_job);
       plan->jobs.push_back(job);
     }
   }

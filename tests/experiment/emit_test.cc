@@ -97,9 +97,9 @@ TEST(Emit, SlurmStagesAreArraysChainedWithAfterokThrottledAndSplitAtMaxArraySize
   EXPECT_EQ(calls, expected);
   EXPECT_TRUE(has_line(dir / "submit.out", "steadymap: submitted prepare 11, runs 12:13:14, report 15"));
 
-  // Per-task resources: a build keeps 3 threads busy (reading + two ray-traversal threads), a run its 2 scoring threads.
+  // Per-task resources: a build keeps 2 cores busy (reading + mapping), a run its 2 scoring threads.
   const fs::path prepare = dir / "slurm" / "1_prepare.sbatch";
-  for (const std::string& line : std::vector<std::string>{"#SBATCH --cpus-per-task=3", "#SBATCH --mem=2G", "#SBATCH --time=01:30:00",
+  for (const std::string& line : std::vector<std::string>{"#SBATCH --cpus-per-task=2", "#SBATCH --mem=2G", "#SBATCH --time=01:30:00",
                                   "#SBATCH --partition=short", "#SBATCH --account=lab", "#SBATCH --chdir=" + dir.string(),
                                   "#SBATCH --output=" + (dir / "slurm" / "logs" / "prepare_%A_%a.log").string()}) {
     EXPECT_TRUE(has_line(prepare, line)) << line;
