@@ -11,7 +11,9 @@ per second, the real-time factor at the scan rate, the peer ratio, CPU time, pea
 
 DATASET is a folder written by `steadymap simulate` (preset.json): the map is built from its first
 mapping traversal, the first other traversal is localised in that traversal's static map
-(`--method combined --particles 500`, the reference its truth poses). The targets of the project
+(`--method combined --particles 500`, uniform start as in the paper, the reference its truth poses),
+and again in a static map built from the simulator's exact poses. PCL starts at the known pose,
+so compare its ATE with the one after convergence. The targets of the project
 (docs/RESULTS.md): build >= 10x real time and >= 10x OctoMap; localize >= 25x real time at an xy
 ATE no worse than PCL NDT's.
 """
@@ -103,26 +105,31 @@ def main():
         peer = f"{best / octomap_rate:.1f}× OctoMap ({octomap_rate:.0f} scans/s)" if octomap_rate else ""
         row(f"`build --map-type baseline --threads {threads}`", n_map, runs, peer)
 
-    # ---- localize -------------------------------------------------------------------------------
-    est = os.path.join(out, "estimate.tum")
-    runs = [run([exe, "localize", "--map", static_map, "--traversal", t_loc, "--method", "combined", "--particles", "500",
-                 "--reference", truth, "-q", "-o", est]) for _ in range(a.repeat)]
-    ev = json.loads(run([exe, "evaluate", "--estimate", est, "--reference", truth, "--json"])["out"])
-    pcl = None
-    if not a.no_peers:
-        bl_json = os.path.join(out, "bench_localization.json")
-        run([os.path.join(a.bin, "bench_localization"), "--map", static_map, "--traversal", t_loc, "--reference", truth,
-             "--particles", "500", "--json", bl_json])
-        with open(bl_json) as f:
-            pcl = next((r for r in json.load(f) if r["method"].lower().startswith("pcl")), None)
-    peer = ""
-    if pcl:
-        peer = f"PCL NDT {pcl['mean_ms']:.1f} ms per scan, xy ATE {pcl['ate_xy_rmse_m']:.3f} m"
-    row("`localize --method combined --particles 500`", n_loc, runs, peer, f"xy ATE {ev['ate_xy_rmse']:.3f} m")
+    # ---- localize ----------------------------------------------------------------------------
+    # In the static map from the aligned radar ground truth (the paper's map poses: the map limits
+    # the accuracy) and in one from the simulator's exact poses (the localisers are the limit).
+    truth_map = os.path.join(out, "static_truth.h5")
+    run([exe, "build", "--traversal", t_map, "--map-type", "static", "--poses", "truth", "-q", "-o", truth_map])
+    for label, map_path in (("radar-GT map", static_map), ("exact-pose map", truth_map)):
+        est = os.path.join(out, f"estimate_{os.path.basename(map_path)}.tum")
+        runs = [run([exe, "localize", "--map", map_path, "--traversal", t_loc, "--method", "combined", "--particles", "500",
+                     "--reference", truth, "-q", "-o", est]) for _ in range(a.repeat)]
+        ev = json.loads(run([exe, "evaluate", "--estimate", est, "--reference", truth, "--json"])["out"])
+        peer = ""
+        if not a.no_peers:
+            bl_json = os.path.join(out, f"bench_localization_{os.path.basename(map_path)}.json")
+            run([os.path.join(a.bin, "bench_localization"), "--map", map_path, "--traversal", t_loc, "--reference", truth,
+                 "--particles", "500", "--json", bl_json])
+            with open(bl_json) as f:
+                pcl = next((r for r in json.load(f) if r["method"].lower().startswith("pcl")), None)
+            if pcl:
+                peer = f"PCL NDT {pcl['mean_ms']:.1f} ms per scan (its alignment only), xy ATE {pcl['ate_xy_rmse_m']:.3f} m"
+        ate = f"xy ATE {ev['ate_xy_rmse']:.3f} m; ATE after convergence ({ev['convergence_time']:.1f} s) {ev['ate_rmse_converged']:.3f} m"
+        row(f"`localize --method combined --particles 500`, {label}", n_loc, runs, peer, ate)
 
     print(f"data: {os.path.basename(os.path.normpath(a.data))} (map traversal {os.path.basename(t_map)}, {n_map} scans; "
           f"localised {os.path.basename(t_loc)}, {n_loc} scans); {os.cpu_count()} cores; best of {a.repeat}\n")
-    print("| whole process | scans | ms per scan (best–worst) | scans/s | real time | CPU ms per scan | peak RSS MB | peer, same run | |")
+    print("| whole process | scans | ms per scan (best–worst) | scans/s | real time | CPU ms per scan | peak RSS MB | peer, same run | accuracy |")
     print("|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(r)
