@@ -39,7 +39,8 @@ void print_report(const GroundTruthResult& r, const std::string& output) {
               a.converged ? "converged" : "NOT converged", a.iterations);
   std::printf("T_world_G       x %.3f m  y %.3f m  yaw %.5f rad  z %.3f m\n", a.T_world_G.x, a.T_world_G.y,
               a.T_world_G.yaw, a.z_world_m);
-  std::printf("velodyne poses  %zu, path length %.2f m\n", r.T_world_velo.size(), path_length(r.T_world_velo));
+  std::printf("velodyne poses  %zu, path length %.2f m (%zu scans outside the ground truth's time span: no pose)\n",
+              r.T_world_velo.size(), path_length(r.T_world_velo), r.scans_outside);
   std::printf("wrote           %s\n", output.c_str());
 }
 

@@ -105,7 +105,7 @@ GroundTruthResult align_ground_truth(const Traversal& traversal, const Traversal
     r.T_world_radar = with_ins_elevation(r.T_world_radar, ins_trajectory(traversal.read_ins(), r.world), r.extrinsics.T_ins_radar());
   }
   if (traversal.has_velodyne()) {
-    r.T_world_velo = velodyne_trajectory(r.T_world_radar, r.extrinsics.T_radar_velo(), traversal.velodyne_stamps());
+    r.T_world_velo = velodyne_trajectory(r.T_world_radar, r.extrinsics.T_radar_velo(), traversal.velodyne_stamps(), &r.scans_outside);
   }
   return r;
 }

@@ -155,19 +155,25 @@ Trajectory aligned_radar_trajectory(const Trajectory& T_G_radar, const Alignment
 }
 
 Trajectory velodyne_trajectory(const Trajectory& T_world_radar, const Eigen::Isometry3d& T_radar_velo,
-                               const std::vector<Timestamp>& stamps) {
+                               const std::vector<Timestamp>& stamps, std::size_t* outside) {
   const SensorTrajectory velodyne(T_world_radar, T_radar_velo);
+  const auto span = [&] {
+    return "[" + (T_world_radar.empty() ? std::string("empty")
+                                        : std::to_string(T_world_radar.first_stamp()) + ", " + std::to_string(T_world_radar.last_stamp())) +
+           "]";
+  };
   std::vector<StampedPose> poses;
   poses.reserve(stamps.size());
   for (Timestamp t : stamps) {
     if (!velodyne.covers(t)) {
-      throw InputError("ground truth: scan stamp " + std::to_string(t) + " lies outside the ground truth's span [" +
-                       (T_world_radar.empty() ? std::string("empty")
-                                              : std::to_string(T_world_radar.first_stamp()) + ", " +
-                                                    std::to_string(T_world_radar.last_stamp())) +
-                       "]");
+      if (!outside) throw InputError("ground truth: scan stamp " + std::to_string(t) + " lies outside the ground truth's span " + span());
+      ++*outside;
+      continue;
     }
     poses.push_back({t, velodyne.T_world_sensor(t)});
+  }
+  if (poses.empty() && !stamps.empty()) {
+    throw InputError("ground truth: none of the " + std::to_string(stamps.size()) + " scan stamps lies within the ground truth's span " + span());
   }
   return Trajectory(std::move(poses), "Velodyne ground truth");
 }

@@ -137,5 +137,23 @@ TEST(GtAlignment, ErrorsWithoutOdometryOrOverlap) {
   EXPECT_INPUT_ERROR(parse_odometry_source("radar"), "expected 'auto', 'ins' or 'gps', found 'radar'");
 }
 
+// A Velodyne log may begin before the radar's first sweep or end after its last: align-gt gives
+// poses to the scans within the ground truth's span and counts the others; strict callers (no
+// counter) refuse naming the first stamp outside; no scan within the span is always an error.
+TEST(GtAlignment, ScansOutsideTheGroundTruthsSpanGetNoPoseAndAreCounted) {
+  const Trajectory radar({{1000, Eigen::Isometry3d::Identity()}, {2000, Eigen::Isometry3d(Eigen::Translation3d(1, 0, 0))}}, "radar");
+  std::size_t outside = 0;
+  const Trajectory velo = velodyne_trajectory(radar, Eigen::Isometry3d::Identity(), {990, 1000, 1500, 2000, 2009}, &outside);
+  EXPECT_EQ(outside, 2u);
+  ASSERT_EQ(velo.size(), 3u);
+  EXPECT_EQ(velo.poses()[1].stamp_us, 1500);
+  EXPECT_NEAR(velo.poses()[1].T_world_body.translation().x(), 0.5, 1e-12);
+  EXPECT_INPUT_ERROR(velodyne_trajectory(radar, Eigen::Isometry3d::Identity(), {1000, 2009}), "scan stamp 2009",
+                     "outside the ground truth's span [1000, 2000]");
+  outside = 0;
+  EXPECT_INPUT_ERROR(velodyne_trajectory(radar, Eigen::Isometry3d::Identity(), {10, 3000}, &outside),
+                     "none of the 2 scan stamps lies within the ground truth's span [1000, 2000]");
+}
+
 }  // namespace
 }  // namespace steadymap

@@ -38,6 +38,7 @@ struct GroundTruthResult {
   AlignmentResult alignment;
   Trajectory T_world_radar;  ///< at the ground-truth stamps
   Trajectory T_world_velo;   ///< at the Velodyne scan stamps (empty without velodyne_left.timestamps)
+  std::size_t scans_outside = 0;  ///< scan stamps outside the ground truth's time span: no pose
 };
 
 /// The world frame defined by a reference traversal (see above).

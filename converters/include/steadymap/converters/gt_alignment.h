@@ -64,10 +64,12 @@ double alignment_rmse(const std::vector<AlignmentPair>& pairs, const Pose2& T_wo
 
 /// T_world_radar(t) = T_world_G_3d · T_G_radar(t) at every GT stamp.
 Trajectory aligned_radar_trajectory(const Trajectory& T_G_radar, const AlignmentResult& alignment);
-/// T_world_velo(t) = T_world_radar(t) · T_radar_velo at each stamp (interpolated). Throws
-/// InputError naming the first stamp outside the ground truth's time span.
+/// T_world_velo(t) = T_world_radar(t) · T_radar_velo at each stamp (interpolated). Stamps outside
+/// the ground truth's time span: with `outside`, left out and counted there (the Velodyne log may
+/// begin before the radar's first sweep or end after its last); without, an InputError naming the
+/// first. An InputError also when no stamp lies within the span.
 Trajectory velodyne_trajectory(const Trajectory& T_world_radar, const Eigen::Isometry3d& T_radar_velo,
-                               const std::vector<Timestamp>& stamps);
+                               const std::vector<Timestamp>& stamps, std::size_t* outside = nullptr);
 /// Sum of the distances between consecutive positions (m).
 double path_length(const Trajectory& trajectory);
 
