@@ -22,7 +22,8 @@ import sys
 import tempfile
 import time
 
-# First match from the leaf upwards wins; order matters only for frames that match several.
+# First match from the leaf upwards wins; order matters only for frames that match several. No
+# library patterns (zlib, HDF5, std::): their frames fall through to the project code that called them.
 STAGES = [
     ("localize: scoring", r"MeasurementModel::|score_particles|FilterPhase::score"),
     ("localize: refinement", r"refine|PoseRefinement"),
@@ -33,17 +34,17 @@ STAGES = [
     ("partition: tracking (cluster ICP)", r"register_translation|ClusterTracker|point_information"),
     ("partition: clusters", r"cluster_points"),
     ("partition: ground", r"segment_ground|level_points|fit_slope|GroundSegment"),
-    ("partition: other", r"DynamicFilter|Partitioner|MethodFilter|partition"),
+    ("partition: other", r"DynamicFilter|Partitioner|MethodFilter|^(?!std::)[^(<]*partition"),
     ("labels: auto labeller", r"auto_label|AutoLabel|footprint"),
     ("labels: read", r"ScanLabels|read_label"),
     ("deskew", r"deskew|SweepTiming"),
-    ("read and decode", r"read_velodyne|read_file_bytes|hdl32_ring|decode_point|read_scan|png|inflate|loadPCD|Source::"),
+    ("read and decode", r"read_velodyne|read_file_bytes|hdl32_ring|decode_point|read_scan|png|loadPCD|Source::"),
     ("build: carving", r"carve|CarveWorker|apply_free|traverse_voxels|gaussian_free_update|prepare_ray_gaussian"),
     ("build: hits and cells", r"NdtOmBuilder|merge_statistics|NdtCell|BlockMap|drops_statistics|clamp_log_odds"),
-    ("build: archive write", r"ArchiveWriter|export_tile|flush_final|H5D|H5F"),
-    ("map load", r"NdtMapView|read_archive|load_map|H5"),
+    ("build: archive write", r"ArchiveWriter|export_tile|flush_final"),
+    ("map load", r"NdtMapView|ArchiveReader|read_archive|load_map"),
     ("output and evaluation", r"write_tum|log_line|evaluate|write_text"),
-    ("start-up (loader)", r"_dl_|dl_main|_start$"),
+    ("start-up (loader)", r"^_dl_|dl_main"),
 ]
 
 

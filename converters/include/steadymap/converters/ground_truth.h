@@ -55,8 +55,9 @@ std::vector<StampedPosition> odometry_positions(const Traversal& traversal, Odom
 Trajectory with_ins_elevation(const Trajectory& T_world_radar_planar, const Trajectory& T_world_ins,
                               const Eigen::Isometry3d& T_ins_radar);
 
-/// Runs the whole pipeline (with_ins_elevation when the odometry is the INS). Throws InputError on missing or bad files, too few pairs, or scan
-/// stamps outside the ground truth.
+/// Runs the whole pipeline (with_ins_elevation when the odometry is the INS). Scans outside the
+/// ground truth's time span get no pose (counted in scans_outside). Throws InputError on missing or
+/// bad files, too few pairs, or no scan within the span.
 GroundTruthResult align_ground_truth(const Traversal& traversal, const Traversal& reference,
                                      const GroundTruthOptions& options);
 
