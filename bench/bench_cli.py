@@ -85,14 +85,13 @@ def main():
         text = (f"| {what} | {n} | {1e3 * best / n:.2f}–{1e3 * worst / n:.2f} | {rate:.0f} | {rate / a.rate:.1f}× "
                 f"| {1e3 * cpu / n:.2f} | {rss:.0f} | {peer if peer else ''} | {extra} |")
         rows.append(text)
-        return rate
 
     # ---- build ----------------------------------------------------------------------------------
-    build_rates = {}
+    build_runs = {}  # --threads → its timed runs
     for threads in [int(t) for t in a.threads.split(",") if t]:
         runs = [run([exe, "build", "--traversal", t_map, "--map-type", "baseline", "--threads", str(threads), "-q",
                      "-o", os.path.join(out, f"baseline_t{threads}.h5")]) for _ in range(a.repeat)]
-        build_rates[threads] = (runs, max(n_map / r["wall"] for r in runs))
+        build_runs[threads] = runs
     static_map = os.path.join(out, "static.h5")
     run([exe, "build", "--traversal", t_map, "--map-type", "static", "-q", "-o", static_map])
     octomap_rate = None
@@ -100,7 +99,7 @@ def main():
         bm = run([os.path.join(a.bin, "bench_mapping"), "--sim", t_map, "--sim-scans", str(min(n_map, a.octomap_scans)), "--repeat", "1"])
         rates = re.findall(r"\|\s*octomap insertPointCloud\s*\|\s*([\d.]+)", bm["out"])
         octomap_rate = float(rates[-1]) if rates else None
-    for threads, (runs, _) in build_rates.items():
+    for threads, runs in build_runs.items():
         best = n_map / min(r["wall"] for r in runs)
         peer = f"{best / octomap_rate:.1f}× OctoMap ({octomap_rate:.0f} scans/s)" if octomap_rate else ""
         row(f"`build --map-type baseline --threads {threads}`", n_map, runs, peer)
