@@ -2,6 +2,7 @@
 # network-like labels and kept-apart truth (the embedded default data set).
 steadymap_add_library(simulator
   SOURCES
+    src/bend.cc
     src/day.cc
     src/ground.cc
     src/labels.cc
@@ -15,6 +16,7 @@ steadymap_add_library(simulator
     src/scene_grid.cc
     src/simulate.cc
     src/town.cc
+    src/town_bend.cc
     src/town_blocks.cc
     src/town_facades.cc
     src/town_furniture.cc

@@ -66,26 +66,24 @@ std::vector<Primitive> parked_primitives(const Town& town, const std::vector<Par
 }
 
 Eigen::Vector2d Pedestrian::position(double t) const {
-  const Eigen::Vector2d d = way.b - way.a;
-  const double len = d.norm();
-  const Eigen::Vector2d u = d / len, n(-u.y(), u.x());
+  const double len = way.length();
   double x = std::fmod(phase + speed * t, 2.0 * len);
   if (x < 0) x += 2.0 * len;
   if (x > len) x = 2.0 * len - x;
-  return way.a + x * u + lateral * n;
+  return way.at(x, lateral);
 }
 
 std::vector<Pedestrian> draw_pedestrians(const Town& town, const TrafficConfig& c, std::uint64_t stream) {
   Rng rng(stream);
   double total = 0.0;
-  for (const Walkway& w : town.walkways) total += (w.b - w.a).norm();
+  for (const Walkway& w : town.walkways) total += w.length();
   const int n = static_cast<int>(total * c.pedestrians_per_100m / 100.0);
   std::vector<Pedestrian> out;
   for (int k = 0; k < n && !town.walkways.empty(); ++k) {
     Pedestrian p;
     p.way = town.walkways[static_cast<std::size_t>(rng.index(static_cast<int>(town.walkways.size())))];
     p.speed = rng.bernoulli(c.standing_share) ? 0.0 : rng.uniform(1.0, 1.6);
-    p.phase = rng.uniform(0.0, 2.0 * (p.way.b - p.way.a).norm());
+    p.phase = rng.uniform(0.0, 2.0 * p.way.length());
     p.lateral = rng.uniform(-0.7, 0.7);
     p.height = rng.uniform(1.55, 1.9);
     p.object = kPedestrianObjectBase + static_cast<std::uint32_t>(k);

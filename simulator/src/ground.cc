@@ -56,6 +56,19 @@ void Ground::paint_rectangle(const Eigen::Vector2d& centre, double yaw, double l
   }
 }
 
+Ground Ground::resampled(const Eigen::Vector2d& raster_min, int cols, int rows,
+                         const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& to_this) const {
+  Ground out(elevation_, raster_min, cell_, cols, rows, kerb_height_);
+  for (int j = 0; j < rows; ++j) {
+    for (int i = 0; i < cols; ++i) {
+      const Eigen::Vector2d p = to_this(raster_min + cell_ * Eigen::Vector2d(i + 0.5, j + 0.5));
+      out.classes_[static_cast<std::size_t>(j) * cols + i] = at(p.x(), p.y());
+    }
+  }
+  out.finish_painting();
+  return out;
+}
+
 void Ground::finish_painting() {
   coarse_cols_ = cols_ / kCoarse + 1;
   coarse_rows_ = rows_ / kCoarse + 1;

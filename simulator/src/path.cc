@@ -1,5 +1,6 @@
 #include "steadymap/simulator/path.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -112,6 +113,55 @@ LoopPath LoopPath::through(const std::vector<Eigen::Vector2d>& input, double lef
     path.samples_.push_back(sample_piece(pieces[piece], s - piece_start));
   }
   return path;
+}
+
+LoopPath LoopPath::mapped(const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& to) const {
+  std::vector<Eigen::Vector2d> p(samples_.size());
+  std::vector<double> s_new(samples_.size(), 0.0);
+  for (std::size_t i = 0; i < samples_.size(); ++i) {
+    p[i] = to(samples_[i].p);
+    if (i > 0) s_new[i] = s_new[i - 1] + (p[i] - p[i - 1]).norm();
+  }
+  // New arc length of old arc length s (samples every ds_, the last at length_).
+  auto carried = [&](double s) {
+    const double f = std::clamp(s / ds_, 0.0, static_cast<double>(samples_.size() - 1));
+    const std::size_t i = std::min(static_cast<std::size_t>(f), samples_.size() - 2);
+    return s_new[i] + (f - static_cast<double>(i)) * (s_new[i + 1] - s_new[i]);
+  };
+  LoopPath out;
+  out.ds_ = ds_;
+  out.length_ = s_new.back();
+  for (double s : turn_starts_) out.turn_starts_.push_back(carried(s));
+  const std::size_t count = static_cast<std::size_t>(std::ceil(out.length_ / ds_));
+  std::vector<Eigen::Vector2d> q(count + 1);
+  std::size_t i = 0;
+  for (std::size_t j = 0; j <= count; ++j) {
+    const double s = std::min(j * ds_, out.length_);
+    while (i + 2 < p.size() && s_new[i + 1] < s) ++i;
+    const double len = s_new[i + 1] - s_new[i];
+    const double w = len > 0.0 ? std::clamp((s - s_new[i]) / len, 0.0, 1.0) : 0.0;
+    q[j] = (1.0 - w) * p[i] + w * p[i + 1];
+  }
+  // Headings by central differences round the loop (q[count] is q[0] again, or close to it);
+  // curvature as the change of heading over ±0.5 m.
+  const std::size_t n = count;  // distinct samples 0 … count − 1
+  auto wrap = [&](std::ptrdiff_t k) { return static_cast<std::size_t>(((k % static_cast<std::ptrdiff_t>(n)) + n) % n); };
+  std::vector<double> heading(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const Eigen::Vector2d d = q[wrap(static_cast<std::ptrdiff_t>(j) + 1)] - q[wrap(static_cast<std::ptrdiff_t>(j) - 1)];
+    heading[j] = std::atan2(d.y(), d.x());
+  }
+  const std::ptrdiff_t k = std::max<std::ptrdiff_t>(1, std::lround(0.5 / ds_));
+  out.samples_.resize(count + 1);
+  for (std::size_t j = 0; j <= count; ++j) {
+    const std::size_t jj = j % n;
+    PathSample& smp = out.samples_[j];
+    smp.p = q[j];
+    smp.heading = heading[jj];
+    smp.curvature = wrap_angle(heading[wrap(static_cast<std::ptrdiff_t>(jj) + k)] - heading[wrap(static_cast<std::ptrdiff_t>(jj) - k)]) /
+                    (2.0 * static_cast<double>(k) * ds_);
+  }
+  return out;
 }
 
 PathSample LoopPath::at(double s) const {

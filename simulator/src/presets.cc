@@ -5,6 +5,19 @@
 namespace steadymap::sim {
 namespace {
 
+// Streets of English towns curve gently and meet at angles other than 90°: two waves on each axis,
+// each sloping by up to 0.12 rad, 200–500 m long (curve radii down to ~130 m where two waves add;
+// the demo and paper routes turn by 82–100° at their junctions, test
+// Presets.StreetsCurveAndJunctionsMeetAtVariedAngles).
+BendConfig town_bend() {
+  BendConfig b;
+  b.waves = 2;
+  b.max_slope = 0.12;
+  b.wavelength_min = 200.0;
+  b.wavelength_max = 500.0;
+  return b;
+}
+
 // Days of each preset: gaps between consecutive days (cycled) and whether the first and last day
 // carry two traversals (mapping + localisation) as in the paper.
 struct DayPattern {
@@ -21,6 +34,7 @@ DayPattern pattern(const std::string& preset) {
 
 TownConfig tiny_town() {
   TownConfig t;
+  t.bend = town_bend();
   t.block_x = {40, 62, 40};
   t.block_y = {40, 42, 40};
   t.route = {{1, 1}, {2, 1}, {2, 2}, {1, 2}};
@@ -33,6 +47,7 @@ TownConfig tiny_town() {
 
 TownConfig demo_town() {
   TownConfig t;
+  t.bend = town_bend();
   t.block_x = {50, 60, 70, 50};
   t.block_y = {50, 72, 50};
   t.route = {{1, 1}, {2, 1}, {3, 1}, {3, 2}, {2, 2}, {1, 2}};
@@ -49,6 +64,7 @@ TownConfig demo_town() {
 
 TownConfig paper_town() {
   TownConfig t;
+  t.bend = town_bend();
   t.block_x = {60, 120, 100, 140, 140, 60};
   t.block_y = {60, 130, 140, 130, 60};
   t.route = {{1, 1}, {2, 1}, {3, 1}, {4, 1}, {5, 1}, {5, 2}, {5, 3}, {5, 4},

@@ -166,6 +166,27 @@ void make_routes(TownBuilder& b) {
 }  // namespace
 }  // namespace detail
 
+double Walkway::length() const {
+  double s = 0.0;
+  for (std::size_t k = 1; k < points.size(); ++k) s += (points[k] - points[k - 1]).norm();
+  return s;
+}
+
+Eigen::Vector2d Walkway::at(double s, double lateral) const {
+  if (points.empty()) return Eigen::Vector2d::Zero();
+  for (std::size_t k = 1; k < points.size(); ++k) {
+    const Eigen::Vector2d d = points[k] - points[k - 1];
+    const double len = d.norm();
+    if (len <= 0.0) continue;
+    if (s <= len || k + 1 == points.size()) {
+      const Eigen::Vector2d u = d / len;
+      return points[k - 1] + std::clamp(s, 0.0, len) * u + lateral * Eigen::Vector2d(-u.y(), u.x());
+    }
+    s -= len;
+  }
+  return points.back();
+}
+
 Town build_town(const TownConfig& cfg, std::uint64_t seed) {
   detail::check_route(cfg);
   Town town;
@@ -181,6 +202,7 @@ Town build_town(const TownConfig& cfg, std::uint64_t seed) {
   town.ground = Ground(cfg.elevation, town.min, cfg.raster_cell, static_cast<int>(std::ceil(size.x() / cfg.raster_cell)),
                        static_cast<int>(std::ceil(size.y() / cfg.raster_cell)), cfg.kerb_height);
   town.T_utm_local = Eigen::Translation3d(cfg.utm_origin) * Eigen::AngleAxisd(cfg.rotation, Eigen::Vector3d::UnitZ());
+  town.bend = StreetBend(cfg.bend, stream_seed(seed, kBendStream));
   detail::build_streets(b);
   detail::make_blocks(b);
   detail::paint_ground(b);
@@ -190,6 +212,7 @@ Town build_town(const TownConfig& cfg, std::uint64_t seed) {
   detail::build_blocks(b);       // before the kerbside bays: driveways keep their kerb clear
   detail::add_kerbside_bays(b);
   for (std::size_t k = 0; k < town.bays.size(); ++k) town.bays[k].long_stay = b.rng.bernoulli(cfg.long_stay_share);
+  detail::bend_town(b);
   return town;
 }
 

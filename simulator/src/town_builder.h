@@ -1,6 +1,7 @@
 #pragma once
 // Internal: the state shared by the steps that build a town (streets, ground paint, furniture,
-// blocks, parking). Frame L throughout (z down).
+// blocks, parking). Frame G throughout (the straight grid, z down); bend_town carries the result
+// into frame L at the end.
 #include <vector>
 
 #include "steadymap/simulator/rng.h"
@@ -63,7 +64,11 @@ struct TownBuilder {
   std::uint32_t next_object = 1;
 
   double max_half() const { return cfg.lane_width + cfg.parking_lane_width; }
-  double ground_z(const Eigen::Vector2d& p) const { return town.ground.base_z(p.x(), p.y()); }
+  /// z of the ground under p (frame G) where p ends up once the town is bent.
+  double ground_z(const Eigen::Vector2d& p_grid) const {
+    const Eigen::Vector2d p = town.bend.to_local(p_grid);
+    return town.ground.base_z(p.x(), p.y());
+  }
   /// A static surface with a fresh object id.
   Surface surface(std::uint16_t semantic, std::uint8_t flags = 0) {
     Surface s;
@@ -107,5 +112,7 @@ enum class BuildingKind { kHouses, kAny };
 void building(TownBuilder& b, const Frontage& f, double u, double width, double setback, double depth,
               BuildingKind kind);
 void build_parking_lot(TownBuilder& b, const Block& block);
+/// Carries everything built in frame G into frame L through town.bend (town_bend.cc).
+void bend_town(TownBuilder& b);
 
 }  // namespace steadymap::sim::detail

@@ -118,7 +118,7 @@ void add_street_furniture(TownBuilder& b) {
       const Eigen::Vector2d off = (s.half[side] + 0.5 * b.cfg.sidewalk_width) * s.normal(side);
       const double clear = b.max_half() + b.cfg.sidewalk_width;
       if (s.length > 2 * clear + 5) {
-        b.town.walkways.push_back({s.a + clear * s.dir() + off, s.b - clear * s.dir() + off});
+        b.town.walkways.push_back(Walkway{{s.a + clear * s.dir() + off, s.b - clear * s.dir() + off}});
       }
     }
     add_lamps(b, s);

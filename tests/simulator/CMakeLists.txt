@@ -1,5 +1,5 @@
 steadymap_add_test(simulator_tests
-  SOURCES geometry_test.cc traffic_test.cc determinism_test.cc
+  SOURCES geometry_test.cc bend_test.cc traffic_test.cc determinism_test.cc
   LIBS steadymap::simulator)
 
 # The written files read back through the converters' readers.

@@ -5,6 +5,7 @@
 // lidar (1e-6 m on the open surface, 0.1 m on kerb faces).
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -56,6 +57,11 @@ class Ground {
 
   /// Paints the cells whose centres lie in the rectangle (frame L; yaw of its length axis).
   void paint_rectangle(const Eigen::Vector2d& centre, double yaw, double length, double width, GroundClass c);
+  /// The same elevation and kerbs on a new raster [raster_min, raster_min + (cols, rows)·cell):
+  /// each cell takes the class of this raster at to_this(its centre). Painting is finished.
+  Ground resampled(const Eigen::Vector2d& raster_min, int cols, int rows,
+                   const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& to_this) const;
+  double cell() const { return cell_; }
   /// Class at (x, y); terrain outside the raster.
   GroundClass at(double x, double y) const;
   const ElevationModel& elevation_model() const { return elevation_; }

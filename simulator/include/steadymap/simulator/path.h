@@ -3,6 +3,7 @@
 // corners rounded into circular arcs, sampled densely by arc length. Heading is the yaw in L
 // (from x towards y, i.e. clockwise seen from above, as in the NED vehicle frame); curvature > 0
 // turns right.
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -24,6 +25,10 @@ class LoopPath {
   /// end of the first corner's arc. Throws std::invalid_argument on a degenerate polygon.
   static LoopPath through(const std::vector<Eigen::Vector2d>& corners, double left_offset, double radius_left,
                           double radius_right, double ds = 0.05);
+  /// This path carried through a smooth one-to-one map of the plane (`to` takes a point of this
+  /// path's frame to the new frame), resampled every ds by the new arc length; headings and
+  /// curvatures are those of the mapped line, turn starts follow their points.
+  LoopPath mapped(const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& to) const;
   double length() const { return length_; }
   /// The pose at arc length s (wrapped into [0, length)).
   PathSample at(double s) const;

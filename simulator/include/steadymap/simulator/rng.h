@@ -34,6 +34,7 @@ enum StreamId : std::uint64_t {
   kScanStream = 4,
   kNavStream = 5,
   kTrafficStream = 6,
+  kBendStream = 7,  ///< the town's street bend (its own stream: the grid town is the same with and without)
 };
 
 /// xoshiro256** seeded by splitmix64.

@@ -1,7 +1,9 @@
 #pragma once
 // The simulated town. Frame L ("local"): x and y horizontal, z DOWN, metres; L is a NED frame
 // rotated by `rotation` about z and shifted to `utm_origin`, so T_utm_local maps L into UTM
-// north-east-down (zone 30U, Oxford). Streets run along the lines of a grid of blocks; the route
+// north-east-down (zone 30U, Oxford). The town is laid out in frame G on a grid of blocks and then
+// bent into L (bend.h): streets curve and junctions meet at angles other than 90°. Streets run
+// along the lines of the grid; the route
 // is a loop through grid nodes, every street off it is a branch (inner streets, or stubs that end
 // at the edge of the town). Blocks hold buildings, a parking lot, a park or an open field; the
 // streets along open land (fields, allotments) are the "sparse" stretches: hedges, gates, sheds
@@ -12,6 +14,7 @@
 
 #include <Eigen/Geometry>
 
+#include "steadymap/simulator/bend.h"
 #include "steadymap/simulator/ground.h"
 #include "steadymap/simulator/path.h"
 #include "steadymap/simulator/primitives.h"
@@ -48,6 +51,7 @@ struct TownConfig {
   double rotation = 0.37;                ///< rad, yaw of L's x axis in UTM (from north towards east)
   Eigen::Vector3d utm_origin{5735790.0, 619990.0, -108.0};  ///< UTM northing, easting, down of L's origin
   double raster_cell = 0.25;             ///< m, ground class raster
+  BendConfig bend;                       ///< how the grid is bent into frame L (default: not at all)
 };
 
 /// A parking space: where a parked vehicle may stand on some days.
@@ -60,9 +64,12 @@ struct ParkingBay {
   bool long_stay = false;            ///< holds the same vehicle on most days
 };
 
-/// A straight stretch of sidewalk people walk along (frame L).
+/// A line along a sidewalk people walk along: a polyline in frame L.
 struct Walkway {
-  Eigen::Vector2d a{0.0, 0.0}, b{0.0, 0.0};
+  std::vector<Eigen::Vector2d> points;
+  double length() const;
+  /// The point `s` m along the line (clamped to its ends), shifted `lateral` m to its left.
+  Eigen::Vector2d at(double s, double lateral = 0.0) const;
 };
 
 struct Town {
@@ -71,10 +78,11 @@ struct Town {
   std::vector<Primitive> primitives;      ///< the static world (frame L)
   std::vector<ParkingBay> bays;
   std::vector<Walkway> walkways;
-  std::vector<Eigen::Vector2d> route_corners;  ///< street-centre polygon of the route (frame L)
-  std::vector<Eigen::Vector2d> route_junctions;  ///< nodes of the route where branches join
+  std::vector<Eigen::Vector2d> route_corners;  ///< the route's grid nodes, in frame L (the corners of its street-centre line)
+  std::vector<Eigen::Vector2d> route_junctions;  ///< nodes of the route where branches join (frame L)
   LoopPath route;       ///< the ego lane (left of the centre line: the UK drives on the left)
   LoopPath oncoming;    ///< the opposite lane, driven the other way round
+  StreetBend bend;      ///< frame G (the straight grid the town was laid out on) → frame L
   Eigen::Isometry3d T_utm_local = Eigen::Isometry3d::Identity();
   Eigen::Vector2d min{0.0, 0.0}, max{0.0, 0.0};  ///< m, extent of the town in L
 };
