@@ -34,9 +34,11 @@ double StreetBend::slope(const std::vector<Wave>& w, double u) {
   return s;
 }
 
-Eigen::Vector2d StreetBend::to_grid(const Eigen::Vector2d& q) const {
+Eigen::Vector2d StreetBend::to_grid(const Eigen::Vector2d& q) const { return to_grid(q, q); }
+
+Eigen::Vector2d StreetBend::to_grid(const Eigen::Vector2d& q, const Eigen::Vector2d& start) const {
   // x = q.x − f(y), y = q.y − g(x): a contraction by |f'|·|g'| < 0.5 per sweep.
-  Eigen::Vector2d p = q;
+  Eigen::Vector2d p = start;
   for (int k = 0; k < 60; ++k) {
     const double y = q.y() - sum(g_, p.x());
     const double x = q.x() - sum(f_, y);
@@ -74,6 +76,7 @@ Primitive moved_rigidly(const Primitive& p, const StreetBend& bend) {
   const Eigen::Vector2d c_local = bend.to_local(c_grid);
   q.cx = c_local.x();
   q.cy = c_local.y();
+  q.window_shift = static_cast<float>(p.window_shift + (p.cx + p.cy) - (q.cx + q.cy));  // the same window grid
   if (p.shape == Shape::kBox || p.shape == Shape::kProfile) {
     const double yaw = bend.yaw_local(c_grid, std::atan2(p.sin_yaw, p.cos_yaw));
     q.cos_yaw = std::cos(yaw);
@@ -85,40 +88,44 @@ Primitive moved_rigidly(const Primitive& p, const StreetBend& bend) {
 }  // namespace
 
 void bend_primitive(const Primitive& p, const StreetBend& bend, std::vector<Primitive>* out) {
-  const bool long_x = p.half_x >= p.half_y;
-  const double half_long = long_x ? p.half_x : p.half_y, half_short = long_x ? p.half_y : p.half_x;
-  if (p.shape != Shape::kBox || 2.0 * half_long <= kMaxRigidLength) {
+  // Only a box long along its own x axis is cut: every frontage box has x along its street, so a
+  // box long across it (a deep house, a party wall) stays whole and square to the street.
+  if (p.shape != Shape::kBox || 2.0 * p.half_x <= kMaxRigidLength) {
     out->push_back(moved_rigidly(p, bend));
     return;
   }
   const Eigen::Vector2d c_grid(p.cx, p.cy);
-  const Eigen::Vector2d axis_grid = long_x ? Eigen::Vector2d(p.cos_yaw, p.sin_yaw) : Eigen::Vector2d(-p.sin_yaw, p.cos_yaw);
-  const int n = static_cast<int>(std::ceil(2.0 * half_long / kMaxRigidLength));
-  const double piece = 2.0 * half_long / n;
+  const Eigen::Vector2d axis_grid(p.cos_yaw, p.sin_yaw);
+  const int n = static_cast<int>(std::ceil(2.0 * p.half_x / kMaxRigidLength));
+  const double piece = 2.0 * p.half_x / n;
   std::vector<Eigen::Vector2d> ends_local(static_cast<std::size_t>(n) + 1);
-  for (int k = 0; k <= n; ++k) ends_local[k] = bend.to_local(c_grid + (-half_long + k * piece) * axis_grid);
+  for (int k = 0; k <= n; ++k) ends_local[k] = bend.to_local(c_grid + (-p.half_x + k * piece) * axis_grid);
   std::vector<double> yaw(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
     const Eigen::Vector2d d = ends_local[k + 1] - ends_local[k];
     yaw[k] = std::atan2(d.y(), d.x());
   }
   for (int k = 0; k < n; ++k) {
-    // At a joint turning by Δ the pieces' side faces, half_short off the line, part by half_short·Δ.
-    const double grow_start = k > 0 ? 0.5 * half_short * std::abs(wrap_angle(yaw[k] - yaw[k - 1])) : 0.0;
-    const double grow_end = k + 1 < n ? 0.5 * half_short * std::abs(wrap_angle(yaw[k + 1] - yaw[k])) : 0.0;
+    // At a joint turning by Δ the pieces' side faces, half_y off the line, part by half_y·Δ.
+    const double grow_start = k > 0 ? 0.5 * p.half_y * std::abs(wrap_angle(yaw[k] - yaw[k - 1])) : 0.0;
+    const double grow_end = k + 1 < n ? 0.5 * p.half_y * std::abs(wrap_angle(yaw[k + 1] - yaw[k])) : 0.0;
     const Eigen::Vector2d dir(std::cos(yaw[k]), std::sin(yaw[k]));
     const double length = (ends_local[k + 1] - ends_local[k]).norm();
-    const Eigen::Vector2d centre = 0.5 * (ends_local[k] + ends_local[k + 1]) + 0.5 * (grow_end - grow_start) * dir;
+    const double shift_along = 0.5 * (grow_end - grow_start);
+    const Eigen::Vector2d centre = 0.5 * (ends_local[k] + ends_local[k + 1]) + shift_along * dir;
     Primitive q = p;
     q.cx = centre.x();
     q.cy = centre.y();
     q.cos_yaw = dir.x();
     q.sin_yaw = dir.y();
     q.half_x = 0.5 * length + 0.5 * (grow_start + grow_end);
-    q.half_y = half_short;
+    if (k > 0) q.surface.flags |= kJointLowX;
+    if (k + 1 < n) q.surface.flags |= kJointHighX;
+    // u along this piece + its cx + cy + shift = u along the whole wall + the wall's cx + cy + shift.
+    const double offset = -p.half_x + (k + 0.5) * piece + shift_along;
+    q.window_shift = static_cast<float>(p.window_shift + offset + (p.cx + p.cy) - (q.cx + q.cy));
     out->push_back(q);
   }
 }
-
 
 }  // namespace steadymap::sim

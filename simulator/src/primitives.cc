@@ -52,14 +52,17 @@ bool intersect_box(const Primitive& p, const Ray& ray, double t_max, std::uint64
   if (axis < 0) return false;  // origin inside, or entry before kEps
   double t = t0;
   const double local[3] = {o[0] + t * v[0], o[1] + t * v[1], o[2] + t * v[2]};
-  double edge = 1e9;
+  double edge = 1e9, window_edge = 1e9;  // the latter leaves out ends that are joints of one wall
   for (int i = 0; i < 3; ++i) {
-    if (i != axis) edge = std::min(edge, h[i] - std::abs(local[i]));
+    if (i == axis) continue;
+    edge = std::min(edge, h[i] - std::abs(local[i]));
+    const bool joint = i == 0 && (p.surface.flags & (local[0] < 0.0 ? kJointLowX : kJointHighX));
+    if (!joint) window_edge = std::min(window_edge, h[i] - std::abs(local[i]));
   }
-  if ((p.surface.flags & kWindows) && axis < 2 && edge > 0.6) {
+  if ((p.surface.flags & kWindows) && axis < 2 && window_edge > 0.6) {
     const double u = axis == 0 ? local[1] : local[0];
     const double height = p.z_ground - (zc + local[2]);
-    if (is_window(u + p.cx + p.cy, height, p.surface.object)) {
+    if (is_window(u + p.cx + p.cy + p.window_shift, height, p.surface.object)) {
       // Glass: most rays give no return, the rest come back from the room behind.
       if (hash_uniform(key, p.surface.object, 17) < 0.55) return false;
       t = std::min(t + 0.5 + 4.0 * hash_uniform(key, p.surface.object, 18), std::max(t, t1 - 0.05));

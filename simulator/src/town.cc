@@ -180,7 +180,7 @@ Eigen::Vector2d Walkway::at(double s, double lateral) const {
     if (len <= 0.0) continue;
     if (s <= len || k + 1 == points.size()) {
       const Eigen::Vector2d u = d / len;
-      return points[k - 1] + std::clamp(s, 0.0, len) * u + lateral * Eigen::Vector2d(-u.y(), u.x());
+      return points[k - 1] + std::clamp(s, 0.0, len) * u + lateral * Eigen::Vector2d(u.y(), -u.x());  // left_of (path.h)
     }
     s -= len;
   }

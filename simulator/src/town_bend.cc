@@ -61,7 +61,8 @@ void bend_town(TownBuilder& b) {
   }
   const double cell = town.ground.cell();
   const int cols = static_cast<int>(std::ceil((hi.x() - lo.x()) / cell)), rows = static_cast<int>(std::ceil((hi.y() - lo.y()) / cell));
-  town.ground = town.ground.resampled(lo, cols, rows, [&](const Eigen::Vector2d& q) { return bend.to_grid(q); });
+  Eigen::Vector2d previous = bend.to_grid(lo);  // cells are visited in order: start from the last answer
+  town.ground = town.ground.resampled(lo, cols, rows, [&](const Eigen::Vector2d& q) { return previous = bend.to_grid(q, previous); });
   town.min = lo;
   town.max = lo + cell * Eigen::Vector2d(cols, rows);
 }

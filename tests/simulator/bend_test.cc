@@ -38,7 +38,7 @@ TEST(StreetBend, WithoutWavesItIsTheIdentity) {
   EXPECT_DOUBLE_EQ(bend.max_shear(), 0.0);
 }
 
-TEST(StreetBend, InverseJacobianAndNoStretchAlongTheGrid) {
+TEST(StreetBend, InverseAndJacobian) {
   const StreetBend bend(strong_bend(), 3);
   ASSERT_FALSE(bend.is_identity());
   EXPECT_GT(bend.max_shear(), 0.6) << "four waves, each sloping 0.15–0.3";
@@ -53,9 +53,9 @@ TEST(StreetBend, InverseJacobianAndNoStretchAlongTheGrid) {
       const Eigen::Vector2d dy = (bend.to_local(p + Eigen::Vector2d(0, h)) - bend.to_local(p - Eigen::Vector2d(0, h))) / (2 * h);
       EXPECT_LT((J.col(0) - dx).norm(), 1e-6);
       EXPECT_LT((J.col(1) - dy).norm(), 1e-6);
-      // A street along x moves only sideways (along y), one along y only along x.
-      EXPECT_DOUBLE_EQ(J(0, 0), 1.0);
-      EXPECT_DOUBLE_EQ(J(1, 1), 1.0);
+      // A street along x moves only sideways: a point 1 m further along it lands 1 m further in x.
+      EXPECT_NEAR((bend.to_local(p + Eigen::Vector2d(1, 0)) - bend.to_local(p)).x(), 1.0, 1e-12);
+      EXPECT_NEAR((bend.to_local(p + Eigen::Vector2d(0, 1)) - bend.to_local(p)).y(), 1.0, 1e-12);
     }
   }
 }
@@ -102,6 +102,14 @@ TEST(StreetBend, ALongBoxFollowsTheCurveWithoutSlitsAndAShortOneMovesRigidly) {
                                           std::atan2(pieces.front().sin_yaw, pieces.front().cos_yaw)));
   EXPECT_GT(turn, 0.05);
 
+  // A box long across its street (x along the street, 15 m deep) stays whole, square to the street.
+  const Primitive house = make_box({-10.0, 4.0}, 0.0, 6.0, 15.0, -8.0, 1.0, 0.0, s);
+  std::vector<Primitive> whole;
+  bend_primitive(house, bend, &whole);
+  ASSERT_EQ(whole.size(), 1u);
+  EXPECT_NEAR(std::atan2(whole[0].sin_yaw, whole[0].cos_yaw), bend.yaw_local({-10.0, 4.0}, 0.0), 1e-12);
+  EXPECT_DOUBLE_EQ(whole[0].half_y, 7.5);
+
   const Primitive post = make_box({3.0, -2.0}, 0.3, 1.0, 0.2, -1.0, 0.5, 0.0, s);
   std::vector<Primitive> moved;
   bend_primitive(post, bend, &moved);
@@ -109,6 +117,34 @@ TEST(StreetBend, ALongBoxFollowsTheCurveWithoutSlitsAndAShortOneMovesRigidly) {
   EXPECT_LT((Eigen::Vector2d(moved[0].cx, moved[0].cy) - bend.to_local({3.0, -2.0})).norm(), 1e-12);
   EXPECT_NEAR(std::atan2(moved[0].sin_yaw, moved[0].cos_yaw), bend.yaw_local({3.0, -2.0}, 0.3), 1e-12);
   EXPECT_DOUBLE_EQ(moved[0].half_x, post.half_x);
+}
+
+TEST(StreetBend, AWallInPiecesKeepsOneWindowGridAndNoFalseEdges) {
+  const StreetBend bend(preset_config("demo").town.bend, 5);
+  Surface s;
+  s.semantic = 50;
+  s.flags = kWindows;
+  const Primitive wall = make_box({40.0, -12.0}, 0.0, 40.0, 10.0, -12.0, 1.0, 0.0, s);
+  std::vector<Primitive> pieces;
+  bend_primitive(wall, bend, &pieces);
+  ASSERT_EQ(pieces.size(), 5u);
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    EXPECT_EQ((pieces[k].surface.flags & kJointLowX) != 0, k > 0) << k;
+    EXPECT_EQ((pieces[k].surface.flags & kJointHighX) != 0, k + 1 < pieces.size()) << k;
+  }
+  // The window coordinate of a point of the wall's line is the unbent wall's, to the bend's
+  // stretch (under 3 % here: at most ~0.1 m over a piece's half length, against bays of 2.4–4.2 m).
+  for (double u = -19.5; u <= 19.5; u += 0.25) {
+    const Eigen::Vector2d q = bend.to_local({40.0 + u, -12.0});
+    int found = 0;
+    for (const Primitive& p : pieces) {
+      if (!inside(p, q)) continue;
+      const double u_piece = (q - Eigen::Vector2d(p.cx, p.cy)).dot(Eigen::Vector2d(p.cos_yaw, p.sin_yaw));
+      EXPECT_NEAR(u_piece + p.cx + p.cy + p.window_shift, u + wall.cx + wall.cy, 0.12) << u;
+      ++found;
+    }
+    EXPECT_GE(found, 1) << u;
+  }
 }
 
 TEST(LoopPath, MappedBySimilarityScalesLengthsAndCurvatures) {
@@ -154,7 +190,7 @@ TEST(Walkway, PointsAlongAPolyline) {
   EXPECT_DOUBLE_EQ(w.length(), 15.0);
   EXPECT_LT((w.at(4.0) - Eigen::Vector2d(4, 0)).norm(), 1e-12);
   EXPECT_LT((w.at(12.0) - Eigen::Vector2d(10, 2)).norm(), 1e-12);
-  EXPECT_LT((w.at(4.0, 1.0) - Eigen::Vector2d(4, 1)).norm(), 1e-12) << "left of +x is +y";
+  EXPECT_LT((w.at(4.0, 1.0) - Eigen::Vector2d(4, -1)).norm(), 1e-12) << "left of +x is −y (left_of, z down)";
   EXPECT_LT((w.at(99.0) - Eigen::Vector2d(10, 5)).norm(), 1e-12) << "clamped at the end";
 }
 

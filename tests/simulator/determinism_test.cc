@@ -135,20 +135,23 @@ TEST(Presets, EveryPrimitiveStandsOnTheTownsLand) {
     const sim::SimulationConfig c = sim::preset_config(name);
     const sim::Town town = sim::build_town(c.town, c.seed);
     ASSERT_GT(town.primitives.size(), 100u) << name;
+    Eigen::Vector2d grid_min = Eigen::Vector2d::Constant(-c.town.margin), grid_max = Eigen::Vector2d::Constant(c.town.margin);
+    for (double w : c.town.block_x) grid_max.x() += w;
+    for (double w : c.town.block_y) grid_max.y() += w;
     for (std::size_t k = 0; k < town.primitives.size(); ++k) {
       const sim::Primitive& p = town.primitives[k];
       ASSERT_TRUE(std::isfinite(p.cx) && std::isfinite(p.cy) && std::isfinite(p.z_top) && std::isfinite(p.z_bottom))
           << name << " primitive " << k;
-      EXPECT_GE(p.cx, town.min.x()) << name << " primitive " << k << " (semantic " << p.surface.semantic << ")";
-      EXPECT_LE(p.cx, town.max.x()) << name << " primitive " << k << " (semantic " << p.surface.semantic << ")";
-      EXPECT_GE(p.cy, town.min.y()) << name << " primitive " << k << " (semantic " << p.surface.semantic << ")";
-      EXPECT_LE(p.cy, town.max.y()) << name << " primitive " << k << " (semantic " << p.surface.semantic << ")";
+      // On the grid's land (frame G: the blocks and the margin round them), carried back from L.
+      const Eigen::Vector2d g = town.bend.to_grid({p.cx, p.cy});
+      EXPECT_TRUE(g.x() >= grid_min.x() && g.x() <= grid_max.x() && g.y() >= grid_min.y() && g.y() <= grid_max.y())
+          << name << " primitive " << k << " (semantic " << p.surface.semantic << ") at " << g.transpose() << " in G";
       EXPECT_LT(p.footprint_radius(), 100.0) << name << " primitive " << k;
       EXPECT_LT(p.z_top, p.z_bottom) << name << " primitive " << k << " (z down: top above bottom)";
     }
     for (const sim::ParkingBay& bay : town.bays) {
-      EXPECT_TRUE(bay.centre.x() >= town.min.x() && bay.centre.x() <= town.max.x() && bay.centre.y() >= town.min.y() &&
-                  bay.centre.y() <= town.max.y())
+      const Eigen::Vector2d g = town.bend.to_grid(bay.centre);
+      EXPECT_TRUE(g.x() >= grid_min.x() && g.x() <= grid_max.x() && g.y() >= grid_min.y() && g.y() <= grid_max.y())
           << name << " bay at " << bay.centre.transpose();
     }
   }

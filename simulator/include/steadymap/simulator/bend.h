@@ -38,11 +38,13 @@ class StreetBend {
   }
   /// Frame L → frame G (the inverse, by fixed-point iteration to 1e-9 m).
   Eigen::Vector2d to_grid(const Eigen::Vector2d& p_local) const;
+  /// The same, iterating from `start` (frame G; a neighbour's answer converges in fewer sweeps).
+  Eigen::Vector2d to_grid(const Eigen::Vector2d& p_local, const Eigen::Vector2d& start) const;
   /// d to_local / d p_grid.
   Eigen::Matrix2d jacobian(const Eigen::Vector2d& p_grid) const;
   /// Yaw in L of the direction that has yaw `yaw_grid` in G at p_grid.
   double yaw_local(const Eigen::Vector2d& p_grid, double yaw_grid) const;
-  /// Largest |f'| + |g'| anywhere (rad): the most a junction's angle can change.
+  /// Bound on |f'| + |g'| (rad, the sum of the waves' slopes): the most a junction's angle can change.
   double max_shear() const;
 
  private:
@@ -61,11 +63,12 @@ class StreetBend {
 /// Boxes longer than this follow a bend in pieces (a sagitta of 4 cm on a 200 m radius).
 constexpr double kMaxRigidLength = 8.0;  ///< m
 
-/// Carries a solid of frame G into frame L (appended to out_local). Anything up to kMaxRigidLength
-/// long moves rigidly: its centre mapped, its axes turned with the street there. A longer box
-/// follows the curve in pieces of at most that length along its long axis, each lengthened on the
-/// inside of the bend just enough that its side faces meet the next piece's (no slit opens on the
-/// outside of the curve).
+/// Carries a solid of frame G into frame L (appended to out_local). A box longer than
+/// kMaxRigidLength along its x axis follows the curve in pieces of at most that length, each
+/// lengthened at its joints just enough that its side faces meet the next piece's (no slit opens
+/// on the outside of the curve), its window grid carried on (window_shift) and its joints not
+/// treated as edges. Everything else moves rigidly: its centre mapped, its x axis turned with the
+/// street there (a box long across its street, a deep house, stays whole and square to it).
 void bend_primitive(const Primitive& p_grid, const StreetBend& bend, std::vector<Primitive>* out_local);
 
 }  // namespace steadymap::sim

@@ -55,7 +55,8 @@ class Ground {
   Ground(const ElevationModel& elevation, const Eigen::Vector2d& raster_min, double cell, int cols, int rows,
          double kerb_height);
 
-  /// Paints the cells whose centres lie in the rectangle (frame L; yaw of its length axis).
+  /// Paints the cells whose centres lie in the rectangle (the raster's frame: G while a town is
+  /// built, town.h; yaw of its length axis).
   void paint_rectangle(const Eigen::Vector2d& centre, double yaw, double length, double width, GroundClass c);
   /// The same elevation and kerbs on a new raster [raster_min, raster_min + (cols, rows)·cell):
   /// each cell takes the class of this raster at to_this(its centre). Painting is finished.

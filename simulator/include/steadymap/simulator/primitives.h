@@ -18,6 +18,8 @@ enum SurfaceFlag : std::uint8_t {
   kWindows = 1,  ///< building facade with a window grid (glass: no return or an interior return)
   kPorous = 2,   ///< foliage: some rays pass, others return from inside
   kVehicle = 4,  ///< part of a vehicle (label noise near its edges)
+  kJointLowX = 8,    ///< box: its −x end joins the next piece of the same wall (not an edge: windows run on)
+  kJointHighX = 16,  ///< box: its +x end joins the next piece of the same wall
 };
 
 /// What a return from a primitive is.
@@ -50,6 +52,9 @@ struct Primitive {
   /// screens); 0 = no glass. Glass returns like a facade's windows: most rays pass, the rest come
   /// back from the inside.
   float glass_above = 0.0f;
+  /// Box with windows: m added to the window grid's coordinate along the wall, so that the pieces
+  /// of a wall carried through a bend (bend.h) keep its one grid.
+  float window_shift = 0.0f;
   Surface surface;
   /// Radius (m) of a circle about (cx, cy) that holds the footprint.
   double footprint_radius() const;

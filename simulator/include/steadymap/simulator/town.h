@@ -24,8 +24,8 @@ namespace steadymap::sim {
 using GridNode = std::array<int, 2>;  ///< (i, j): grid line i along x, line j along y
 
 struct TownConfig {
-  std::vector<double> block_x = {45, 85, 40};   ///< m, block sizes along x of L (grid lines between them)
-  std::vector<double> block_y = {40, 55, 40};   ///< m, block sizes along y of L
+  std::vector<double> block_x = {45, 85, 40};   ///< m, block sizes along x of G (grid lines between them)
+  std::vector<double> block_y = {40, 55, 40};   ///< m, block sizes along y of G
   std::vector<GridNode> route = {{1, 1}, {2, 1}, {2, 2}, {1, 2}};  ///< loop nodes in driving order
   std::vector<GridNode> parking_lot_blocks = {{1, 1}};  ///< blocks (i, j) that are parking lots
   std::vector<GridNode> park_blocks = {};               ///< blocks that are parks (trees on terrain)
@@ -68,7 +68,7 @@ struct ParkingBay {
 struct Walkway {
   std::vector<Eigen::Vector2d> points;
   double length() const;
-  /// The point `s` m along the line (clamped to its ends), shifted `lateral` m to its left.
+  /// The point `s` m along the line (clamped to its ends), shifted `lateral` m to its left (left_of, path.h).
   Eigen::Vector2d at(double s, double lateral = 0.0) const;
 };
 
@@ -78,7 +78,7 @@ struct Town {
   std::vector<Primitive> primitives;      ///< the static world (frame L)
   std::vector<ParkingBay> bays;
   std::vector<Walkway> walkways;
-  std::vector<Eigen::Vector2d> route_corners;  ///< the route's grid nodes, in frame L (the corners of its street-centre line)
+  std::vector<Eigen::Vector2d> route_corners;  ///< the route's grid nodes, in frame L
   std::vector<Eigen::Vector2d> route_junctions;  ///< nodes of the route where branches join (frame L)
   LoopPath route;       ///< the ego lane (left of the centre line: the UK drives on the left)
   LoopPath oncoming;    ///< the opposite lane, driven the other way round
