@@ -75,6 +75,11 @@ std::string RealismConfig::validate() const {
   if (shape_bins < 1 || shape_bins > 10000) return "shape_bins: expected 1…10000";
   if (!(planar_ratio >= 0 && planar_ratio < 1)) return "planar_ratio: expected a value in [0, 1)";
   if (!(max_normal_z > 0 && max_normal_z <= 1)) return "max_normal_z: expected a value in (0, 1]";
+  if (!(beside_max_along > 0) || !std::isfinite(beside_max_along)) return "beside_max_along: expected a finite value > 0 m";
+  if (!(beside_min_lateral >= 0) || !(beside_max_lateral > beside_min_lateral) || !std::isfinite(beside_max_lateral)) {
+    return "beside_min_lateral, beside_max_lateral: expected finite values 0 ≤ min < max m";
+  }
+  if (beside_min_points < 1) return "beside_min_points: expected at least 1";
   return "";
 }
 
@@ -109,14 +114,20 @@ Eigen::Matrix2d along_track_information(const std::vector<Eigen::Vector3f>& poin
 }
 
 ScanRealism scan_realism(const std::vector<Eigen::Vector3f>& points_sensor, const std::vector<RealismClass>& classes,
-                         const RealismConfig& c) {
+                         const RealismConfig& c, const std::vector<std::uint32_t>& ids) {
   if (!classes.empty() && classes.size() != points_sensor.size()) {
     throw std::invalid_argument("scan_realism: " + std::to_string(classes.size()) + " classes for " +
+                                std::to_string(points_sensor.size()) + " points");
+  }
+  if (!ids.empty() && ids.size() != points_sensor.size()) {
+    throw std::invalid_argument("scan_realism: " + std::to_string(ids.size()) + " ids for " +
                                 std::to_string(points_sensor.size()) + " points");
   }
   ScanRealism r;
   r.points = points_sensor.size();
   r.has_classes = !classes.empty();
+  r.has_ids = !ids.empty();
+  std::size_t beside_left = 0, beside_right = 0;  // y > 0, y < 0
   r.range_counts.assign(static_cast<std::size_t>(c.range_bins()), 0.0);
   for (auto* h : {&r.linearity_counts, &r.planarity_counts, &r.scattering_counts}) h->assign(static_cast<std::size_t>(c.shape_bins), 0.0);
   std::vector<Eigen::Vector3f> in_range, static_points;
@@ -127,11 +138,20 @@ ScanRealism scan_realism(const std::vector<Eigen::Vector3f>& points_sensor, cons
     in_range.push_back(points_sensor[i]);
     const double bin = std::floor((range - c.min_range) / c.range_bin);
     r.range_counts[static_cast<std::size_t>(std::min(bin, r.range_counts.size() - 1.0))] += 1;
+    if (r.has_ids && (ids[i] & 0xFFFFu) == c.beside_label) {
+      const Eigen::Vector3d p = points_sensor[i].cast<double>();
+      const double lateral = std::abs(p.y());
+      if (std::abs(p.x()) < c.beside_max_along && lateral >= c.beside_min_lateral && lateral <= c.beside_max_lateral) {
+        ++(p.y() > 0 ? beside_left : beside_right);
+      }
+    }
     if (!r.has_classes) continue;
     if (classes[i] == RealismClass::kStatic) static_points.push_back(points_sensor[i]);
     r.semi_static_points += classes[i] == RealismClass::kSemiStatic;
   }
   r.points_in_range = in_range.size();
+  r.beside_points = std::max(beside_left, beside_right);
+  r.building_beside = r.has_ids && r.beside_points >= c.beside_min_points;
   for_each_cell(in_range, c, [&](const CellShape& s, std::size_t n) {
     ++r.cells;
     r.linearity_counts[unit_bin(s.linearity, c.shape_bins)] += 1;

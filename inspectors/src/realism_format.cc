@@ -1,4 +1,5 @@
 // The realism report as a table and as JSON (the same numbers).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -25,6 +26,8 @@ std::string right(const std::string& s, std::size_t width) { return s.size() >= 
 
 nlohmann::json information(const Eigen::Matrix2d& m) { return {m(0, 0), m(0, 1), m(1, 1)}; }
 
+nlohmann::json kept_json(const KeptSummary& k) { return {{"median", k.median}, {"p10", k.p10}, {"p90", k.p90}, {"scans", k.scans}}; }
+
 nlohmann::json set_json(const DataSetRealism& d, const RealismConfig& c) {
   nlohmann::json scans = nlohmann::json::array();
   for (std::size_t j = 0; j < d.scans.size(); ++j) {
@@ -38,7 +41,9 @@ nlohmann::json set_json(const DataSetRealism& d, const RealismConfig& c) {
                      {"info_static_xx_xy_yy", information(s.info_static)},
                      {"kept_share", s.kept_share()},
                      {"along_across", s.along_across()},
-                     {"semi_static_share", s.semi_static_share()}});
+                     {"semi_static_share", s.semi_static_share()},
+                     {"beside_points", s.has_ids ? nlohmann::json(s.beside_points) : nlohmann::json()},
+                     {"building_beside", s.building_beside}});
   }
   return {{"name", d.input.name},
           {"role", d.role},
@@ -50,6 +55,8 @@ nlohmann::json set_json(const DataSetRealism& d, const RealismConfig& c) {
           {"kept_share", {{"median", d.kept_median}, {"p10", d.kept_p10}, {"p90", d.kept_p90}, {"scans", d.kept_scans}}},
           {"along_across_median", d.along_across_median},
           {"semi_static_median", d.semi_static_median},
+          {"kept_share_by_frontage",
+           {{"building_beside", kept_json(d.kept_building_beside)}, {"no_building", kept_json(d.kept_no_building)}}},
           {"histograms",
            {{"range_from_m", c.min_range},
             {"range_bin_m", c.range_bin},
@@ -72,6 +79,22 @@ std::string realism_to_text(const RealismReport& r) {
            right(std::to_string(d.scans.size()), 7) + right(num(d.median_points, 0), 13) + right(num(d.kept_median, 3), 10) +
            right(num(d.kept_p10, 3), 7) + right(num(d.kept_p90, 3), 7) + right(num(d.along_across_median, 3), 14) +
            right(num(d.semi_static_median, 3), 13) + "\n";
+  }
+  const bool frontage = std::any_of(r.sets.begin(), r.sets.end(), [](const DataSetRealism& d) {
+    return d.kept_building_beside.scans + d.kept_no_building.scans > 0;
+  });
+  if (frontage) {
+    const RealismConfig& c = r.config;
+    out += "\nKept share by frontage (building beside: >= " + std::to_string(c.beside_min_points) + " points of id " +
+           std::to_string(c.beside_label) + " within " + num(c.beside_max_along, 0) + " m along, " + num(c.beside_min_lateral, 0) +
+           "-" + num(c.beside_max_lateral, 0) + " m to one side)\n";
+    out += padded("data set", w) + "   beside: scans  kept med    p10   no building: scans  kept med    p10\n";
+    for (const DataSetRealism& d : r.sets) {
+      const KeptSummary &b = d.kept_building_beside, &o = d.kept_no_building;
+      if (b.scans + o.scans == 0) continue;
+      out += padded(d.input.name, w) + right(std::to_string(b.scans), 15) + right(num(b.median, 3), 10) + right(num(b.p10, 3), 7) +
+             right(std::to_string(o.scans), 20) + right(num(o.median, 3), 10) + right(num(o.p10, 3), 7) + "\n";
+    }
   }
   if (r.pairs.empty()) return out;
   out += "\nJensen-Shannon divergence [bits] of the pooled histograms\n";
@@ -99,7 +122,11 @@ std::string realism_to_json(const RealismReport& r) {
                               {"min_cell_points", c.min_cell_points},
                               {"shape_bins", c.shape_bins},
                               {"planar_ratio", c.planar_ratio},
-                              {"max_normal_z", c.max_normal_z}}},
+                              {"max_normal_z", c.max_normal_z},
+                              {"beside_label", c.beside_label},
+                              {"beside_max_along_m", c.beside_max_along},
+                              {"beside_lateral_m", {c.beside_min_lateral, c.beside_max_lateral}},
+                              {"beside_min_points", c.beside_min_points}}},
                             {"data_sets", sets},
                             {"pairs", pairs}};
   return j.dump(2);

@@ -2,6 +2,7 @@
 // each scan's classes come from.
 #include <algorithm>
 #include <filesystem>
+#include <utility>
 
 #include "steadymap/converters/semantickitti.h"
 #include "steadymap/converters/traversal.h"
@@ -118,7 +119,7 @@ RealismDataSet open_realism_data_set(const std::string& dir_text) {
 }
 
 void read_realism_scan(const RealismDataSet& set, std::size_t k, std::vector<Eigen::Vector3f>* points_sensor,
-                       std::vector<RealismClass>* classes) {
+                       std::vector<RealismClass>* classes, std::vector<std::uint32_t>* ids) {
   const std::string& path = set.scan_paths.at(k);
   if (set.layout == "semantickitti") {
     *points_sensor = read_semantickitti_bin(path).points_sensor;
@@ -126,13 +127,21 @@ void read_realism_scan(const RealismDataSet& set, std::size_t k, std::vector<Eig
     *points_sensor = fs::path(path).extension() == ".png" ? read_velodyne_png(path).points_sensor : read_velodyne_bin(path).points_sensor;
   }
   classes->clear();
+  if (ids) ids->clear();
   if (set.class_paths.empty()) return;
   const std::size_t n = points_sensor->size();
   classes->reserve(n);
   if (set.class_source == "truth") {
-    for (const std::uint8_t c : read_truth_classes(set.class_paths[k], n)) classes->push_back(static_cast<RealismClass>(c));
+    ScanTruth truth = read_scan_truth(set.class_paths[k], n);
+    for (const std::uint8_t c : truth.classes) classes->push_back(static_cast<RealismClass>(c));
+    if (ids) *ids = std::move(truth.ids);
   } else {
-    for (const std::uint32_t l : read_labels(set.class_paths[k], n)) classes->push_back(realism_class_of_label(l));
+    std::vector<std::uint32_t> labels = read_labels(set.class_paths[k], n);
+    for (const std::uint32_t l : labels) classes->push_back(realism_class_of_label(l));
+    if (ids) {
+      for (std::uint32_t& l : labels) l &= 0xFFFFu;
+      *ids = std::move(labels);
+    }
   }
 }
 

@@ -39,12 +39,13 @@ void run_items(std::vector<DataSetRealism>* sets, const std::vector<WorkItem>& i
   auto worker = [&] {
     std::vector<Eigen::Vector3f> points;
     std::vector<RealismClass> classes;
+    std::vector<std::uint32_t> ids;
     for (std::size_t i; !failed && (i = next++) < items.size();) {
       const WorkItem& w = items[i];
       DataSetRealism& set = (*sets)[w.set];
       try {
-        read_realism_scan(set.input, w.scan, &points, &classes);
-        set.scans[w.slot] = scan_realism(points, classes, c);
+        read_realism_scan(set.input, w.scan, &points, &classes, &ids);
+        set.scans[w.slot] = scan_realism(points, classes, c, ids);
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = std::current_exception();
@@ -70,9 +71,18 @@ void add_counts(const std::vector<double>& from, std::vector<double>* to) {
   for (std::size_t i = 0; i < from.size(); ++i) (*to)[i] += from[i];
 }
 
+KeptSummary kept_summary(const std::vector<double>& kept) {
+  KeptSummary k;
+  k.scans = static_cast<std::size_t>(std::count_if(kept.begin(), kept.end(), [](double v) { return std::isfinite(v); }));
+  k.median = percentile_of_finite(kept, 50);
+  k.p10 = percentile_of_finite(kept, 10);
+  k.p90 = percentile_of_finite(kept, 90);
+  return k;
+}
+
 /// The per-set summaries, scans in order.
 void summarise(DataSetRealism* d) {
-  std::vector<double> points, kept, along, semi;
+  std::vector<double> points, kept, along, semi, kept_beside, kept_open;
   for (const ScanRealism& s : d->scans) {
     add_counts(s.range_counts, &d->pooled.range);
     add_counts(s.linearity_counts, &d->pooled.linearity);
@@ -80,14 +90,18 @@ void summarise(DataSetRealism* d) {
     add_counts(s.scattering_counts, &d->pooled.scattering);
     points.push_back(static_cast<double>(s.points));
     kept.push_back(s.kept_share());
+    if (s.has_ids) (s.building_beside ? kept_beside : kept_open).push_back(s.kept_share());
     along.push_back(s.along_across());
     semi.push_back(s.semi_static_share());
   }
   d->median_points = percentile_of_finite(points, 50);
-  d->kept_scans = static_cast<std::size_t>(std::count_if(kept.begin(), kept.end(), [](double v) { return std::isfinite(v); }));
-  d->kept_median = percentile_of_finite(kept, 50);
-  d->kept_p10 = percentile_of_finite(kept, 10);
-  d->kept_p90 = percentile_of_finite(kept, 90);
+  const KeptSummary all = kept_summary(kept);
+  d->kept_scans = all.scans;
+  d->kept_median = all.median;
+  d->kept_p10 = all.p10;
+  d->kept_p90 = all.p90;
+  d->kept_building_beside = kept_summary(kept_beside);
+  d->kept_no_building = kept_summary(kept_open);
   d->along_across_median = percentile_of_finite(along, 50);
   d->semi_static_median = percentile_of_finite(semi, 50);
 }

@@ -74,6 +74,16 @@ def main():
     kept = [s["kept_share"] for s in sim["per_scan"] if s["kept_share"] is not None]
     check(kept and sim["kept_share"]["scans"] == len(kept), "kept shares of the simulated scans")
     check(min(kept) <= sim["kept_share"]["p10"] <= sim["kept_share"]["median"] <= sim["kept_share"]["p90"] <= max(kept), "percentiles")
+    # The frontage split: every scan of a labelled set is on one side of it, as its beside_points say.
+    split = sim["kept_share_by_frontage"]
+    beside = [s for s in sim["per_scan"] if s["building_beside"]]
+    check(all((s["beside_points"] >= j["config"]["beside_min_points"]) == s["building_beside"] for s in sim["per_scan"]),
+          "building_beside disagrees with beside_points")
+    check(split["building_beside"]["scans"] == len(beside) and
+          split["building_beside"]["scans"] + split["no_building"]["scans"] == sim["kept_share"]["scans"], f"frontage split {split}")
+    check(beside, "the test traversal runs along buildings")
+    check(sets["ssc_seq08_loop_pair"]["kept_share_by_frontage"]["building_beside"]["scans"] == 2, "the KITTI pair is residential")
+    check("Kept share by frontage" in text, "the table of the frontage split is missing")
     for line in text.splitlines():  # the table's row of the sim set carries its median kept share
         if line.startswith(sim["name"]) and " sim " in line:
             check(f"{sim['kept_share']['median']:.3f}" in line, f"row {line!r} lacks the median kept share")

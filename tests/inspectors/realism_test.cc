@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <utility>
 
 #include "steadymap/converters/semantickitti.h"
 #include "steadymap/formats/error.h"
@@ -86,6 +87,36 @@ TEST(Realism, StaticCellsAreRebuiltFromTheStaticPointsAlone) {
   EXPECT_NEAR(r.info_static(0, 0), 1800.0, 1e-6);
   EXPECT_NEAR(r.info_all(0, 0), 900.0, 1e-6);
   EXPECT_NEAR(r.kept_share(), 2.0, 1e-9);
+}
+
+TEST(Realism, FrontageCountsBuildingPointsBesideTheSensorOnEachSide) {
+  // A building front 8 m to the left (y = 8.1, x in [-6, 6), z in [-1.2, 0.6)): 120 × 18 points of
+  // id 50, all in the band. A fence (id 51) to the right and a building 25 m ahead (outside
+  // |x| < 20) do not count. With the default threshold (100 points on one side) the scan has a
+  // building beside it; split over two sides of 60 points each it has not.
+  const Points front = wall(false, 8.1, -6, 6, -1.2, 0.6), fence = wall(false, -6.1, -6, 6, -1.2, 0.6), ahead = wall(true, 25.1, -6, 6, -1.2, 0.6);
+  Points points;
+  std::vector<std::uint32_t> ids;
+  for (const auto& [part, id] : {std::pair{&front, 50u}, std::pair{&fence, 51u}, std::pair{&ahead, 50u}}) {
+    points.insert(points.end(), part->begin(), part->end());
+    ids.insert(ids.end(), part->size(), id | (7u << 16));  // the instance bits are ignored
+  }
+  const ScanRealism r = scan_realism(points, {}, RealismConfig{}, ids);
+  EXPECT_TRUE(r.has_ids);
+  EXPECT_EQ(r.beside_points, 120u * 18u);
+  EXPECT_TRUE(r.building_beside);
+  EXPECT_FALSE(scan_realism(points, {}).building_beside);  // no ids, no frontage
+
+  Points sides = wall(false, 8.1, -1.5, 1.5, -1.2, 0.8), right = wall(false, -8.1, -1.5, 1.5, -1.2, 0.8);
+  sides.insert(sides.end(), right.begin(), right.end());  // 30 × 20 = 600 points on each side
+  RealismConfig c;
+  c.beside_min_points = 601;
+  const ScanRealism split = scan_realism(sides, {}, c, std::vector<std::uint32_t>(sides.size(), 50u));
+  EXPECT_EQ(split.beside_points, 600u);
+  EXPECT_FALSE(split.building_beside);
+  c.beside_min_points = 600;
+  EXPECT_TRUE(scan_realism(sides, {}, c, std::vector<std::uint32_t>(sides.size(), 50u)).building_beside);
+  EXPECT_THROW(scan_realism(sides, {}, c, {50u}), std::invalid_argument);
 }
 
 TEST(Realism, RangeFilterAndHistogram) {

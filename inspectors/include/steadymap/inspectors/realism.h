@@ -32,6 +32,16 @@ struct RealismConfig {
   int shape_bins = 20;            ///< Bins of each shape histogram on [0, 1].
   double planar_ratio = 0.5;      ///< A cell is planar when λ2 − λ3 > planar_ratio · λ1.
   double max_normal_z = 0.7;      ///< ... and near-vertical when |n_z| < max_normal_z (n: eigenvector of λ3).
+  /// Frontage of a scan (needs per-point ids): a building stands beside the road when, on one side
+  /// of the sensor, at least beside_min_points points in range carry SemanticKITTI id beside_label
+  /// (50 building) with |x| < beside_max_along and beside_min_lateral ≤ |y| ≤ beside_max_lateral.
+  /// The two sides (y > 0, y < 0) are counted separately. Streets past car parks, parks and open
+  /// land have no building beside them.
+  std::uint32_t beside_label = 50;
+  double beside_max_along = 20.0;   ///< [m]
+  double beside_min_lateral = 3.0;  ///< [m]
+  double beside_max_lateral = 30.0; ///< [m]
+  std::size_t beside_min_points = 100;
   /// Empty when valid, else the bad field and why.
   std::string validate() const;
   int range_bins() const;  ///< ceil((max_range − min_range) / range_bin)
@@ -66,6 +76,10 @@ struct ScanRealism {
   Eigen::Matrix2d info_static = Eigen::Matrix2d::Zero();
   bool has_classes = false;
   std::size_t semi_static_points = 0;  ///< in range, class kSemiStatic
+  bool has_ids = false;                ///< per-point SemanticKITTI ids were given
+  /// Points of beside_label in the band beside the sensor, the larger of the two sides' counts.
+  std::size_t beside_points = 0;
+  bool building_beside = false;        ///< has_ids and beside_points ≥ beside_min_points
 
   /// info_static(0,0) / info_all(0,0): the share of along-track information kept by the static
   /// points; NaN without classes or when info_all(0,0) is 0. May exceed 1 (cells of static points
@@ -77,9 +91,10 @@ struct ScanRealism {
   double semi_static_share() const;
 };
 
-/// The statistics of one scan; `classes` is empty (no classes) or has one entry per point.
+/// The statistics of one scan; `classes` and `ids` (SemanticKITTI ids, for the frontage) are each
+/// empty or have one entry per point.
 ScanRealism scan_realism(const std::vector<Eigen::Vector3f>& points_sensor, const std::vector<RealismClass>& classes,
-                         const RealismConfig& config = {});
+                         const RealismConfig& config = {}, const std::vector<std::uint32_t>& ids = {});
 
 /// The information matrix Σ n_points · n_h n_hᵀ of the planar near-vertical cells of `points`
 /// (sensor frame), the step scan_realism does for all points and for the static ones.

@@ -34,10 +34,11 @@ struct RealismDataSet {
 /// .label count that differs from the scan count, a missing listed scan.
 RealismDataSet open_realism_data_set(const std::string& dir);
 
-/// Scan k of the set: points in the sensor frame and one class per point (empty without classes).
-/// Throws InputError naming the file (bad scan, label or truth count ≠ point count, ...).
+/// Scan k of the set: points in the sensor frame, one class per point and, when `ids` is given, one
+/// SemanticKITTI id per point (the truth's id or the label's lower 16 bits); both empty without
+/// classes. Throws InputError naming the file (bad scan, label or truth count ≠ point count, ...).
 void read_realism_scan(const RealismDataSet& set, std::size_t k, std::vector<Eigen::Vector3f>* points_sensor,
-                       std::vector<RealismClass>* classes);
+                       std::vector<RealismClass>* classes, std::vector<std::uint32_t>* ids = nullptr);
 
 struct RealismOptions {
   std::vector<std::string> real_dirs;  ///< real data sets
@@ -55,6 +56,12 @@ struct RealismHistograms {
   std::vector<double> range, linearity, planarity, scattering;
 };
 
+/// Kept share over a subset of a set's scans (where it is defined); NaN when there are none.
+struct KeptSummary {
+  double median = 0, p10 = 0, p90 = 0;
+  std::size_t scans = 0;
+};
+
 struct DataSetRealism {
   RealismDataSet input;
   std::string role;                 ///< "real" | "sim"
@@ -67,6 +74,9 @@ struct DataSetRealism {
   std::size_t kept_scans = 0;       ///< scans where the kept share is defined
   double along_across_median = 0;   ///< I_xx / I_yy with all points, median over scans
   double semi_static_median = 0;    ///< semi-static share of points in range, median; NaN without classes
+  /// The kept share split by frontage (ScanRealism::building_beside; needs classes):
+  KeptSummary kept_building_beside;  ///< scans with a building beside the road
+  KeptSummary kept_no_building;      ///< the others (car parks, parks, open land, junctions)
 };
 
 /// JS divergence in bits between a simulated and a real set's pooled histograms.
