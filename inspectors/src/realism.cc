@@ -127,7 +127,7 @@ ScanRealism scan_realism(const std::vector<Eigen::Vector3f>& points_sensor, cons
   r.points = points_sensor.size();
   r.has_classes = !classes.empty();
   r.has_ids = !ids.empty();
-  std::size_t beside_left = 0, beside_right = 0;  // y > 0, y < 0
+  std::size_t beside_pos_y = 0, beside_neg_y = 0;  // the two sides of the sensor's x axis
   r.range_counts.assign(static_cast<std::size_t>(c.range_bins()), 0.0);
   for (auto* h : {&r.linearity_counts, &r.planarity_counts, &r.scattering_counts}) h->assign(static_cast<std::size_t>(c.shape_bins), 0.0);
   std::vector<Eigen::Vector3f> in_range, static_points;
@@ -142,7 +142,7 @@ ScanRealism scan_realism(const std::vector<Eigen::Vector3f>& points_sensor, cons
       const Eigen::Vector3d p = points_sensor[i].cast<double>();
       const double lateral = std::abs(p.y());
       if (std::abs(p.x()) < c.beside_max_along && lateral >= c.beside_min_lateral && lateral <= c.beside_max_lateral) {
-        ++(p.y() > 0 ? beside_left : beside_right);
+        ++(p.y() > 0 ? beside_pos_y : beside_neg_y);
       }
     }
     if (!r.has_classes) continue;
@@ -150,7 +150,7 @@ ScanRealism scan_realism(const std::vector<Eigen::Vector3f>& points_sensor, cons
     r.semi_static_points += classes[i] == RealismClass::kSemiStatic;
   }
   r.points_in_range = in_range.size();
-  r.beside_points = std::max(beside_left, beside_right);
+  r.beside_points = std::max(beside_pos_y, beside_neg_y);
   r.building_beside = r.has_ids && r.beside_points >= c.beside_min_points;
   for_each_cell(in_range, c, [&](const CellShape& s, std::size_t n) {
     ++r.cells;

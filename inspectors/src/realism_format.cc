@@ -43,7 +43,7 @@ nlohmann::json set_json(const DataSetRealism& d, const RealismConfig& c) {
                      {"along_across", s.along_across()},
                      {"semi_static_share", s.semi_static_share()},
                      {"beside_points", s.has_ids ? nlohmann::json(s.beside_points) : nlohmann::json()},
-                     {"building_beside", s.building_beside}});
+                     {"building_beside", s.has_ids ? nlohmann::json(s.building_beside) : nlohmann::json()}});
   }
   return {{"name", d.input.name},
           {"role", d.role},
@@ -92,8 +92,8 @@ std::string realism_to_text(const RealismReport& r) {
     for (const DataSetRealism& d : r.sets) {
       const KeptSummary &b = d.kept_building_beside, &o = d.kept_no_building;
       if (b.scans + o.scans == 0) continue;
-      out += padded(d.input.name, w) + right(std::to_string(b.scans), 15) + right(num(b.median, 3), 10) + right(num(b.p10, 3), 7) +
-             right(std::to_string(o.scans), 20) + right(num(o.median, 3), 10) + right(num(o.p10, 3), 7) + "\n";
+      out += padded(d.input.name, w) + right(std::to_string(b.scans), 16) + right(num(b.median, 3), 10) + right(num(b.p10, 3), 7) +
+             right(std::to_string(o.scans), 21) + right(num(o.median, 3), 10) + right(num(o.p10, 3), 7) + "\n";
     }
   }
   if (r.pairs.empty()) return out;

@@ -76,7 +76,7 @@ def main():
     check(min(kept) <= sim["kept_share"]["p10"] <= sim["kept_share"]["median"] <= sim["kept_share"]["p90"] <= max(kept), "percentiles")
     # The frontage split: every scan of a labelled set is on one side of it, as its beside_points say.
     split = sim["kept_share_by_frontage"]
-    beside = [s for s in sim["per_scan"] if s["building_beside"]]
+    beside = [s for s in sim["per_scan"] if s["building_beside"] and s["kept_share"] is not None]
     check(all((s["beside_points"] >= j["config"]["beside_min_points"]) == s["building_beside"] for s in sim["per_scan"]),
           "building_beside disagrees with beside_points")
     check(split["building_beside"]["scans"] == len(beside) and

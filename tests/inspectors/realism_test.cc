@@ -90,11 +90,12 @@ TEST(Realism, StaticCellsAreRebuiltFromTheStaticPointsAlone) {
 }
 
 TEST(Realism, FrontageCountsBuildingPointsBesideTheSensorOnEachSide) {
-  // A building front 8 m to the left (y = 8.1, x in [-6, 6), z in [-1.2, 0.6)): 120 × 18 points of
-  // id 50, all in the band. A fence (id 51) to the right and a building 25 m ahead (outside
-  // |x| < 20) do not count. With the default threshold (100 points on one side) the scan has a
-  // building beside it; split over two sides of 60 points each it has not.
-  const Points front = wall(false, 8.1, -6, 6, -1.2, 0.6), fence = wall(false, -6.1, -6, 6, -1.2, 0.6), ahead = wall(true, 25.1, -6, 6, -1.2, 0.6);
+  // A building front on the +y side (y = 8.1, x in [-6, 6), z in [-1.2, 0.6)): 120 × 18 = 2160
+  // points of id 50, all in the band. A larger fence (id 51, 120 × 30 = 3600 points) on the −y side
+  // and a building 25 m ahead (outside |x| < 20) do not count. With the default threshold (100
+  // points on one side) the scan has a building beside it. Then 600 points on each side: a
+  // threshold of 601 is not reached by either side alone, 600 is.
+  const Points front = wall(false, 8.1, -6, 6, -1.2, 0.6), fence = wall(false, -6.1, -6, 6, -1.2, 1.8), ahead = wall(true, 25.1, -6, 6, -1.2, 0.6);
   Points points;
   std::vector<std::uint32_t> ids;
   for (const auto& [part, id] : {std::pair{&front, 50u}, std::pair{&fence, 51u}, std::pair{&ahead, 50u}}) {
@@ -103,7 +104,8 @@ TEST(Realism, FrontageCountsBuildingPointsBesideTheSensorOnEachSide) {
   }
   const ScanRealism r = scan_realism(points, {}, RealismConfig{}, ids);
   EXPECT_TRUE(r.has_ids);
-  EXPECT_EQ(r.beside_points, 120u * 18u);
+  ASSERT_EQ(fence.size(), 120u * 30u);
+  EXPECT_EQ(r.beside_points, 120u * 18u);  // the building's side, not the fence's
   EXPECT_TRUE(r.building_beside);
   EXPECT_FALSE(scan_realism(points, {}).building_beside);  // no ids, no frontage
 
