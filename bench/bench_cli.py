@@ -13,7 +13,7 @@ DATASET is a folder written by `steadymap simulate` (preset.json): the map is bu
 mapping traversal, the first other traversal is localised in that traversal's static map
 (`--method combined --particles 500`, uniform start as in the paper, the reference its truth poses),
 and again in a static map built from the simulator's exact poses. PCL starts at the known pose,
-so compare its ATE with the one after convergence. The targets of the project
+so compare its xy ATE with the xy ATE after convergence. The targets of the project
 (docs/RESULTS.md): build >= 10x real time and >= 10x OctoMap; localize >= 25x real time at an xy
 ATE no worse than PCL NDT's.
 """
@@ -123,7 +123,8 @@ def main():
                 pcl = next((r for r in json.load(f) if r["method"].lower().startswith("pcl")), None)
             if pcl:
                 peer = f"PCL NDT {pcl['mean_ms']:.1f} ms per scan (its alignment only), xy ATE {pcl['ate_xy_rmse_m']:.3f} m"
-        ate = f"xy ATE {ev['ate_xy_rmse']:.3f} m; ATE after convergence ({ev['convergence_time']:.1f} s) {ev['ate_rmse_converged']:.3f} m"
+        ate = (f"xy ATE {ev['ate_xy_rmse']:.3f} m; after convergence ({ev['convergence_time']:.1f} s) "
+               f"xy {ev['ate_xy_rmse_converged']:.3f} m, 3-D {ev['ate_rmse_converged']:.3f} m")
         row(f"`localize --method combined --particles 500`, {label}", n_loc, runs, peer, ate)
 
     print(f"data: {os.path.basename(os.path.normpath(a.data))} (map traversal {os.path.basename(t_map)}, {n_map} scans; "

@@ -85,6 +85,7 @@ EvaluationResult evaluate_trajectory(const Trajectory& estimate, const Trajector
   if (r.converged) {
     r.convergence_time = static_cast<double>(stamps[c] - stamps[0]) * 1e-6;
     r.ate_rmse_converged = rmse(std::vector<double>(r.errors.begin() + static_cast<std::ptrdiff_t>(c), r.errors.end()));
+    r.ate_xy_rmse_converged = rmse(std::vector<double>(xy.begin() + static_cast<std::ptrdiff_t>(c), xy.end()));
   }
   return r;
 }
@@ -93,7 +94,7 @@ std::string evaluation_to_json(const EvaluationResult& r) {
   nlohmann::json j = {{"estimates", r.estimates},          {"associated", r.associated},
                       {"ate_rmse", r.ate_rmse},            {"ate_mean", r.ate_mean},
                       {"ate_max", r.ate_max},              {"ate_rmse_converged", r.ate_rmse_converged},
-                      {"ate_xy_rmse", r.ate_xy_rmse},
+                      {"ate_xy_rmse", r.ate_xy_rmse},      {"ate_xy_rmse_converged", r.ate_xy_rmse_converged},
                       {"rpe_rmse", r.rpe_rmse},            {"rpe_yaw_rmse", r.rpe_yaw_rmse},
                       {"converged", r.converged},          {"convergence_time", r.convergence_time}};
   return j.dump(2);
@@ -107,7 +108,7 @@ std::string evaluation_to_text(const EvaluationResult& r) {
                 r.associated, r.estimates, r.ate_rmse, r.ate_mean, r.ate_max, r.ate_xy_rmse, r.rpe_rmse, r.rpe_yaw_rmse,
                 r.converged ? "yes" : "no",
                 r.converged ? (" after " + std::to_string(r.convergence_time) + " s; ATE RMSE from then " +
-                               std::to_string(r.ate_rmse_converged) + " m")
+                               std::to_string(r.ate_rmse_converged) + " m (xy " + std::to_string(r.ate_xy_rmse_converged) + " m)")
                                   .c_str()
                             : "");
   return buf;

@@ -83,6 +83,26 @@ TEST(Evaluation, HorizontalAteLeavesTheHeightOut) {
   EXPECT_NE(evaluation_to_text(r).find("ATE xy RMSE 0.3536 m"), std::string::npos) << evaluation_to_text(r);
 }
 
+TEST(Evaluation, HorizontalAteAfterConvergenceLeavesTheHeightOut) {
+  // 1 Hz, 6 s: 3 m off in y for the first 2 s, then 0.3 m off in y and 0.4 m in z (0.5 m in 3-D,
+  // under the 1 m threshold): converged at 2 s; from then 3-D 0.5 m, xy 0.3 m.
+  std::vector<StampedPose> ref, est;
+  for (int k = 0; k < 6; ++k) {
+    ref.push_back(at(k, k, 0));
+    StampedPose e = at(k, k, k < 2 ? 3.0 : 0.3);
+    if (k >= 2) e.T_world_body.translation().z() = 0.4;
+    est.push_back(e);
+  }
+  EvaluationConfig config;
+  config.convergence_window = 2.0;
+  const EvaluationResult r = evaluate_trajectory(Trajectory(est), Trajectory(ref), config);
+  ASSERT_TRUE(r.converged);
+  EXPECT_NEAR(r.convergence_time, 2.0, 1e-9);
+  EXPECT_NEAR(r.ate_rmse_converged, 0.5, 1e-9);
+  EXPECT_NEAR(r.ate_xy_rmse_converged, 0.3, 1e-9);
+  EXPECT_NE(evaluation_to_json(r).find("\"ate_xy_rmse_converged\""), std::string::npos);
+}
+
 TEST(Evaluation, NothingAssociatedIsAnError) {
   const Trajectory reference({at(0, 0, 0), at(1, 1, 0)});
   const Trajectory estimate({at(5, 0, 0)});

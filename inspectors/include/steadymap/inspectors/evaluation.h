@@ -24,6 +24,7 @@ struct EvaluationResult {
   /// x, y and take z mostly from the odometry, so their z error is largely the odometry's.
   double ate_xy_rmse = 0;
   double ate_rmse_converged = 0;        ///< ATE RMSE from the convergence time on [m].
+  double ate_xy_rmse_converged = 0;     ///< Its horizontal part [m] (to compare with trackers started at the pose).
   double rpe_rmse = 0;                  ///< Translational RPE RMSE between consecutive estimates [m].
   double rpe_yaw_rmse = 0;              ///< Rotational RPE RMSE between consecutive estimates [rad].
   bool converged = false;               ///< The error fell under the threshold and stayed there for the window.
