@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
 #include <utility>
 
@@ -22,8 +23,9 @@ std::size_t unit_bin(double v, int bins) {
   return static_cast<std::size_t>(std::min(b, bins - 1.0));
 }
 
-/// Calls visit(shape, n_points) for every cell of `points` with ≥ min_cell_points and a valid shape,
-/// cells in key order (so sums over them do not depend on the point order's hash).
+/// Calls visit(shape, n_points, indices) for every cell of `points` with ≥ min_cell_points and a
+/// valid shape (indices: the cell's n_points point indices), cells in key order (so sums over them
+/// do not depend on the point order's hash).
 template <typename Visit>
 void for_each_cell(const std::vector<Eigen::Vector3f>& points, const RealismConfig& c, Visit visit) {
   std::vector<std::pair<CellKey, std::size_t>> keyed(points.size());
@@ -35,22 +37,43 @@ void for_each_cell(const std::vector<Eigen::Vector3f>& points, const RealismConf
   }
   std::sort(keyed.begin(), keyed.end());
   std::vector<Eigen::Vector3d> cell;
+  std::vector<std::size_t> indices;
   for (std::size_t begin = 0, end = 0; begin < keyed.size(); begin = end) {
     while (end < keyed.size() && keyed[end].first == keyed[begin].first) ++end;
     if (end - begin < c.min_cell_points) continue;
     cell.clear();
-    for (std::size_t k = begin; k < end; ++k) cell.push_back(points[keyed[k].second].cast<double>());
+    indices.clear();
+    for (std::size_t k = begin; k < end; ++k) {
+      cell.push_back(points[keyed[k].second].cast<double>());
+      indices.push_back(keyed[k].second);
+    }
     const CellShape shape = cell_shape(cell);
-    if (shape.valid) visit(shape, end - begin);
+    if (shape.valid) visit(shape, end - begin, indices);
   }
 }
 
-/// Adds the cell's n_points · n_h n_hᵀ when it is planar and near-vertical; true if it did.
-bool add_information(const CellShape& s, std::size_t n, const RealismConfig& c, Eigen::Matrix2d* info) {
-  if (!(s.lambda2 - s.lambda3 > c.planar_ratio * s.lambda1) || !(std::abs(s.normal.z()) < c.max_normal_z)) return false;
+/// Adds the cell's n_points · n_h n_hᵀ when it is planar and near-vertical; returns what it added
+/// to the along-track entry (−1 when the cell does not count).
+double add_information(const CellShape& s, std::size_t n, const RealismConfig& c, Eigen::Matrix2d* info) {
+  if (!(s.lambda2 - s.lambda3 > c.planar_ratio * s.lambda1) || !(std::abs(s.normal.z()) < c.max_normal_z)) return -1.0;
   const Eigen::Vector2d n_h = s.normal.head<2>().normalized();  // |n_z| < 0.7: the horizontal part is ≥ 0.71
-  *info += static_cast<double>(n) * n_h * n_h.transpose();
-  return true;
+  const Eigen::Matrix2d added = static_cast<double>(n) * n_h * n_h.transpose();
+  *info += added;
+  return added(0, 0);
+}
+
+/// The most frequent id among the cell's points (ties: the smaller id).
+std::uint32_t majority_id(const std::vector<std::uint32_t>& ids, const std::vector<std::size_t>& indices, std::vector<std::uint32_t>* scratch) {
+  scratch->clear();
+  for (std::size_t i : indices) scratch->push_back(ids[i] & 0xFFFFu);
+  std::sort(scratch->begin(), scratch->end());
+  std::uint32_t best = scratch->front();
+  std::size_t best_count = 0;
+  for (std::size_t b = 0, e = 0; b < scratch->size(); b = e) {
+    while (e < scratch->size() && (*scratch)[e] == (*scratch)[b]) ++e;
+    if (e - b > best_count) best = (*scratch)[b], best_count = e - b;
+  }
+  return best;
 }
 
 double ratio_or_nan(double a, double b) { return b > 0 ? a / b : kNaN; }
@@ -80,6 +103,7 @@ std::string RealismConfig::validate() const {
     return "beside_min_lateral, beside_max_lateral: expected finite values 0 ≤ min < max m";
   }
   if (beside_min_points < 1) return "beside_min_points: expected at least 1";
+  if (!std::isfinite(low_kept_share)) return "low_kept_share: expected a finite value";
   return "";
 }
 
@@ -109,7 +133,9 @@ CellShape cell_shape(const std::vector<Eigen::Vector3d>& points) {
 
 Eigen::Matrix2d along_track_information(const std::vector<Eigen::Vector3f>& points_sensor, const RealismConfig& config) {
   Eigen::Matrix2d info = Eigen::Matrix2d::Zero();
-  for_each_cell(points_sensor, config, [&](const CellShape& s, std::size_t n) { add_information(s, n, config, &info); });
+  for_each_cell(points_sensor, config, [&](const CellShape& s, std::size_t n, const std::vector<std::size_t>&) {
+    add_information(s, n, config, &info);
+  });
   return info;
 }
 
@@ -131,11 +157,13 @@ ScanRealism scan_realism(const std::vector<Eigen::Vector3f>& points_sensor, cons
   r.range_counts.assign(static_cast<std::size_t>(c.range_bins()), 0.0);
   for (auto* h : {&r.linearity_counts, &r.planarity_counts, &r.scattering_counts}) h->assign(static_cast<std::size_t>(c.shape_bins), 0.0);
   std::vector<Eigen::Vector3f> in_range, static_points;
+  std::vector<std::uint32_t> in_range_ids;
   in_range.reserve(points_sensor.size());
   for (std::size_t i = 0; i < points_sensor.size(); ++i) {
     const double range = points_sensor[i].cast<double>().norm();
     if (!(range >= c.min_range && range <= c.max_range)) continue;
     in_range.push_back(points_sensor[i]);
+    if (r.has_ids) in_range_ids.push_back(ids[i]);
     const double bin = std::floor((range - c.min_range) / c.range_bin);
     r.range_counts[static_cast<std::size_t>(std::min(bin, r.range_counts.size() - 1.0))] += 1;
     if (r.has_ids && (ids[i] & 0xFFFFu) == c.beside_label) {
@@ -152,13 +180,19 @@ ScanRealism scan_realism(const std::vector<Eigen::Vector3f>& points_sensor, cons
   r.points_in_range = in_range.size();
   r.beside_points = std::max(beside_pos_y, beside_neg_y);
   r.building_beside = r.has_ids && r.beside_points >= c.beside_min_points;
-  for_each_cell(in_range, c, [&](const CellShape& s, std::size_t n) {
+  std::vector<std::uint32_t> scratch;
+  std::map<std::uint32_t, double> by_id;
+  for_each_cell(in_range, c, [&](const CellShape& s, std::size_t n, const std::vector<std::size_t>& indices) {
     ++r.cells;
     r.linearity_counts[unit_bin(s.linearity, c.shape_bins)] += 1;
     r.planarity_counts[unit_bin(s.planarity, c.shape_bins)] += 1;
     r.scattering_counts[unit_bin(s.scattering, c.shape_bins)] += 1;
-    r.planar_vertical_cells += add_information(s, n, c, &r.info_all);
+    const double along = add_information(s, n, c, &r.info_all);
+    if (along < 0) return;
+    ++r.planar_vertical_cells;
+    if (r.has_ids) by_id[majority_id(in_range_ids, indices, &scratch)] += along;
   });
+  r.info_xx_by_id.assign(by_id.begin(), by_id.end());
   if (r.has_classes) r.info_static = along_track_information(static_points, c);
   return r;
 }

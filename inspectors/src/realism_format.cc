@@ -26,6 +26,30 @@ std::string right(const std::string& s, std::size_t width) { return s.size() >= 
 
 nlohmann::json information(const Eigen::Matrix2d& m) { return {m(0, 0), m(0, 1), m(1, 1)}; }
 
+using ById = std::vector<std::pair<std::uint32_t, double>>;
+
+/// {"id": value / total}, ids ascending; values as they are when total is 0.
+nlohmann::json by_id_json(const ById& by_id, bool shares) {
+  double total = 0;
+  for (const auto& [id, v] : by_id) total += v;
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [id, v] : by_id) j[std::to_string(id)] = shares && total > 0 ? v / total : v;
+  return j;
+}
+
+/// "id share, id share, ..." of the `top` largest shares.
+std::string top_ids(const ById& by_id, std::size_t top) {
+  double total = 0;
+  for (const auto& [id, v] : by_id) total += v;
+  ById sorted = by_id;
+  std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  std::string out;
+  for (std::size_t k = 0; k < sorted.size() && k < top && total > 0; ++k) {
+    out += (k ? ", " : "") + std::to_string(sorted[k].first) + " " + num(100.0 * sorted[k].second / total, 0) + "%";
+  }
+  return out.empty() ? "-" : out;
+}
+
 nlohmann::json kept_json(const KeptSummary& k) { return {{"median", k.median}, {"p10", k.p10}, {"p90", k.p90}, {"scans", k.scans}}; }
 
 nlohmann::json set_json(const DataSetRealism& d, const RealismConfig& c) {
@@ -43,7 +67,8 @@ nlohmann::json set_json(const DataSetRealism& d, const RealismConfig& c) {
                      {"along_across", s.along_across()},
                      {"semi_static_share", s.semi_static_share()},
                      {"beside_points", s.has_ids ? nlohmann::json(s.beside_points) : nlohmann::json()},
-                     {"building_beside", s.has_ids ? nlohmann::json(s.building_beside) : nlohmann::json()}});
+                     {"building_beside", s.has_ids ? nlohmann::json(s.building_beside) : nlohmann::json()},
+                     {"info_xx_by_id", s.has_ids ? by_id_json(s.info_xx_by_id, false) : nlohmann::json()}});
   }
   return {{"name", d.input.name},
           {"role", d.role},
@@ -55,6 +80,9 @@ nlohmann::json set_json(const DataSetRealism& d, const RealismConfig& c) {
           {"kept_share", {{"median", d.kept_median}, {"p10", d.kept_p10}, {"p90", d.kept_p90}, {"scans", d.kept_scans}}},
           {"along_across_median", d.along_across_median},
           {"semi_static_median", d.semi_static_median},
+          {"along_track_by_id",
+           {{"all", by_id_json(d.along_by_id, true)},
+            {"low_kept", {{"below", c.low_kept_share}, {"scans", d.low_scans}, {"by_id", by_id_json(d.along_by_id_low, true)}}}}},
           {"kept_share_by_frontage",
            {{"building_beside", kept_json(d.kept_building_beside)}, {"no_building", kept_json(d.kept_no_building)}}},
           {"histograms",
@@ -96,6 +124,15 @@ std::string realism_to_text(const RealismReport& r) {
              right(std::to_string(o.scans), 21) + right(num(o.median, 3), 10) + right(num(o.p10, 3), 7) + "\n";
     }
   }
+  if (frontage) {
+    out += "\nAlong-track information (I_xx, all points) by the majority SemanticKITTI id of its cells, largest shares\n";
+    out += padded("data set", w) + "all scans" + std::string(40, ' ') + "scans with kept < " + num(r.config.low_kept_share, 2) + "\n";
+    for (const DataSetRealism& d : r.sets) {
+      if (d.kept_building_beside.scans + d.kept_no_building.scans == 0) continue;
+      out += padded(d.input.name, w) + padded(top_ids(d.along_by_id, 5), 49) + std::to_string(d.low_scans) + ": " +
+             top_ids(d.along_by_id_low, 5) + "\n";
+    }
+  }
   if (r.pairs.empty()) return out;
   out += "\nJensen-Shannon divergence [bits] of the pooled histograms\n";
   out += padded("sim", w) + padded("real", w) + "   range  linearity  planarity  scattering\n";
@@ -126,7 +163,8 @@ std::string realism_to_json(const RealismReport& r) {
                               {"beside_label", c.beside_label},
                               {"beside_max_along_m", c.beside_max_along},
                               {"beside_lateral_m", {c.beside_min_lateral, c.beside_max_lateral}},
-                              {"beside_min_points", c.beside_min_points}}},
+                              {"beside_min_points", c.beside_min_points},
+                              {"low_kept_share", c.low_kept_share}}},
                             {"data_sets", sets},
                             {"pairs", pairs}};
   return j.dump(2);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <thread>
 #include <tuple>
@@ -80,8 +81,13 @@ KeptSummary kept_summary(const std::vector<double>& kept) {
   return k;
 }
 
+void add_by_id(const std::vector<std::pair<std::uint32_t, double>>& from, std::map<std::uint32_t, double>* to) {
+  for (const auto& [id, v] : from) (*to)[id] += v;
+}
+
 /// The per-set summaries, scans in order.
-void summarise(DataSetRealism* d) {
+void summarise(DataSetRealism* d, const RealismConfig& c) {
+  std::map<std::uint32_t, double> by_id, by_id_low;
   std::vector<double> points, kept, along, semi, kept_beside, kept_open;
   for (const ScanRealism& s : d->scans) {
     add_counts(s.range_counts, &d->pooled.range);
@@ -91,6 +97,11 @@ void summarise(DataSetRealism* d) {
     points.push_back(static_cast<double>(s.points));
     kept.push_back(s.kept_share());
     if (s.has_ids) (s.building_beside ? kept_beside : kept_open).push_back(s.kept_share());
+    add_by_id(s.info_xx_by_id, &by_id);
+    if (s.has_ids && s.kept_share() < c.low_kept_share) {  // NaN compares false: not a low scan
+      add_by_id(s.info_xx_by_id, &by_id_low);
+      ++d->low_scans;
+    }
     along.push_back(s.along_across());
     semi.push_back(s.semi_static_share());
   }
@@ -102,6 +113,8 @@ void summarise(DataSetRealism* d) {
   d->kept_p90 = all.p90;
   d->kept_building_beside = kept_summary(kept_beside);
   d->kept_no_building = kept_summary(kept_open);
+  d->along_by_id.assign(by_id.begin(), by_id.end());
+  d->along_by_id_low.assign(by_id_low.begin(), by_id_low.end());
   d->along_across_median = percentile_of_finite(along, 50);
   d->semi_static_median = percentile_of_finite(semi, 50);
 }
@@ -154,7 +167,7 @@ RealismReport realism_report(const RealismOptions& o, const RealismProgressFn& p
     for (std::size_t j = 0; j < report.sets[s].scan_indices.size(); ++j) items.push_back({s, report.sets[s].scan_indices[j], j});
   }
   run_items(&report.sets, items, o.threads, o.config, progress);
-  for (DataSetRealism& d : report.sets) summarise(&d);
+  for (DataSetRealism& d : report.sets) summarise(&d, o.config);
   for (std::size_t s = 0; s < report.sets.size(); ++s) {
     if (report.sets[s].role != "sim") continue;
     for (std::size_t r = 0; r < report.sets.size(); ++r) {

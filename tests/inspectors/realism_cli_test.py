@@ -84,6 +84,16 @@ def main():
     check(beside, "the test traversal runs along buildings")
     check(sets["ssc_seq08_loop_pair"]["kept_share_by_frontage"]["building_beside"]["scans"] == 2, "the KITTI pair is residential")
     check("Kept share by frontage" in text, "the table of the frontage split is missing")
+    # The along-track information by id: shares of all scans add up to 1, each scan's parts to its
+    # I_xx, and the low scans are those below the configured kept share.
+    by_id = sim["along_track_by_id"]
+    check(abs(sum(by_id["all"].values()) - 1.0) < 1e-9, f"shares by id: {by_id['all']}")
+    for s in sim["per_scan"]:
+        check(abs(sum(s["info_xx_by_id"].values()) - s["info_all_xx_xy_yy"][0]) <= 1e-6 * max(1.0, s["info_all_xx_xy_yy"][0]),
+              f"{s['file']}: the parts by id do not add up to I_xx")
+    low = [s for s in sim["per_scan"] if s["kept_share"] is not None and s["kept_share"] < j["config"]["low_kept_share"]]
+    check(by_id["low_kept"]["scans"] == len(low), f"low scans {by_id['low_kept']['scans']} against {len(low)}")
+    check("Along-track information" in text, "the table by id is missing")
     for line in text.splitlines():  # the table's row of the sim set carries its median kept share
         if line.startswith(sim["name"]) and " sim " in line:
             check(f"{sim['kept_share']['median']:.3f}" in line, f"row {line!r} lacks the median kept share")

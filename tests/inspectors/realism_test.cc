@@ -121,6 +121,40 @@ TEST(Realism, FrontageCountsBuildingPointsBesideTheSensorOnEachSide) {
   EXPECT_THROW(scan_realism(sides, {}, c, {50u}), std::invalid_argument);
 }
 
+TEST(Realism, AlongTrackInformationBySemanticId) {
+  // The scene of KeptShareOfAStaticWallBesideABoxIsTheWallsShare with ids: the wall building (50),
+  // the box a car (10, instance bits set). I_xx splits into 1800 (50) and 288 (10, its rear; its
+  // sides add 0 along the heading); the parts add up to I_xx.
+  Points points;
+  std::vector<std::uint32_t> ids;
+  const auto add = [&](const Points& part, std::uint32_t id) {
+    points.insert(points.end(), part.begin(), part.end());
+    ids.insert(ids.end(), part.size(), id);
+  };
+  add(wall(true, 8.1, -3, 3, -1.2, 1.8), 50);
+  add(wall(true, 5.1, -1.2, 1.2, -1.2, 0), 10 | (3u << 16));
+  add(wall(false, 1.25, 5.4, 7.2, -1.2, 0), 10);
+  add(wall(false, -1.25, 5.4, 7.2, -1.2, 0), 10);
+  const ScanRealism r = scan_realism(points, {}, RealismConfig{}, ids);
+  ASSERT_EQ(r.info_xx_by_id.size(), 2u);
+  EXPECT_EQ(r.info_xx_by_id[0].first, 10u);
+  EXPECT_NEAR(r.info_xx_by_id[0].second, 288.0, 1e-6);
+  EXPECT_EQ(r.info_xx_by_id[1].first, 50u);
+  EXPECT_NEAR(r.info_xx_by_id[1].second, 1800.0, 1e-6);
+  EXPECT_NEAR(r.info_xx_by_id[0].second + r.info_xx_by_id[1].second, r.info_all(0, 0), 1e-6);
+  EXPECT_TRUE(scan_realism(points, {}).info_xx_by_id.empty());  // no ids
+
+  // One cell of 36 points across the heading: its majority id takes all of it, a tie the smaller id.
+  const Points cell = wall(true, 8.1, 0, 0.6, 0, 0.6);
+  ASSERT_EQ(cell.size(), 36u);
+  std::vector<std::uint32_t> mixed(36, 51);
+  std::fill(mixed.begin(), mixed.begin() + 20, 70);
+  EXPECT_EQ(scan_realism(cell, {}, RealismConfig{}, mixed).info_xx_by_id, (std::vector<std::pair<std::uint32_t, double>>{{70u, 36.0}}));
+  std::fill(mixed.begin(), mixed.begin() + 18, 70);
+  std::fill(mixed.begin() + 18, mixed.end(), 51);
+  EXPECT_EQ(scan_realism(cell, {}, RealismConfig{}, mixed).info_xx_by_id, (std::vector<std::pair<std::uint32_t, double>>{{51u, 36.0}}));
+}
+
 TEST(Realism, RangeFilterAndHistogram) {
   Points p = {{1.5f, 0, 0}, {2.5f, 0, 0}, {0, -10.2f, 0}, {0, 0, 99.9f}, {100.5f, 0, 0}, {0, 3, 4}};  // ranges 1.5 2.5 10.2 99.9 100.5 5
   const ScanRealism r = scan_realism(p, {});

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -42,6 +43,9 @@ struct RealismConfig {
   double beside_min_lateral = 3.0;  ///< [m]
   double beside_max_lateral = 30.0; ///< [m]
   std::size_t beside_min_points = 100;
+  /// The report also sums info_xx_by_id over the scans whose kept share is below this (the issue's
+  /// 10th-percentile target): which objects the along-track information of those scans comes from.
+  double low_kept_share = 0.4;
   /// Empty when valid, else the bad field and why.
   std::string validate() const;
   int range_bins() const;  ///< ceil((max_range − min_range) / range_bin)
@@ -80,6 +84,9 @@ struct ScanRealism {
   /// Points of beside_label in the band beside the sensor, the larger of the two sides' counts.
   std::size_t beside_points = 0;
   bool building_beside = false;        ///< has_ids and beside_points ≥ beside_min_points
+  /// info_all(0, 0) split by the majority SemanticKITTI id of each counted cell (ties: the smaller
+  /// id), ascending ids; empty without ids. Its values add up to info_all(0, 0).
+  std::vector<std::pair<std::uint32_t, double>> info_xx_by_id;
 
   /// info_static(0,0) / info_all(0,0): the share of along-track information kept by the static
   /// points; NaN without classes or when info_all(0,0) is 0. May exceed 1 (cells of static points

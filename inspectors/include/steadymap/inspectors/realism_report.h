@@ -10,8 +10,10 @@
 //   SemanticKITTI       <dir>/velodyne/*.bin + <dir>/labels/*.label, <dir> = .../velodyne with
 //                       ../labels, or <dir>/*.bin with *.label beside; labels optional (all or none).
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -77,6 +79,10 @@ struct DataSetRealism {
   /// The kept share split by frontage (ScanRealism::building_beside; needs classes):
   KeptSummary kept_building_beside;  ///< scans with a building beside the road
   KeptSummary kept_no_building;      ///< the others (car parks, parks, open land, junctions)
+  /// ScanRealism::info_xx_by_id summed over the set's scans (ascending ids), and over those whose
+  /// kept share is below config.low_kept_share (low_scans of them); empty without ids.
+  std::vector<std::pair<std::uint32_t, double>> along_by_id, along_by_id_low;
+  std::size_t low_scans = 0;
 };
 
 /// JS divergence in bits between a simulated and a real set's pooled histograms.
