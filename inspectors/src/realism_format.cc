@@ -28,7 +28,8 @@ nlohmann::json information(const Eigen::Matrix2d& m) { return {m(0, 0), m(0, 1),
 
 using ById = std::vector<std::pair<std::uint32_t, double>>;
 
-/// {"id": value / total}, ids ascending; values as they are when total is 0.
+/// {"id": value / total} with shares, else {"id": value}; values as they are when total is 0 (JSON
+/// orders the keys as strings).
 nlohmann::json by_id_json(const ById& by_id, bool shares) {
   double total = 0;
   for (const auto& [id, v] : by_id) total += v;
@@ -129,7 +130,7 @@ std::string realism_to_text(const RealismReport& r) {
     out += padded("data set", w) + "all scans" + std::string(40, ' ') + "scans with kept < " + num(r.config.low_kept_share, 2) + "\n";
     for (const DataSetRealism& d : r.sets) {
       if (d.kept_building_beside.scans + d.kept_no_building.scans == 0) continue;
-      out += padded(d.input.name, w) + padded(top_ids(d.along_by_id, 5), 49) + std::to_string(d.low_scans) + ": " +
+      out += padded(d.input.name, w) + padded(top_ids(d.along_by_id, 5) + " ", 49) + std::to_string(d.low_scans) + ": " +
              top_ids(d.along_by_id_low, 5) + "\n";
     }
   }

@@ -87,7 +87,13 @@ def main():
     # The along-track information by id: shares of all scans add up to 1, each scan's parts to its
     # I_xx, and the low scans are those below the configured kept share.
     by_id = sim["along_track_by_id"]
-    check(abs(sum(by_id["all"].values()) - 1.0) < 1e-9, f"shares by id: {by_id['all']}")
+    summed = {}
+    for s in sim["per_scan"]:
+        for k, v in s["info_xx_by_id"].items():
+            summed[k] = summed.get(k, 0.0) + v
+    total = sum(summed.values())
+    check(total > 0 and summed.keys() == by_id["all"].keys() and
+          all(abs(by_id["all"][k] - v / total) < 1e-9 for k, v in summed.items()), f"shares by id: {by_id['all']}")
     for s in sim["per_scan"]:
         check(abs(sum(s["info_xx_by_id"].values()) - s["info_all_xx_xy_yy"][0]) <= 1e-6 * max(1.0, s["info_all_xx_xy_yy"][0]),
               f"{s['file']}: the parts by id do not add up to I_xx")

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <utility>
 
 #include "steadymap/converters/semantickitti.h"
@@ -149,10 +150,14 @@ TEST(Realism, AlongTrackInformationBySemanticId) {
   ASSERT_EQ(cell.size(), 36u);
   std::vector<std::uint32_t> mixed(36, 51);
   std::fill(mixed.begin(), mixed.begin() + 20, 70);
-  EXPECT_EQ(scan_realism(cell, {}, RealismConfig{}, mixed).info_xx_by_id, (std::vector<std::pair<std::uint32_t, double>>{{70u, 36.0}}));
+  const auto only = [&](std::uint32_t id) {
+    const ScanRealism s = scan_realism(cell, {}, RealismConfig{}, mixed);
+    return s.info_xx_by_id.size() == 1 && s.info_xx_by_id[0].first == id && std::abs(s.info_xx_by_id[0].second - 36.0) < 1e-6;
+  };
+  EXPECT_TRUE(only(70u));
   std::fill(mixed.begin(), mixed.begin() + 18, 70);
   std::fill(mixed.begin() + 18, mixed.end(), 51);
-  EXPECT_EQ(scan_realism(cell, {}, RealismConfig{}, mixed).info_xx_by_id, (std::vector<std::pair<std::uint32_t, double>>{{51u, 36.0}}));
+  EXPECT_TRUE(only(51u));  // 18 : 18, the smaller id
 }
 
 TEST(Realism, RangeFilterAndHistogram) {
@@ -265,6 +270,26 @@ TEST(RealismReal, RobotCarSampleHasARangeHistogramAndAFiniteRatio) {
   EXPECT_TRUE(std::isfinite(r.along_across()));
   EXPECT_GT(r.along_across(), 0);
   EXPECT_TRUE(std::isnan(r.kept_share()));
+}
+
+TEST(RealismReal, LowScansAreThoseUnderTheThreshold) {
+  // The KITTI pair keeps 0.948 and 0.934 (RESULTS §8): under 0.94 only the second is a low scan, and
+  // the low sums by id are then its own parts; the sums over all scans are both scans' parts added.
+  RealismOptions o;
+  o.real_dirs = {test::shared_data("semantickitti/ssc_seq08_loop_pair").string()};
+  o.config.low_kept_share = 0.94;
+  const DataSetRealism d = realism_report(o).sets.at(0);
+  ASSERT_EQ(d.scans.size(), 2u);
+  ASSERT_GT(d.scans[0].kept_share(), 0.94);
+  ASSERT_LT(d.scans[1].kept_share(), 0.94);
+  EXPECT_EQ(d.low_scans, 1u);
+  EXPECT_EQ(d.along_by_id_low, d.scans[1].info_xx_by_id);
+  std::map<std::uint32_t, double> both;
+  for (const ScanRealism& s : d.scans) {
+    for (const auto& [id, v] : s.info_xx_by_id) both[id] += v;
+  }
+  EXPECT_EQ(d.along_by_id, (std::vector<std::pair<std::uint32_t, double>>(both.begin(), both.end())));
+  EXPECT_EQ(d.kept_building_beside.scans, 2u);  // a residential street
 }
 
 TEST(RealismReal, ReportDoesNotDependOnTheThreadCount) {
