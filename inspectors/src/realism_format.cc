@@ -28,11 +28,16 @@ nlohmann::json information(const Eigen::Matrix2d& m) { return {m(0, 0), m(0, 1),
 
 using ById = std::vector<std::pair<std::uint32_t, double>>;
 
+double total_of(const ById& by_id) {
+  double total = 0;
+  for (const auto& [id, v] : by_id) total += v;
+  return total;
+}
+
 /// {"id": value / total} with shares, else {"id": value}; values as they are when total is 0 (JSON
 /// orders the keys as strings).
 nlohmann::json by_id_json(const ById& by_id, bool shares) {
-  double total = 0;
-  for (const auto& [id, v] : by_id) total += v;
+  const double total = total_of(by_id);
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [id, v] : by_id) j[std::to_string(id)] = shares && total > 0 ? v / total : v;
   return j;
@@ -40,8 +45,7 @@ nlohmann::json by_id_json(const ById& by_id, bool shares) {
 
 /// "id share, id share, ..." of the `top` largest shares.
 std::string top_ids(const ById& by_id, std::size_t top) {
-  double total = 0;
-  for (const auto& [id, v] : by_id) total += v;
+  const double total = total_of(by_id);
   ById sorted = by_id;
   std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
   std::string out;
@@ -78,7 +82,7 @@ nlohmann::json set_json(const DataSetRealism& d, const RealismConfig& c) {
           {"scans_in_folder", d.input.scan_paths.size()},
           {"scans", d.scans.size()},
           {"median_points", d.median_points},
-          {"kept_share", {{"median", d.kept_median}, {"p10", d.kept_p10}, {"p90", d.kept_p90}, {"scans", d.kept_scans}}},
+          {"kept_share", kept_json(d.kept)},
           {"along_across_median", d.along_across_median},
           {"semi_static_median", d.semi_static_median},
           {"along_track_by_id",
@@ -105,14 +109,11 @@ std::string realism_to_text(const RealismReport& r) {
   out += padded("data set", w) + "role  layout         classes  scans  points/scan  kept med    p10    p90  along/across  semi-static\n";
   for (const DataSetRealism& d : r.sets) {
     out += padded(d.input.name, w) + padded(d.role, 6) + padded(d.input.layout, 15) + padded(d.input.class_source, 7) +
-           right(std::to_string(d.scans.size()), 7) + right(num(d.median_points, 0), 13) + right(num(d.kept_median, 3), 10) +
-           right(num(d.kept_p10, 3), 7) + right(num(d.kept_p90, 3), 7) + right(num(d.along_across_median, 3), 14) +
+           right(std::to_string(d.scans.size()), 7) + right(num(d.median_points, 0), 13) + right(num(d.kept.median, 3), 10) +
+           right(num(d.kept.p10, 3), 7) + right(num(d.kept.p90, 3), 7) + right(num(d.along_across_median, 3), 14) +
            right(num(d.semi_static_median, 3), 13) + "\n";
   }
-  const bool frontage = std::any_of(r.sets.begin(), r.sets.end(), [](const DataSetRealism& d) {
-    return d.kept_building_beside.scans + d.kept_no_building.scans > 0;
-  });
-  if (frontage) {
+  if (std::any_of(r.sets.begin(), r.sets.end(), [](const DataSetRealism& d) { return d.has_ids(); })) {
     const RealismConfig& c = r.config;
     out += "\nKept share by frontage (building beside: >= " + std::to_string(c.beside_min_points) + " points of id " +
            std::to_string(c.beside_label) + " within " + num(c.beside_max_along, 0) + " m along, " + num(c.beside_min_lateral, 0) +
@@ -120,16 +121,14 @@ std::string realism_to_text(const RealismReport& r) {
     out += padded("data set", w) + "   beside: scans  kept med    p10   no building: scans  kept med    p10\n";
     for (const DataSetRealism& d : r.sets) {
       const KeptSummary &b = d.kept_building_beside, &o = d.kept_no_building;
-      if (b.scans + o.scans == 0) continue;
+      if (!d.has_ids()) continue;
       out += padded(d.input.name, w) + right(std::to_string(b.scans), 16) + right(num(b.median, 3), 10) + right(num(b.p10, 3), 7) +
              right(std::to_string(o.scans), 21) + right(num(o.median, 3), 10) + right(num(o.p10, 3), 7) + "\n";
     }
-  }
-  if (frontage) {
     out += "\nAlong-track information (I_xx, all points) by the majority SemanticKITTI id of its cells, largest shares\n";
     out += padded("data set", w) + "all scans" + std::string(40, ' ') + "scans with kept < " + num(r.config.low_kept_share, 2) + "\n";
     for (const DataSetRealism& d : r.sets) {
-      if (d.kept_building_beside.scans + d.kept_no_building.scans == 0) continue;
+      if (!d.has_ids()) continue;
       out += padded(d.input.name, w) + padded(top_ids(d.along_by_id, 5) + " ", 49) + std::to_string(d.low_scans) + ": " +
              top_ids(d.along_by_id_low, 5) + "\n";
     }

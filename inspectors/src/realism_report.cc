@@ -106,11 +106,7 @@ void summarise(DataSetRealism* d, const RealismConfig& c) {
     semi.push_back(s.semi_static_share());
   }
   d->median_points = percentile_of_finite(points, 50);
-  const KeptSummary all = kept_summary(kept);
-  d->kept_scans = all.scans;
-  d->kept_median = all.median;
-  d->kept_p10 = all.p10;
-  d->kept_p90 = all.p90;
+  d->kept = kept_summary(kept);
   d->kept_building_beside = kept_summary(kept_beside);
   d->kept_no_building = kept_summary(kept_open);
   d->along_by_id.assign(by_id.begin(), by_id.end());

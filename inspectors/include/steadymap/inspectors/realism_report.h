@@ -72,17 +72,19 @@ struct DataSetRealism {
   RealismHistograms pooled;
   double median_points = 0;         ///< points per scan (all points in the file)
   /// Kept share (ScanRealism::kept_share) over the scans where it is defined; NaN without classes.
-  double kept_median = 0, kept_p10 = 0, kept_p90 = 0;
-  std::size_t kept_scans = 0;       ///< scans where the kept share is defined
+  KeptSummary kept;
   double along_across_median = 0;   ///< I_xx / I_yy with all points, median over scans
   double semi_static_median = 0;    ///< semi-static share of points in range, median; NaN without classes
-  /// The kept share split by frontage (ScanRealism::building_beside; needs classes):
+  /// The kept share split by frontage (ScanRealism::building_beside; needs ids):
   KeptSummary kept_building_beside;  ///< scans with a building beside the road
   KeptSummary kept_no_building;      ///< the others (car parks, parks, open land, junctions)
   /// ScanRealism::info_xx_by_id summed over the set's scans (ascending ids), and over those whose
   /// kept share is below config.low_kept_share (low_scans of them); empty without ids.
   std::vector<std::pair<std::uint32_t, double>> along_by_id, along_by_id_low;
   std::size_t low_scans = 0;
+  /// Some scan came with per-point ids (labels or truth) and a defined kept share: the frontage and
+  /// by-id parts exist.
+  bool has_ids() const { return kept_building_beside.scans + kept_no_building.scans > 0; }
 };
 
 /// JS divergence in bits between a simulated and a real set's pooled histograms.
