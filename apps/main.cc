@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands/commands.h"
+#include "output_roles.h"
 #include "quiet.h"
 #include "usage.h"
 #include "steadymap/formats/archive.h"
@@ -46,13 +47,18 @@ int main(int argc, char** argv) {
 #ifdef STEADYMAP_WITH_EXPERIMENT
   add_experiment_command(app);
 #endif
-  add_quiet_flags(app);  // -q/--quiet on every command (issue 20)
+  const std::function<void()> silence_if_quiet = add_quiet_flags(app);  // -q/--quiet on every command
+  // Once the command line parsed and before any command runs: outputs never overwrite inputs.
+  app.parse_complete_callback([&app, silence_if_quiet] {
+    check_outputs_against_inputs(app);
+    silence_if_quiet();
+  });
   try {
     app.parse(argc, argv);
   } catch (const steadymap::cli::ExitCode& e) {
     return e.code;
   } catch (const CLI::ParseError& e) {  // usage errors: 2 with the usage line (issue 20)
-    return usage_exit(app, e);
+    return usage_exit(app, e, argc > 1 ? argv[1] : "");
   } catch (const steadymap::InputError& e) {
     std::cerr << "steadymap: error: " << e.what() << "\n";
     return 2;

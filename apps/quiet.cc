@@ -20,17 +20,17 @@ void add_flags(CLI::App& app, const std::shared_ptr<bool>& requested) {
 
 }  // namespace
 
-void add_quiet_flags(CLI::App& app) {
+std::function<void()> add_quiet_flags(CLI::App& app) {
   auto requested = std::make_shared<bool>(false);
   add_flags(app, requested);
   // The root's parse-complete callback runs once parsing succeeded (help, version and usage errors
   // have been thrown by then) and before any command's callback: `-q --help` still prints the help.
-  app.parse_complete_callback([requested] {
+  return [requested] {
     if (!*requested) return;
     std::cout.flush();
     std::fflush(stdout);
     if (std::freopen("/dev/null", "w", stdout) == nullptr) std::cout.setstate(std::ios::badbit);
-  });
+  };
 }
 
 }  // namespace steadymap::cli

@@ -18,6 +18,7 @@ steadymap_add_library(converters
     src/radar_odometry.cc
     src/semantickitti.cc
     src/source.cc
+    src/source_identity.cc
     src/sensor_trajectory.cc
     src/sweep.cc
     src/text_reader.cc

@@ -10,12 +10,14 @@ steadymap_add_library(formats
     src/archive_walk.cc
     src/atomic_file.cc
     src/cell_arrays.cc
+    src/config_file.cc
     src/digest.cc
     src/dynamic_class.cc
     src/error.cc
     src/exclusive_lock.cc
     src/frame.cc
     src/ndt_map.cc
+    src/output_guard.cc
     src/hdf5_format2.cc
     src/hdf5_util.cc
     src/interrupt.cc

@@ -23,9 +23,10 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1
 export LSAN_OPTIONS=suppressions=$root/tests/fuzz/lsan_libhdf5.supp
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # Every test of this configuration is in the subset (formats, converters, inspectors, fuzz_*,
-# Limits.*, bad_inputs.cli).
-# fuzz_findings_isolate_cli is left out: it checks that --isolate turns a crash of libhdf5 (a
-# signal) into exit 2, and under ASan the crash is ASan's report and exit 1 instead of a signal.
-ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 900 -E '^fuzz_findings_isolate_cli$'
+# Limits.*, bad_inputs.cli*).
+# fuzz_findings_isolate_cli and bad_inputs.cli_isolate are left out: they check that isolation
+# turns a crash of libhdf5 (a signal) into exit 2, and under ASan the crash is ASan's report and
+# exit 1 instead of a signal.
+ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 900 -E '^(fuzz_findings_isolate_cli|bad_inputs\.cli_isolate)$'
 end=$(date +%s)
 echo "sanitizer suite: build $((built - start)) s, tests $((end - built)) s"

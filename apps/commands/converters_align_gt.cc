@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "output_roles.h"
 #include "number_checks.h"
 #include "steadymap/converters/ground_truth.h"
 #include "steadymap/converters/source.h"
@@ -51,21 +52,21 @@ void add_align_gt_command(CLI::App& app) {
       "align-gt",
       "Align the radar ground truth to UTM odometry (Ceres SE(2)) and write T_world_velo at the scan stamps");
   auto args = std::make_shared<AlignGtArgs>();
-  cmd->add_option("--traversal", args->traversal,
-                  "Traversal folder (gt/radar_odometry.csv, gps/, velodyne_left.timestamps)")
+  reads_folder(cmd->add_option("--traversal", args->traversal,
+                  "Traversal folder (gt/radar_odometry.csv, gps/, velodyne_left.timestamps)"))
       ->required();
   cmd->add_option("--format", args->format, kFormatHelp);
-  cmd->add_option("--poses", args->poses, "KITTI/PCD: the sensor poses from this TUM file (z up) instead of poses.txt / VIEWPOINT");
-  cmd->add_option("--reference-traversal", args->reference,
-                  "Traversal whose first GOOD INS pose (else first GPS fix) is the world frame; default: --traversal");
-  cmd->add_option("--odometry", args->odometry,
-                  "UTM odometry to align to: auto (ins if gps/ins.csv exists), ins or gps");
-  cmd->add_option(
+  reads(cmd->add_option("--poses", args->poses, "KITTI/PCD: the sensor poses from this TUM file (z up) instead of poses.txt / VIEWPOINT"));
+  reads_folder(cmd->add_option("--reference-traversal", args->reference,
+                  "Traversal whose first GOOD INS pose (else first GPS fix) is the world frame; default: --traversal"));
+  reads(cmd->add_option("--odometry", args->odometry,
+                  "UTM odometry to align to: auto (ins if gps/ins.csv exists), ins or gps"));
+  reads_folder(cmd->add_option(
       "--extrinsics", args->extrinsics,
-      "Folder with velodyne_left.txt, ins.txt, radar.txt; default: <traversal>/extrinsics, else the SDK values");
+      "Folder with velodyne_left.txt, ins.txt, radar.txt; default: <traversal>/extrinsics, else the SDK values"));
   cmd->add_option("--loss", args->loss, "Robust loss: none, huber or cauchy");
   checked(cmd->add_option("--loss-scale", args->loss_scale_m, "Scale of the robust loss (m)"), {0, 1e6, "m", /*lo_open=*/true});
-  cmd->add_option("-o,--output", args->output, "Output TUM file of T_world_velo")->required();
+  writes(cmd->add_option("-o,--output", args->output, "Output TUM file of T_world_velo"))->required();
   cmd->callback([args] {
     SourceOptions source_options;
     source_options.format = args->format;

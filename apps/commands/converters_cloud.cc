@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "output_roles.h"
 #include "steadymap/converters/point_cloud.h"
 #include "steadymap/converters/source.h"
 #include "steadymap/formats/error.h"
@@ -22,16 +23,16 @@ void add_cloud_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "cloud", "Build a point cloud of Velodyne scans placed with GT or INS poses; write .pcd or .ply");
   auto args = std::make_shared<CloudArgs>();
-  cmd->add_option("--traversal", args->traversal, "Traversal folder")->required();
+  reads_folder(cmd->add_option("--traversal", args->traversal, "Traversal folder"))->required();
   cmd->add_option("--format", args->format, kFormatHelp);
   cmd->add_option("--from", args->from_us, "First scan stamp (µs, inclusive); default: the first scan");
   cmd->add_option("--to", args->to_us, "Last scan stamp (µs, inclusive); default: the last scan");
-  cmd->add_option("--poses", args->poses, "Poses: gt (RobotCar: aligned radar ground truth; KITTI/PCD: their own poses) or ins; KITTI/PCD: FILE.tum");
+  reads(cmd->add_option("--poses", args->poses, "Poses: gt (RobotCar: aligned radar ground truth; KITTI/PCD: their own poses) or ins; KITTI/PCD: FILE.tum"));
   cmd->add_option("--frame", args->frame, "Output frame: world, or sensor (the first scan's Velodyne frame, z down)");
-  cmd->add_option("--reference-traversal", args->reference, "Traversal defining the world frame; default: --traversal");
-  cmd->add_option("--odometry", args->odometry, "UTM odometry for the GT alignment: auto, ins or gps");
-  cmd->add_option("--extrinsics", args->extrinsics, "Folder with velodyne_left.txt, ins.txt, radar.txt");
-  cmd->add_option("-o,--output", args->output, "Output file, .pcd or .ply")->required();
+  reads_folder(cmd->add_option("--reference-traversal", args->reference, "Traversal defining the world frame; default: --traversal"));
+  reads(cmd->add_option("--odometry", args->odometry, "UTM odometry for the GT alignment: auto, ins or gps"));
+  reads_folder(cmd->add_option("--extrinsics", args->extrinsics, "Folder with velodyne_left.txt, ins.txt, radar.txt"));
+  writes(cmd->add_option("-o,--output", args->output, "Output file, .pcd or .ply"))->required();
   cmd->callback([args] {
     if (args->from_us < 0 || args->to_us < 0 || (args->to_us != 0 && args->to_us < args->from_us)) {
       throw InputError("cloud: expected 0 ≤ --from ≤ --to, found --from " + std::to_string(args->from_us) + " --to " +

@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "output_roles.h"
 #include "experiment_plan_modes.h"
 #include "number_checks.h"
 #include "steadymap/experiment/plan.h"
@@ -24,11 +25,11 @@ void add_experiment_command(CLI::App& app) {
     PlanModeArgs plan;
   };
   auto args = std::make_shared<Args>();
-  cmd->add_option("--config", args->config, "Experiment YAML (data_dir, map_types, methods, particles, seed, ...)")->required();
-  cmd->add_option("--out", args->out, "Output folder (plan, maps, runs, results)")->required();
-  cmd->add_option("--data", args->data,
+  reads(cmd->add_option("--config", args->config, "Experiment YAML (data_dir, map_types, methods, particles, seed, ...)"))->required();
+  writes(cmd->add_option("--out", args->out, "Output folder (plan, maps, runs, results)"))->required();
+  reads(cmd->add_option("--data", args->data,
                   "Data set folder with a preset.json (written by `steadymap simulate`, or by hand for KITTI/PCD sequences: "
-                  "docs/CONVENTIONS.md §2.3), once per world; overrides data_dir of the config");
+                  "docs/CONVENTIONS.md §2.3), once per world; overrides data_dir of the config"));
   checked(cmd->add_option("--jobs", args->jobs, "Jobs run at once on this machine"), {1, 1024, "", false, true})->capture_default_str();
   add_plan_mode_options(cmd, &args->plan, "run `steadymap experiment --config C --out D --job ID`, then the report,");
   cmd->add_flag("--require-fresh", args->require_fresh,

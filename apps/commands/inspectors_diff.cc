@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "output_roles.h"
 #include "inspectors_isolate.h"
 #include "number_checks.h"
 #include "steadymap/inspectors/diff.h"
@@ -32,14 +33,14 @@ void add_diff_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "diff", "Compare two maps of the same place cell by cell (exit 0 identical, 1 different, 2 error)");
   auto args = std::make_shared<Args>();
-  cmd->add_option("a", args->a, "Reference map A (.h5), e.g. the baseline map")->required();
-  cmd->add_option("b", args->b, "Other map B (.h5), e.g. the static map or another day's map")->required();
+  reads(cmd->add_option("a", args->a, "Reference map A (.h5), e.g. the baseline map"))->required();
+  reads(cmd->add_option("b", args->b, "Other map B (.h5), e.g. the static map or another day's map"))->required();
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
-  cmd->add_option("-o,--output", args->points, "Also write the differing cells as points (.ply or .pcd), coloured by kind");
+  writes(cmd->add_option("-o,--output", args->points, "Also write the differing cells as points (.ply or .pcd), coloured by kind"));
   checked(cmd->add_option("--origin-tolerance", args->config.origin_tolerance_m, "Georeference origins closer than this are the same [m]"), {0, 1e6, "m"})
       ->capture_default_str();
   const auto isolate = add_isolate_option(cmd);
-  cmd->callback([args, isolate] { run_maybe_isolated(*isolate, args->a + ", " + args->b, [&] { run_diff(*args); }); });
+  cmd->callback([args, isolate] { run_maybe_isolated(*isolate, {args->a, args->b}, [&] { run_diff(*args); }); });
 }
 
 }  // namespace steadymap::cli

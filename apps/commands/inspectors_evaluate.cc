@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "output_roles.h"
 #include "number_checks.h"
 #include "steadymap/formats/tum.h"
 #include "steadymap/inspectors/evaluation.h"
@@ -15,8 +16,8 @@ void add_evaluate_command(CLI::App& app) {
     bool json = false;
   };
   auto args = std::make_shared<Args>();
-  cmd->add_option("--estimate", args->estimate, "Estimated trajectory (TUM)")->required();
-  cmd->add_option("--reference", args->reference, "Reference (ground-truth) trajectory (TUM), interpolated at the estimate stamps")->required();
+  reads(cmd->add_option("--estimate", args->estimate, "Estimated trajectory (TUM)"))->required();
+  reads(cmd->add_option("--reference", args->reference, "Reference (ground-truth) trajectory (TUM), interpolated at the estimate stamps"))->required();
   checked(cmd->add_option("--convergence-threshold", args->config.convergence_threshold, "Converged when the error stays below this [m]"), {0, 1e6, "m", /*lo_open=*/true})
       ->capture_default_str();
   checked(cmd->add_option("--convergence-window", args->config.convergence_window, "... for at least this long [s]"), {0, 1e6, "s"})->capture_default_str();

@@ -16,7 +16,7 @@ void add_inspect_command(CLI::App& app) {
   cmd->add_flag("--index-only", *index_only, "Read only the submap index, not the cells (fast on huge maps)");
   const auto isolate = add_isolate_option(cmd);
   cmd->callback([=] {
-    run_maybe_isolated(*isolate, *map, [&] {
+    run_maybe_isolated(*isolate, {*map}, [&] {
       const ArchiveSummary summary = summarize_archive(*map, !*index_only);
       std::cout << (*json ? summary_to_json(summary) + "\n" : summary_to_text(summary));
     });

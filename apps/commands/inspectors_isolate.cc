@@ -1,5 +1,6 @@
 #include "inspectors_isolate.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -36,16 +37,30 @@ std::shared_ptr<IsolateOption> add_isolate_option(CLI::App* cmd) {
   auto option = std::make_shared<IsolateOption>();
   cmd->add_flag("--isolate", option->enabled,
                 "Read the archives in a child process: a crash of the HDF5 library on a corrupt file becomes exit 2");
-  checked(cmd->add_option("--isolate-timeout", option->timeout_seconds,
-                          "With --isolate: stop the child after this many seconds, exit 2 (0: no limit)"),
-          {0, 1e6, "s", false, true})
-      ->capture_default_str();
+  option->timeout = checked(cmd->add_option("--isolate-timeout", option->timeout_seconds,
+                                            "With --isolate: stop the child after this many seconds, exit 2 (0: no limit; "
+                                            "default: 20 s + 1 s per MiB read)"),
+                            {0, 1e6, "s", false, true});
   return option;
 }
 
-void run_maybe_isolated(const IsolateOption& option, const std::string& files, const std::function<void()>& work) {
-  if (!option.enabled) return work();
-  const int code = run_isolated({files, option.timeout_seconds}, [&] { return exit_status_of(work); });
+unsigned default_isolate_timeout(const std::vector<std::string>& files) {
+  std::uintmax_t bytes = 0;
+  for (const std::string& f : files) {
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(f, ec);
+    if (!ec) bytes += size;
+  }
+  return 20 + static_cast<unsigned>(std::min<std::uintmax_t>(bytes >> 20, 1000000));
+}
+
+void run_maybe_isolated(const IsolateOption& option, const std::vector<std::string>& files,
+                        const std::function<void()>& work, bool force) {
+  if (!option.enabled && !force) return work();
+  std::string names;
+  for (const std::string& f : files) names += (names.empty() ? "" : ", ") + f;
+  const unsigned timeout = option.timeout && option.timeout->count() > 0 ? option.timeout_seconds : default_isolate_timeout(files);
+  const int code = run_isolated({names, timeout}, [&] { return exit_status_of(work); });
   if (code != 0) throw ExitCode{code};
 }
 

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "output_roles.h"
 #include "number_checks.h"
 #include "progress.h"
 #include "steadymap/inspectors/realism_report.h"
@@ -19,14 +20,14 @@ void add_realism_command(CLI::App& app) {
     bool quiet = false;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("--real", a->o.real_dirs, "Real data set: a RobotCar traversal folder or SemanticKITTI scans (repeatable)");
-  cmd->add_option("--sim", a->o.sim_dirs, "Simulated traversal folder; classes from its truth/ (repeatable)");
+  reads_folder(cmd->add_option("--real", a->o.real_dirs, "Real data set: a RobotCar traversal folder or SemanticKITTI scans (repeatable)"));
+  reads_folder(cmd->add_option("--sim", a->o.sim_dirs, "Simulated traversal folder; classes from its truth/ (repeatable)"));
   checked(cmd->add_option("--every", a->o.sim_every, "Use every Nth scan of a simulated set"), {1, 1e9, "", false, true})->capture_default_str();
   checked(cmd->add_option("--every-real", a->o.real_every, "Use every Nth scan of a real set"), {1, 1e9, "", false, true})->capture_default_str();
   checked(cmd->add_option("--max-scans", a->o.max_scans, "At most M scans per set after the stride (0 = all)"), {0, 1e12, "", false, true});
   checked(cmd->add_option("--threads", a->o.threads, "Scans processed at once (default: all cores; the output does not depend on it)"),
           {1, 256, "", false, true});
-  cmd->add_option("--json", a->json, "Also write the numbers (with per-scan values and the histograms) as JSON");
+  writes(cmd->add_option("--json", a->json, "Also write the numbers (with per-scan values and the histograms) as JSON"));
   cmd->add_flag("-q,--quiet", a->quiet, "No progress display");
   cmd->callback([a] {
     std::shared_ptr<Progress> display;

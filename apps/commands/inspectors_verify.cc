@@ -16,7 +16,7 @@ void add_verify_command(CLI::App& app) {
   cmd->add_flag("--json", *json, "Print JSON instead of text");
   const auto isolate = add_isolate_option(cmd);
   cmd->callback([=] {
-    run_maybe_isolated(*isolate, *map, [&] {
+    run_maybe_isolated(*isolate, {*map}, [&] {
       const VerifyReport report = verify_archive(*map);
       std::cout << (*json ? verify_to_json(report) + "\n" : verify_to_text(report)) << std::flush;
       if (report.exit_code() != 0) throw ExitCode{report.exit_code()};

@@ -2,7 +2,7 @@
 // The one validation path for numeric command-line options (issue 24): a CLI11 validator that checks
 // finiteness and the allowed range where the option is parsed, before any conversion or allocation, and
 // names the option, the value and the range: "--init-extent: expected a finite number in (0, 100000] m,
-// found 'nan'". It throws InputError (exit status 2, like every other bad input), the value quoted
+// found 'nan'". Numbers are decimal (no hexadecimal "0x10"), as in config files. It throws InputError (exit status 2, like every other bad input), the value quoted
 // with quote_input (bounded, printable).
 #include <cerrno>
 #include <cmath>
@@ -43,7 +43,9 @@ inline CLI::Option* checked(CLI::Option* option, NumberRange range) {
         errno = 0;
         char* end = nullptr;
         const double v = std::strtod(text.c_str(), &end);
-        const bool parsed = !text.empty() && end && *end == '\0' && errno != ERANGE;
+        // Decimal only, as in config files: strtod and CLI11 would also read "0x10" as 16.
+        const bool decimal = text.find_first_not_of("0123456789+-.eE") == std::string::npos;
+        const bool parsed = decimal && !text.empty() && end && *end == '\0' && errno != ERANGE;
         const bool ok = parsed && std::isfinite(v) && (range.lo_open ? v > range.lo : v >= range.lo) && v <= range.hi &&
                         (!range.integer || v == std::floor(v));
         if (!ok) throw InputError(name + ": expected " + range_text(range) + ", found " + quote_input(text));

@@ -5,6 +5,7 @@
 
 #include "progress.h"
 #include "commands.h"
+#include "output_roles.h"
 #include "number_checks.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/pipeline/map_build.h"
@@ -107,26 +108,26 @@ void run_build_plan(const BuildArgs& a) {
 void add_build_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("build", "Build an NDT-OM map archive from traversals (ground-truth poses, partition f_d, free-space carving)");
   auto a = std::make_shared<BuildArgs>();
-  cmd->add_option("--traversal", a->traversals, "Traversal folder (repeatable; the first defines the world frame)")->required();
-  cmd->add_option("--world-from", a->world_traversal, "Traversal whose first INS pose defines the world frame (default: the first --traversal)");
+  reads_folder(cmd->add_option("--traversal", a->traversals, "Traversal folder (repeatable; the first defines the world frame)"))->required();
+  reads_folder(cmd->add_option("--world-from", a->world_traversal, "Traversal whose first INS pose defines the world frame (default: the first --traversal)"));
   cmd->add_option("--map-type", a->map_type, "baseline (δm = S,E,D) or static (δm = S, needs labels: see --labels)");
-  cmd->add_option("--labels", a->labels, kLabelsHelp);
+  reads_folder(cmd->add_option("--labels", a->labels, kLabelsHelp));
   cmd->add_option("--classes", a->classes, "δm as letters, e.g. S or S,E (instead of --map-type)");
   cmd->add_option("--format", a->format, kFormatHelp);
-  cmd->add_option("--poses", a->poses, "gt: RobotCar's aligned radar ground truth, a KITTI/PCD source's own poses (default); truth: simulator "
-                                       "truth/poses_velodyne.tum; FILE.tum: a KITTI/PCD source's sensor poses (z up, like VIEWPOINT)");
-  cmd->add_option("--config", a->config, "YAML configuration (see pipeline/config/build_default.yaml)");
-  cmd->add_option("--extrinsics", a->extrinsics, "Extrinsics folder; default <traversal>/extrinsics, else the SDK values");
+  reads(cmd->add_option("--poses", a->poses, "gt: RobotCar's aligned radar ground truth, a KITTI/PCD source's own poses (default); truth: simulator "
+                                                  "truth/poses_velodyne.tum; FILE.tum: a KITTI/PCD source's sensor poses (z up, like VIEWPOINT)"));
+  reads(cmd->add_option("--config", a->config, "YAML configuration (see pipeline/config/build_default.yaml)"));
+  reads_folder(cmd->add_option("--extrinsics", a->extrinsics, "Extrinsics folder; default <traversal>/extrinsics, else the SDK values"));
   checked(cmd->add_option("--threads", a->threads, "Ray-traversal threads, 1 or 2 (the map does not depend on it; reading and mapping already run on two threads)"), {1, 256, "", false, true});
   checked(cmd->add_option("--checkpoint-every", a->checkpoint_every, "Write a checkpoint every N scans (0 = never)"), NumberRange{0, 1e12, "", false, true});
-  cmd->add_option("--checkpoint-dir", a->checkpoint_dir, "Checkpoint folder; default <output>.checkpoint");
+  writes(cmd->add_option("--checkpoint-dir", a->checkpoint_dir, "Checkpoint folder; default <output>.checkpoint"));
   cmd->add_flag("--resume", a->resume, "Continue a killed build from its checkpoint (without one: start from the first scan)");
   checked(cmd->add_option("--max-scans", a->max_scans, "Use at most N scans per traversal (0 = all)"), NumberRange{0, 1e12, "", false, true});
   cmd->add_flag("-q,--quiet", a->quiet, "No progress display");
-  cmd->add_option("-o,--output", a->output, "Output archive (.h5)")->required();
+  writes(cmd->add_option("-o,--output", a->output, "Output archive (.h5)"))->required();
 #ifdef STEADYMAP_WITH_EXPERIMENT
   add_plan_mode_options(cmd, &a->plan, "run `steadymap build ... --job ID` (one build per traversal, then the merge)");
-  cmd->add_option("--plan-dir", a->plan_dir, "With a plan: folder of plan.json, plan.txt and the per-traversal maps (default <output>.plan)");
+  writes(cmd->add_option("--plan-dir", a->plan_dir, "With a plan: folder of plan.json, plan.txt and the per-traversal maps (default <output>.plan)"));
   checked(cmd->add_option("--jobs", a->jobs,
                           "Build each traversal as its own job, N at once, then merge their maps into the output (the plan of "
                           "--plan-only, run here; without it one build of all traversals)"),

@@ -6,7 +6,9 @@
 
 #include "commands/commands.h"
 #include "commands/number_checks.h"
+#include "output_roles.h"
 #include "progress.h"
+#include "steadymap/formats/archive_check.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/pipeline/localize_job.h"
 
@@ -50,44 +52,55 @@ void print_summary(const LocalizeOptions& o, const LocalizeSummary& s) {
   }
 }
 
+/// Format 1 keeps structures libhdf5 parses without checksums: a crafted file can crash or hang the
+/// library mid-run, so localize reads format 2 only and names the remedy, which reads it isolated.
+void refuse_format1_map(const std::string& map) {
+  const SuperblockCheck superblock = check_superblock(map);
+  if (superblock.problem.empty() && superblock.version < 2) {
+    throw InputError(located(map, "", "a format-1 archive (HDF5 superblock version " + std::to_string(superblock.version) +
+                                          "); localize reads format 2: run `steadymap migrate --isolate " + map +
+                                          " -o NEW.h5` and localize in NEW.h5"));
+  }
+}
+
 }  // namespace
 
 void add_localize_command(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("localize", "NDT-MCL localisation of a traversal in a map (paper §V, Table I methods)");
   LocalizeOptions& o = args->options;
-  cmd->add_option("--map", o.map, "Map archive (.h5)")->required();
-  cmd->add_option("--traversal", o.traversal, "Sequence folder: RobotCar traversal (velodyne_left, gps/ins.csv), KITTI sequence or PCD scans; labels: see --labels")->required();
+  reads(cmd->add_option("--map", o.map, "Map archive (.h5)"))->required();
+  reads_folder(cmd->add_option("--traversal", o.traversal, "Sequence folder: RobotCar traversal (velodyne_left, gps/ins.csv), KITTI sequence or PCD scans; labels: see --labels"))->required();
   cmd->add_option("--format", o.source.format, kFormatHelp);
-  cmd->add_option("--poses", o.source.poses_tum, "KITTI/PCD: the sensor poses from this TUM file (z up, like VIEWPOINT) instead of poses.txt / VIEWPOINT");
-  cmd->add_option("--odometry", o.odometry, "KITTI/PCD: odometry T_world_sensor (TUM, the project's z-down frames); default: the source's poses "
-                                            "with noise (2 % of the distance in x and y, yaw 0.001 rad/m + 2 % of the turn)");
+  reads(cmd->add_option("--poses", o.source.poses_tum, "KITTI/PCD: the sensor poses from this TUM file (z up, like VIEWPOINT) instead of poses.txt / VIEWPOINT"));
+  reads(cmd->add_option("--odometry", o.odometry, "KITTI/PCD: odometry T_world_sensor (TUM, the project's z-down frames); default: the source's poses "
+                                            "with noise (2 % of the distance in x and y, yaw 0.001 rad/m + 2 % of the turn)"));
   checked(cmd->add_option("--odometry-seed", o.odometry_noise.seed, "Seed of the noise of the odometry derived from the poses (default 1)"), {0, 1.8e19, "", false, true});
   cmd->add_option("--method", args->method, "baseline (all points), filtered (dynamic filter), static (semantic filter), combined (both)")
       ->capture_default_str();
-  cmd->add_option("--labels", args->labels, kLabelsHelp);
+  reads_folder(cmd->add_option("--labels", args->labels, kLabelsHelp));
   checked(cmd->add_option("--particles", o.particles, "Particles (default: config, 500)"), {1, 1e6, "", false, true});
   CLI::Option* seed = checked(cmd->add_option("--seed", o.seed, "Random seed (default: config, 1)"), {0, 1.8e19, "", false, true});
   checked(cmd->add_option("--threads", o.threads, "Threads for scoring (default: config, 2); results do not depend on it"), {1, 256, "", false, true});
-  cmd->add_option("--config", o.config, "YAML: section localizer (NdtMclConfig keys) and the mapper's partition sections");
-  cmd->add_option("--reference", o.reference, "Reference trajectory (TUM) for the initial pose and the ATE");
+  reads(cmd->add_option("--config", o.config, "YAML: section localizer (NdtMclConfig keys) and the mapper's partition sections"));
+  reads(cmd->add_option("--reference", o.reference, "Reference trajectory (TUM) for the initial pose and the ATE"));
   cmd->add_option("--init", o.init, "uniform (±extent, [0, 2π): the paper) or gaussian (σ 1 m, 0.1 rad)")->capture_default_str();
   checked(cmd->add_option("--init-extent", o.init_extent, "Half side of the uniform initialisation [m]"), {0, 1e5, "m"})->capture_default_str();
   checked(cmd->add_option("--init-yaw-extent", o.init_yaw_extent,
                           "Half width of the uniform yaw interval around the initial yaw [rad] (π: all of [0, 2π), the paper)"),
           {0, 2 * M_PI, "rad", /*lo_open=*/true})
       ->capture_default_str();
-  cmd->add_option("--extrinsics", o.extrinsics, "Extrinsics folder; default <traversal>/extrinsics, else the SDK values");
+  reads_folder(cmd->add_option("--extrinsics", o.extrinsics, "Extrinsics folder; default <traversal>/extrinsics, else the SDK values"));
   checked(cmd->add_option("--start-scan", o.start_scan, "Start at the K-th scan within the INS span (the initial pose is taken there)"), NumberRange{0, 1e12, "", false, true});
   checked(cmd->add_option("--max-scans", o.max_scans, "Localise at most N scans (0 = all)"), NumberRange{0, 1e12, "", false, true});
-  cmd->add_option("--log", o.log, "CSV with one line per scan: status, estimate, spread, match, filter time, message");
+  writes(cmd->add_option("--log", o.log, "CSV with one line per scan: status, estimate, spread, match, filter time, message"));
   checked(cmd->add_option("--kidnap-at", o.kidnap_at, "Test aid: at scan K (counted from --start-scan) the vehicle is carried ahead by --kidnap-skip scans"), NumberRange{0, 1e12, "", false, true});
   checked(cmd->add_option("--kidnap-skip", o.kidnap_skip, "Test aid: scans skipped at --kidnap-at (the odometry sees one ordinary step)"), NumberRange{0, 1e12, "", false, true});
   cmd->add_flag("-q,--quiet", o.quiet, "No progress display");
   cmd->add_flag("--strict", o.strict,
                 "Exit 1 (and write nothing) when the localisation did not work: never converged, ended lost, or "
                 "started more than 30 m from every map cell");
-  cmd->add_option("-o,--output", o.output, "Estimated trajectory (TUM, T_world_velodyne)")->required();
+  writes(cmd->add_option("-o,--output", o.output, "Estimated trajectory (TUM, T_world_velodyne)"))->required();
   // Declared last: its callback runs after the other options are set, and before the required
   // options are checked (as --help), so `localize --print-config [--config FILE]` needs no map.
   cmd->add_flag_callback("--print-config", [args, seed] {
@@ -96,6 +109,7 @@ void add_localize_command(CLI::App& app) {
     throw CLI::Success();
   }, "Print the effective configuration (defaults, --config, --particles, --threads, --seed) as YAML and exit");
   cmd->callback([args, seed] {
+    refuse_format1_map(args->options.map);
     args->options.method = parse_localize_method(args->method);
     args->options.labels = LabelSelection::parse(args->labels);
     args->options.seed_given = seed->count() > 0;

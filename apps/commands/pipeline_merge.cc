@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "output_roles.h"
 #include "steadymap/pipeline/map_merge.h"
 
 namespace steadymap::cli {
@@ -12,8 +13,8 @@ void add_merge_command(CLI::App& app) {
                                  "Merge NDT-OM maps of one world frame, voxel size and tiling (e.g. one per traversal) into one map, "
                                  "submap by submap (exit 2 with the reason when they cannot be merged)");
   auto o = std::make_shared<MergeOptions>();
-  cmd->add_option("inputs", o->inputs, "Input maps (.h5), fused in this order")->required();
-  cmd->add_option("-o,--output", o->output, "Output archive (.h5), written atomically")->required();
+  reads(cmd->add_option("inputs", o->inputs, "Input maps (.h5), fused in this order"))->required();
+  writes(cmd->add_option("-o,--output", o->output, "Output archive (.h5), written atomically"))->required();
   cmd->callback([o] {
     o->command_line = "steadymap merge";
     for (const std::string& in : o->inputs) o->command_line += " " + in;

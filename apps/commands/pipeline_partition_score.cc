@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "output_roles.h"
 #include "number_checks.h"
 #include "steadymap/pipeline/partition_score.h"
 
@@ -16,11 +17,11 @@ void add_partition_score_command(CLI::App& app) {
     bool json = false;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("--traversal", a->traversal, "Simulated traversal folder (with truth/; labels: see --labels)")->required();
-  cmd->add_option("--labels", a->labels, kLabelsHelp);
-  cmd->add_option("--poses", a->poses, "gt (aligned radar ground truth, default) or truth (simulator poses)");
-  cmd->add_option("--config", a->config, "YAML configuration (partition/ground/cluster/tracker keys apply)");
-  cmd->add_option("--extrinsics", a->extrinsics, "Extrinsics folder; default <traversal>/extrinsics, else the SDK values");
+  reads_folder(cmd->add_option("--traversal", a->traversal, "Simulated traversal folder (with truth/; labels: see --labels)"))->required();
+  reads_folder(cmd->add_option("--labels", a->labels, kLabelsHelp));
+  reads(cmd->add_option("--poses", a->poses, "gt (aligned radar ground truth, default) or truth (simulator poses)"));
+  reads(cmd->add_option("--config", a->config, "YAML configuration (partition/ground/cluster/tracker keys apply)"));
+  reads_folder(cmd->add_option("--extrinsics", a->extrinsics, "Extrinsics folder; default <traversal>/extrinsics, else the SDK values"));
   checked(cmd->add_option("--max-scans", a->max_scans, "Score at most N scans (0 = all)"), NumberRange{0, 1e12, "", false, true});
   cmd->add_flag("--json", a->json, "Print JSON");
   cmd->callback([a] {

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "steadymap/formats/config_table.h"
+#include "steadymap/formats/config_file.h"
 #include "steadymap/formats/error.h"
 #include "profiles.h"
 
@@ -112,7 +113,7 @@ Table table(ExperimentConfig& c, const std::string& path = "") {
 ExperimentConfig read_experiment_config(const std::string& path, bool require_data_dir) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
+    root = YAML::Load(read_config_file(path, "experiment configuration"));
   } catch (const YAML::Exception& e) {
     throw InputError(located(path, "line " + std::to_string(e.mark.line + 1), std::string("not valid YAML: ") + e.msg));
   }

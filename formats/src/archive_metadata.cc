@@ -45,16 +45,20 @@ void write_sources(const Where& w, hid_t file, const std::vector<SourceTraversal
   Handle group = h5::create_group2(w, file, "sources");
   std::vector<std::string> names;
   std::vector<std::int64_t> first, last;
+  std::vector<std::uint64_t> digests;
   for (const SourceTraversal& s : sources) {
     names.push_back(s.name);
     first.push_back(s.first_stamp_us);
     last.push_back(s.last_stamp_us);
+    digests.push_back(s.content_digest);
   }
   h5::write_fixed_string_list(w, group.get(), "name", names, {"text", "traversals that went into the map"});
   h5::write_dataset2(w, group.get(), "first_stamp_us", H5T_NATIVE_INT64, H5T_STD_I64LE, first.data(), first.size(), 0,
                      {"us", "first scan stamp used per traversal, UNIX time (UTC)"});
   h5::write_dataset2(w, group.get(), "last_stamp_us", H5T_NATIVE_INT64, H5T_STD_I64LE, last.data(), last.size(), 0,
                      {"us", "last scan stamp used per traversal, UNIX time (UTC)"});
+  h5::write_dataset2(w, group.get(), "content_digest", H5T_NATIVE_UINT64, H5T_STD_U64LE, digests.data(), digests.size(), 0,
+                     {"1", "FNV-1a 64 of the traversal's scan stamps and of its first, middle and last scans' points; 0: unknown"});
 }
 
 std::vector<SourceTraversal> read_sources(const Where& w, hid_t file, int major) {
@@ -63,8 +67,12 @@ std::vector<SourceTraversal> read_sources(const Where& w, hid_t file, int major)
   const auto n = static_cast<std::int64_t>(names.size());
   h5::read_dataset_typed(w, file, "sources/first_stamp_us", H5T_NATIVE_INT64, H5T_INTEGER, n, 0, &first);
   h5::read_dataset_typed(w, file, "sources/last_stamp_us", H5T_NATIVE_INT64, H5T_INTEGER, n, 0, &last);
+  std::vector<std::uint64_t> digests(names.size(), 0);  // absent before format 2.1: unknown
+  if (h5::has_link(file, "sources/content_digest")) {
+    h5::read_dataset_typed(w, file, "sources/content_digest", H5T_NATIVE_UINT64, H5T_INTEGER, n, 0, &digests);
+  }
   std::vector<SourceTraversal> sources;
-  for (std::size_t i = 0; i < names.size(); ++i) sources.push_back({names[i], first[i], last[i]});
+  for (std::size_t i = 0; i < names.size(); ++i) sources.push_back({names[i], first[i], last[i], digests[i]});
   return sources;
 }
 

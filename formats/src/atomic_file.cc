@@ -1,13 +1,16 @@
 #include "steadymap/formats/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/interrupt.h"
@@ -29,11 +32,56 @@ std::string parent_of(const std::string& path) {
   return path.substr(0, slash);
 }
 
+/// The file name of `path` ("out.h5" of "a/b/out.h5").
+std::string name_of(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+/// Copies the finished temporary file into a special destination (a device, a FIFO) and removes it:
+/// such a destination is written through, never replaced.
+void copy_into(const std::string& tmp, const std::string& destination) {
+  const int in = ::open(tmp.c_str(), O_RDONLY);
+  const int out = ::open(destination.c_str(), O_WRONLY);
+  bool good = in >= 0 && out >= 0;
+  std::vector<char> block(1 << 20);
+  while (good) {
+    const ssize_t n = ::read(in, block.data(), block.size());
+    if (n <= 0) {
+      good = n == 0;
+      break;
+    }
+    for (ssize_t done = 0; good && done < n;) {
+      const ssize_t w = ::write(out, block.data() + done, static_cast<std::size_t>(n - done));
+      good = w > 0;
+      done += w > 0 ? w : 0;
+    }
+  }
+  const int saved = errno;
+  if (in >= 0) ::close(in);
+  if (out >= 0 && ::close(out) != 0) good = false;
+  errno = saved;
+  if (!good) throw InputError(located(destination, "", "cannot write the output: " + system_reason("write failed")));
+}
+
 }  // namespace
+
+bool is_special_file(const std::string& path) {
+  struct stat s {};
+  return ::stat(path.c_str(), &s) == 0 && !S_ISREG(s.st_mode) && !S_ISDIR(s.st_mode);
+}
 
 std::string temporary_path_for(const std::string& destination) {
   static std::atomic<unsigned> counter{0};
-  std::string path = destination + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  // Beside the destination, so the rename is atomic; for a device or a FIFO, in the system's
+  // temporary folder, since the result is copied into it instead.
+  std::string base = destination;
+  if (is_special_file(destination)) {
+    std::error_code ec;
+    const std::filesystem::path dir = std::filesystem::temp_directory_path(ec);
+    base = ((ec ? std::filesystem::path("/tmp") : dir) / ("steadymap-" + name_of(destination))).string();
+  }
+  std::string path = base + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
   register_temporary(path);  // removed on SIGINT / SIGTERM until its writer forgets it (interrupt.h)
   return path;
 }
@@ -42,6 +90,12 @@ void write_atomically(const std::string& destination, const std::function<void(c
   const std::string tmp = temporary_path_for(destination);
   try {
     write(tmp);
+    if (is_special_file(destination)) {
+      copy_into(tmp, destination);
+      std::remove(tmp.c_str());
+      forget_temporary(tmp);
+      return;
+    }
     fsync_path(tmp);
     if (std::rename(tmp.c_str(), destination.c_str()) != 0) {
       throw InputError(located(destination, "", std::string("cannot rename the temporary file into place: ") +

@@ -8,7 +8,9 @@
 #include <cerrno>
 #include <cstring>
 
+#include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/error.h"
+#include "steadymap/formats/interrupt.h"
 
 namespace steadymap {
 namespace {
@@ -25,6 +27,7 @@ std::string holder_of(int fd) {
 }  // namespace
 
 ExclusiveLock::ExclusiveLock(const std::string& path, const std::string& what) : lock_path_(path + ".lock") {
+  if (is_special_file(path)) return;  // a device or a FIFO is written through, never replaced: nothing to guard
   // The holder unlinks the file on release; a process that opened the old file before the unlink
   // locks an orphan inode, so after locking check that the path still names the file we hold.
   for (int attempt = 0; attempt < 100; ++attempt) {
@@ -50,6 +53,7 @@ ExclusiveLock::ExclusiveLock(const std::string& path, const std::string& what) :
         // The pid is informative only; the lock itself is held.
       }
       fd_ = fd;
+      register_temporary(lock_path_);  // SIGINT / SIGTERM remove it like the temporaries
       return;
     }
     ::close(fd);  // the file was removed or replaced while we locked it: try again
@@ -59,6 +63,7 @@ ExclusiveLock::ExclusiveLock(const std::string& path, const std::string& what) :
 
 ExclusiveLock::~ExclusiveLock() {
   if (fd_ < 0) return;
+  forget_temporary(lock_path_);
   ::unlink(lock_path_.c_str());  // while still holding it, so no one else can be holding this inode
   ::close(fd_);
 }

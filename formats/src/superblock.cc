@@ -114,7 +114,12 @@ SuperblockCheck check_superblock(const std::string& path) {
                                  : "expected an HDF5 map archive, found no HDF5 signature (not HDF5, or truncated)";
     return c;
   }
-  c.version = have > 8 ? s[8] : -1;
+  if (have <= 8) {
+    c.problem = "file too short to be HDF5: " + num(c.file_size) + " bytes, the superblock after the signature at byte " +
+                num(c.offset) + " is missing";
+    return c;
+  }
+  c.version = s[8];
   if (c.version == 0 || c.version == 1) {
     c.problem = check_v0_v1(&c, s, have);
   } else if (c.version == 2 || c.version == 3) {

@@ -53,8 +53,17 @@ RenderResult layout(const render::Extent& e, double voxel, const RenderConfig& c
                                        : std::max(std::max(extent_x, extent_y) / std::max(1, config.auto_size_px), voxel / 8.0);
   r.x_max = double(e.kx_max + 1) * voxel;
   r.y_min = double(e.ky_min) * voxel;
-  r.map_width_px = std::max(1, int(std::ceil(extent_y / r.resolution - 1e-9)));
-  r.map_height_px = std::max(1, int(std::ceil(extent_x / r.resolution - 1e-9)));
+  // In double, before the cast: a tiny resolution gives more pixels than an int holds, and the
+  // picture's size is checked against max_pixels from these.
+  const double width_px = std::ceil(extent_y / r.resolution - 1e-9), height_px = std::ceil(extent_x / r.resolution - 1e-9);
+  if (!(width_px * height_px <= 1e15) || width_px > 1e9 || height_px > 1e9) {
+    char what[200];
+    std::snprintf(what, sizeof what, "--resolution %g m/px gives a picture of %.3g x %.3g px, over the limit of %llu pixels: "
+                  "pass a larger --resolution", r.resolution, width_px, height_px, static_cast<unsigned long long>(config.max_pixels));
+    throw InputError(what);
+  }
+  r.map_width_px = std::max(1, int(width_px));
+  r.map_height_px = std::max(1, int(height_px));
   r.caption_height_px = (5 + int(config.trajectories.size())) * render::kLineHeight * config.font_scale + 5 * config.font_scale;
   r.width = std::max(config.min_width_px, r.map_width_px + 2 * config.margin_px);
   r.height = config.margin_px + r.map_height_px + config.margin_px + r.caption_height_px;

@@ -34,7 +34,7 @@ ArchiveMetadata make_metadata(const BuildOptions& o, const Plan& plan, const Ndt
   std::string poses, partition, labels;
   std::uint64_t without_pose = 0;
   for (const TraversalPlan& t : plan.traversals) {
-    m.sources.push_back({t.name, t.stamps.front(), t.stamps.back()});
+    m.sources.push_back({t.name, t.stamps.front(), t.stamps.back(), t.content_digest});
     poses += t.name + ": " + t.poses_used + "\n";
     const bool semantic = o.config.partition.semantic_filter && t.labelled;
     partition += t.name + ": semantic filter " + (semantic ? "on" : "off (no labels)") + ", dynamic filter " +

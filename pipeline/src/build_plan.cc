@@ -5,6 +5,7 @@
 
 #include "steadymap/converters/ground_truth.h"
 #include "steadymap/converters/radar_odometry.h"
+#include "steadymap/converters/source_identity.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/tum.h"
 
@@ -125,10 +126,17 @@ Plan make_plan(const BuildOptions& options) {
   } else {
     plan.world.source = "the sensor poses' own frame of " + world_dir + " (not georeferenced)";
   }
+  plan.traversals.reserve(options.traversals.size());
+  std::vector<const Source*> sources;
   for (const std::string& dir : options.traversals) {
-    plan.traversals.emplace_back(dir, options.source);
-    TraversalPlan& p = plan.traversals.back();
+    sources.push_back(plan.traversals.emplace_back(dir, options.source).source.get());
+  }
+  const std::vector<std::uint64_t> digests = refuse_repeated_recordings(sources, "--traversal");
+  for (std::size_t i = 0; i < plan.traversals.size(); ++i) {
+    TraversalPlan& p = plan.traversals[i];
+    const std::string& dir = p.dir;
     p.name = p.source->name();
+    p.content_digest = digests[i];
     set_poses(options, reference.get(), &p);
     set_odometry(options, plan.world, &p);
     for (Timestamp s : p.source->stamps()) {

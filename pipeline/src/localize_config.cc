@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "steadymap/formats/config_table.h"
+#include "steadymap/formats/config_file.h"
 #include "steadymap/formats/error.h"
 
 namespace steadymap {
@@ -148,11 +149,7 @@ LocalizeConfig parse_localize_config(const std::string& yaml_text, const std::st
 }
 
 LocalizeConfig load_localize_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(located(path, "", "cannot open the localize configuration"));
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_localize_config(text.str(), path);
+  return parse_localize_config(read_config_file(path, "localize configuration"), path);
 }
 
 std::string dump_localize_config_yaml(const LocalizeConfig& config) {

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "steadymap/formats/archive_compare.h"
+#include "steadymap/formats/digest.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/exclusive_lock.h"
 #include "steadymap/ndt_om/map_merge.h"
@@ -64,15 +65,26 @@ void require_mergeable(const ArchiveReader& a, const ArchiveReader& b) {
   if (fa != fb) fail("/provenance@mapper_config", "builder settings " + fa + " in A; " + fb + " in B");
 }
 
+/// Two inputs hold one recording when their traversals' content digests agree (whatever the folder
+/// names); where either digest is unknown (maps before format 2.1), when the names agree.
 void refuse_shared_traversals(const std::vector<ArchiveReader>& readers) {
-  std::map<std::string, std::string> owner;
+  struct Seen {
+    const SourceTraversal* source;
+    std::string path;
+  };
+  std::vector<Seen> seen;
   for (const ArchiveReader& r : readers) {
     for (const SourceTraversal& s : r.metadata().sources) {
-      const auto [it, fresh] = owner.emplace(s.name, r.path());
-      if (!fresh) {
-        throw InputError(located(r.path(), "/sources", std::string(kCannotMerge) + " " + it->second + ": both hold traversal " + s.name +
+      for (const Seen& e : seen) {
+        const bool known = s.content_digest != 0 && e.source->content_digest != 0;
+        if (known ? s.content_digest != e.source->content_digest : s.name != e.source->name) continue;
+        const std::string which = known ? "the same recording (traversal " + e.source->name + " there, " + s.name +
+                                              " here, content digest " + digest_hex(s.content_digest) + ")"
+                                        : "traversal " + s.name;
+        throw InputError(located(r.path(), "/sources", std::string(kCannotMerge) + " " + e.path + ": both hold " + which +
                                                            " (its points would count twice)"));
       }
+      seen.push_back({&s, r.path()});
     }
   }
 }

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "steadymap/formats/config_table.h"
+#include "steadymap/formats/config_file.h"
 #include "steadymap/formats/error.h"
 
 namespace steadymap {
@@ -157,11 +158,7 @@ MapperConfig parse_mapper_config(const std::string& yaml_text, const std::string
 }
 
 MapperConfig load_mapper_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(located(path, "", "cannot open mapper configuration"));
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_mapper_config(text.str(), path);
+  return parse_mapper_config(read_config_file(path, "mapper configuration"), path);
 }
 
 std::string mapper_config_to_yaml(const MapperConfig& config, bool with_threads) {

@@ -44,6 +44,7 @@ py::dict metadata_dict(const ArchiveMetadata& m) {
   for (const SourceTraversal& t : m.sources) {
     py::dict s;
     s["name"] = t.name, s["first_stamp_us"] = t.first_stamp_us, s["last_stamp_us"] = t.last_stamp_us;
+    s["content_digest"] = t.content_digest;
     sources.append(s);
   }
   d["sources"] = sources;

@@ -24,6 +24,11 @@ add_test(NAME e2e_stale_and_silent
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/stale_and_silent.py --steadymap $<TARGET_FILE:steadymap>
           --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/stale_and_silent)
 set_tests_properties(e2e_output_errors e2e_kill_resume e2e_stale_and_silent e2e_experiment_worlds PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 600 LABELS e2e)
+# One recording counts once (build, merge), special outputs written through, outputs never one file.
+add_test(NAME e2e_same_recording
+  COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/same_recording.py --steadymap $<TARGET_FILE:steadymap>
+          --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/same_recording)
+set_tests_properties(e2e_same_recording PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 600 LABELS e2e)
 # Issue 19: a KITTI sequence and a PCD folder through build -> localize -> evaluate.
 add_test(NAME e2e_sources
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/sources.py --steadymap $<TARGET_FILE:steadymap>

@@ -5,7 +5,8 @@ not work".
 Usage: stale_and_silent.py --steadymap BIN --data TINY_DATA --work DIR
 
 Cases (each must hold; the fingerprints of experiment jobs are tested in experiment_tiny.cmake):
-  build SIGTERM / SIGINT     killed after its first checkpoint: exit 143 / 130, no *.tmp-* anywhere
+  build SIGTERM / SIGINT     killed after its first checkpoint: exit 143 / 130, no *.tmp-* anywhere,
+                             no OUT.lock
   localize --log <folder>    exit 2, no -o left
   localize no overlap        a --reference 1e6 s later than the traversal: exit 2, no -o left
   localize outside the map   a --reference 10 km off: a warning with the start's distance to the map;
@@ -49,7 +50,9 @@ def interrupt_build(opts, traversal, work, sig):
     left = temporaries(work)
     if left:
         problems.append(f"build {sig.name}: left temporaries {left}")
-    print(f"  build {sig.name}: exit {proc.returncode}, temporaries left: {len(left)}")
+    if os.path.exists(out + ".lock"):
+        problems.append(f"build {sig.name}: left its lock file {out}.lock")
+    print(f"  build {sig.name}: exit {proc.returncode}, temporaries left: {len(left)}, lock left: {os.path.exists(out + '.lock')}")
     return problems
 
 

@@ -107,7 +107,7 @@ TEST(Format2, WritesDigestsTrueScalarsAndNoGlobalHeap) {
   const testing::SampleArchive sample = testing::make_sample_archive();
   const ArchiveReader reader(path);
   EXPECT_EQ(reader.version_major(), 2);
-  EXPECT_EQ(reader.version_minor(), 0);
+  EXPECT_EQ(reader.version_minor(), 1);
   for (const Submap& s : sample.submaps) {
     ASSERT_NE(reader.find(s.key), nullptr);
     EXPECT_EQ(reader.find(s.key)->digest, submap_digest(s));
@@ -117,7 +117,7 @@ TEST(Format2, WritesDigestsTrueScalarsAndNoGlobalHeap) {
   EXPECT_EQ(std::search(bytes.begin(), bytes.end(), gcol.begin(), gcol.end()), bytes.end());
   const ArchiveWalk walk = walk_archive(path);
   EXPECT_TRUE(walk.issues.empty()) << walk.issues[0].where << ": " << walk.issues[0].what;
-  EXPECT_EQ(walk.datasets_read, 3u + 5u + 6u * sample.submaps.size());  // sources, index, cells
+  EXPECT_EQ(walk.datasets_read, 4u + 5u + 6u * sample.submaps.size());  // sources, index, cells
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   const hid_t group = H5Gopen2(f, "parameters", H5P_DEFAULT);
   const hid_t attr = H5Aopen(group, "voxel_size", H5P_DEFAULT);
@@ -166,7 +166,9 @@ TEST(Format1, SampleStillReadsCellForCell) {
   const testing::SampleArchive sample = testing::make_sample_archive();
   const testing::WholeMap v1 = testing::read_whole_map(sample_v1());
   EXPECT_EQ(v1.major, 1);
-  EXPECT_EQ(testing::metadata_difference(v1.metadata, sample.metadata, true), "");
+  ArchiveMetadata without_digests = sample.metadata;  // format 1 predates /sources/content_digest
+  for (SourceTraversal& s : without_digests.sources) s.content_digest = 0;
+  EXPECT_EQ(testing::metadata_difference(v1.metadata, without_digests, true), "");
   for (const SubmapInfo& info : v1.index) EXPECT_FALSE(info.digest.has_value());
   EXPECT_EQ(cells_by_key(v1.submaps), cells_by_key(sample.submaps));
   EXPECT_TRUE(walk_archive(sample_v1()).issues.empty());

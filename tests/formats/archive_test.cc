@@ -44,7 +44,7 @@ TEST(Archive, RoundTripKeepsEveryField) {
 
   ArchiveReader reader(path);
   EXPECT_EQ(reader.version_major(), 2);
-  EXPECT_EQ(reader.version_minor(), 0);
+  EXPECT_EQ(reader.version_minor(), 1);
   const ArchiveMetadata& m = reader.metadata();
   EXPECT_DOUBLE_EQ(m.voxel_size, 0.6);
   EXPECT_EQ(m.tiling.size, sample.metadata.tiling.size);
@@ -57,6 +57,7 @@ TEST(Archive, RoundTripKeepsEveryField) {
   ASSERT_EQ(m.sources.size(), 2u);
   EXPECT_EQ(m.sources[0], sample.metadata.sources[0]);
   EXPECT_EQ(m.sources[1], sample.metadata.sources[1]);
+  EXPECT_EQ(m.sources[0].content_digest, 0xfedcba9876543210ull);  // all 64 bits kept; 0 stays "unknown"
   EXPECT_EQ(m.extra.at("poses"), "gt");
   EXPECT_DOUBLE_EQ(m.occupancy.hit_log_odds, sample.metadata.occupancy.hit_log_odds);
   EXPECT_EQ(m.gaussian.min_points, sample.metadata.gaussian.min_points);

@@ -57,7 +57,7 @@ with h5py.File(os.path.join(work, "sample.h5"), "r") as f:
     fmt = f.attrs["format"]
     fmt = fmt.decode() if isinstance(fmt, bytes) else fmt
     assert fmt == "steadymap-ndtom", fmt
-    assert list(f.attrs["format_version"]) == [2, 0], f.attrs["format_version"]
+    assert list(f.attrs["format_version"]) == [2, 1], f.attrs["format_version"]
     n_datasets = check_layout(f)
     voxel = float(f["parameters"].attrs["voxel_size"])
     min_points = int(f["parameters"].attrs["gaussian_min_points"])

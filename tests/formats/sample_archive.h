@@ -22,8 +22,8 @@ inline SampleArchive make_sample_archive(unsigned seed = 7) {
   a.metadata.georeference.utm_zone = "30U";
   a.metadata.georeference.origin_ned = {5735848.358489, 620057.410348, -114.696263};
   a.metadata.georeference.origin_rpy = {0.034337, -0.018738, 0.047108};
-  a.metadata.sources = {{"2019-01-10-11-46-21-radar-oxford-10k", 1547119582000000, 1547122001000000},
-                        {"2019-01-16-13-09-37-radar-oxford-10k", 1547644178000000, 1547646500000000}};
+  a.metadata.sources = {{"2019-01-10-11-46-21-radar-oxford-10k", 1547119582000000, 1547122001000000, 0xfedcba9876543210ull},
+                        {"2019-01-16-13-09-37-radar-oxford-10k", 1547644178000000, 1547646500000000, 0}};
   a.metadata.extra["poses"] = "gt";
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, 0.08);

@@ -9,7 +9,7 @@ execute_process(COMMAND ${STEADYMAP} inspect ${WORK}/sample.h5 OUTPUT_VARIABLE o
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "inspect failed: ${rc}")
 endif()
-foreach(expected "steadymap-ndtom 2.0" "voxel size       0.600 m" "map classes      S" "UTM 30U" "submaps          4"
+foreach(expected "steadymap-ndtom 2.1" "voxel size       0.600 m" "map classes      S" "UTM 30U" "submaps          4"
                  "2019-01-10-11-46-21-radar-oxford-10k" "0_-1_0" "total cells")
   string(FIND "${out}" "${expected}" pos)
   if(pos EQUAL -1)

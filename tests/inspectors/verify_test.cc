@@ -38,7 +38,7 @@ TEST(Verify, CleanArchivesAreClean) {
   EXPECT_EQ(r.version_major, 2);
   EXPECT_EQ(r.submaps_checked, 4u);
   EXPECT_EQ(r.digests_checked, 4u);
-  EXPECT_EQ(r.datasets_read, 3u + 5u + 24u);
+  EXPECT_EQ(r.datasets_read, 4u + 5u + 24u);  // /sources (name, stamps, content digest), /index, 4 submaps x 6
   EXPECT_GT(r.cells_checked, 200u);
   const VerifyReport v1 = verify_archive(source("tests/formats/data/sample_v1.h5"));
   EXPECT_EQ(v1.status, VerifyStatus::clean) << verify_to_text(v1);

@@ -107,7 +107,7 @@ TEST(MapMergeJob, AFormat1MapIsRefusedBesideAFormat2Map) {
   v2.metadata.extra.erase("mapper_config");
   const std::string path = write(dir, "v2.h5", v2);
   const std::string message = refusal({v1, path}, dir / "m.h5");
-  EXPECT_NE(message.find("archive format 1.0 in A, 2.0 in B"), std::string::npos) << message;
+  EXPECT_NE(message.find("archive format 1.0 in A, 2.1 in B"), std::string::npos) << message;
 }
 
 TEST(MapMergeJob, TheMergedMapHoldsEverySubmapTheFusedCellsAndEachInputsProvenance) {

@@ -54,7 +54,9 @@ void expect_error(const std::string& yaml, const std::string& fragment) {
 TEST(MapperConfig, BadFilesNameTheKey) {
   expect_error("map:\n  voxel: 0.5\n", "map.voxel");                      // unknown key
   expect_error("map:\n  voxel_size: big\n", "map.voxel_size");            // not a number
-  expect_error("map:\n  voxel_size: -1\n", "voxel_size must be > 0");     // invalid value
+  expect_error("map:\n  voxel_size: -1\n", "voxel_size must be in [0.01, 100] m");  // invalid value
+  expect_error("map:\n  voxel_size: 1e-9\n", "voxel_size must be in [0.01, 100] m");  // cell keys would overflow
+  expect_error("map:\n  submap_size: [1e308, 200, 20]\n", "tiling.size must be <= 10000 m");
   expect_error("map:\n  submap_size: [1, 2]\n", "map.submap_size");       // wrong shape
   expect_error("map:\n  classes: SX\n", "map.classes");                   // bad class set
   expect_error("tracker:\n  stop_speed: 9\n", "tracker.stop_speed");      // cross-field check

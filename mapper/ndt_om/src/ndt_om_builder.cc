@@ -9,8 +9,11 @@ namespace steadymap {
 
 std::string NdtOmConfig::validate() const {
   const OccupancyParams& o = occupancy;
-  if (!(voxel_size > 0.0)) return "voxel_size must be > 0";
+  // Cell keys are packed in 21 bits per axis (packed_key.h): at 1 cm a map reaches ±10 km.
+  if (!(voxel_size >= 0.01 && voxel_size <= 100.0)) return "voxel_size must be in [0.01, 100] m";
   if (!(tiling.size.minCoeff() >= voxel_size)) return "tiling.size must be >= voxel_size on every axis";
+  if (!(tiling.size.maxCoeff() <= 1e4)) return "tiling.size must be <= 10000 m on every axis";
+  if (!tiling.origin.allFinite() || !(tiling.origin.cwiseAbs().maxCoeff() <= 1e7)) return "tiling.origin must be finite, within ±1e7 m";
   if (map_classes.empty()) return "map_classes must hold at least one class";
   if (!(o.hit_log_odds > 0.0)) return "occupancy.hit_log_odds must be > 0";
   if (!(o.miss_log_odds_empty <= 0.0)) return "occupancy.miss_log_odds_empty must be <= 0";

@@ -21,7 +21,7 @@ namespace steadymap {
 
 inline constexpr const char* kArchiveFormatName = "steadymap-ndtom";
 inline constexpr int kArchiveVersionMajor = 2;       ///< What the writer writes.
-inline constexpr int kArchiveVersionMinor = 0;
+inline constexpr int kArchiveVersionMinor = 1;
 inline constexpr int kArchiveOldestReadableMajor = 1;  ///< Readers accept majors 1 to kArchiveVersionMajor.
 
 /// Log-odds occupancy constants used to build the map (CONVENTIONS §3); kept in the archive.
@@ -42,8 +42,12 @@ struct SourceTraversal {
   std::string name;
   Timestamp first_stamp_us = 0;
   Timestamp last_stamp_us = 0;
+  /// Which recording it is (converters/source_identity.h): equal for one recording under any folder
+  /// name; 0 = unknown (archives before format 2.1).
+  std::uint64_t content_digest = 0;
   friend bool operator==(const SourceTraversal& a, const SourceTraversal& b) {
-    return a.name == b.name && a.first_stamp_us == b.first_stamp_us && a.last_stamp_us == b.last_stamp_us;
+    return a.name == b.name && a.first_stamp_us == b.first_stamp_us && a.last_stamp_us == b.last_stamp_us &&
+           a.content_digest == b.content_digest;
   }
 };
 

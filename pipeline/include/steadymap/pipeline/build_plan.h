@@ -20,6 +20,7 @@ namespace steadymap::build {
 struct TraversalPlan {
   std::string dir, name;
   std::shared_ptr<const Source> source;  ///< The sequence (robotcar, kitti or pcd: source.h).
+  std::uint64_t content_digest = 0;      ///< Which recording it is (source_identity.h).
   std::vector<Timestamp> stamps;  ///< Scans with a pose, in order.
   std::uint64_t without_pose = 0; ///< Scans outside the pose source's time span.
   SensorTrajectory poses;         ///< Pose source: T_world_velo(t) = T_world_body(t) · T_body_velo.

@@ -1,0 +1,2 @@
+map:
+  submap_size: [1e308, 200, 20]

@@ -1,0 +1,2 @@
+map:
+  voxel_size: 1e-9
