@@ -30,25 +30,44 @@ bool is_slurm_memory(const std::string& v) {
   return all_digits(v, 0, v.size() - (unit ? 1 : 0));
 }
 
-// Slurm's --time: [days-]minutes[:seconds] or [days-]hours:minutes:seconds, fields of 1–2 digits
-// after the first.
+/// The whole number of `s` [from, to): 1 to 7 digits, else -1.
+long field_value(const std::string& s, std::size_t from, std::size_t to) {
+  if (to - from > 7 || !all_digits(s, from, to)) return -1;
+  return std::stol(s.substr(from, to - from));
+}
+
+constexpr long kMaxSlurmTimeMinutes = 365L * 24 * 60;  ///< A year: no wall-time limit longer is meant.
+
+// Slurm's --time, in the forms sbatch documents: minutes, minutes:seconds, hours:minutes:seconds,
+// days-hours, days-hours:minutes, days-hours:minutes:seconds. The fields after the first are one or
+// two digits, minutes and seconds below 60, hours below 24 after days; at most a year in all.
 bool is_slurm_time(const std::string& v) {
   const std::size_t dash = v.find('-');
+  long days = -1;
   std::size_t at = 0;
   if (dash != std::string::npos) {
-    if (!all_digits(v, 0, dash)) return false;
+    if ((days = field_value(v, 0, dash)) < 0) return false;
     at = dash + 1;
   }
-  int fields = 0;
-  while (true) {
-    const std::size_t colon = v.find(':', at);
-    const std::size_t end = colon == std::string::npos ? v.size() : colon;
-    if (!all_digits(v, at, end) || (fields > 0 && end - at > 2)) return false;
-    ++fields;
-    if (colon == std::string::npos) break;
-    at = colon + 1;
+  std::vector<long> fields;
+  for (std::size_t end; at <= v.size(); at = end + 1) {
+    end = std::min(v.find(':', at), v.size());
+    const long f = field_value(v, at, end);
+    if (f < 0 || (!fields.empty() && end - at > 2) || fields.size() == 3) return false;
+    fields.push_back(f);
   }
-  return fields <= 3;
+  long minutes = 0;  // the time in whole minutes, seconds left out
+  if (days >= 0) {   // days-hours[:minutes[:seconds]]
+    if (fields.size() > 3 || fields[0] >= 24 || (fields.size() > 1 && fields[1] >= 60) || (fields.size() > 2 && fields[2] >= 60)) return false;
+    minutes = days * 24 * 60 + fields[0] * 60 + (fields.size() > 1 ? fields[1] : 0);
+  } else if (fields.size() == 3) {  // hours:minutes:seconds
+    if (fields[1] >= 60 || fields[2] >= 60) return false;
+    minutes = fields[0] * 60 + fields[1];
+  } else {  // minutes[:seconds]
+    if (fields.size() == 2 && fields[1] >= 60) return false;
+    minutes = fields[0];
+  }
+  return minutes <= kMaxSlurmTimeMinutes;
 }
 
 ConfigCheck<std::string> matches_slurm_memory() {
@@ -59,7 +78,9 @@ ConfigCheck<std::string> matches_slurm_memory() {
 
 ConfigCheck<std::string> matches_slurm_time() {
   return [](const std::string& v) -> std::string {
-    return is_slurm_time(v) ? "" : "expected a time such as 04:00:00, 1-00:00:00 or 90, found '" + v + "'";
+    return is_slurm_time(v) ? ""
+                            : "expected a wall time [D-]HH:MM:SS, D-HH[:MM], MM:SS or minutes (minutes and seconds below 60, hours below 24 "
+                              "after days, at most 365 days), such as 04:00:00, 1-00:00:00 or 90, found " + quote_input(v);
   };
 }
 
@@ -76,7 +97,7 @@ void add_cluster_keys(Table* t, ClusterRunConfig* c) {
          "", in_range<int>(0, 100000));
   t->add("cluster.cpus", &c->cpus, "CPUs per task (0: what the jobs keep busy: a run threads_per_job or 2, a build one more than threads_per_job)", "", in_range<int>(0, 1024));
   t->add("cluster.memory", &c->memory, "memory per task (Slurm --mem), e.g. 4G", "", matches_slurm_memory());
-  t->add("cluster.time", &c->time, "wall-time limit per task (Slurm --time), [D-]HH:MM:SS or minutes", "", matches_slurm_time());
+  t->add("cluster.time", &c->time, "wall-time limit per task (Slurm --time): [D-]HH:MM:SS, D-HH[:MM], MM:SS or minutes, at most 365 days", "", matches_slurm_time());
   t->add("cluster.partition", &c->partition, "Slurm partition (empty: the cluster's default)");
   add_list(t, "cluster.sbatch_args", &c->sbatch_args, "further sbatch options for every stage, e.g. [--account=lab]");
   t->add("cluster.max_array_size", &c->max_array_size, "the cluster's MaxArraySize: larger stages go in as several arrays", "",
@@ -96,7 +117,7 @@ Table table(ExperimentConfig& c, const std::string& path = "") {
   t.add("seed", &c.seed, "base seed; the k-th localisation traversal of a world runs with seed + 1000 k (paired)");
   t.add("threads_per_job", &c.threads_per_job, "--threads given to each job (0: the job's default)", "", in_range<int>(0, 256));
   add_list(&t, "build_args", &c.build_args, "extra arguments for `steadymap build`");
-  add_list(&t, "localize_args", &c.localize_args, "extra arguments for `steadymap localize`");
+  add_list(&t, "localize_args", &c.localize_args, "extra arguments for `steadymap localize`, parsed by it at plan time");
   t.add_entry({"localizers", "localiser profiles {name: localize config file (relative to this file) or default}", "",
                [&c, path](const YAML::Node& n) { c.localizers = parse_localizer_profiles(n, path); },
                [&c](YAML::Emitter& e) {

@@ -1,13 +1,18 @@
 // The experiment's data set index, <data_dir>/preset.json (dataset_index.h).
 #include "steadymap/experiment/dataset_index.h"
 
+#include <cstddef>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "steadymap/converters/source.h"
 #include "steadymap/formats/error.h"
+#include "steadymap/formats/output_guard.h"
 
 namespace steadymap {
 namespace fs = std::filesystem;
@@ -57,7 +62,8 @@ class EntryReader {
       if (!has(key)) refuse(std::string("expected the key '") + key + "' (required: name, day, mapping)");
     }
     TraversalEntry e;
-    e.name = text("name");
+    // The name becomes part of output paths (maps, scores, ground truths) and job ids.
+    e.name = safe_name_component(text("name"), index_ + ": traversals[" + std::to_string(i_) + "].name");
     const nlohmann::json& day = entry_.at("day");
     if (!day.is_number_integer() || day.get<double>() < -kMaxDays || day.get<double>() > kMaxDays)
       refuse("day: expected a whole number of days in [-" + std::to_string(kMaxDays) + ", " + std::to_string(kMaxDays) + "], found " + found(day));
@@ -104,18 +110,128 @@ class EntryReader {
   const nlohmann::json& entry_;
 };
 
+/// A character iterator over a text that counts the newlines it has passed: the line the JSON
+/// parser is on.
+class LineCountingIterator {
+ public:
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+
+  LineCountingIterator(const char* at, std::size_t* newlines) : at_(at), newlines_(newlines) {}
+  reference operator*() const { return *at_; }
+  LineCountingIterator& operator++() {
+    *newlines_ += *at_ == '\n';
+    ++at_;
+    return *this;
+  }
+  bool operator==(const LineCountingIterator& o) const { return at_ == o.at_; }
+  bool operator!=(const LineCountingIterator& o) const { return at_ != o.at_; }
+
+ private:
+  const char* at_;
+  std::size_t* newlines_;
+};
+
+/// Finds the first key given twice in one JSON object (the DOM parser keeps the last silently):
+/// its path ("traversals[1].day") and the lines of both.
+class RepeatedKeyFinder : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  explicit RepeatedKeyFinder(const std::size_t* newlines) : newlines_(newlines) {}
+
+  bool found() const { return !path_.empty(); }
+  const std::string& path() const { return path_; }
+  std::size_t first_line() const { return first_line_; }
+  std::size_t second_line() const { return second_line_; }
+
+  bool null() override { return element_done(); }
+  bool boolean(bool) override { return element_done(); }
+  bool number_integer(number_integer_t) override { return element_done(); }
+  bool number_unsigned(number_unsigned_t) override { return element_done(); }
+  bool number_float(number_float_t, const string_t&) override { return element_done(); }
+  bool string(string_t&) override { return element_done(); }
+  bool binary(binary_t&) override { return element_done(); }
+  bool start_object(std::size_t) override { return frames_.push_back(Frame{}), true; }
+  bool end_object() override { return frames_.pop_back(), element_done(); }
+  bool start_array(std::size_t) override {
+    frames_.push_back(Frame{});
+    frames_.back().array = true;
+    return true;
+  }
+  bool end_array() override { return frames_.pop_back(), element_done(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+
+  bool key(string_t& key) override {
+    Frame& object = frames_.back();
+    object.key = key;
+    const std::size_t line = *newlines_ + 1;
+    const auto [it, first] = object.lines.emplace(key, line);
+    if (first) return true;
+    path_ = key_path();
+    first_line_ = it->second;
+    second_line_ = line;
+    return false;  // stop at the first
+  }
+
+ private:
+  struct Frame {
+    bool array = false;
+    std::size_t index = 0;                    ///< array: the element being read
+    std::string key;                          ///< object: the key being read
+    std::map<std::string, std::size_t> lines;  ///< object: each key's line
+  };
+
+  bool element_done() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+    return true;
+  }
+
+  /// The current key of the innermost object, with the keys and indices that lead to it.
+  std::string key_path() const {
+    std::string path;
+    for (const Frame& f : frames_) {
+      if (f.array) path += "[" + std::to_string(f.index) + "]";
+      else path += (path.empty() ? "" : ".") + f.key;
+    }
+    return path;
+  }
+
+  const std::size_t* newlines_;
+  std::vector<Frame> frames_;
+  std::string path_;
+  std::size_t first_line_ = 0, second_line_ = 0;
+};
+
+/// Throws InputError naming the key, its path and both lines when an object of `text` (valid JSON)
+/// gives a key twice.
+void refuse_repeated_keys(const std::string& path, const std::string& text) {
+  std::size_t newlines = 0;
+  RepeatedKeyFinder finder(&newlines);
+  nlohmann::json::sax_parse(LineCountingIterator(text.data(), &newlines), LineCountingIterator(text.data() + text.size(), &newlines), &finder);
+  if (finder.found()) {
+    throw InputError(located(path, finder.path() + " (line " + std::to_string(finder.second_line()) + ")",
+                             "key given twice, on lines " + std::to_string(finder.first_line()) + " and " + std::to_string(finder.second_line())));
+  }
+}
+
 }  // namespace
 
 std::vector<TraversalEntry> read_dataset_index(const std::string& data_dir) {
   const std::string path = (fs::path(data_dir) / "preset.json").string();
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(located(path, "", "cannot open the data set index (run `steadymap simulate` first, or write one: docs/CONVENTIONS.md §2.3)"));
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  const std::string text = bytes.str();
   nlohmann::json j;
   try {
-    in >> j;
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(located(path, "", std::string("not valid JSON: ") + e.what()));
   }
+  refuse_repeated_keys(path, text);
   if (!j.is_object() || !j.contains("traversals") || !j["traversals"].is_array()) throw InputError(located(path, "traversals", "expected an array"));
   std::vector<TraversalEntry> out;
   for (std::size_t i = 0; i < j["traversals"].size(); ++i) {

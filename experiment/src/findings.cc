@@ -34,6 +34,15 @@ PairKey pair_key(const RunResult& r) {
   return {r.job.world, r.job.map_traversal, r.job.localization_traversal, r.job.seed};
 }
 
+/// A text field of a CSV row: as it is, or quoted (RFC 4180) when it holds a comma, a quote or a line
+/// break. Traversal names come from data files and may hold commas.
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
 template <typename T>
 void add_unique(std::vector<T>* v, const T& x) {
   if (std::find(v->begin(), v->end(), x) == v->end()) v->push_back(x);
@@ -120,8 +129,8 @@ void write_results_csv(const std::string& path, const std::vector<RunResult>& re
          "convergence_s,estimate,run,ate_max,wall_time\n";
     for (const RunResult& r : results) {
       const fs::path estimate = fs::path(r.job.output).parent_path() / "estimate.tum";
-      o << r.job.world << "," << r.job.localizer << "," << r.job.map_traversal << "," << r.job.map_type << ","
-        << r.job.method << "," << r.job.localization_traversal << "," << r.job.days_between << "," << r.job.seed << ","
+      o << r.job.world << "," << r.job.localizer << "," << csv_field(r.job.map_traversal) << "," << r.job.map_type << ","
+        << r.job.method << "," << csv_field(r.job.localization_traversal) << "," << r.job.days_between << "," << r.job.seed << ","
         << fixed4(r.ate_rmse) << "," << fixed4(r.ate_gt) << "," << fixed4(r.rpe_rmse) << "," << (r.converged ? 1 : 0) << ","
         << fixed4(r.convergence_time) << "," << estimate.lexically_relative(out).string() << "," << r.job.id << ","
         << fixed4(r.ate_max) << "," << fixed4(r.wall_time) << "\n";

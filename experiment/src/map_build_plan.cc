@@ -55,6 +55,7 @@ ExperimentPlan make_map_build_plan(const MapBuildRequest& r) {
   }
   merge.argv.insert(merge.argv.end(), {"-o", r.output});
   plan.jobs.push_back(merge);
+  for (ExperimentJob& job : plan.jobs) job.plan_dir = plan.out_dir;
   return plan;
 }
 

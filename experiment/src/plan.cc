@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "steadymap/experiment/fingerprint.h"
+#include "steadymap/experiment/plan_checks.h"
 #include "steadymap/formats/atomic_file.h"
 #include "shell.h"
 
@@ -173,6 +174,7 @@ ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_
       }
     }
   }
+  for (ExperimentJob& job : plan.jobs) job.plan_dir = plan.out_dir;
   return plan;
 }
 
@@ -199,6 +201,7 @@ std::vector<PlanStage> plan_stages(const ExperimentPlan& plan) {
 }
 
 void write_plan_files(const ExperimentPlan& plan, const std::string& exe) {
+  refuse_runs_the_localizer_rejects(plan, exe);
   fs::create_directories(plan.out_dir);
   nlohmann::json j = nlohmann::json::array();
   for (const ExperimentJob& job : plan.jobs) {

@@ -1,9 +1,12 @@
 #include "steadymap/experiment/plan_checks.h"
 
+#include <cctype>
 #include <filesystem>
 #include <set>
+#include <sstream>
 
 #include "steadymap/experiment/dataset_index.h"
+#include "steadymap/experiment/process.h"
 #include "steadymap/formats/error.h"
 
 namespace steadymap {
@@ -18,7 +21,47 @@ void refuse_empty_or_twice(const std::vector<std::string>& values, const char* k
     if (!seen.insert(v).second) throw InputError(std::string("experiment: ") + key + " lists '" + v + "' twice");
 }
 
+/// What makes two runs' command lines parse alike: the profile and the option names, in order.
+std::string command_shape(const ExperimentJob& run) {
+  std::string shape = run.localizer;
+  for (const std::string& word : run.argv) {
+    const bool option = word.size() > 1 && word[0] == '-' && !std::isdigit(static_cast<unsigned char>(word[1])) && word[1] != '.';
+    if (option) shape += " " + word;
+  }
+  return shape;
+}
+
+/// The reason in a steadymap error output: its first "steadymap: [usage ]error: " line, without
+/// that prefix; else its first line.
+std::string reason_in(const std::string& output) {
+  std::istringstream lines(output);
+  std::string first;
+  for (std::string line; std::getline(lines, line);) {
+    if (first.empty()) first = line;
+    for (const char* prefix : {"steadymap: error: ", "steadymap: usage error: "}) {
+      if (line.rfind(prefix, 0) == 0) return line.substr(std::string(prefix).size());
+    }
+  }
+  return first.empty() ? "(no message)" : first;
+}
+
 }  // namespace
+
+void refuse_runs_the_localizer_rejects(const ExperimentPlan& plan, const std::string& exe) {
+  std::set<std::string> checked;
+  for (const ExperimentJob& job : plan.jobs) {
+    if (job.kind != JobKind::kRun || !checked.insert(command_shape(job)).second) continue;
+    std::vector<std::string> args = job.argv;
+    args.push_back("--print-config");
+    std::string output;
+    const int status = spawn_and_capture(exe, args, &output);
+    if (status == 127) throw InputError("experiment: cannot run " + exe + " to check the runs' command lines");
+    if (status != 0) {
+      throw InputError("experiment: localize_args and profile '" + job.localizer + "': `steadymap localize` refuses the runs' command line (" +
+                       job.id + "): " + reason_in(output).substr(0, 400));
+    }
+  }
+}
 
 void refuse_degenerate_plan(const ExperimentConfig& config, const ExperimentPlan& plan) {
   refuse_empty_or_twice(config.map_types, "map_types");

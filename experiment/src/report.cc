@@ -135,7 +135,64 @@ std::string references_without_truth(const std::vector<RunResult>& results) {
   return out + ".\n\n";
 }
 
+/// The reports, each with the name retire_reports gives it.
+struct ReportFile {
+  const char* name;
+  const char* stale_name;
+};
+constexpr ReportFile kReportTables[] = {
+    {"results.csv", "results.stale.csv"}, {"results.md", "results.stale.md"}, {"cells.csv", "cells.stale.csv"}};
+
+/// The figures of plot_experiment.py: fig3_<profile>.png, fig3_boxplot.png, ate_vs_days.png.
+bool is_figure(const std::string& name) {
+  const bool png = name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0;
+  return png && (name.rfind("fig3_", 0) == 0 || name == "ate_vs_days.png");
+}
+
+/// The ids of the plan's runs that have no result among `results`.
+std::vector<std::string> runs_without_result(const ExperimentPlan& plan, const std::vector<RunResult>& results) {
+  std::vector<std::string> missing;
+  for (const ExperimentJob& job : plan.jobs) {
+    if (job.kind != JobKind::kRun) continue;
+    const bool has = std::any_of(results.begin(), results.end(), [&](const RunResult& r) { return r.job.id == job.id; });
+    if (!has) missing.push_back(job.id);
+  }
+  return missing;
+}
+
+/// The first lines of an incomplete results.md: how many runs lack a result, and which.
+std::string incomplete_note(const std::vector<std::string>& missing, std::size_t results) {
+  constexpr std::size_t kListed = 20;
+  std::string ids;
+  for (std::size_t i = 0; i < missing.size() && i < kListed; ++i) ids += (i ? ", " : "") + missing[i];
+  if (missing.size() > kListed) ids += ", and " + std::to_string(missing.size() - kListed) + " more";
+  return "**Incomplete**: " + std::to_string(missing.size()) + " of " + std::to_string(missing.size() + results) +
+         " runs have no current result (not run yet, failed, or stale): " + ids +
+         ". Every table below covers the other runs only; run the experiment again to complete them.\n\n";
+}
+
 }  // namespace
+
+void retire_reports(const std::string& out_dir) {
+  // Jobs running at once all set the reports aside: a file another one moved first is no error.
+  auto refuse_unless_gone = [](const std::error_code& ec, const fs::path& path, const char* what) {
+    if (ec && ec != std::errc::no_such_file_or_directory)
+      throw InputError(located(path.string(), "", std::string("cannot ") + what + " the report made from the results so far: " + ec.message()));
+  };
+  std::error_code ec;
+  for (const ReportFile& f : kReportTables) {
+    const fs::path current = fs::path(out_dir) / f.name;
+    if (!fs::is_regular_file(current, ec)) continue;
+    fs::rename(current, fs::path(out_dir) / f.stale_name, ec);
+    refuse_unless_gone(ec, current, "set aside");
+  }
+  if (!fs::is_directory(out_dir, ec)) return;
+  for (const fs::directory_entry& e : fs::directory_iterator(out_dir, ec)) {
+    if (!is_figure(e.path().filename().string()) || !e.is_regular_file(ec)) continue;
+    fs::remove(e.path(), ec);
+    refuse_unless_gone(ec, e.path(), "remove");
+  }
+}
 
 std::vector<RunResult> collect_results(const ExperimentPlan& plan, std::vector<std::string>* missing) {
   std::vector<RunResult> out;
@@ -171,9 +228,10 @@ std::string write_reports(const ExperimentPlan& plan, const std::vector<RunResul
   const std::string csv_path = (out / "results.csv").string();
   write_results_csv(csv_path, results);
   write_cells_csv((out / "cells.csv").string(), results);
+  const std::vector<std::string> missing = runs_without_result(plan, results);
   std::ostringstream md;
-  md << "# Experiment results\n\n" << results.size() << " runs. ATE / RPE RMSE in metres, variance across runs (n − 1).\n\n"
-     << references_without_truth(results);
+  md << "# Experiment results\n\n" << (missing.empty() ? "" : incomplete_note(missing, results.size())) << results.size()
+     << " runs. ATE / RPE RMSE in metres, variance across runs (n − 1).\n\n" << references_without_truth(results);
   if (results.empty()) md << "Tables III and the findings: not available (no run has finished).\n\n";
   md << "## Table III and the paper's findings, per localiser profile and reference\n\n" << statistics_report(results)
      << "## Table III layout, per localiser profile (every run, against the truth)\n\n";
@@ -185,6 +243,9 @@ std::string write_reports(const ExperimentPlan& plan, const std::vector<RunResul
         "CI of each mean marked), `fig3_boxplot.png` (the first profile's), `ate_vs_days.png`.\n";
   const std::string text = md.str();
   write_text_atomically((out / "results.md").string(), [&](std::ostream& o) { o << text; });
+  if (missing.empty()) {
+    for (const ReportFile& f : kReportTables) fs::remove(out / f.stale_name);
+  }
   if (!results.empty()) make_figures(plot_tools_from_environment(), csv_path, out.string(), warnings);
   return text;
 }

@@ -10,6 +10,7 @@
 
 #include "steadymap/experiment/fingerprint.h"
 #include "steadymap/experiment/process.h"
+#include "steadymap/experiment/report.h"
 #include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/interrupt.h"
@@ -57,9 +58,11 @@ JobOutcome run_job(const ExperimentJob& job, const std::string& exe, bool requir
   const bool present = fs::exists(job.output);
   if (!require_fresh && present && stored == fingerprint) return JobOutcome::kReused;
   const bool stale = present || !stored.empty();
-  // A stale result must not survive a failed re-run: remove it and its fingerprint first.
+  // A stale result must not survive a failed re-run: remove it and its fingerprint first, and set
+  // aside the reports made from the results as they were.
   fs::remove(fingerprint_path(job));
   fs::remove(job.output);
+  if (!job.plan_dir.empty()) retire_reports(job.plan_dir);
   const fs::path dir = fs::path(job.output).parent_path().empty() ? fs::path(".") : fs::path(job.output).parent_path();
   fs::create_directories(dir);
   const std::string log_path = (dir / (job.id + ".log")).string();

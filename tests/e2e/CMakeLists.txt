@@ -57,6 +57,12 @@ foreach(engine slurm parallel)
                        TIMEOUT 300 LABELS e2e)
 endforeach()
 set_tests_properties(e2e_cluster_local e2e_cluster_slurm e2e_cluster_parallel PROPERTIES RESOURCE_LOCK e2e_timing)
+# The experiment's inputs known by content (a scan rewritten with its size and mtime kept re-runs the
+# jobs that read it), and no results left looking current after a failed run.
+add_test(NAME e2e_experiment_content
+  COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/experiment_content.py --steadymap $<TARGET_FILE:steadymap>
+          --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/experiment_content)
+set_tests_properties(e2e_experiment_content PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 600 LABELS e2e)
 # Issue 19: the experiment on a KITTI data set and a PCD data set (written from the fixture's scans).
 add_test(NAME e2e_experiment_sources
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/experiment_sources.py --steadymap $<TARGET_FILE:steadymap>

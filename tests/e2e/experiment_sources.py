@@ -112,12 +112,12 @@ def main():
     check_results(out)
     again = run(experiment)
     assert "reused 14 job(s)" in again and "ran 0 " in again, f"a second experiment reuses every job:\n{again}"
-    # Issue 24: PCD 01's poses file rewritten (the same poses, a new modification time): the jobs that
-    # read it, its ground truth and its 4 runs, re-run; the rest is reused.
+    # PCD 01's poses file rewritten with other bytes (the same poses and a comment): the jobs
+    # that read it, its ground truth and its 4 runs, re-run; the rest is reused.
     poses = os.path.join(pcd, "poses", "01.tum")
     text = open(poses).read()
     os.remove(poses)
-    open(poses, "w").write(text)
+    open(poses, "w").write("# the same poses, rewritten\n" + text)
     stale = run(experiment)
     assert "reused 9 job(s)" in stale and "ran 5 (5 of them stale" in stale, f"the jobs that read the poses re-run:\n{stale}"
     check_results(out)

@@ -75,9 +75,10 @@ if(ate_static_combined_mm GREATER bound_mm)
                       "(${ate_baseline_baseline} m) by more than 0.1 m")
 endif()
 
-# Issue 24: no stale results. Each job stores a fingerprint (command line, tool version, inputs) beside
-# its result; a changed localize_args re-runs the 4 runs (the 2 maps, the score and the ground truth are reused), an
-# unchanged config reuses all 8, and a changed input (a map rewritten) re-runs the runs that read it.
+# No stale results. Each job stores a fingerprint (command line, tool version, inputs by
+# content) beside its result; a changed localize_args re-runs the 4 runs (the 2 maps, the score and the
+# ground truth are reused), an unchanged config reuses all 8, a touched map (same bytes) changes
+# nothing, and a changed input (a map rewritten with other bytes) re-runs the runs that read it.
 set(exp_cmd ${STEADYMAP} experiment --config ${WORK}/experiment.yaml --data ${WORK}/data --out ${WORK}/exp --jobs 2)
 file(WRITE ${WORK}/experiment.yaml "map_types: [baseline, static]\nmethods: [baseline, combined]\nparticles: 500\nseed: 1\nthreads_per_job: 1\nlocalize_args: [--max-scans, \"10\"]\n")
 set(expect "reused 4 job(s) (fingerprint unchanged), ran 4 (4 of them stale")
@@ -89,12 +90,17 @@ if(NOT CMAKE_MATCH_1 OR CMAKE_MATCH_1 GREATER 10)
 endif()
 set(expect "reused 8 job(s) (fingerprint unchanged), ran 0")
 run("experiment, unchanged" ${exp_cmd})
-# A rewritten map (new modification time) is a changed input of the 2 runs in it.
+# A touched map (new modification time, same bytes) is the same input; a map rewritten with other
+# bytes (the static map's) is a changed input of the 2 runs in it.
 file(GLOB maps ${WORK}/exp/data/maps/*_baseline.h5)  # <out>/<world>/maps: the world is the data folder's name
+file(GLOB static_maps ${WORK}/exp/data/maps/*_static.h5)
 execute_process(COMMAND ${CMAKE_COMMAND} -E sleep 0.01)
 file(TOUCH ${maps})
-set(expect "reused 6 job(s) (fingerprint unchanged), ran 2 (2 of them stale")
+set(expect "reused 8 job(s) (fingerprint unchanged), ran 0")
 run("experiment, a map touched" ${exp_cmd})
+file(COPY_FILE ${static_maps} ${maps})
+set(expect "reused 6 job(s) (fingerprint unchanged), ran 2 (2 of them stale")
+run("experiment, a map rewritten" ${exp_cmd})
 set(expect "job run_000: reused (fingerprint unchanged)")
 run("experiment --job run_000" ${STEADYMAP} experiment --config ${WORK}/experiment.yaml --data ${WORK}/data --out ${WORK}/exp --job run_000)
 set(expect "job run_000: re-run")

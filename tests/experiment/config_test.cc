@@ -56,5 +56,22 @@ TEST(ExperimentConfig, BadFilesNameTheKeyAndTheLine) {
   EXPECT_EQ(error_of(file, "map_types: [static, nosuchmap]\n"), f + ": map_types (line 1): expected baseline or static, found 'nosuchmap'");
 }
 
+TEST(ExperimentConfig, ClusterTimeIsAWallTimeInAFormSlurmAccepts) {
+  const fs::path file = test::scratch_dir("experiment_config_time") / "exp.yaml";
+  for (const char* good : {"04:00:00", "1-00:00:00", "90", "0", "1:30", "100:00:00", "2-12", "2-12:30", "365-00:00:00", "525600"}) {
+    EXPECT_EQ(error_of(file, std::string("cluster:\n  time: \"") + good + "\"\n"), "no error") << good;
+  }
+  const std::string rule = "expected a wall time [D-]HH:MM:SS, D-HH[:MM], MM:SS or minutes (minutes and seconds below 60, hours below 24 "
+                           "after days, at most 365 days), such as 04:00:00, 1-00:00:00 or 90, found ";
+  EXPECT_EQ(error_of(file, "cluster:\n  time: 99:99:99\n"), file.string() + ": cluster.time (line 2): " + rule + "'99:99:99'");
+  for (const char* bad : {"10:60:00", "1:60", "1-24:00:00", "1-1:555", "366-00:00:00", "525601", "1:2:3:4", "1--1", "", "4h", "12345678"}) {
+    EXPECT_NE(error_of(file, std::string("cluster:\n  time: \"") + bad + "\"\n").find("cluster.time (line 2): " + rule), std::string::npos)
+        << bad;
+  }
+  ClusterRunConfig c;
+  c.time = "99:99:99";
+  EXPECT_EQ(c.validate(), "cluster.time: " + rule + "'99:99:99'");
+}
+
 }  // namespace
 }  // namespace steadymap

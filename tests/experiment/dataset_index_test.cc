@@ -96,5 +96,45 @@ TEST(ExperimentDatasetIndex, BadEntriesAreRefusedNamingTheFileTheEntryAndTheReas
   EXPECT_EQ(refusal(dir, R"({"name": "01", "day": 3, "mapping": false, "path": "seq/01"})"), "(accepted)");
 }
 
+// Names become parts of output paths and job ids: one path component each.
+TEST(ExperimentDatasetIndex, NamesThatWouldLeaveTheOutputFolderAreRefused) {
+  const fs::path dir = test::make_kitti_dataset(test::scratch_dir("dataset_index_names") / "data");
+  const std::string at = (dir / "preset.json").string() + ": traversals[1].name: the name ";
+  const std::string rule = "; names are used as one file or folder name inside the output folder";
+  EXPECT_EQ(refusal(dir, R"({"name": "../../../X", "day": 3, "mapping": false, "path": "seq/01"})"),
+            at + "'../../../X' holds a path separator" + rule);
+  EXPECT_EQ(refusal(dir, R"({"name": "seq/01", "day": 3, "mapping": false})"), at + "'seq/01' holds a path separator" + rule);
+  EXPECT_EQ(refusal(dir, R"({"name": "..", "day": 3, "mapping": false, "path": "seq/01"})"), at + "'..' is a relative folder reference" + rule);
+  EXPECT_EQ(refusal(dir, R"({"name": "a\tb", "day": 3, "mapping": false, "path": "seq/01"})"), at + "'a\\x09b' holds a control byte" + rule);
+}
+
+TEST(ExperimentDatasetIndex, KeysGivenTwiceAreRefusedNamingTheKeyAndBothLines) {
+  const fs::path dir = test::make_kitti_dataset(test::scratch_dir("dataset_index_twice") / "data");
+  const std::string index = (dir / "preset.json").string();
+  auto error_of = [&](const std::string& json) {
+    test::write_text(dir / "preset.json", json);
+    try {
+      read_dataset_index(dir.string());
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_EQ(error_of("{\"traversals\": [\n"
+                     "  {\"name\": \"00\", \"day\": 0, \"mapping\": true, \"path\": \"seq/00\"},\n"
+                     "  {\"name\": \"01\", \"day\": 3,\n"
+                     "   \"mapping\": false, \"path\": \"seq/01\", \"day\": 4}]}\n"),
+            index + ": traversals[1].day (line 4): key given twice, on lines 3 and 4");
+  EXPECT_EQ(error_of("{\"traversals\": [{\"name\": \"00\", \"day\": 0, \"mapping\": true, \"path\": \"seq/00\"}],\n"
+                     " \"traversals\": []}\n"),
+            index + ": traversals (line 2): key given twice, on lines 1 and 2");
+  EXPECT_EQ(error_of("{\"traversals\": [{\"name\": \"00\", \"day\": 0, \"mapping\": true, \"path\": \"seq/00\", \"extra\": {\"a\": [1, {\"b\": 1, \"b\": 2}]}}]}"),
+            index + ": traversals[0].extra.a[1].b (line 1): key given twice, on lines 1 and 1");
+  // The same key in two objects is no repetition.
+  EXPECT_EQ(error_of("{\"traversals\": [{\"name\": \"00\", \"day\": 0, \"mapping\": true, \"path\": \"seq/00\"},"
+                     "{\"name\": \"01\", \"day\": 3, \"mapping\": false, \"path\": \"seq/01\"}]}"),
+            "(accepted)");
+}
+
 }  // namespace
 }  // namespace steadymap

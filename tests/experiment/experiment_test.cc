@@ -35,6 +35,13 @@ std::tuple<int, int, int> count_kinds(const ExperimentPlan& plan) {
   return {maps, scores, runs};
 }
 
+/// A stand-in for steadymap that accepts every command line and logs it to <path>.log.
+std::string accepting_tool(const fs::path& path) {
+  test::write_text(path, "#!/bin/sh\necho \"$*\" >> '" + path.string() + ".log'\n");
+  fs::permissions(path, fs::perms::owner_all);
+  return path.string();
+}
+
 int count_calls(const fs::path& dir, const std::string& command) {
   std::ifstream in(dir / "calls.log");
   int n = 0;
@@ -65,10 +72,11 @@ TEST(Experiment, PaperMatrixHas112RunsEachWithItsOwnCommandLine) {
   EXPECT_EQ(plan.jobs[19].seed, 1001u);
   ExperimentPlan with_command = plan;
   with_command.rerun = experiment_rerun("exp.yaml", {}, (dir / "out").string());
-  write_plan_files(with_command, "/usr/bin/steadymap");
+  const std::string exe = accepting_tool(dir / "steadymap");  // accepts the runs' command lines
+  write_plan_files(with_command, exe);
   std::ifstream txt(dir / "out" / "plan.txt");
   int lines = 0;
-  for (std::string line; std::getline(txt, line);) lines += line.rfind("/usr/bin/steadymap experiment", 0) == 0;
+  for (std::string line; std::getline(txt, line);) lines += line.rfind(exe + " experiment", 0) == 0;
   EXPECT_EQ(lines, 4 + 14 + 112);
 }
 
@@ -221,6 +229,100 @@ TEST(Experiment, FailingJobIsReportedAndLeavesNoResult) {
   EXPECT_GT(run_plan(plan, "/bin/false", 1, log), 0);
   EXPECT_NE(log.str().find("FAILED"), std::string::npos);
   for (const ExperimentJob& job : plan.jobs) EXPECT_FALSE(job_done(job)) << job.id;
+}
+
+// Results that no longer describe the runs never look current: a job that runs sets the reports
+// aside first, so a failed or interrupted run leaves only the *.stale.* copies; a complete report
+// removes them.
+TEST(Experiment, AFailedReRunLeavesNoResultsThatLookCurrent) {
+  const fs::path dir = test::scratch_dir("experiment_stale_reports");
+  make_dataset(dir / "data", 1);
+  ExperimentConfig config;
+  config.data_dir = (dir / "data").string();
+  config.methods = {"baseline"};
+  const ExperimentPlan plan = make_plan(config, (dir / "out").string());
+  const fs::path out = dir / "out";
+  std::ostringstream log, warnings;
+  ASSERT_EQ(run_plan(plan, make_fake_exe(dir), 2, log), 0) << log.str();
+  write_reports(plan, collect_results(plan, nullptr), warnings);
+  ASSERT_TRUE(fs::exists(out / "results.csv"));
+  const std::vector<char> csv = test::read_bytes(out / "results.csv");
+  test::write_text(out / "fig3_steadymap.png", "a figure of the old results");
+
+  EXPECT_GT(run_plan(plan, "/bin/false", 1, log, /*require_fresh=*/true), 0);
+  for (const char* current : {"results.csv", "results.md", "cells.csv", "fig3_steadymap.png"}) EXPECT_FALSE(fs::exists(out / current)) << current;
+  for (const char* stale : {"results.stale.csv", "results.stale.md", "cells.stale.csv"}) EXPECT_TRUE(fs::exists(out / stale)) << stale;
+  EXPECT_EQ(test::read_bytes(out / "results.stale.csv"), csv);
+
+  // A report with runs missing says so first and keeps the copies set aside.
+  const std::string partial = write_reports(plan, {}, warnings);
+  EXPECT_EQ(partial.rfind("# Experiment results\n\n**Incomplete**: 4 of 4 runs have no current result (not run yet, failed, or stale): "
+                          "run_000, run_001, run_002, run_003. ",
+                          0),
+            0u)
+      << partial;
+  EXPECT_TRUE(fs::exists(out / "results.stale.csv"));
+
+  ASSERT_EQ(run_plan(plan, make_fake_exe(dir), 2, log), 0) << log.str();
+  const std::string complete = write_reports(plan, collect_results(plan, nullptr), warnings);
+  EXPECT_EQ(complete.find("Incomplete"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "results.csv"));
+  for (const char* stale : {"results.stale.csv", "results.stale.md", "cells.stale.csv"}) EXPECT_FALSE(fs::exists(out / stale)) << stale;
+}
+
+// localize_args are parsed by the localize command at plan time: here a stand-in that refuses a
+// negative particle count the way `steadymap localize` does, and logs each command line it parses.
+TEST(Experiment, RunsTheLocalizerRefusesAreRefusedBeforeThePlanIsWritten) {
+  const fs::path dir = test::scratch_dir("experiment_localize_args");
+  make_dataset(dir / "data", 1);
+  const fs::path tool = dir / "steadymap";
+  test::write_text(tool,
+                   "#!/bin/sh\necho \"$*\" >> '" + (dir / "calls.log").string() + "'\n"
+                   "for a in \"$@\"; do [ \"$a\" = -5 ] && { echo \"steadymap: error: --particles: expected a whole number in [1, 1000000], "
+                   "found '-5'\" >&2; exit 2; }; done\nexit 0\n");
+  fs::permissions(tool, fs::perms::owner_all);
+  ExperimentConfig config;
+  config.data_dir = (dir / "data").string();
+  config.localizers = {{"steadymap", ""}, {"second", ""}};
+  ExperimentPlan plan = make_plan(config, (dir / "out").string());
+  ASSERT_NO_THROW(refuse_runs_the_localizer_rejects(plan, tool.string()));
+  std::ifstream calls(dir / "calls.log");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(calls, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 2u) << "one command line per profile: its 16 runs parse alike";
+  EXPECT_EQ(lines[0].rfind("localize --map ", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[0].substr(lines[0].size() - 15), " --print-config") << lines[0];
+
+  config.localize_args = {"--particles", "-5"};
+  plan = make_plan(config, (dir / "out").string());
+  try {
+    write_plan_files(plan, tool.string());
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "experiment: localize_args and profile 'steadymap': `steadymap localize` refuses the runs' command line "
+                                     "(run_000): --particles: expected a whole number in [1, 1000000], found '-5'");
+  }
+  EXPECT_FALSE(fs::exists(dir / "out")) << "nothing written";
+  EXPECT_THROW(refuse_runs_the_localizer_rejects(plan, (dir / "no_such_tool").string()), InputError);
+}
+
+TEST(Experiment, TraversalNamesWithCommasOrQuotesAreQuotedInResultsCsv) {
+  const fs::path dir = test::scratch_dir("experiment_csv_quoting");
+  RunResult r;
+  r.job.id = "run_000";
+  r.job.world = "w";
+  r.job.localizer = "steadymap";
+  r.job.map_traversal = "day 0, morning";
+  r.job.localization_traversal = "the \"second\"";
+  r.job.map_type = "static";
+  r.job.method = "combined";
+  r.job.output = (dir / "runs" / "run_000" / "result.json").string();
+  write_results_csv((dir / "results.csv").string(), {r});
+  std::ifstream in(dir / "results.csv");
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  EXPECT_EQ(row.rfind("w,steadymap,\"day 0, morning\",static,combined,\"the \"\"second\"\"\",0,0,", 0), 0u) << row;
 }
 
 TEST(Experiment, ConfigErrorsNameTheKey) {

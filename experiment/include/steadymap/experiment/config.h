@@ -23,7 +23,9 @@ struct ClusterRunConfig {
   /// 2 when unset; a build one more than threads_per_job: it reads scans on a thread of its own).
   int cpus = 0;
   std::string memory = "4G";      ///< Memory per task (Slurm --mem: a number with K, M, G or T).
-  std::string time = "04:00:00";  ///< Wall-time limit per task (Slurm --time: [D-]HH:MM:SS, or minutes).
+  /// Wall-time limit per task (Slurm --time): [D-]HH:MM:SS, D-HH[:MM], MM:SS or minutes; minutes and
+  /// seconds below 60, hours below 24 after days, at most 365 days.
+  std::string time = "04:00:00";
   std::string partition;          ///< Slurm partition (--partition); empty: the cluster's default.
   std::vector<std::string> sbatch_args;  ///< Further sbatch options for every stage, e.g. [--account=lab].
   /// The cluster's MaxArraySize (`scontrol show config`): a stage with more tasks goes in as several
@@ -52,7 +54,9 @@ struct ExperimentConfig {
   std::uint64_t seed = 1;
   int threads_per_job = 0;     ///< --threads given to each job (0: the job's default).
   std::vector<std::string> build_args;     ///< Extra arguments for `steadymap build`.
-  std::vector<std::string> localize_args;  ///< Extra arguments for `steadymap localize`.
+  /// Extra arguments for `steadymap localize`; the localize command parses the runs' command lines at
+  /// plan time (refuse_runs_the_localizer_rejects, plan_checks.h).
+  std::vector<std::string> localize_args;
   ClusterRunConfig cluster;                   ///< --emit slurm|parallel: resources and throttle per task.
 };
 

@@ -3,7 +3,8 @@
 // hand for one's own sequences (docs/CONVENTIONS.md §2.3):
 //   {"traversals": [{"name": "00", "day": 0, "mapping": true, "format": "kitti", "path": "seq/00",
 //                    "poses": "poses/00.tum", "odometry": "odo/00.tum"}, ...]}
-// name (string, unique), day (integer, days since the first traversal's day) and mapping (true: maps
+// name (string, unique, one path component: it names output files and job ids; safe_name_component,
+// formats/output_guard.h), day (integer, days since the first traversal's day) and mapping (true: maps
 // are built from it; false: it is localised) are required; the rest is optional:
 //   format    robotcar | kitti | pcd; default: detected from the folder (detect_source_format)
 //   path      the traversal's folder, relative to the data set folder; default: name
@@ -34,8 +35,9 @@ struct TraversalEntry {
   std::string truth;
 };
 
-/// <data_dir>/preset.json, checked entry by entry: the keys' types, the format, that the folder and
-/// the poses and odometry files exist, and that RobotCar and KITTI/PCD traversals do not mix.
+/// <data_dir>/preset.json, checked whole (no key given twice in one object: the key's path and both
+/// lines named) and entry by entry: the keys' types, the name, the format, that the folder and the
+/// poses and odometry files exist, and that RobotCar and KITTI/PCD traversals do not mix.
 /// InputError naming the file, the entry (traversals[i]) and the reason otherwise. (Names given
 /// twice, no mapping or no localisation traversal: refuse_degenerate_plan, plan_checks.h.)
 std::vector<TraversalEntry> read_dataset_index(const std::string& data_dir);

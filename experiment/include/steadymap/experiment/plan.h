@@ -22,6 +22,9 @@ struct ExperimentJob {
   JobKind kind = JobKind::kRun;
   std::vector<std::string> argv;   ///< The steadymap subcommand line (without the executable).
   std::string output;              ///< File whose existence means the job is done.
+  /// The plan's output folder (ExperimentPlan::out_dir): the cache of its inputs' digests
+  /// (fingerprint.h) and the reports made from its results (report.h) are there.
+  std::string plan_dir;
   bool stdout_is_output = false;   ///< The command prints its result; it is written atomically to `output`.
   std::string world;               ///< Name of the data set (folder name) the job belongs to.
   // The job's traversal as a source (dataset_index.h), for maps, scores and runs:
@@ -77,7 +80,8 @@ ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_
 std::vector<std::string> experiment_rerun(const std::string& config_path, const std::vector<std::string>& data_overrides,
                                           const std::string& out_dir);
 /// Writes plan.json (every job with its command) and plan.txt (one shell line per job,
-/// `steadymap_exe <plan.rerun> --job ID`, stages in order: see plan_stages in emit.h).
+/// `steadymap_exe <plan.rerun> --job ID`, stages in order: see plan_stages in emit.h), once
+/// `steadymap_exe` accepted the runs' command lines (refuse_runs_the_localizer_rejects, plan_checks.h).
 void write_plan_files(const ExperimentPlan& plan, const std::string& steadymap_exe);
 
 /// True when the job's result file exists and its stored fingerprint (fingerprint.h) is that of the job

@@ -37,7 +37,16 @@ std::vector<RunResult> collect_results(const ExperimentPlan& plan, std::vector<s
 /// results.csv, results.md (Table III layout + filter scores, "not available (no truth)" for the
 /// localisation traversals without the simulator's truth) and the figures (via python3/matplotlib,
 /// see make_figures: a missing plot script or interpreter is one line on `warnings`, the tables are
-/// written all the same). Returns the Markdown table text.
+/// written all the same). Returns the Markdown table text. When some of the plan's runs have no
+/// result, results.md says so first, naming them; when none is missing, the copies retire_reports
+/// set aside are removed.
 std::string write_reports(const ExperimentPlan& plan, const std::vector<RunResult>& results, std::ostream& warnings);
+
+/// Sets the reports of the plan folder `out_dir` aside before a job runs, so that a run that fails or
+/// is interrupted leaves none that look current: results.csv, results.md and cells.csv are renamed
+/// results.stale.csv, results.stale.md and cells.stale.csv, and the figures made from them
+/// (fig3_*.png, ate_vs_days.png) are removed. Reports that are not there are left alone (a copy set
+/// aside before stays). write_reports writes them again.
+void retire_reports(const std::string& out_dir);
 
 }  // namespace steadymap

@@ -21,8 +21,9 @@ struct RunCounts {
 };
 
 /// Runs one job unless its result is fresh (job_done: output present, fingerprint unchanged); with
-/// `require_fresh` every job runs. The old result and fingerprint are removed before the job runs and
-/// the new fingerprint stored after it succeeded. For a run, evaluates its estimate against the
+/// `require_fresh` every job runs. The old result and fingerprint are removed before the job runs, the
+/// plan's reports set aside (retire_reports, report.h: they no longer describe the results), and the
+/// new fingerprint stored after it succeeded. For a run, evaluates its estimate against the
 /// reference and writes result.json atomically; the job's stdout/stderr go to <output folder>/<id>.log.
 /// Throws InputError when the job fails (its log is named in the message).
 JobOutcome run_job(const ExperimentJob& job, const std::string& steadymap_exe, bool require_fresh = false);

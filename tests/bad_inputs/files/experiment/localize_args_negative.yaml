@@ -1,0 +1,3 @@
+map_types: [baseline]
+methods: [baseline]
+localize_args: [--particles, "-5"]
