@@ -13,7 +13,7 @@ foreach(module ${STEADYMAP_ENABLED_MODULES})
     list(APPEND command_libraries steadymap_${module})
   endif()
 endforeach()
-add_executable(steadymap main.cc output_roles.cc progress.cc quiet.cc usage.cc ${command_sources})
+add_executable(steadymap main.cc command_line.cc output_roles.cc progress.cc quiet.cc usage.cc ${command_sources})
 target_compile_definitions(steadymap PRIVATE ${command_definitions})
 target_include_directories(steadymap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(steadymap PRIVATE steadymap::formats ${command_libraries} CLI11::CLI11

@@ -2,8 +2,10 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <set>
 
 #include "progress.h"
+#include "command_line.h"
 #include "commands.h"
 #include "output_roles.h"
 #include "number_checks.h"
@@ -51,34 +53,26 @@ ProgressFn progress_display(bool quiet) {
 }
 
 #ifdef STEADYMAP_WITH_EXPERIMENT
-/// The options every traversal's build of a plan gets (all but the traversals, the output and the plan's own).
-std::vector<std::string> forwarded_options(const BuildArgs& a) {
-  std::vector<std::string> out;
-  auto add = [&](const char* flag, const std::string& value) {
-    if (!value.empty()) out.insert(out.end(), {flag, value});
-  };
-  add("--format", a.format);
-  add("--map-type", a.map_type);
-  add("--classes", a.classes);
-  add("--labels", a.labels);
-  add("--poses", a.poses);
-  add("--config", a.config);
-  add("--extrinsics", a.extrinsics);
-  if (a.max_scans) add("--max-scans", std::to_string(a.max_scans));
-  if (a.checkpoint_every) add("--checkpoint-every", std::to_string(a.checkpoint_every));
-  return out;
+/// The options of the plan itself, which its jobs do not get.
+const std::set<std::string> kPlanOptions = {"--plan-only", "--job", "--emit", "--max-running", "--jobs", "--plan-dir", "--quiet"};
+
+/// The options every traversal's build of a plan gets: all that were given but the traversals, the
+/// output, the plan's own and those the plan sets per job (threads, checkpoints).
+std::vector<std::string> forwarded_options(const CLI::App& cmd) {
+  std::set<std::string> except = kPlanOptions;
+  except.insert({"--traversal", "--world-from", "--output", "--threads", "--checkpoint-dir", "--resume"});
+  return given_arguments(cmd, except);
 }
 
 /// build --plan-only / --job / --emit / --jobs N: a job per traversal and their merge (map_build_plan.h).
-void run_build_plan(const BuildArgs& a) {
+void run_build_plan(const BuildArgs& a, const CLI::App& cmd) {
   if (!a.checkpoint_dir.empty() || a.resume) {
     throw InputError("build: --checkpoint-dir and --resume are per build; a plan's builds keep checkpoints with --checkpoint-every");
   }
   MapBuildRequest r;
   r.traversals = a.traversals;
   r.world_from = a.world_traversal;
-  const std::vector<std::string> options = forwarded_options(a);
-  r.build_args = options;
+  r.build_args = forwarded_options(cmd);
   if (a.checkpoint_every) r.build_args.push_back("--resume");  // a task killed and run again continues its build
   r.output = a.output;
   r.plan_dir = a.plan_dir;
@@ -86,11 +80,9 @@ void run_build_plan(const BuildArgs& a) {
   const ClusterRunConfig cluster = checked_cluster(a.plan, ClusterRunConfig{});
   ExperimentPlan plan = make_map_build_plan(r);
   plan.rerun = {"build"};
-  for (const std::string& t : a.traversals) plan.rerun.insert(plan.rerun.end(), {"--traversal", t});
-  if (!a.world_traversal.empty()) plan.rerun.insert(plan.rerun.end(), {"--world-from", a.world_traversal});
-  plan.rerun.insert(plan.rerun.end(), options.begin(), options.end());
-  if (a.threads > 0) plan.rerun.insert(plan.rerun.end(), {"--threads", std::to_string(a.threads)});
-  plan.rerun.insert(plan.rerun.end(), {"-o", a.output, "--plan-dir", plan.out_dir});
+  const std::vector<std::string> given = given_arguments(cmd, kPlanOptions);
+  plan.rerun.insert(plan.rerun.end(), given.begin(), given.end());
+  plan.rerun.insert(plan.rerun.end(), {"--plan-dir", plan.out_dir});
   const std::string exe = self_executable();
   write_plan_files(plan, exe);
   if (handle_plan_modes(plan, a.plan, cluster, exe, false)) return;
@@ -118,7 +110,7 @@ void add_build_command(CLI::App& app) {
                                                   "truth/poses_velodyne.tum; FILE.tum: a KITTI/PCD source's sensor poses (z up, like VIEWPOINT)"));
   reads(cmd->add_option("--config", a->config, "YAML configuration (see pipeline/config/build_default.yaml)"));
   reads_folder(cmd->add_option("--extrinsics", a->extrinsics, "Extrinsics folder; default <traversal>/extrinsics, else the SDK values"));
-  checked(cmd->add_option("--threads", a->threads, "Ray-traversal threads, 1 or 2 (the map does not depend on it; reading and mapping already run on two threads)"), {1, 256, "", false, true});
+  checked(cmd->add_option("--threads", a->threads, "Ray-traversal threads (at most 2 are used; the map does not depend on it; reading and mapping already run on two threads)"), {1, 256, "", false, true});
   checked(cmd->add_option("--checkpoint-every", a->checkpoint_every, "Write a checkpoint every N scans (0 = never)"), NumberRange{0, 1e12, "", false, true});
   writes(cmd->add_option("--checkpoint-dir", a->checkpoint_dir, "Checkpoint folder; default <output>.checkpoint"));
   cmd->add_flag("--resume", a->resume, "Continue a killed build from its checkpoint (without one: start from the first scan)");
@@ -133,10 +125,10 @@ void add_build_command(CLI::App& app) {
                           "--plan-only, run here; without it one build of all traversals)"),
           {1, 1024, "", false, true});
 #endif
-  cmd->callback([a, &app] {
+  cmd->callback([a, cmd] {
 #ifdef STEADYMAP_WITH_EXPERIMENT
     if (plan_mode_requested(a->plan) || a->jobs > 0) {
-      run_build_plan(*a);
+      run_build_plan(*a, *cmd);
       return;
     }
 #endif
@@ -155,14 +147,8 @@ void add_build_command(CLI::App& app) {
     o.checkpoint_every = a->checkpoint_every;
     o.resume = a->resume;
     o.max_scans = a->max_scans;
-    o.command_line = "steadymap build";
-    for (const std::string& t : a->traversals) o.command_line += " --traversal " + t;
-    o.command_line += " --classes " + o.map_classes.to_string() + " --poses " + a->poses + " -o " + a->output;
-    if (!a->config.empty()) o.command_line += " --config " + a->config;
-    if (!a->world_traversal.empty()) o.command_line += " --world-from " + a->world_traversal;
-    if (!a->labels.empty()) o.command_line += " --labels " + a->labels;
-    if (!a->format.empty()) o.command_line += " --format " + a->format;
-    (void)app;
+    o.command_line = shell_line(given_arguments(*cmd));
+    o.command_line.insert(0, "steadymap build ");
     const BuildSummary s = build_map(o, progress_display(a->quiet));
     std::printf("wrote %s: %zu submaps, %zu cells, δm = %s\n", s.output.c_str(), s.submaps, s.cells, o.map_classes.to_string().c_str());
     std::printf("scans %llu (%llu outside the poses' time span, not used), points %llu, fused %llu\n",

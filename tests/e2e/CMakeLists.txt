@@ -29,6 +29,11 @@ add_test(NAME e2e_same_recording
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/same_recording.py --steadymap $<TARGET_FILE:steadymap>
           --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/same_recording)
 set_tests_properties(e2e_same_recording PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 600 LABELS e2e)
+# A map's recorded command line holds every option given; a plan forwards the builds' options.
+add_test(NAME e2e_provenance
+  COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/provenance.py --steadymap $<TARGET_FILE:steadymap>
+          --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/provenance)
+set_tests_properties(e2e_provenance PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 300 LABELS e2e)
 # Issue 19: a KITTI sequence and a PCD folder through build -> localize -> evaluate.
 add_test(NAME e2e_sources
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/sources.py --steadymap $<TARGET_FILE:steadymap>
