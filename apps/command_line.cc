@@ -25,21 +25,4 @@ std::vector<std::string> given_arguments(const CLI::App& command, const std::set
   return words;
 }
 
-std::string shell_line(const std::vector<std::string>& words) {
-  std::string line;
-  for (const std::string& w : words) {
-    if (!line.empty()) line += ' ';
-    const bool plain = !w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789"
-                                                         "-_./=:,@%+") == std::string::npos;
-    if (plain) {
-      line += w;
-      continue;
-    }
-    line += '\'';
-    for (const char c : w) line += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    line += '\'';
-  }
-  return line;
-}
-
 }  // namespace steadymap::cli

@@ -1,7 +1,7 @@
 #pragma once
 // A command's arguments as the user gave them, read back from the parsed options: the one source of
-// a map's recorded command line (provenance) and of the options a plan forwards to its jobs, so the
-// two can never disagree or forget an option.
+// a map's recorded command line (provenance, joined by formats/shell_words.h) and of the options a
+// plan forwards to its jobs, so the two can never disagree or forget an option.
 #include <set>
 #include <string>
 #include <vector>
@@ -15,8 +15,5 @@ namespace steadymap::cli {
 /// ("--emit slurm DIR"), a flag by its name, a positional by its values alone. Options whose long
 /// name (with its dashes, "--output") is in `except` are left out, as are the help flags.
 std::vector<std::string> given_arguments(const CLI::App& command, const std::set<std::string>& except = {});
-
-/// `words` joined by spaces, each single-quoted where a POSIX shell would split or expand it.
-std::string shell_line(const std::vector<std::string>& words);
 
 }  // namespace steadymap::cli

@@ -10,6 +10,7 @@
 #include "output_roles.h"
 #include "number_checks.h"
 #include "steadymap/formats/error.h"
+#include "steadymap/formats/shell_words.h"
 #include "steadymap/pipeline/map_build.h"
 #ifdef STEADYMAP_WITH_EXPERIMENT
 #include "experiment_plan_modes.h"
@@ -147,7 +148,7 @@ void add_build_command(CLI::App& app) {
     o.checkpoint_every = a->checkpoint_every;
     o.resume = a->resume;
     o.max_scans = a->max_scans;
-    o.command_line = shell_line(given_arguments(*cmd));
+    o.command_line = shell_words(given_arguments(*cmd));
     o.command_line.insert(0, "steadymap build ");
     const BuildSummary s = build_map(o, progress_display(a->quiet));
     std::printf("wrote %s: %zu submaps, %zu cells, δm = %s\n", s.output.c_str(), s.submaps, s.cells, o.map_classes.to_string().c_str());

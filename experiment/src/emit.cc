@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "shell.h"
+#include "steadymap/formats/shell_words.h"
 #include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/error.h"
 

@@ -10,7 +10,7 @@
 #include "steadymap/experiment/fingerprint.h"
 #include "steadymap/experiment/plan_checks.h"
 #include "steadymap/formats/atomic_file.h"
-#include "shell.h"
+#include "steadymap/formats/shell_words.h"
 
 namespace steadymap {
 namespace fs = std::filesystem;

@@ -1,5 +1,6 @@
 #pragma once
-// Internal: command lines for shell scripts (plan.txt, the scripts of --emit).
+// Command lines as a POSIX shell reads them: plan.txt, the scripts of --emit, a map's recorded
+// command line.
 #include <string>
 #include <vector>
 
