@@ -38,7 +38,7 @@ def main():
     copy = os.path.join(opts.work, "copy_of_" + os.path.basename(t1))
     shutil.copytree(t1, copy, symlinks=True)
     link = os.path.join(opts.work, "link")
-    os.symlink(t1, link)
+    os.symlink(os.path.abspath(t1), link)
     build = [opts.steadymap, "build", "--map-type", "baseline", "--max-scans", "15", "--quiet"]
     problems = []
     checked = [0]
