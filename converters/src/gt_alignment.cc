@@ -1,6 +1,7 @@
 #include "steadymap/converters/gt_alignment.h"
 
 #include <ceres/ceres.h>
+#include <glog/logging.h>
 
 #include <algorithm>
 #include <cmath>
@@ -41,6 +42,17 @@ void require_pairs(const std::vector<AlignmentPair>& pairs) {
     throw InputError("ground-truth alignment: expected at least 2 matched (ground truth, odometry) stamps, found " +
                      std::to_string(pairs.size()) + " (do the time spans overlap?)");
   }
+}
+
+/// Ceres also reports why it stopped through glog, on stderr (before InitGoogleLogging glog writes
+/// every message there). The Summary carries the same reasons into AlignmentResult::message, so
+/// glog keeps only its fatal messages; set once, never restored (no thread races on the flag).
+void silence_ceres_log() {
+  static const bool silenced = [] {
+    FLAGS_minloglevel = google::GLOG_FATAL;
+    return true;
+  }();
+  (void)silenced;
 }
 
 Eigen::Vector2d apply(const Pose2& T, const Eigen::Vector2d& p) {
@@ -108,6 +120,8 @@ AlignmentResult fit_se2_ceres(const std::vector<AlignmentPair>& pairs, const Ali
   solver.parameter_tolerance = 1e-12;
   solver.num_threads = 1;
   solver.logging_type = ceres::SILENT;
+  solver.minimizer_progress_to_stdout = false;
+  silence_ceres_log();
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
   AlignmentResult r;

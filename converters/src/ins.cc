@@ -11,21 +11,26 @@
 namespace steadymap {
 namespace {
 
+/// No vehicle an INS logs moves faster than this [m/s]: a larger velocity is a corrupt record.
+constexpr double kMaxSpeed_mps = 1000.0;
+
+/// A row's values, each within what it can physically be: latitude and longitude in degrees,
+/// positions within kMaxCoordinate_m of the UTM origin, velocities within kMaxSpeed_mps.
 InsRecord parse_row(const detail::CsvRow& row) {
   InsRecord r;
   r.stamp_us = row.integer(0);
   r.status = row.text(1);
   r.good = r.status == kInsSolutionGood;
-  r.latitude = row.number(2);
-  r.longitude = row.number(3);
-  r.altitude = row.number(4);
-  r.northing = row.number(5);
-  r.easting = row.number(6);
-  r.down = row.number(7);
+  r.latitude = row.bounded(2, 90.0, "a latitude in degrees");
+  r.longitude = row.bounded(3, 180.0, "a longitude in degrees");
+  r.altitude = row.bounded(4, detail::kMaxCoordinate_m, "an altitude in metres");
+  r.northing = row.bounded(5, detail::kMaxCoordinate_m, "a UTM northing in metres");
+  r.easting = row.bounded(6, detail::kMaxCoordinate_m, "a UTM easting in metres");
+  r.down = row.bounded(7, detail::kMaxCoordinate_m, "a down coordinate in metres");
   r.utm_zone = row.text(8);
-  r.v_north = row.number(9);
-  r.v_east = row.number(10);
-  r.v_down = row.number(11);
+  r.v_north = row.bounded(9, kMaxSpeed_mps, "a velocity in m/s");
+  r.v_east = row.bounded(10, kMaxSpeed_mps, "a velocity in m/s");
+  r.v_down = row.bounded(11, kMaxSpeed_mps, "a velocity in m/s");
   r.roll = row.number(12);
   r.pitch = row.number(13);
   r.yaw = row.number(14);

@@ -136,6 +136,49 @@ class ScanFileSource : public Source {
 };
 
 // ---------------------------------------------------------------------------------------------
+/// Scan i stamped i · period [s] (a folder without times.txt).
+std::vector<Timestamp> evenly_spaced(std::size_t count, double period_s) {
+  std::vector<Timestamp> out;
+  for (std::size_t i = 0; i < count; ++i) out.push_back(std::llround(static_cast<double>(i) * period_s * 1e6));
+  return out;
+}
+
+/// The number a KITTI scan file is named by ("000123.bin" → 123), or -1 when its stem is not a
+/// whole number of at most 9 digits.
+std::int64_t scan_number(const std::string& path) {
+  const std::string s = stem(path);
+  std::int64_t n = -1;
+  if (s.empty() || s.size() > 9 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; })) return -1;
+  return detail::parse_int64(s, &n) ? n : -1;
+}
+
+/// Scan n pairs with line n + 1 of times.txt and poses.txt, so the scans (in order) must be
+/// numbered 0, 1, …, N − 1: a gap or a scan not named by its number is refused, naming the scan.
+void check_scan_numbers(const std::vector<std::string>& scans, const std::string& paired_with) {
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    const std::int64_t n = scan_number(scans[i]);
+    if (n < 0) {
+      throw InputError(located(scans[i], "scan number", "expected a scan named by its number (NNNNNN.bin, paired with that line of " +
+                                                            paired_with + "), found " + quote_input(fs::path(scans[i]).filename().string())));
+    }
+    if (n != static_cast<std::int64_t>(i)) {
+      char want[24];
+      std::snprintf(want, sizeof want, "%06zu", i);
+      throw InputError(located(scans[i], "scan number", std::string("expected scan ") + want + " next (scans numbered 0, 1, 2, … without gaps: scan n " +
+                                                            "pairs with line n + 1 of " + paired_with + "), found scan " + std::to_string(n) +
+                                                            (n > static_cast<std::int64_t>(i) ? " (a gap: " + std::string(want) + ".bin is missing)" : " again")));
+    }
+  }
+}
+
+/// poses.txt of the sequence, or the odometry kit's <root>/poses/NN.txt beside sequences/; "" if neither exists.
+std::string kitti_poses_file(const fs::path& root, const std::string& name) {
+  const fs::path beside = root / "poses.txt";
+  if (is_file(beside)) return beside.string();
+  const fs::path odometry = root.parent_path().parent_path() / "poses" / (name + ".txt");
+  return is_file(odometry) ? odometry.string() : "";
+}
+
 class KittiSource final : public ScanFileSource {
  public:
   KittiSource(const std::string& dir, const SourceOptions& o) : ScanFileSource(dir) {
@@ -145,32 +188,47 @@ class KittiSource final : public ScanFileSource {
       throw InputError(located((root / "velodyne").string(), "", "expected KITTI scans velodyne/NNNNNN.bin, found none"));
     }
     const std::string times = (root / "times.txt").string();
-    if (is_file(times)) {
-      stamps_ = read_kitti_times(times);
-      if (stamps_.size() != scans_.size()) {
-        throw InputError(located(times, "line count", "expected " + std::to_string(scans_.size()) + " times (one per scan in velodyne/), found " +
-                                                          std::to_string(stamps_.size())));
-      }
-    } else {  // no times.txt: scan i at i · scan_period_s
-      for (std::size_t i = 0; i < scans_.size(); ++i) stamps_.push_back(std::llround(static_cast<double>(i) * o.scan_period_s * 1e6));
+    const std::string poses = o.poses_tum.empty() ? kitti_poses_file(root, name()) : "";
+    if (is_file(times) || !poses.empty()) {  // files whose lines pair with the scans by number
+      check_scan_numbers(scans_, is_file(times) && !poses.empty() ? "times.txt and " + poses : is_file(times) ? "times.txt" : poses);
     }
+    stamps_ = is_file(times) ? read_times(times) : evenly_spaced(scans_.size(), o.scan_period_s);
     if (!o.poses_tum.empty()) {
-      const Trajectory tum = read_tum(o.poses_tum);
-      std::vector<Timestamp> s;
-      std::vector<Eigen::Isometry3d> T;
-      for (const StampedPose& p : tum.poses()) s.push_back(p.stamp_us), T.push_back(p.T_world_body);
-      poses_ = SensorTrajectory(to_z_down(s, T, o.poses_tum), Eigen::Isometry3d::Identity());
-      has_poses_ = true;
-      poses_used_ = "TUM " + o.poses_tum + " (z up, converted to z down)";
-      return;
+      read_tum_poses(o.poses_tum);
+    } else if (!poses.empty()) {
+      read_poses_txt(poses, (root / "calib.txt").string());
+    }  // else no poses: scans only (localize with --odometry, no build)
+  }
+  SourceFormat format() const override { return SourceFormat::kKitti; }
+  VelodyneScan read_scan(Timestamp stamp) const override {
+    SemanticKittiScan k = read_semantickitti_bin(scan_path(stamp));
+    return z_up_scan(stamp, std::move(k.points_sensor), std::move(k.remission));
+  }
+  std::string labels_path(Timestamp stamp) const override { return (fs::path(dir()) / "labels" / label_file_name(stamp)).string(); }
+  bool has_labels(Timestamp stamp) const override { return is_file(labels_path(stamp)); }
+  std::vector<std::uint32_t> read_scan_labels(Timestamp stamp, std::size_t n) const override { return read_labels(labels_path(stamp), n); }
+
+ private:
+  std::vector<Timestamp> read_times(const std::string& times) const {
+    std::vector<Timestamp> t = read_kitti_times(times);
+    if (t.size() != scans_.size()) {
+      throw InputError(located(times, "line count", "expected " + std::to_string(scans_.size()) + " times (one per scan in velodyne/), found " +
+                                                        std::to_string(t.size())));
     }
-    std::string poses = (root / "poses.txt").string();
-    if (!is_file(poses)) {  // the KITTI odometry layout: <root>/sequences/NN, <root>/poses/NN.txt
-      const fs::path odometry = root.parent_path().parent_path() / "poses" / (name() + ".txt");
-      if (is_file(odometry)) poses = odometry.string();
-    }
-    if (!is_file(poses)) return;  // no poses: scans only (localize with --odometry, no build)
-    const std::string calib = (root / "calib.txt").string();
+    return t;
+  }
+
+  void read_tum_poses(const std::string& tum_path) {
+    const Trajectory tum = read_tum(tum_path);
+    std::vector<Timestamp> s;
+    std::vector<Eigen::Isometry3d> T;
+    for (const StampedPose& p : tum.poses()) s.push_back(p.stamp_us), T.push_back(p.T_world_body);
+    poses_ = SensorTrajectory(to_z_down(s, T, tum_path), Eigen::Isometry3d::Identity());
+    has_poses_ = true;
+    poses_used_ = "TUM " + tum_path + " (z up, converted to z down)";
+  }
+
+  void read_poses_txt(const std::string& poses, const std::string& calib) {
     if (!is_file(calib)) {
       throw InputError(located(calib, "", "expected the KITTI calibration with Tr (lidar → camera 0) to read " + poses + ", found no such file"));
     }
@@ -186,14 +244,6 @@ class KittiSource final : public ScanFileSource {
     has_poses_ = true;
     poses_used_ = "KITTI " + poses + " with Tr of " + calib + " (T_world_lidar = inv(Tr)·P·Tr, converted to z down)";
   }
-  SourceFormat format() const override { return SourceFormat::kKitti; }
-  VelodyneScan read_scan(Timestamp stamp) const override {
-    SemanticKittiScan k = read_semantickitti_bin(scan_path(stamp));
-    return z_up_scan(stamp, std::move(k.points_sensor), std::move(k.remission));
-  }
-  std::string labels_path(Timestamp stamp) const override { return (fs::path(dir()) / "labels" / label_file_name(stamp)).string(); }
-  bool has_labels(Timestamp stamp) const override { return is_file(labels_path(stamp)); }
-  std::vector<std::uint32_t> read_scan_labels(Timestamp stamp, std::size_t n) const override { return read_labels(labels_path(stamp), n); }
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -226,7 +276,7 @@ class PcdSource final : public ScanFileSource {
                                                             std::to_string(stamps_.size())));
         }
       } else {
-        for (std::size_t i = 0; i < scans_.size(); ++i) stamps_.push_back(std::llround(static_cast<double>(i) * o.scan_period_s * 1e6));
+        stamps_ = evenly_spaced(scans_.size(), o.scan_period_s);
       }
       poses_used_ = "VIEWPOINT of each PCD in " + folder.string() + " (z up, converted to z down)" +
                     (is_file(times) ? ", stamps from " + times : ", no times.txt: scan i at i·" + std::to_string(o.scan_period_s) + " s");
@@ -308,22 +358,63 @@ Eigen::Isometry3d matrix_3x4(const std::vector<double>& v) {
   return T;
 }
 
+/// How far a matrix printed to 6 significant digits may be from a rotation (RᵀR − I, det − 1);
+/// KITTI's own poses and Tr are within 3e-7. A larger error is not a rotation (a scale, a shear,
+/// a singular or a mirrored block).
+constexpr double kRotationTolerance = 1e-4;
+
+/// A 3×4 matrix [R | t] (poses.txt, calib.txt's Tr) must be a rigid transform: R a rotation
+/// (RᵀR = I and det R = +1 within kRotationTolerance) and t within kMaxCoordinate_m.
+void check_rigid(const Eigen::Isometry3d& T, const detail::LineReader& r, const std::string& where, const std::string& what) {
+  const Eigen::Matrix3d R = T.matrix().topLeftCorner<3, 3>();
+  const double orthonormal = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), det = R.determinant();
+  if (!(orthonormal <= kRotationTolerance) || !(std::abs(det - 1.0) <= kRotationTolerance)) {
+    throw InputError(located(r.path(), where, "expected " + what + " with a rotation block (RᵀR = I and det R = +1 within " +
+                                                  detail::number_text(kRotationTolerance) + "), found max |RᵀR − I| = " + detail::number_text(orthonormal) +
+                                                  ", det R = " + detail::number_text(det)));
+  }
+  const double far = T.translation().cwiseAbs().maxCoeff();
+  if (!(far <= detail::kMaxCoordinate_m)) {
+    throw InputError(located(r.path(), where, "expected " + what + " with a translation within " + detail::number_text(detail::kMaxCoordinate_m) +
+                                                  " m, found " + detail::number_text(far) + " m"));
+  }
+}
+
+/// No scan time lies farther than this from its sequence's clock origin [s] (3000 years): a
+/// larger one is a corrupt record, and would overflow the µs stamps.
+constexpr double kMaxTime_s = 1e11;
+
 }  // namespace
 
 Eigen::Isometry3d read_kitti_calib_tr(const std::string& path) {
   detail::LineReader r(path, "KITTI calib.txt");
+  std::map<std::string, int> key_line;  // each key at most once
   std::string line;
+  Eigen::Isometry3d Tr = Eigen::Isometry3d::Identity();
   while (r.next(&line)) {
-    if (line.rfind("Tr:", 0) == 0) return matrix_3x4(numbers(line.substr(3), 12, r, "the 3×4 matrix Tr, row-major"));
+    const std::size_t colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    const std::string key = line.substr(0, colon);
+    if (const auto [it, first] = key_line.emplace(key, r.line_number()); !first) {
+      throw InputError(located(path, r.where() + ", key " + quote_input(key), "expected each key once, found it again (first on line " +
+                                                                                  std::to_string(it->second) + ")"));
+    }
+    if (key != "Tr") continue;
+    Tr = matrix_3x4(numbers(line.substr(colon + 1), 12, r, "the 3×4 matrix Tr, row-major"));
+    check_rigid(Tr, r, r.where() + ", key 'Tr'", "the lidar → camera 0 transform Tr");
   }
-  throw InputError(located(path, "", "expected a line \"Tr: <12 numbers>\" (lidar → camera 0), found none"));
+  if (!key_line.count("Tr")) throw InputError(located(path, "", "expected a line \"Tr: <12 numbers>\" (lidar → camera 0), found none"));
+  return Tr;
 }
 
 std::vector<Eigen::Isometry3d> read_kitti_poses(const std::string& path) {
   detail::LineReader r(path, "KITTI poses.txt");
   std::vector<Eigen::Isometry3d> out;
   std::string line;
-  while (r.next(&line)) out.push_back(matrix_3x4(numbers(line, 12, r, "a 3×4 pose matrix, row-major")));
+  while (r.next(&line)) {
+    out.push_back(matrix_3x4(numbers(line, 12, r, "a 3×4 pose matrix, row-major")));
+    check_rigid(out.back(), r, r.where(), "a pose");
+  }
   if (out.empty()) throw InputError(located(path, "", "expected one 3×4 pose per line, found an empty file"));
   return out;
 }
@@ -333,7 +424,11 @@ std::vector<Timestamp> read_kitti_times(const std::string& path) {
   std::vector<Timestamp> out;
   std::string line;
   while (r.next(&line)) {
-    const Timestamp t = std::llround(numbers(line, 1, r, "the scan time in seconds")[0] * 1e6);
+    const double s = numbers(line, 1, r, "the scan time in seconds")[0];
+    if (std::abs(s) > kMaxTime_s) {
+      throw InputError(located(path, r.where(), "expected a scan time in seconds, |value| ≤ " + detail::number_text(kMaxTime_s) + ", found " + detail::number_text(s)));
+    }
+    const Timestamp t = std::llround(s * 1e6);
     detail::check_increasing(path, r.where(), out.empty() ? 0 : out.back(), t, !out.empty());
     out.push_back(t);
   }

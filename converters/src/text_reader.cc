@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <iterator>
@@ -84,6 +85,12 @@ bool parse_finite(const std::string& token, double* value) {
   return ec == std::errc() && ptr == end && std::isfinite(*value);
 }
 
+std::string number_text(double value) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", value);
+  return buf;
+}
+
 void check_increasing(const std::string& path, const std::string& where, std::int64_t previous, std::int64_t current,
                       bool have_previous) {
   if (have_previous && current <= previous) {
@@ -111,6 +118,15 @@ std::int64_t CsvRow::integer(std::size_t column) const {
 double CsvRow::number(std::size_t column) const {
   double v = 0;
   if (!parse_finite(fields_[column], &v)) fail(column, "a finite number");
+  return v;
+}
+
+double CsvRow::bounded(std::size_t column, double max_abs, const std::string& what) const {
+  const double v = number(column);
+  if (std::abs(v) > max_abs) {
+    throw InputError(located(path_, where_ + ", column '" + (*names_)[column] + "'",
+                             "expected " + what + ", |value| ≤ " + number_text(max_abs) + ", found " + number_text(v)));
+  }
   return v;
 }
 

@@ -8,6 +8,10 @@
 
 namespace steadymap::detail {
 
+/// No coordinate of a position on Earth in a UTM, map or world frame lies farther from its origin
+/// than this [m] (UTM northings stay below 1e7 m): a larger one is a corrupt record.
+constexpr double kMaxCoordinate_m = 1e8;
+
 /// Reads a text file line by line; strips a trailing '\r'; counts lines from 1.
 class LineReader {
  public:
@@ -44,6 +48,8 @@ class CsvRow {
   std::int64_t integer(std::size_t column) const;
   /// Finite decimal number; errors on garbage, NaN and Inf.
   double number(std::size_t column) const;
+  /// Finite number with |value| ≤ max_abs; errors "expected <what>, |value| ≤ <max_abs>, found <value>".
+  double bounded(std::size_t column, double max_abs, const std::string& what) const;
   /// Non-empty text.
   const std::string& text(std::size_t column) const;
 
@@ -71,6 +77,9 @@ class CsvReader {
 /// Parses a whole token as a base-10 integer / finite double; false if it is not one.
 bool parse_int64(const std::string& token, std::int64_t* value);
 bool parse_finite(const std::string& token, double* value);
+
+/// A number in messages: 6 significant digits, "1e+308", "0.0001".
+std::string number_text(double value);
 
 /// Throws unless the stamps increase strictly: "expected a time stamp after <prev>, found <cur>".
 void check_increasing(const std::string& path, const std::string& where, std::int64_t previous, std::int64_t current,

@@ -105,9 +105,10 @@ std::unique_ptr<Source> open_robotcar_source(const std::string& dir);
 
 // ---- The readers' pieces, for tests and writers ----
 
-/// calib.txt: the 12 floats of the "Tr:" line as T_cam0_lidar. InputError (file, line, reason).
+/// calib.txt: the 12 floats of the "Tr:" line as T_cam0_lidar. InputError (file, line, reason),
+/// also for a key given twice or a Tr that is not a rigid transform (its 3×3 block a rotation).
 Eigen::Isometry3d read_kitti_calib_tr(const std::string& path);
-/// poses.txt: one 3×4 row-major matrix per line (T_cam0world_cam0(k)).
+/// poses.txt: one 3×4 row-major matrix per line (T_cam0world_cam0(k)), each a rigid transform.
 std::vector<Eigen::Isometry3d> read_kitti_poses(const std::string& path);
 /// times.txt: seconds per line → µs (rounded), strictly increasing.
 std::vector<Timestamp> read_kitti_times(const std::string& path);
@@ -121,12 +122,15 @@ struct PcdScan {
   std::vector<Eigen::Vector3f> points;  ///< as stored (the file's frame)
   std::vector<float> intensity;         ///< empty without an intensity field
   std::vector<std::uint32_t> labels;    ///< empty without a label field
-  Eigen::Isometry3d viewpoint = Eigen::Isometry3d::Identity();  ///< VIEWPOINT tx ty tz qw qx qy qz
+  Eigen::Isometry3d viewpoint = Eigen::Isometry3d::Identity();  ///< VIEWPOINT tx ty tz qw qx qy qz (identity without one)
 };
-/// Reads `path` with pcl::io::loadPCDFile. InputError (file, reason) when PCL cannot read it, when
-/// x, y or z is missing, or a coordinate is not finite.
+/// Reads `path` with pcl::io::loadPCDFile once its header and the size of its body are checked
+/// (CONVENTIONS §2.2). InputError (file, line or header field, reason) for an empty or garbage file,
+/// a header PCL would take on trust (sizes larger than the file, more points than any scan), short
+/// or non-numeric ascii rows, a VIEWPOINT that is not a pose, x, y or z missing or not finite.
 PcdScan read_pcd_scan(const std::string& path);
-/// The VIEWPOINT of a PCD (the header only) as T_world_sensor in the file's frames.
+/// The VIEWPOINT of a PCD (the header only) as T_world_sensor in the file's frames; InputError
+/// when the file has none (the poses must then come from a TUM file) or it is not a pose.
 Eigen::Isometry3d read_pcd_viewpoint(const std::string& path);
 /// Whether the PCD header lists a `label` field (the header only).
 bool pcd_has_label_field(const std::string& path);
