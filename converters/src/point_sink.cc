@@ -67,15 +67,6 @@ class PlySink final : public PointSink {
 
 }  // namespace
 
-std::size_t field_size(PointFieldType type) {
-  switch (type) {
-    case PointFieldType::kFloat32: return 4;
-    case PointFieldType::kUint8: return 1;
-    case PointFieldType::kUint32: return 4;
-  }
-  return 0;
-}
-
 PointSink::PointSink(std::string destination, std::vector<PointField> fields)
     : destination_(std::move(destination)), fields_(std::move(fields)), spool_path_(temporary_path_for(destination_)) {
   spool_ = std::fopen(spool_path_.c_str(), "wb");

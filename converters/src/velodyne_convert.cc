@@ -53,10 +53,6 @@ VelodyneScan hdl32_scan_from_raw(const VelodyneRaw& raw) {
   return scan;
 }
 
-std::vector<Eigen::Vector3f> hdl32_points_from_raw(const VelodyneRaw& raw) {
-  return hdl32_scan_from_raw(raw).points_sensor;
-}
-
 VelodyneScan read_velodyne_png(const std::string& path) {
   VelodyneScan scan = hdl32_scan_from_raw(read_velodyne_raw_png(path));
   scan.stamp_us = stamp_from_filename(path);

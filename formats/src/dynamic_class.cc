@@ -32,11 +32,6 @@ ClassSet ClassSet::parse(const std::string& text) {
   return set;
 }
 
-ClassSet ClassSet::from_bits(std::uint8_t bits) {
-  if (bits > 0b111) throw InputError("class set bits " + std::to_string(bits) + ": expected a value in 0..7");
-  return ClassSet(bits);
-}
-
 std::string ClassSet::to_string() const {
   std::string out;
   for (DynamicClass c : {DynamicClass::kStatic, DynamicClass::kSemiStatic, DynamicClass::kDynamic}) {

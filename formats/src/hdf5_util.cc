@@ -57,12 +57,6 @@ herr_t Handle::close() {
 
 void silence_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
-Handle create_group(const Where& w, hid_t parent, const std::string& name) {
-  Handle g(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
-  if (!g.valid()) fail(w, name, "cannot create group");
-  return g;
-}
-
 static void write_attr(const Where& w, hid_t obj, const std::string& name, hid_t file_type, hid_t mem_type,
                        const void* data, hsize_t count) {
   Handle space(count == 0 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &count, nullptr));
@@ -108,21 +102,6 @@ void write_dataset(const Where& w, hid_t parent, const std::string& name, hid_t 
   if ((rows > 0 && H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) || ds.close() < 0) {
     fail(w, name, "cannot write dataset (" + system_reason("disk full or I/O error?") + ")");
   }
-}
-
-void write_string_list(const Where& w, hid_t parent, const std::string& name, const std::vector<std::string>& values) {
-  Handle type(H5Tcopy(H5T_C_S1));
-  H5Tset_size(type.get(), H5T_VARIABLE);
-  H5Tset_cset(type.get(), H5T_CSET_UTF8);
-  std::vector<const char*> ptrs;
-  for (const auto& v : values) ptrs.push_back(v.c_str());
-  const hsize_t n = values.size();
-  Handle space(H5Screate_simple(1, &n, nullptr));
-  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
-  H5Pset_obj_track_times(dcpl.get(), false);
-  Handle ds(H5Dcreate2(parent, name.c_str(), type.get(), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT));
-  if (!ds.valid()) fail(w, name, "cannot create dataset");
-  if (n > 0 && H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()) < 0) fail(w, name, "cannot write");
 }
 
 bool has_link(hid_t parent, const std::string& name) { return H5Lexists(parent, name.c_str(), H5P_DEFAULT) > 0; }

@@ -26,18 +26,6 @@ PoseSource parse_pose_argument(const std::string& value, SourceOptions* source) 
   return PoseSource::kGroundTruth;
 }
 
-std::vector<std::string> missing_label_files(const std::string& traversal_dir, std::size_t limit, std::size_t* missing_count) {
-  const Traversal t(traversal_dir);
-  std::vector<std::string> out;
-  *missing_count = 0;
-  for (Timestamp s : t.velodyne_stamps()) {
-    if (t.has_labels(s)) continue;
-    if (out.size() < limit) out.push_back(t.labels_path(s));
-    ++*missing_count;
-  }
-  return out;
-}
-
 namespace build {
 
 std::pair<std::size_t, std::size_t> Plan::locate(std::uint64_t global) const {

@@ -55,12 +55,6 @@ double Track::v_at(double t) const {
   return (1 - w) * v[k] + w * v[k + 1];
 }
 
-double Track::a_at(double t) const {
-  const double f = std::clamp((t - t0) / dt, 0.0, static_cast<double>(s.size() - 1));
-  const std::size_t k = std::min(static_cast<std::size_t>(f), s.size() - 2);
-  return (v[k + 1] - v[k]) / dt;
-}
-
 namespace {
 
 // The state of one lane while it is simulated.

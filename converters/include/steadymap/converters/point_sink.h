@@ -16,7 +16,6 @@ struct PointField {
   std::string name;
   PointFieldType type = PointFieldType::kFloat32;
 };
-std::size_t field_size(PointFieldType type);
 
 /// A streaming writer of points with named scalar fields. Rows are spooled to a temporary file next
 /// to the destination; finish() writes header + rows to another temporary file and renames it into

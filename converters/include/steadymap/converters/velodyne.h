@@ -69,8 +69,6 @@ VelodyneScan read_velodyne_png(const std::string& path);
 /// The SDK conversion of a raw scan: ring-major, column order inside a ring, range > 1 m only,
 /// per-point stamps from the columns; the result equals the .bin of the same scan. stamp_us = 0.
 VelodyneScan hdl32_scan_from_raw(const VelodyneRaw& raw);
-/// The points only (same order as hdl32_scan_from_raw), sensor frame (z down).
-std::vector<Eigen::Vector3f> hdl32_points_from_raw(const VelodyneRaw& raw);
 /// One return of laser `laser` at range_m and azimuth_rad → point in the sensor frame (z down),
 /// computed in double like the SDK, rounded to float at the end.
 Eigen::Vector3f hdl32_point(int laser, double range_m, double azimuth_rad);

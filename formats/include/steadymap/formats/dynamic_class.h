@@ -28,7 +28,6 @@ class ClassSet {
   }
   constexpr bool empty() const { return bits_ == 0; }
   constexpr std::uint8_t bits() const { return bits_; }
-  static ClassSet from_bits(std::uint8_t bits);
   /// "S,E,D" order, e.g. "S" or "S,E".
   std::string to_string() const;
   friend constexpr bool operator==(ClassSet a, ClassSet b) { return a.bits_ == b.bits_; }

@@ -77,9 +77,6 @@ using ProgressFn = std::function<void(const BuildProgress&)>;
 /// δm, a checkpoint from another build, ...). `progress` is called about once a second.
 BuildSummary build_map(const BuildOptions& options, const ProgressFn& progress = {});
 
-/// Files a class selection would need that a traversal lacks: label files of its scans (at most
-/// `limit` names, plus the total count in *missing_count).
-std::vector<std::string> missing_label_files(const std::string& traversal_dir, std::size_t limit, std::size_t* missing_count);
 
 /// Peak resident set size of this process so far (VmHWM of /proc/self/status) [MB]; 0 if unknown.
 double peak_rss_mb();

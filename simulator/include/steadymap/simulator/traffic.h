@@ -51,7 +51,6 @@ struct Track {
   std::vector<double> s, v;
   double s_at(double t) const;
   double v_at(double t) const;
-  double a_at(double t) const;
   double t_end() const { return t0 + dt * static_cast<double>(s.size() - 1); }
 };
 

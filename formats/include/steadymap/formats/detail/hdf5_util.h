@@ -43,15 +43,12 @@ struct Where {
   std::string file;
 };
 
-// Writing (throw InputError naming file and object on failure).
-Handle create_group(const Where& w, hid_t parent, const std::string& name);
 void write_attr_string(const Where& w, hid_t obj, const std::string& name, const std::string& value);
 void write_attr_doubles(const Where& w, hid_t obj, const std::string& name, const std::vector<double>& values);
 void write_attr_ints(const Where& w, hid_t obj, const std::string& name, const std::vector<std::int64_t>& values);
 /// A rows × cols dataset (cols = 0 for 1-D), chunked, shuffled, deflated and Fletcher-32 checked.
 void write_dataset(const Where& w, hid_t parent, const std::string& name, hid_t mem_type, hid_t file_type,
                    const void* data, std::uint64_t rows, std::uint64_t cols);
-void write_string_list(const Where& w, hid_t parent, const std::string& name, const std::vector<std::string>& values);
 
 // Reading (throw InputError naming file, object, expected and found).
 Handle open_group(const Where& w, hid_t parent, const std::string& name);

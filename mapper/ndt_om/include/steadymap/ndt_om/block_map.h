@@ -94,8 +94,6 @@ class BlockMap {
  private:
   TileKey tile_of_cell(const CellKey& k) const { return tiling_.tile_of_cell(k, voxel_size_); }
   void count_cell(std::uint32_t block_index, int c);
-  /// The one tile holding the whole block, or false when the block straddles a tile border.
-  bool single_tile(std::uint32_t block_index, TileKey* tile) const;
 
   double voxel_size_;
   Tiling tiling_;
