@@ -14,15 +14,15 @@ GpsRecord parse_row(const detail::CsvReader& csv, const detail::CsvRow& row) {
   GpsRecord r;
   r.stamp_us = row.integer(0);
   const std::int64_t satellites = row.integer(1);
-  r.latitude = row.number(2);
-  r.longitude = row.number(3);
-  r.altitude = row.number(4);
-  r.latitude_sigma = row.number(5);
-  r.longitude_sigma = row.number(6);
-  r.altitude_sigma = row.number(7);
-  r.northing = row.number(8);
-  r.easting = row.number(9);
-  r.down = row.number(10);
+  r.latitude = row.bounded(2, 90.0, "a latitude in degrees");
+  r.longitude = row.bounded(3, 180.0, "a longitude in degrees");
+  r.altitude = row.bounded(4, detail::kMaxCoordinate_m, "an altitude in metres");
+  r.latitude_sigma = row.bounded(5, detail::kMaxCoordinate_m, "a standard deviation in metres");
+  r.longitude_sigma = row.bounded(6, detail::kMaxCoordinate_m, "a standard deviation in metres");
+  r.altitude_sigma = row.bounded(7, detail::kMaxCoordinate_m, "a standard deviation in metres");
+  r.northing = row.bounded(8, detail::kMaxCoordinate_m, "a UTM northing in metres");
+  r.easting = row.bounded(9, detail::kMaxCoordinate_m, "a UTM easting in metres");
+  r.down = row.bounded(10, detail::kMaxCoordinate_m, "a down coordinate in metres");
   r.utm_zone = row.text(11);
   if (satellites < 0 || satellites > 1000 || r.latitude_sigma < 0 || r.longitude_sigma < 0 || r.altitude_sigma < 0) {
     throw InputError(located(csv.lines().path(), csv.lines().where(),

@@ -11,6 +11,7 @@
 #include <random>
 
 #include "converters_test_util.h"
+#include "steadymap/converters/gps.h"
 #include "steadymap/converters/gt_alignment.h"
 #include "steadymap/converters/ins.h"
 #include "steadymap/converters/source.h"
@@ -294,6 +295,21 @@ TEST_F(ScratchFiles, InsValuesBeyondWhatTheyCanBeAreRefusedNamingLineAndColumn) 
   ASSERT_EQ(log.records.size(), 1u);
   EXPECT_EQ(log.records[0].northing, 9999999.5);
   EXPECT_EQ(log.records[0].latitude, -89.5);
+}
+
+TEST_F(ScratchFiles, GpsValuesBeyondWhatTheyCanBeAreRefusedNamingLineAndColumn) {
+  const std::string header =
+      "timestamp,num_satellites,latitude,longitude,altitude,latitude_sigma,longitude_sigma,altitude_sigma,northing,easting,"
+      "down,utm_zone\n";
+  auto row = [](const std::string& northing) {
+    return "0001547131010502681,7,51.762042,-1.262751,65.176138,0.766980,0.683444,0.955170," + northing +
+           ",619890.113928,-65.176138,30U\n";
+  };
+  EXPECT_INPUT_ERROR(read_gps_csv(file("north.csv", header + row("1e308"))), "north.csv: line 2, column 'northing'",
+                     "expected a UTM northing in metres, |value| ≤ 1e+08, found 1e+308");
+  const std::vector<GpsRecord> fixes = read_gps_csv(file("ok.csv", header + row("5736000.133896")));
+  ASSERT_EQ(fixes.size(), 1u);
+  EXPECT_EQ(fixes[0].northing, 5736000.133896);
 }
 
 // ---- the ground-truth alignment ----
