@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   steadymap::skip_hdf5_exit_cleanup();  // a failed archive write must end in its error, not a crash
   steadymap::install_interrupt_cleanup();  // SIGINT / SIGTERM: temporaries removed, exit 130 / 143
   std::signal(SIGXFSZ, SIG_IGN);         // over the file-size limit: a write error (EFBIG), not a kill
+  std::signal(SIGPIPE, SIG_IGN);         // a FIFO's reader gone: a write error (EPIPE), temporaries removed
   CLI::App app{"steadymap: lidar maps of what does not move (NDT-OM) and NDT-MCL localisation in them"};
   app.set_version_flag("--version", steadymap::writer_version_string());
   app.require_subcommand(1);

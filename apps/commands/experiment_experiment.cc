@@ -26,7 +26,7 @@ void add_experiment_command(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   reads(cmd->add_option("--config", args->config, "Experiment YAML (data_dir, map_types, methods, particles, seed, ...)"))->required();
-  writes(cmd->add_option("--out", args->out, "Output folder (plan, maps, runs, results)"))->required();
+  writes_folder(cmd->add_option("--out", args->out, "Output folder (plan, maps, runs, results)"))->required();
   reads(cmd->add_option("--data", args->data,
                   "Data set folder with a preset.json (written by `steadymap simulate`, or by hand for KITTI/PCD sequences: "
                   "docs/CONVENTIONS.md §2.3), once per world; overrides data_dir of the config"));

@@ -59,7 +59,7 @@ void run_one_job(const ExperimentPlan& plan, const std::string& id, const std::s
 void add_plan_mode_options(CLI::App* cmd, PlanModeArgs* a, const std::string& runs) {
   cmd->add_flag("--plan-only", a->plan_only, "Only write plan.json and plan.txt (one command line per job)");
   cmd->add_option("--job", a->job, "Run only this job of the plan (what plan.txt lines do)");
-  writes(cmd->add_option("--emit", a->emit,
+  writes_folder(cmd->add_option("--emit", a->emit,
                   "slurm DIR: write Slurm job arrays (one per stage, chained with afterok) and DIR/submit.sh; parallel DIR: "
                   "DIR/run.sh for GNU parallel. Their tasks " + runs + " from this folder"))
       ->expected(2)

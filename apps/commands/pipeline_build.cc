@@ -113,14 +113,14 @@ void add_build_command(CLI::App& app) {
   reads_folder(cmd->add_option("--extrinsics", a->extrinsics, "Extrinsics folder; default <traversal>/extrinsics, else the SDK values"));
   checked(cmd->add_option("--threads", a->threads, "Ray-traversal threads (at most 2 are used; the map does not depend on it; reading and mapping already run on two threads)"), {1, 256, "", false, true});
   checked(cmd->add_option("--checkpoint-every", a->checkpoint_every, "Write a checkpoint every N scans (0 = never)"), NumberRange{0, 1e12, "", false, true});
-  writes(cmd->add_option("--checkpoint-dir", a->checkpoint_dir, "Checkpoint folder; default <output>.checkpoint"));
+  writes_folder(cmd->add_option("--checkpoint-dir", a->checkpoint_dir, "Checkpoint folder; default <output>.checkpoint"));
   cmd->add_flag("--resume", a->resume, "Continue a killed build from its checkpoint (without one: start from the first scan)");
   checked(cmd->add_option("--max-scans", a->max_scans, "Use at most N scans per traversal (0 = all)"), NumberRange{0, 1e12, "", false, true});
   cmd->add_flag("-q,--quiet", a->quiet, "No progress display");
   writes(cmd->add_option("-o,--output", a->output, "Output archive (.h5)"))->required();
 #ifdef STEADYMAP_WITH_EXPERIMENT
   add_plan_mode_options(cmd, &a->plan, "run `steadymap build ... --job ID` (one build per traversal, then the merge)");
-  writes(cmd->add_option("--plan-dir", a->plan_dir, "With a plan: folder of plan.json, plan.txt and the per-traversal maps (default <output>.plan)"));
+  writes_folder(cmd->add_option("--plan-dir", a->plan_dir, "With a plan: folder of plan.json, plan.txt and the per-traversal maps (default <output>.plan)"));
   checked(cmd->add_option("--jobs", a->jobs,
                           "Build each traversal as its own job, N at once, then merge their maps into the output (the plan of "
                           "--plan-only, run here; without it one build of all traversals)"),

@@ -4,11 +4,11 @@
 #include <cstdio>
 #include <memory>
 
+#include "commands/archive_checks.h"
 #include "commands/commands.h"
 #include "commands/number_checks.h"
 #include "output_roles.h"
 #include "progress.h"
-#include "steadymap/formats/archive_check.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/pipeline/localize_job.h"
 
@@ -52,17 +52,6 @@ void print_summary(const LocalizeOptions& o, const LocalizeSummary& s) {
   }
 }
 
-/// Format 1 keeps structures libhdf5 parses without checksums: a crafted file can crash or hang the
-/// library mid-run, so localize reads format 2 only and names the remedy, which reads it isolated.
-void refuse_format1_map(const std::string& map) {
-  const SuperblockCheck superblock = check_superblock(map);
-  if (superblock.problem.empty() && superblock.version < 2) {
-    throw InputError(located(map, "", "a format-1 archive (HDF5 superblock version " + std::to_string(superblock.version) +
-                                          "); localize reads format 2: run `steadymap migrate --isolate " + map +
-                                          " -o NEW.h5` and localize in NEW.h5"));
-  }
-}
-
 }  // namespace
 
 void add_localize_command(CLI::App& app) {
@@ -103,7 +92,9 @@ void add_localize_command(CLI::App& app) {
   writes(cmd->add_option("-o,--output", o.output, "Estimated trajectory (TUM, T_world_velodyne)"))->required();
   // Declared last: its callback runs after the other options are set, and before the required
   // options are checked (as --help), so `localize --print-config [--config FILE]` needs no map.
-  cmd->add_flag_callback("--print-config", [args, seed] {
+  cmd->add_flag_callback("--print-config", [args, seed, cmd] {
+    // Before the unknown arguments would be reported: a config printed for them would look valid.
+    if (!cmd->remaining().empty()) throw CLI::ExtrasError("localize", cmd->remaining());
     args->options.seed_given = seed->count() > 0;
     std::fputs(dump_localize_config_yaml(effective_localize_config(args->options)).c_str(), stdout);
     throw CLI::Success();

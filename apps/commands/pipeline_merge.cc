@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "archive_checks.h"
 #include "commands.h"
 #include "output_roles.h"
 #include "steadymap/pipeline/map_merge.h"
@@ -16,6 +17,7 @@ void add_merge_command(CLI::App& app) {
   reads(cmd->add_option("inputs", o->inputs, "Input maps (.h5), fused in this order"))->required();
   writes(cmd->add_option("-o,--output", o->output, "Output archive (.h5), written atomically"))->required();
   cmd->callback([o] {
+    for (const std::string& in : o->inputs) refuse_format1_map(in);
     o->command_line = "steadymap merge";
     for (const std::string& in : o->inputs) o->command_line += " " + in;
     o->command_line += " -o " + o->output;

@@ -25,7 +25,7 @@ void add_simulate_command(CLI::App& app) {
   auto o = std::make_shared<Options>();
   cmd->add_option("--preset", o->preset, "tiny (tests), demo (the README's job) or paper (the paper's 9 traversals)")
       ->capture_default_str();
-  writes(cmd->add_option("--out", o->out, "Output folder: one traversal folder per drive, preset.json, world_frame.json"))->required();
+  writes_folder(cmd->add_option("--out", o->out, "Output folder: one traversal folder per drive, preset.json, world_frame.json"))->required();
   checked(cmd->add_option("--seed", o->seed, "Random seed; the same seed and preset give byte-identical files"), {0, 1.8e19, "", false, true})->capture_default_str();
   cmd->add_flag("--no-raw-png", o->no_raw_png, "Do not write velodyne_left/<stamp>.png (the raw scans, ~10% of the disk use)");
   cmd->add_flag("--raw-png", o->raw_png, "Write the raw .png scans even where the preset does not (demo)");

@@ -120,6 +120,7 @@ namespace {
 constexpr std::size_t kMaxHeaderBytes = 64 * 1024;
 /// The most bytes one point may take (Σ SIZE × COUNT); a scan's fields take a few tens.
 constexpr std::uint64_t kMaxPointBytes = 1024;
+constexpr std::uint64_t kMaxScanBytes = std::uint64_t{1} << 30;  ///< POINTS × point size: no lidar scan is larger
 /// The most a field's COUNT may be.
 constexpr std::uint64_t kMaxFieldCount = 256;
 /// LZF turns 3 bytes into at most 264 (a back reference of the longest length): a compressed body
@@ -310,6 +311,10 @@ void check_header(const std::string& path, const std::map<std::string, int>& see
     throw InputError(located(path, h.points > kMaxScanPoints ? "POINTS" : "WIDTH × HEIGHT",
                              "expected at most " + std::to_string(kMaxScanPoints) + " points, found " + std::to_string(std::max(h.points, h.width * h.height))));
   }
+  if (h.points * h.point_bytes() > kMaxScanBytes) {
+    throw InputError(located(path, "POINTS × point size", "expected a scan of at most " + std::to_string(kMaxScanBytes >> 20) + " MiB, found " +
+                                                              std::to_string(h.points * h.point_bytes()) + " bytes"));
+  }
   if (h.width * h.height != h.points) {
     throw InputError(located(path, "POINTS", "expected WIDTH × HEIGHT = " + std::to_string(h.width) + " × " + std::to_string(h.height) + " = " +
                                                  std::to_string(h.width * h.height) + " points, found " + std::to_string(h.points)));
@@ -423,6 +428,13 @@ void check_ascii_body(const std::string& path, const PcdHeader& h) {
     for (std::uint64_t k = 0; k < f.count; ++k) column.push_back(&f);
     names += (names.empty() ? "" : " ") + f.name;
   }
+  // Rows are read whole: bound the body by what POINTS rows of these fields can take (a number is
+  // at most 64 characters with its separator), so a file without newlines is refused unread.
+  const std::uint64_t body = h.file_size - h.data_offset, most = (h.points + 1) * (64 * column.size() + 2) + 4096;
+  if (body > most) {
+    throw InputError(located(path, "DATA ascii", "expected at most " + std::to_string(most) + " bytes of rows for POINTS = " +
+                                                     std::to_string(h.points) + ", found " + std::to_string(body)));
+  }
   std::ifstream in(path, std::ios::binary);
   in.seekg(static_cast<std::streamoff>(h.data_offset));
   std::string line;
@@ -521,13 +533,20 @@ PcdScan read_pcd_scan(const std::string& path) {
   if (label) s.labels.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double px = value(c, *x, i), py = value(c, *y, i), pz = value(c, *z, i);
-    if (!std::isfinite(px) || !std::isfinite(py) || !std::isfinite(pz)) {
-      throw InputError(located(path, "point " + std::to_string(i), "expected finite x, y, z, found (" + std::to_string(px) + ", " +
-                                                                        std::to_string(py) + ", " + std::to_string(pz) + ")"));
+    // Coordinates as float32 (beyond 1e8 m nothing is a lidar return); labels as uint32.
+    if (!(std::max({std::abs(px), std::abs(py), std::abs(pz)}) <= detail::kMaxCoordinate_m)) {
+      throw InputError(located(path, "point " + std::to_string(i), "expected finite x, y, z within ±1e8 m, found (" + std::to_string(px) +
+                                                                        ", " + std::to_string(py) + ", " + std::to_string(pz) + ")"));
     }
     s.points[i] = Eigen::Vector3f(static_cast<float>(px), static_cast<float>(py), static_cast<float>(pz));
     if (in) s.intensity[i] = static_cast<float>(value(c, *in, i));
-    if (label) s.labels[i] = static_cast<std::uint32_t>(value(c, *label, i));
+    if (label) {
+      const double l = value(c, *label, i);
+      if (!(l >= 0.0 && l <= 4294967295.0) || l != std::floor(l)) {
+        throw InputError(located(path, "point " + std::to_string(i), "expected a label in [0, 2^32), found " + std::to_string(l)));
+      }
+      s.labels[i] = static_cast<std::uint32_t>(l);
+    }
   }
   return s;
 }

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "steadymap/converters/source.h"
+#include "steadymap/formats/config_file.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/output_guard.h"
 
@@ -220,11 +221,10 @@ void refuse_repeated_keys(const std::string& path, const std::string& text) {
 
 std::vector<TraversalEntry> read_dataset_index(const std::string& data_dir) {
   const std::string path = (fs::path(data_dir) / "preset.json").string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(located(path, "", "cannot open the data set index (run `steadymap simulate` first, or write one: docs/CONVENTIONS.md §2.3)"));
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  const std::string text = bytes.str();
+  if (!fs::exists(path)) {
+    throw InputError(located(path, "", "cannot open the data set index (run `steadymap simulate` first, or write one: docs/CONVENTIONS.md §2.3)"));
+  }
+  const std::string text = read_config_file(path, "data set index");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);

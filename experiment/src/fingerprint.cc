@@ -15,6 +15,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -192,9 +193,18 @@ std::string file_identity(const fs::path& path, const std::string& rel, DigestTa
 nlohmann::json identity_with(const std::string& path, DigestTable* table, bool* changed) {
   std::error_code ec;
   if (!fs::is_directory(path, ec)) return {{"path", path}, {"digest", file_identity(path, ".", table, changed)}};
+  // Symlinked folders are followed (data sets often link velodyne_left/ to another disk); a link
+  // back to a folder already being walked is not entered again.
   std::vector<std::string> files;
-  for (auto it = fs::recursive_directory_iterator(path, fs::directory_options::skip_permission_denied, ec);
-       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+  std::set<fs::path> walking;
+  const auto options = fs::directory_options::skip_permission_denied | fs::directory_options::follow_directory_symlink;
+  for (auto it = fs::recursive_directory_iterator(path, options, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    if (it->is_directory(ec)) {
+      const fs::path real = fs::canonical(it->path(), ec);
+      if (ec || !walking.insert(real).second || fs::equivalent(real, path, ec)) it.disable_recursion_pending();
+      ec.clear();
+      continue;
+    }
     if (it->is_regular_file(ec)) files.push_back(it->path().lexically_relative(path).string());
   }
   std::sort(files.begin(), files.end());

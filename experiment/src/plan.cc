@@ -174,7 +174,7 @@ ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_
       }
     }
   }
-  for (ExperimentJob& job : plan.jobs) job.plan_dir = plan.out_dir;
+  for (ExperimentJob& job : plan.jobs) job.plan_dir = plan.out_dir, job.plan_has_reports = true;
   return plan;
 }
 

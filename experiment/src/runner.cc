@@ -62,7 +62,7 @@ JobOutcome run_job(const ExperimentJob& job, const std::string& exe, bool requir
   // aside the reports made from the results as they were.
   fs::remove(fingerprint_path(job));
   fs::remove(job.output);
-  if (!job.plan_dir.empty()) retire_reports(job.plan_dir);
+  if (job.plan_has_reports) retire_reports(job.plan_dir);
   const fs::path dir = fs::path(job.output).parent_path().empty() ? fs::path(".") : fs::path(job.output).parent_path();
   fs::create_directories(dir);
   const std::string log_path = (dir / (job.id + ".log")).string();

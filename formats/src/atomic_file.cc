@@ -47,12 +47,15 @@ void copy_into(const std::string& tmp, const std::string& destination) {
   std::vector<char> block(1 << 20);
   while (good) {
     const ssize_t n = ::read(in, block.data(), block.size());
+    if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
       good = n == 0;
       break;
     }
     for (ssize_t done = 0; good && done < n;) {
       const ssize_t w = ::write(out, block.data() + done, static_cast<std::size_t>(n - done));
+      if (w < 0 && errno == EINTR) continue;
+      if (w == 0) errno = EIO;
       good = w > 0;
       done += w > 0 ? w : 0;
     }
@@ -61,7 +64,9 @@ void copy_into(const std::string& tmp, const std::string& destination) {
   if (in >= 0) ::close(in);
   if (out >= 0 && ::close(out) != 0) good = false;
   errno = saved;
-  if (!good) throw InputError(located(destination, "", "cannot write the output: " + system_reason("write failed")));
+  if (!good) {
+    throw InputError(located(destination, "", "cannot write the output (staged in " + tmp + "): " + system_reason("write failed")));
+  }
 }
 
 }  // namespace

@@ -15,7 +15,19 @@ namespace {
 
 using ull = unsigned long long;
 
-bool same_sources(const std::vector<SourceTraversal>& a, const std::vector<SourceTraversal>& b) { return a == b; }
+/// The same traversals and time ranges; their content digests only where both maps know them (a
+/// map written before format 2.1 has none).
+bool same_sources(const std::vector<SourceTraversal>& a, const std::vector<SourceTraversal>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const bool digests_agree = a[i].content_digest == 0 || b[i].content_digest == 0 || a[i].content_digest == b[i].content_digest;
+    if (a[i].name != b[i].name || a[i].first_stamp_us != b[i].first_stamp_us || a[i].last_stamp_us != b[i].last_stamp_us ||
+        !digests_agree) {
+      return false;
+    }
+  }
+  return true;
+}
 
 std::vector<std::string> lesser_differences(const ArchiveMetadata& a, const ArchiveMetadata& b) {
   std::vector<std::string> warnings;

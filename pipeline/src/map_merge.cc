@@ -11,6 +11,7 @@
 #include "steadymap/formats/digest.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/exclusive_lock.h"
+#include "steadymap/formats/output_guard.h"
 #include "steadymap/ndt_om/map_merge.h"
 #include "steadymap/pipeline/map_build.h"
 #include "steadymap/pipeline/mapper_config.h"
@@ -89,17 +90,6 @@ void refuse_shared_traversals(const std::vector<ArchiveReader>& readers) {
   }
 }
 
-void refuse_output_among_inputs(const MergeOptions& o) {
-  std::error_code ec_out;
-  const fs::path output = fs::weakly_canonical(o.output, ec_out);
-  for (const std::string& in : o.inputs) {
-    std::error_code ec;
-    if (!ec_out && fs::weakly_canonical(in, ec) == output && !ec) {
-      throw InputError("merge: the output " + o.output + " is one of the inputs; write the merged map elsewhere");
-    }
-  }
-}
-
 ArchiveMetadata merged_metadata(const std::vector<ArchiveReader>& readers, const std::string& command_line) {
   ArchiveMetadata m = readers.front().metadata();
   m.writer_version.clear();
@@ -139,7 +129,7 @@ MergeSummary merge_maps(const MergeOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   if (o.inputs.empty()) throw InputError("merge: expected at least one input map");
   if (o.output.empty()) throw InputError("merge: expected an output archive (-o MAP.h5)");
-  refuse_output_among_inputs(o);
+  refuse_output_over_inputs(o.output, "merge: the output", {o.inputs, {}});
   std::vector<ArchiveReader> readers;
   for (const std::string& path : o.inputs) readers.emplace_back(path);
   for (std::size_t i = 1; i < readers.size(); ++i) require_mergeable(readers.front(), readers[i]);

@@ -65,6 +65,8 @@ TEST(OutputGuard, RefusesTheInputFolderAndAnythingInsideIt) {
   EXPECT_NE(refusal((dir / "T" / "new" / "deeper.h5").string(), inputs), "");  // not existing yet, still inside
   EXPECT_NE(refusal((dir / "T_link" / "gps" / "ins.csv").string(), inputs), "");  // reached through a symlink
   EXPECT_NE(refusal((dir / "T" / "x.h5").string(), {{}, {(dir / "T_link").string()}}), "");
+  // ".." after a folder that does not exist yet, then a symlink into the input.
+  EXPECT_NE(refusal((dir / "not_yet" / ".." / "T_link" / "x.h5").string(), inputs), "");
   // Beside the folder, or a folder whose name starts the same, is fine.
   EXPECT_EQ(refusal((dir / "map.h5").string(), inputs), "");
   EXPECT_EQ(refusal((dir / "T2" / "map.h5").string(), inputs), "");

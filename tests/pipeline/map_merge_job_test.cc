@@ -96,7 +96,7 @@ TEST(MapMergeJob, MapsOfAnotherLatticeFrameClassSetOrBuilderAreRefusedWithTheRea
     EXPECT_NE(message.find(c.message), std::string::npos) << c.what << ": " << message;
     EXPECT_NE(message.find(path_b), std::string::npos) << c.what << ": names the input: " << message;
   }
-  EXPECT_NE(refusal({a, a}, dir / "a.h5").find("is one of the inputs"), std::string::npos);
+  EXPECT_NE(refusal({a, a}, dir / "a.h5").find("is the same file as the input"), std::string::npos);
 }
 
 TEST(MapMergeJob, AFormat1MapIsRefusedBesideAFormat2Map) {

@@ -25,6 +25,9 @@ struct ExperimentJob {
   /// The plan's output folder (ExperimentPlan::out_dir): the cache of its inputs' digests
   /// (fingerprint.h) and the reports made from its results (report.h) are there.
   std::string plan_dir;
+  /// The plan folder holds reports made from the results (an experiment's; a city-scale build's
+  /// plan folder does not): they are set aside before the job runs.
+  bool plan_has_reports = false;
   bool stdout_is_output = false;   ///< The command prints its result; it is written atomically to `output`.
   std::string world;               ///< Name of the data set (folder name) the job belongs to.
   // The job's traversal as a source (dataset_index.h), for maps, scores and runs:

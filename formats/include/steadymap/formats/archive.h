@@ -1,5 +1,5 @@
 #pragma once
-// The NDT-OM submap archive (HDF5, format 2.0, documented object by object in formats/SCHEMA.md).
+// The NDT-OM submap archive (HDF5, format 2.1, documented object by object in formats/SCHEMA.md).
 // Writing streams submap by submap into a temporary file that is renamed into place on commit();
 // reading loads the root metadata and the submap index at open and submaps only when asked, and
 // reads format 1 archives too. Format 2 checksums every HDF5 structure and keeps a digest per submap.

@@ -21,7 +21,10 @@ struct CommandInputs {
 /// reached through a symlink). An output that does not exist yet is checked by its resolved
 /// folder. Special files (devices, FIFOs) are never inputs' copies and pass: writers write through
 /// them (atomic_file.h).
-void refuse_output_over_inputs(const std::string& output, const std::string& option, const CommandInputs& inputs);
+/// `inputs_are` names what `inputs` are in the message ("input"; "output of --log" when one output
+/// is checked against the command's other outputs).
+void refuse_output_over_inputs(const std::string& output, const std::string& option, const CommandInputs& inputs,
+                               const std::string& inputs_are = "input");
 
 /// Throws InputError when `name`, read from a data file (`where` says which file and key), cannot be
 /// used as one path component inside an output folder: empty, ".", "..", holding '/', '\\', a NUL or
