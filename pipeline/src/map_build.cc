@@ -217,7 +217,13 @@ BuildSummary build_map(const BuildOptions& options, const ProgressFn& progress) 
   const auto run_start = Clock::now();
   build::PreparedScan ps;
   while (queue.pop(&ps)) {
-    run.builder->insert(ps.scan);
+    try {
+      run.builder->insert(ps.scan);
+    } catch (const InputError& e) {  // a point placed absurdly far: name the scan and where its pose came from
+      const build::TraversalPlan& t = plan.traversals[ps.traversal];
+      throw InputError(located(t.source->scan_path(ps.stamp_us), "scan " + std::to_string(ps.stamp_us),
+                               std::string(e.what()) + " (placed with the pose from " + t.poses_used + ")"));
+    }
     ++run.scans_used;
     run.flush_final(schedule, ps.global_index);
     if (ps.has_snapshot) run.checkpoint(print, ps);
