@@ -10,6 +10,7 @@
 #include "steadymap/experiment/fingerprint.h"
 #include "steadymap/experiment/plan_checks.h"
 #include "steadymap/formats/atomic_file.h"
+#include "steadymap/formats/output_guard.h"
 #include "steadymap/formats/shell_words.h"
 
 namespace steadymap {
@@ -135,6 +136,21 @@ ExperimentJob localisation_job(const ExperimentConfig& config, const LocalizerPr
 
 }  // namespace
 
+/// The experiment writes into out/ and out/<world>/: neither may be a data set folder, nor lie inside
+/// a traversal folder it reads (the one output guard, output_guard.h).
+void refuse_outputs_over_data(const std::string& out_dir, const std::vector<std::string>& worlds,
+                              const std::vector<std::vector<TraversalEntry>>& traversals_of) {
+  CommandInputs data;
+  data.files = worlds;  // a data set folder as a whole: the output may not be it
+  for (const std::vector<TraversalEntry>& traversals : traversals_of) {
+    for (const TraversalEntry& t : traversals) data.folders.push_back(t.path);
+  }
+  refuse_output_over_inputs(out_dir, "--out", data);
+  for (const std::string& world : worlds) {
+    refuse_output_over_inputs((fs::path(out_dir) / world_name(world)).string(), "--out (its folder of " + world_name(world) + ")", data);
+  }
+}
+
 ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_dir) {
   ExperimentPlan plan;
   plan.out_dir = out_dir;
@@ -142,6 +158,7 @@ ExperimentPlan make_plan(const ExperimentConfig& config, const std::string& out_
   const std::vector<std::string> worlds = world_dirs(config);
   std::vector<std::vector<TraversalEntry>> traversals_of;
   for (const std::string& dir : worlds) traversals_of.push_back(read_dataset_index(dir));
+  refuse_outputs_over_data(out_dir, worlds, traversals_of);
   for (std::size_t w = 0; w < worlds.size(); ++w) {
     if (!traversals_of[w].empty()) add_preparation(config, world_name(worlds[w]), traversals_of[w], out, &plan);
   }
