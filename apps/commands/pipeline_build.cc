@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "output_roles.h"
 #include "number_checks.h"
+#include "steadymap/formats/atomic_file.h"
 #include "steadymap/formats/error.h"
 #include "steadymap/formats/shell_words.h"
 #include "steadymap/pipeline/map_build.h"
@@ -127,6 +128,17 @@ void add_build_command(CLI::App& app) {
           {1, 1024, "", false, true});
 #endif
   cmd->callback([a, cmd] {
+    // Files named after the output (<output>.checkpoint, <output>.plan) need a real path beside it.
+    const bool beside_output = a->checkpoint_every > 0 && a->checkpoint_dir.empty();
+#ifdef STEADYMAP_WITH_EXPERIMENT
+    const bool plan_beside_output = (plan_mode_requested(a->plan) || a->jobs > 0) && a->plan_dir.empty();
+#else
+    const bool plan_beside_output = false;
+#endif
+    if (is_special_file(a->output) && (beside_output || plan_beside_output)) {
+      throw InputError("-o " + a->output + ": a device or FIFO has no folder for " +
+                       std::string(beside_output ? "<output>.checkpoint (give --checkpoint-dir)" : "<output>.plan (give --plan-dir)"));
+    }
 #ifdef STEADYMAP_WITH_EXPERIMENT
     if (plan_mode_requested(a->plan) || a->jobs > 0) {
       run_build_plan(*a, *cmd);
