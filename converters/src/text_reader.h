@@ -6,11 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "steadymap/formats/pose.h"
+
 namespace steadymap::detail {
 
-/// No coordinate of a position on Earth in a UTM, map or world frame lies farther from its origin
-/// than this [m] (UTM northings stay below 1e7 m): a larger one is a corrupt record.
-constexpr double kMaxCoordinate_m = 1e8;
+/// The one bound of positions (formats/pose.h), for the readers here.
+using steadymap::kMaxCoordinate_m;
 
 /// Reads a text file line by line; strips a trailing '\r'; counts lines from 1.
 class LineReader {

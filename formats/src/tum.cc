@@ -38,11 +38,11 @@ Trajectory read_tum(const std::string& path) {
                                std::string("expected a time stamp within ±9.2e12 s (microseconds in 64 bits), found ") + buf));
     }
     // Positions on Earth: squared distances of two such poses stay finite (ATE, interpolation).
-    if (!(std::max({std::abs(v[1]), std::abs(v[2]), std::abs(v[3])}) <= kMaxTumPosition)) {
+    if (!(std::max({std::abs(v[1]), std::abs(v[2]), std::abs(v[3])}) <= kMaxCoordinate_m)) {
       char buf[96];
       std::snprintf(buf, sizeof buf, "%.6g %.6g %.6g", v[1], v[2], v[3]);
       throw InputError(located(path, "line " + std::to_string(line_no),
-                               std::string("expected a position within ±1e9 m on every axis, found ") + buf));
+                               std::string("expected a position within ±1e8 m on every axis, found ") + buf));
     }
     Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
     if (std::abs(q.norm() - 1.0) > 1e-3) {

@@ -9,6 +9,10 @@ namespace steadymap {
 
 using Timestamp = std::int64_t;  ///< UNIX time in microseconds (UTC), as in every RobotCar file.
 
+/// No coordinate of a position on Earth in a UTM, map or world frame lies farther from its origin
+/// than this [m] (UTM northings stay below 1e7 m): every reader refuses a larger one as corrupt.
+inline constexpr double kMaxCoordinate_m = 1e8;
+
 /// A pose at a time: T_world_body(t).
 struct StampedPose {
   Timestamp stamp_us = 0;

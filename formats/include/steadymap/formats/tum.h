@@ -7,12 +7,8 @@
 
 namespace steadymap {
 
-/// Positions farther than this from the origin on any axis are refused [m] (UTM coordinates are
-/// below 1e7 m; beyond 1e9 m the squared differences of the metrics lose all precision).
-inline constexpr double kMaxTumPosition = 1e9;
-
 /// Reads a TUM file; throws InputError naming the file and line on malformed or unsorted rows and
-/// on positions beyond kMaxTumPosition.
+/// on positions beyond kMaxCoordinate_m (pose.h).
 Trajectory read_tum(const std::string& path);
 /// Writes a TUM file atomically (temporary file + rename).
 void write_tum(const std::string& path, const Trajectory& trajectory);
