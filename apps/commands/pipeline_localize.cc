@@ -20,6 +20,7 @@ struct Args {
   LocalizeOptions options;
   std::string method = "combined";
   std::string labels;
+  bool json = false;
 };
 
 /// The one progress display (progress.h) with the filter's status.
@@ -45,6 +46,13 @@ void print_summary(const LocalizeOptions& o, const LocalizeSummary& s) {
   const double per_scan = s.scans ? 1e3 / static_cast<double>(s.scans) : 0.0;
   std::printf("time %.1f s (%.2f ms per scan), filter %.2f ms per scan, scan preparation %.2f ms per scan beside it\n", s.seconds,
               s.seconds * per_scan, s.filter_seconds * per_scan, s.prepare_seconds * per_scan);
+  std::printf("on the map: %.0f%% of %llu positions (%s); points matching the map after convergence: ", 100.0 * s.on_map_share,
+              static_cast<unsigned long long>(s.on_map_positions), s.on_map_position_source.c_str());
+  if (s.match_fraction_scans > 0) {
+    std::printf("median %.0f%% over %llu scans\n", 100.0 * s.match_fraction_median, static_cast<unsigned long long>(s.match_fraction_scans));
+  } else {
+    std::printf("none (no scan reached tracking)\n");
+  }
   if (s.has_evaluation) {
     std::printf("ATE RMSE %.3f m over %zu poses; converged %s", s.ate_rmse, s.associated, s.converged ? "yes" : "no");
     if (s.converged) std::printf(" after %.1f s, ATE RMSE from then on %.3f m", s.convergence_time, s.ate_rmse_converged);
@@ -87,8 +95,11 @@ void add_localize_command(CLI::App& app) {
   checked(cmd->add_option("--kidnap-skip", o.kidnap_skip, "Test aid: scans skipped at --kidnap-at (the odometry sees one ordinary step)"), NumberRange{0, 1e12, "", false, true});
   cmd->add_flag("-q,--quiet", o.quiet, "No progress display");
   cmd->add_flag("--strict", o.strict,
-                "Exit 1 (and write nothing) when the localisation did not work: never converged, ended lost, or "
-                "started more than 30 m from every map cell");
+                "Exit 1 (and write nothing) when the localisation did not work: never converged, ended lost, "
+                "started more than 30 m from every map cell, or the traversal is not on the map or does not match it "
+                "(config section quality: the share of its positions on the map, before localising, and the median "
+                "share of the scan points that match the map)");
+  cmd->add_flag("--json", args->json, "Print the summary as JSON instead of text (CONVENTIONS §4.1), also when --strict fails");
   writes(cmd->add_option("-o,--output", o.output, "Estimated trajectory (TUM, T_world_velodyne)"))->required();
   // Declared last: its callback runs after the other options are set, and before the required
   // options are checked (as --help), so `localize --print-config [--config FILE]` needs no map.
@@ -105,7 +116,8 @@ void add_localize_command(CLI::App& app) {
     args->options.labels = LabelSelection::parse(args->labels);
     args->options.seed_given = seed->count() > 0;
     const LocalizeSummary summary = run_localize(args->options, args->options.quiet ? LocalizeProgressFn{} : progress_printer());
-    if (summary.written) print_summary(args->options, summary);
+    if (args->json) std::fputs(localize_summary_json(args->options, summary).c_str(), stdout);
+    else if (summary.written) print_summary(args->options, summary);
     if (!summary.failure.empty()) {
       std::fprintf(stderr, "steadymap: warning: localisation did not work: %s%s\n", summary.failure.c_str(),
                    args->options.strict ? " (--strict: nothing written)" : "");

@@ -1,11 +1,16 @@
 #include "steadymap/localizer/ndt_map_view.h"
 
 #include <algorithm>
+#include <array>
 #include <optional>
 #include <cmath>
 #include <unordered_map>
 #include <utility>
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include "steadymap/formats/cell_key.h"
 #include "steadymap/formats/error.h"
 
 namespace steadymap {
@@ -122,6 +127,7 @@ NdtMapView::NdtMapView(std::shared_ptr<const NdtMap> map, const MapViewConfig& c
 NdtMapView::~NdtMapView() = default;
 
 const ArchiveMetadata& NdtMapView::metadata() const { return impl_->metadata(); }
+const std::vector<SubmapInfo>& NdtMapView::index() const { return impl_->index(); }
 double NdtMapView::voxel_size() const { return voxel_size_; }
 const MapViewConfig& NdtMapView::config() const { return impl_->config; }
 std::size_t NdtMapView::submap_reads() const { return impl_->reads; }
@@ -205,6 +211,54 @@ void NdtMapView::rebuild_coarse_table() {
     bool inserted = false;
     *coarse_table_.find_or_insert(pack_key(key), &inserted) = to_map_gaussian(mean, cov);
   }
+}
+
+namespace {
+
+/// The normal of the Gaussian (the eigenvector of its least variance) within ~25° of the z axis.
+bool is_flat(const Eigen::Matrix3d& cov) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+  eigen.computeDirect(cov);  // eigenvalues ascending: column 0 is the normal
+  return std::abs(eigen.eigenvectors()(2, 0)) > 0.9;
+}
+
+}  // namespace
+
+PointMatch match_points(const NdtMapView& map, const Eigen::Isometry3d& T_world_vehicle,
+                        const std::vector<Eigen::Vector3f>& points_vehicle, const PointMatchParams& params) {
+  static constexpr std::array<std::array<std::int32_t, 3>, 7> kCells{
+      {{0, 0, 0}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}};
+  const double voxel = map.voxel_size();
+  const double tolerance2 = params.tolerance * params.tolerance;
+  const std::size_t n = points_vehicle.size();
+  const std::size_t max_points = params.max_points;
+  const std::size_t stride = max_points == 0 || n <= max_points ? 1 : (n + max_points - 1) / max_points;
+  PointMatch out;
+  for (std::size_t i = 0; i < n; i += stride) {
+    const Eigen::Vector3d p = T_world_vehicle * points_vehicle[i].cast<double>();
+    if (!p.allFinite()) continue;
+    ++out.points;
+    if (!((p / voxel).cwiseAbs().maxCoeff() < kPackLimit - 2)) continue;  // beyond every key: no map cell
+    const CellKey k = cell_key_of(p, voxel);
+    bool flat = false, matched = false;
+    for (const auto& o : kCells) {
+      const CellKey q{k.x + o[0], k.y + o[1], k.z + o[2]};
+      const MapGaussian* g = map.find(q);
+      if (g == nullptr) continue;
+      const Eigen::Vector3d d = p - cell_center(q, voxel) - Eigen::Vector3d(g->mean[0], g->mean[1], g->mean[2]);
+      Eigen::Matrix3d cov;
+      cov << g->cov[0], g->cov[1], g->cov[2], g->cov[1], g->cov[3], g->cov[4], g->cov[2], g->cov[4], g->cov[5];
+      if (!(d.dot((cov + tolerance2 * Eigen::Matrix3d::Identity()).ldlt().solve(d)) < params.max_mahalanobis)) continue;
+      if (!is_flat(cov)) {  // a cell that is not flat decides; a flat one may have one beside it
+        matched = true;
+        break;
+      }
+      flat = true;
+    }
+    out.matched += matched;
+    out.flat += flat && !matched;
+  }
+  return out;
 }
 
 }  // namespace steadymap

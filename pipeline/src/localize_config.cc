@@ -1,4 +1,4 @@
-// The --config file of `steadymap localize` (localize_config.h): the `localizer:` keys below.
+// The --config file of `steadymap localize` (localize_config.h): the `localizer:` and `quality:` keys below.
 #include "steadymap/pipeline/localize_config.h"
 
 #include <fstream>
@@ -115,6 +115,26 @@ Table table(NdtMclConfig& c) {
   return t;
 }
 
+/// Every key of the `quality:` section (LocalizeQualityConfig, localize_config.h).
+Table quality_table(LocalizeQualityConfig& q) {
+  Table t;
+  t.set_section_doc("quality", "whether the traversal belongs to the map; --strict fails on either measure");
+  t.add("quality.on_map_margin", &q.on_map_margin,
+        "a position is on the map within this xy distance of a submap that holds cells", "m", in_range(0.0, 1e6));
+  t.add("quality.min_on_map_share", &q.min_on_map_share,
+        "--strict fails before localising when a smaller share of the positions is on the map", "1", in_range(0.0, 1.0));
+  t.add("quality.point_max_mahalanobis", &q.point_max_mahalanobis,
+        "a scan point matches a map Gaussian within this squared Mahalanobis distance", "1", positive<double>());
+  t.add("quality.point_tolerance", &q.point_tolerance,
+        "standard deviation added to every map Gaussian (Sigma + tolerance^2 I) for the match", "m", in_range(0.0, 10.0));
+  t.add("quality.max_points", &q.max_points, "points per scan tested, evenly subsampled (0: all)");
+  t.add("quality.min_match_fraction", &q.min_match_fraction,
+        "--strict fails when the median share of the scan points that match (those on flat cells only left out) "
+        "after convergence is below this", "1",
+        in_range(0.0, 1.0));
+  return t;
+}
+
 }  // namespace
 
 LocalizeConfig parse_localize_config(const std::string& yaml_text, const std::string& source) {
@@ -131,6 +151,11 @@ LocalizeConfig parse_localize_config(const std::string& yaml_text, const std::st
   YAML::Node rest(YAML::NodeType::Map);
   for (const auto& section : root) {
     const std::string name = yaml_key_text(section.first, source);
+    if (name == "quality") {
+      if (!section.second.IsMap()) throw InputError(located(source, "quality", "expected a map of keys"));
+      quality_table(config.quality).read(section.second, source, "quality");
+      continue;
+    }
     if (name != "localizer") {
       if (section.second.IsMap()) require_unique_keys(section.second, source, name);
       rest[name] = section.second;
@@ -154,7 +179,9 @@ LocalizeConfig load_localize_config(const std::string& path) {
 
 std::string dump_localize_config_yaml(const LocalizeConfig& config) {
   NdtMclConfig copy = config.mcl;
-  std::string out = table(copy).dump("steadymap localize configuration (--config): every localizer key with its effective value.");
+  LocalizeQualityConfig quality = config.quality;
+  std::string out = table(copy).dump("steadymap localize configuration (--config): every localizer and quality key with its effective value.");
+  out += quality_table(quality).dump();
   if (!config.mapper_yaml.empty()) out += config.mapper_yaml + "\n";  // the partition sections, as given
   return out;
 }

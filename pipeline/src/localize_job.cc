@@ -1,12 +1,15 @@
 // The `steadymap localize` job: map + traversal (+ reference) → TUM estimates (+ ATE).
 #include "steadymap/pipeline/localize_job.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cmath>
 #include <memory>
 #include <sstream>
 #include <thread>
+
+#include <nlohmann/json.hpp>
 
 #include "steadymap/converters/source.h"
 #include "steadymap/formats/atomic_file.h"
@@ -194,12 +197,17 @@ UniformInit uniform_init(const LocalizeOptions& o, const Eigen::Isometry3d& T0) 
   return u;
 }
 
-/// The paper's start: around the known initial pose (the reference's, else the INS').
-void initialise(const LocalizeOptions& o, const Job& job, Timestamp first, NdtMcl* mcl, LocalizeSummary* summary) {
+/// The known initial pose (the reference's, else the odometry's) and its distance to the map.
+Eigen::Isometry3d start_pose(const LocalizeOptions& o, const Job& job, Timestamp first, LocalizeSummary* summary) {
   Eigen::Isometry3d T0 = job.odometry.T_world_sensor(first);
   summary->init_pose_source = job.odometry_used;
   if (!o.reference.empty() && read_tum(o.reference).at(first, &T0)) summary->init_pose_source = "reference " + o.reference;
   summary->start_distance_to_map = distance_to_nearest_cell(o.map, T0.translation().head<2>());
+  return T0;
+}
+
+/// The paper's start: around the known initial pose T0 (start_pose).
+void initialise(const LocalizeOptions& o, const Eigen::Isometry3d& T0, NdtMcl* mcl) {
   if (o.init == "gaussian") mcl->initialize_gaussian(T0);
   else if (o.init == "uniform") mcl->initialize_uniform(T0, uniform_init(o, T0));
   else throw InputError("--init: expected uniform or gaussian, found " + quote_input(o.init));
@@ -216,18 +224,54 @@ std::vector<std::size_t> scan_order(std::size_t n, std::uint64_t at, std::uint64
 }
 
 /// One line of the --log CSV.
-void log_line(std::ostream& out, Timestamp stamp, const LocalizationResult& r, std::size_t points, double ms) {
+void log_line(std::ostream& out, Timestamp stamp, const LocalizationResult& r, std::size_t points, double ms,
+              double point_match) {
   out << stamp << ',' << to_string(r.status) << ',' << r.pose.x << ',' << r.pose.y << ',' << r.pose.yaw << ','
       << std::sqrt(r.covariance(0, 0) + r.covariance(1, 1)) << ',' << std::sqrt(r.covariance(2, 2)) << ','
-      << r.match_fraction << ',' << r.scan_cells << ',' << points << ',' << ms << ",\"" << r.message << "\"\n";
+      << r.match_fraction << ',' << r.scan_cells << ',' << points << ',' << ms << ',' << point_match << ",\""
+      << r.message << "\"\n";
 }
 
-/// Why the localisation did not work, or "" (see LocalizeSummary::failure).
-std::string localisation_failure(const LocalizeSummary& s) {
+/// The traversal's own positions at the stamps in the map's world frame: a RobotCar traversal's INS
+/// (its odometry, placed by the map's georeference), a KITTI or PCD source's poses, else the
+/// odometry given; *what says which.
+std::vector<Eigen::Vector2d> traversal_positions(const Job& job, const std::vector<Timestamp>& stamps, std::string* what) {
+  const bool poses = job.source->robotcar() == nullptr && job.source->has_poses();
+  const SensorTrajectory trajectory = poses ? job.source->poses() : job.odometry;
+  *what = poses ? "the source's poses" : job.odometry_used;
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(stamps.size());
+  for (Timestamp t : stamps) {
+    if (trajectory.covers(t)) out.push_back(trajectory.T_world_sensor(t).translation().head<2>());
+  }
+  return out;
+}
+
+std::string percent_text(double fraction) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f%%", 100.0 * fraction);
+  return buf;
+}
+
+/// Why the localisation did not work, or "" (see LocalizeSummary::failure); `localised`: the filter ran.
+std::string localisation_failure(const LocalizeSummary& s, bool localised) {
   std::string why;
   auto add = [&](const std::string& reason) { why += (why.empty() ? "" : "; ") + reason; };
-  if (s.tracking == 0) add("it never converged (no scan reached tracking)");
-  else if (s.final_status == to_string(LocalizationStatus::kLost)) add("it ended lost");
+  const LocalizeQualityConfig& q = s.quality;
+  if (s.on_map_share < q.min_on_map_share) {
+    char margin[32];
+    std::snprintf(margin, sizeof margin, "%g m", q.on_map_margin);
+    add("the traversal is not on this map: " + percent_text(s.on_map_share) + " of its " + std::to_string(s.on_map_positions) +
+        " positions (" + s.on_map_position_source + ") lie within " + margin + " of the map's submaps (quality.min_on_map_share " +
+        percent_text(q.min_on_map_share) + ")");
+  }
+  if (localised && s.tracking == 0) add("it never converged (no scan reached tracking)");
+  else if (localised && s.final_status == to_string(LocalizationStatus::kLost)) add("it ended lost");
+  if (localised && s.match_fraction_scans > 0 && s.match_fraction_median < q.min_match_fraction) {
+    add("the traversal does not match the map at the estimates: a median " + percent_text(s.match_fraction_median) +
+        " of the scan points match it after convergence (quality.min_match_fraction " + percent_text(q.min_match_fraction) +
+        "): a traversal of another world, or estimates off the map's surfaces");
+  }
   char distance[96];
   std::snprintf(distance, sizeof distance, "the start is %.1f m from the nearest map cell", s.start_distance_to_map);
   if (s.start_distance_to_map > kOutsideMapDistance) add(std::string(distance) + ", outside the map");
@@ -237,21 +281,65 @@ std::string localisation_failure(const LocalizeSummary& s) {
 
 }  // namespace
 
+OnMapCount count_on_map(const std::vector<SubmapInfo>& index, const std::vector<Eigen::Vector2d>& positions_world,
+                        double margin) {
+  OnMapCount c;
+  for (const Eigen::Vector2d& p : positions_world) {
+    ++c.positions;
+    for (const SubmapInfo& s : index) {
+      if (s.cell_count == 0) continue;
+      const double dx = std::max({s.bounds_min.x() - p.x(), 0.0, p.x() - s.bounds_max.x()});
+      const double dy = std::max({s.bounds_min.y() - p.y(), 0.0, p.y() - s.bounds_max.y()});
+      if (std::hypot(dx, dy) <= margin) {  // NaN positions compare false: not on the map
+        ++c.on_map;
+        break;
+      }
+    }
+  }
+  return c;
+}
+
+double median_of(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  const std::size_t mid = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
+  const double upper = values[mid];
+  if (values.size() % 2 == 1) return upper;
+  const double lower = *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid));
+  return 0.5 * (lower + upper);
+}
+
 LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn& progress) {
   const auto start = Clock::now();
   Job job(o);
   LocalizeSummary summary;
   const std::vector<Timestamp> stamps = usable_stamps(*job.source, job.odometry, o.start_scan, o.max_scans,
                                                      &summary.scans_without_odometry);
+  const LocalizeQualityConfig& quality = job.config.quality;
+  summary.quality = quality;
+  const OnMapCount on_map = count_on_map(job.map->index(), traversal_positions(job, stamps, &summary.on_map_position_source),
+                                         quality.on_map_margin);
+  summary.on_map_positions = on_map.positions;
+  summary.on_map_share = on_map.share();
+  const Eigen::Isometry3d T0 = start_pose(o, job, stamps.front(), &summary);
+  if (o.strict && summary.on_map_share < quality.min_on_map_share) {  // not this map's traversal: nothing to localise
+    summary.final_status = to_string(LocalizationStatus::kUninitialized);
+    summary.failure = localisation_failure(summary, false);
+    summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return summary;
+  }
   PointSelector selector(o.method, job.mapper, method_labels(o, job.source, stamps, job.mapper));
   SweepCompensator compensator(job.mapper, job.source->motion_compensated());
   NdtMcl mcl(job.config.mcl, job.map);
-  initialise(o, job, stamps.front(), &mcl, &summary);
+  initialise(o, T0, &mcl);
   const std::vector<std::size_t> order = scan_order(stamps.size(), o.kidnap_at, o.kidnap_skip);
   std::vector<StampedPose> estimates;
   std::ostringstream log;
-  log << "stamp_us,status,x,y,yaw,sd_xy,sd_yaw,match,scan_cells,points,filter_ms,message\n";
+  log << "stamp_us,status,x,y,yaw,sd_xy,sd_yaw,match,scan_cells,points,filter_ms,point_match,message\n";
   LocalizationStatus previous = LocalizationStatus::kInitializing;
+  const PointMatchParams match_params{quality.point_max_mahalanobis, quality.point_tolerance, quality.max_points};
+  std::vector<double> converged_matches;  // the points' match per scan from the first tracking one on
+  bool converged = false;
   // A thread of its own reads, deskews, labels and partitions the scans, in order, while this one
   // runs the filter on the previous ones (the partition uses the odometry, never the estimate).
   ScanQueue<SelectedScan> queue(4);
@@ -286,11 +374,14 @@ LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn&
     const LocalizationResult r = mcl.update(points);
     const double ms = 1e3 * std::chrono::duration<double>(Clock::now() - f0).count();
     summary.filter_seconds += 1e-3 * ms;
+    const double point_match = match_points(*job.map, r.T_world_vehicle, points, match_params).fraction();
+    converged = converged || r.status == LocalizationStatus::kTracking;
+    if (converged) converged_matches.push_back(point_match);
     estimates.push_back({stamps[k], r.T_world_vehicle});
     count_status(r.status, &summary);
     summary.lost_episodes += r.status == LocalizationStatus::kLost && previous != LocalizationStatus::kLost;
     previous = r.status;
-    if (!o.log.empty()) log_line(log, stamps[k], r, points.size(), ms);
+    if (!o.log.empty()) log_line(log, stamps[k], r, points.size(), ms, point_match);
     if (progress) {
       progress({i + 1, order.size(), std::chrono::duration<double>(Clock::now() - start).count(), to_string(r.status),
                 r.match_fraction});
@@ -300,8 +391,10 @@ LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn&
   summary.final_status = to_string(previous);
   const Trajectory estimate(std::move(estimates), o.output);
   summary.scans = order.size();
+  summary.match_fraction_scans = converged_matches.size();
+  summary.match_fraction_median = median_of(std::move(converged_matches));
   evaluate(o, estimate, &summary);  // before any output: a failed evaluation leaves nothing behind
-  summary.failure = localisation_failure(summary);
+  summary.failure = localisation_failure(summary, true);
   summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   if (o.strict && !summary.failure.empty()) return summary;
   write_tum(o.output, estimate);
@@ -313,6 +406,50 @@ LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn&
   }
   summary.written = true;
   return summary;
+}
+
+std::string localize_summary_json(const LocalizeOptions& o, const LocalizeSummary& s) {
+  using json = nlohmann::ordered_json;  // the keys in the documented order
+  // JSON has no infinity (a map without cells is infinitely far): null, as for a measure not taken.
+  auto number = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  json j = {{"output", o.output},
+            {"written", s.written},
+            {"method", to_string(o.method)},
+            {"init_pose_source", s.init_pose_source},
+            {"scans", s.scans},
+            {"scans_without_odometry", s.scans_without_odometry},
+            {"points", s.points},
+            {"points_kept", s.points_kept},
+            {"odometry_gaps", s.odometry_gaps},
+            {"tracking", s.tracking},
+            {"initializing", s.initializing},
+            {"lost", s.lost},
+            {"lost_episodes", s.lost_episodes},
+            {"final_status", s.final_status},
+            {"seconds", s.seconds},
+            {"filter_seconds", s.filter_seconds},
+            {"prepare_seconds", s.prepare_seconds},
+            {"start_distance_to_map", number(s.start_distance_to_map)},
+            {"on_map_share", s.on_map_positions ? json(s.on_map_share) : json(nullptr)},
+            {"on_map_positions", s.on_map_positions},
+            {"on_map_position_source", s.on_map_position_source},
+            {"on_map_margin", s.quality.on_map_margin},
+            {"min_on_map_share", s.quality.min_on_map_share},
+            {"match_fraction_median", s.match_fraction_scans ? json(s.match_fraction_median) : json(nullptr)},
+            {"match_fraction_scans", s.match_fraction_scans},
+            {"min_match_fraction", s.quality.min_match_fraction},
+            {"failure", s.failure}};
+  if (s.has_evaluation) {
+    j["evaluation"] = {{"ate_rmse", number(s.ate_rmse)},
+                       {"ate_rmse_converged", number(s.ate_rmse_converged)},
+                       {"ate_rmse_last_quarter", number(s.ate_rmse_last_quarter)},
+                       {"converged", s.converged},
+                       {"convergence_time", number(s.convergence_time)},
+                       {"associated", s.associated}};
+  } else {
+    j["evaluation"] = nullptr;
+  }
+  return j.dump(2) + "\n";
 }
 
 }  // namespace steadymap

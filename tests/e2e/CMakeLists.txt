@@ -73,3 +73,9 @@ add_test(NAME e2e_experiment_sources
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/experiment_sources.py --steadymap $<TARGET_FILE:steadymap>
           --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/experiment_sources)
 set_tests_properties(e2e_experiment_sources PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 600 LABELS e2e)
+# Localisation that is not in this map says so: a traversal of another world, or kilometres away,
+# fails `localize --strict`; one of the same world passes with both measures in its JSON summary.
+add_test(NAME e2e_not_this_map
+  COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/not_this_map.py --steadymap $<TARGET_FILE:steadymap>
+          --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/not_this_map)
+set_tests_properties(e2e_not_this_map PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 300 LABELS e2e)

@@ -2,7 +2,7 @@
 # real sample and the CLI (kill and resume, `steadymap localize`).
 steadymap_add_test(pipeline_tests
   SOURCES mapper_config_test.cc labels_test.cc localize_config_test.cc checkpoint_test.cc localize_method_test.cc localizer_profiles_test.cc
-    map_merge_job_test.cc
+    map_merge_job_test.cc localize_quality_test.cc
   LIBS steadymap::pipeline)
 
 if(TARGET steadymap_simulator AND TARGET steadymap)

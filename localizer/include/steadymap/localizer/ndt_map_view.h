@@ -49,6 +49,8 @@ class NdtMapView {
   NdtMapView& operator=(const NdtMapView&) = delete;
 
   const ArchiveMetadata& metadata() const;
+  /// The map's submaps (tile key, extent, cell count), read at construction, sorted by key.
+  const std::vector<SubmapInfo>& index() const;
   double voxel_size() const;
   const MapViewConfig& config() const;
 
@@ -90,5 +92,38 @@ class NdtMapView {
   double voxel_size_ = 0.0, coarse_voxel_size_ = 0.0;
   FlatTable<MapGaussian> table_, coarse_table_;
 };
+
+/// How a scan point is matched against the map (match_points).
+struct PointMatchParams {
+  double max_mahalanobis = 9.0;  ///< Gate on the squared Mahalanobis distance [1] (9: 3σ).
+  /// Isotropic standard deviation added to every map Gaussian, Σ + tolerance²·I, so that an
+  /// estimate a few centimetres off still matches the thin Gaussians of walls [m].
+  double tolerance = 0.1;
+  std::size_t max_points = 2000;  ///< Points tested, evenly subsampled (every ⌈N / max_points⌉-th; 0: all).
+};
+
+/// How many of a scan's points a map explains at a pose (match_points).
+struct PointMatch {
+  std::size_t points = 0;   ///< Finite points tested (after the subsampling).
+  /// Of those, the points within the gate of flat map cells only (ground, roofs): they match at any
+  /// xy offset, so they say nothing about the pose and are left out of the fraction.
+  std::size_t flat = 0;
+  std::size_t matched = 0;  ///< Of those, the points within the gate of a map cell that is not flat.
+  /// matched / (points − flat): the share of the informative points that match; 0 without any.
+  double fraction() const {
+    const std::size_t informative = points - flat;
+    return informative ? static_cast<double>(matched) / static_cast<double>(informative) : 0.0;
+  }
+};
+
+/// The points (vehicle frame [m]) placed in the world by T_world_vehicle, matched against the map:
+/// a point p is within the gate of a map cell when the cell holds it or is one of that cell's 6 face
+/// neighbours and its Gaussian (μ, Σ) has (p − μ)ᵀ (Σ + tolerance²·I)⁻¹ (p − μ) < max_mahalanobis.
+/// A cell is flat when the normal of its Gaussian (the axis of least variance) lies within ~25° of
+/// the world's z axis, as the scan NDT's horizontal cells. Only resident cells are seen (prepare():
+/// the submaps within load_radius of the particles), so a point beyond them does not match;
+/// non-finite points are left out. Safe between prepare() calls, like find().
+PointMatch match_points(const NdtMapView& map, const Eigen::Isometry3d& T_world_vehicle,
+                        const std::vector<Eigen::Vector3f>& points_vehicle, const PointMatchParams& params = {});
 
 }  // namespace steadymap

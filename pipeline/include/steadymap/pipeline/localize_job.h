@@ -9,8 +9,12 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "steadymap/converters/source.h"
+#include "steadymap/formats/archive.h"
 #include "steadymap/formats/dynamic_class.h"
 #include "steadymap/pipeline/labels.h"
 #include "steadymap/pipeline/localize_config.h"
@@ -79,8 +83,24 @@ struct LocalizeSummary {
   std::size_t associated = 0;
   /// xy distance of the start pose to the nearest map cell [m] (distance_to_nearest_cell).
   double start_distance_to_map = 0.0;
+  /// The on-map check, before localising: the traversal's positions at the localised scans
+  /// (on_map_positions, from on_map_position_source: "INS", "the source's poses" or the odometry
+  /// used) and the share of them within quality.on_map_margin of the map's submaps.
+  std::uint64_t on_map_positions = 0;
+  double on_map_share = 0.0;
+  std::string on_map_position_source;
+  /// The quality measure: per scan the share of the method's points that match the map at the
+  /// estimate, of those not matched by flat map cells only (match_points with quality's
+  /// point_max_mahalanobis, point_tolerance, max_points); its median over the scans from the first
+  /// tracking one on (match_fraction_scans of them; none when no scan reached tracking).
+  double match_fraction_median = 0.0;
+  std::uint64_t match_fraction_scans = 0;
+  LocalizeQualityConfig quality;  ///< The thresholds applied.
   /// Empty when the localisation worked; else why not: it never converged (no scan reached tracking),
-  /// ended lost, or started outside the map (farther than kOutsideMapDistance from every cell).
+  /// ended lost, started outside the map (farther than kOutsideMapDistance from every cell), the
+  /// traversal is not on the map (on_map_share below quality.min_on_map_share; with `strict` the
+  /// run stops there, before localising) or does not match it (match_fraction_median below
+  /// quality.min_match_fraction).
   std::string failure;
   bool written = false;  ///< False when `strict` and `failure`: nothing was written.
 };
@@ -90,6 +110,18 @@ constexpr double kOutsideMapDistance = 30.0;
 
 using LocalizeProgressFn = std::function<void(const LocalizeProgress&)>;
 
+/// Of the positions (world frame, xy [m]), those within `margin` [m] (xy distance) of the xy extent
+/// of a submap of `index` that holds cells (cell_count > 0).
+struct OnMapCount {
+  std::uint64_t positions = 0, on_map = 0;
+  double share() const { return positions ? static_cast<double>(on_map) / static_cast<double>(positions) : 0.0; }
+};
+OnMapCount count_on_map(const std::vector<SubmapInfo>& index, const std::vector<Eigen::Vector2d>& positions_world,
+                        double margin);
+
+/// The median of `values` (the mean of the two middle ones for an even count); 0 when empty.
+double median_of(std::vector<double> values);
+
 /// The configuration a run uses: the --config file over the defaults, then --particles, --threads
 /// and --seed when given. Throws InputError on a bad file.
 LocalizeConfig effective_localize_config(const LocalizeOptions& options);
@@ -98,5 +130,8 @@ LocalizeConfig effective_localize_config(const LocalizeOptions& options);
 /// ins.csv, labels missing for filtered/static/combined (--labels none, or a label folder without
 /// some scan's file), an INS in another UTM zone than the map).
 LocalizeSummary run_localize(const LocalizeOptions& options, const LocalizeProgressFn& progress = {});
+
+/// The summary as one JSON object (`steadymap localize --json`; the keys are in CONVENTIONS §4.1).
+std::string localize_summary_json(const LocalizeOptions& options, const LocalizeSummary& summary);
 
 }  // namespace steadymap
