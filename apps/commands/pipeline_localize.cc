@@ -90,7 +90,7 @@ void add_localize_command(CLI::App& app) {
   reads_folder(cmd->add_option("--extrinsics", o.extrinsics, "Extrinsics folder; default <traversal>/extrinsics, else the SDK values"));
   checked(cmd->add_option("--start-scan", o.start_scan, "Start at the K-th scan within the INS span (the initial pose is taken there)"), NumberRange{0, 1e12, "", false, true});
   checked(cmd->add_option("--max-scans", o.max_scans, "Localise at most N scans (0 = all)"), NumberRange{0, 1e12, "", false, true});
-  writes(cmd->add_option("--log", o.log, "CSV with one line per scan: status, estimate, spread, match, filter time, message"));
+  writes(cmd->add_option("--log", o.log, "CSV with one line per scan: status, estimate, spread, match, filter time, point match, message (CONVENTIONS §4.1)"));
   checked(cmd->add_option("--kidnap-at", o.kidnap_at, "Test aid: at scan K (counted from --start-scan) the vehicle is carried ahead by --kidnap-skip scans"), NumberRange{0, 1e12, "", false, true});
   checked(cmd->add_option("--kidnap-skip", o.kidnap_skip, "Test aid: scans skipped at --kidnap-at (the odometry sees one ordinary step)"), NumberRange{0, 1e12, "", false, true});
   cmd->add_flag("-q,--quiet", o.quiet, "No progress display");
