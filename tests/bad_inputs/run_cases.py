@@ -5,7 +5,8 @@ cases*.tsv: one case per line, tab-separated: name, arguments (shell-like quotin
 of the files/ folder made for the case, {OUT} = a fresh empty scratch folder of the case, {TESTS} = the
 tests/ folder, {REPO} = the source tree, {SHARED} = the shared sample data, {GEN} = inputs too large to
 keep in git, written by make_generated into the scratch folder), expected exit status, expected
-substring of stderr+stdout. '#' starts a comment line.
+substring of stderr+stdout. '#' starts a comment line; a line '#needs: CMD ...' names subcommands the
+next case needs besides its own, so that builds without them skip it.
 
 Each case must: finish within --timeout seconds, not die of a signal (status >= 128 or negative),
 exit with the expected status, print the substring, and - when it fails - leave no file anywhere
@@ -26,17 +27,24 @@ import sys
 
 
 def load_cases(path):
+    """The cases of one file; a line '#needs: CMD ...' names further subcommands the next case runs
+    (an experiment plan checks its runs with `localize`), so builds without them skip it."""
     cases = []
+    needs = []
     with open(path, encoding="utf-8") as f:
         for line_no, line in enumerate(f, 1):
             line = line.rstrip("\n")
+            if line.startswith("#needs:"):
+                needs = line[len("#needs:"):].split()
+                continue
             if not line.strip() or line.startswith("#"):
                 continue
             fields = line.split("\t")
             if len(fields) != 4:
                 sys.exit(f"{path}:{line_no}: expected 4 tab-separated fields, found {len(fields)}")
             name, args, status, message = fields
-            cases.append((line_no, name, args, int(status), message))
+            cases.append((line_no, name, args, int(status), message, needs))
+            needs = []
     return cases
 
 
@@ -93,7 +101,7 @@ def named_inputs(argv, out_dir):
 
 
 def run_case(opts, case):
-    line_no, name, args, want_status, want_message = case
+    line_no, name, args, want_status, want_message, _ = case
     case_dir = os.path.join(opts.scratch, name)
     shutil.rmtree(case_dir, ignore_errors=True)
     out_dir = os.path.join(case_dir, "out")
@@ -165,7 +173,7 @@ def main():
     # Cases of commands this build does not have (e.g. simulate without the simulator module).
     listing = subprocess.run([opts.steadymap, "--help"], capture_output=True, text=True).stdout
     commands = {w.split()[0] for w in listing.splitlines() if w.startswith("  ") and w.split()}
-    skipped = [c for c in cases if shlex.split(c[3])[0] not in commands]
+    skipped = [c for c in cases if shlex.split(c[3])[0] not in commands or any(n not in commands for n in c[6])]
     for c in skipped:
         print(f"skip {c[2]} (command not built)")
     cases = [c for c in cases if c not in skipped]
