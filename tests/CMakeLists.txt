@@ -44,3 +44,7 @@ if("converters" IN_LIST STEADYMAP_ENABLED_MODULES AND "inspectors" IN_LIST STEAD
    AND "experiment" IN_LIST STEADYMAP_ENABLED_MODULES)
   add_subdirectory(bad_inputs)
 endif()
+# The documents: every path docs/ARCHITECTURE.md names exists.
+add_test(NAME docs_architecture_paths
+         COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/docs/architecture_paths.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_architecture_paths PROPERTIES LABELS docs)
