@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const steadymap::cli::ExitCode& e) {
     return e.code;
-  } catch (const CLI::ParseError& e) {  // usage errors: 2 with the usage line (issue 20)
+  } catch (const CLI::ParseError& e) {  // usage errors: 2 with the usage line
     return usage_exit(app, e, argc > 1 ? argv[1] : "");
   } catch (const steadymap::InputError& e) {
     std::cerr << "steadymap: error: " << e.what() << "\n";

@@ -4,7 +4,7 @@
 # Several worlds: --data D1 --data D2 ... (the folder names name the worlds).
 # On a cluster: --emit slurm DIR (then DIR/submit.sh) or --emit parallel DIR (then DIR/run.sh); the
 # resources per task are the `cluster:` keys (`steadymap config dump experiment` lists them).
-# Two localiser profiles (issue 17): `paper` is the paper's NDT-MCL with every steadymap addition
+# Two localiser profiles: `paper` is the paper's NDT-MCL with every steadymap addition
 # off (configs/localizer_paper.yaml, docs/LOCALIZER_PROFILES.md); `steadymap` the defaults, with
 # the additions (refinement, search particles, coarse level, roughening, re-seeding, ...).
 # Every run is scored against the truth (ate_truth) and the aligned radar ground truth (ate_gt).

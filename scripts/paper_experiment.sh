@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 17 §5: the paper's experiment at scale. NOT run by any test or by demo.sh (hours on 2 cores).
+# The paper's experiment at scale. NOT run by any test or by demo.sh (hours on 2 cores).
 #   1. particle sweep of the paper profile (500, 1000, 2000, 5000, 10000) on one demo world, maps
 #      of its first mapping traversal, baseline map + baseline method, its 3 localisation traversals:
 #      convergence rate, time to convergence and ATE against the count (results per count in

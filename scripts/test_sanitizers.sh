@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The sanitizer suite (issue 9 §4): configures build-asan with ASan+UBSan (STEADYMAP_SANITIZE=ON),
+# The sanitizer suite: configures build-asan with ASan+UBSan (STEADYMAP_SANITIZE=ON),
 # builds it and runs the documented subset under LeakSanitizer:
 #   formats, converters and inspectors unit tests, the fuzz replay of every seed and crash
 #   reproducer (tests/fuzz/corpus), the limits tests and the CLI bad-input corpus (tests/bad_inputs).

@@ -36,7 +36,7 @@ list(LENGTH STEADYMAP_ALL_MODULES n_all)
 if(n_enabled EQUAL n_all AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/CMakeLists.txt)
   add_subdirectory(e2e)
 endif()
-# Reliability (issue 9): fuzz replay of every reader and the CLI bad-input corpus.
+# Reliability: fuzz replay of every reader and the CLI bad-input corpus.
 if("converters" IN_LIST STEADYMAP_ENABLED_MODULES)
   add_subdirectory(fuzz)
 endif()

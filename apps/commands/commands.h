@@ -19,7 +19,7 @@ void add_render_command(CLI::App& app);
 void add_export_command(CLI::App& app);
 void add_verify_command(CLI::App& app);
 void add_migrate_command(CLI::App& app);
-void add_realism_command(CLI::App& app);  ///< realism: simulated vs real scans (issue 18)
+void add_realism_command(CLI::App& app);  ///< realism: simulated vs real scans
 
 // converters_*.cc: align-gt, cloud
 void add_converters_commands(CLI::App& app);

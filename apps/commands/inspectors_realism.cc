@@ -1,5 +1,5 @@
 // steadymap realism: how close simulated scans are to real ones (range histogram, cell shapes, the
-// along-track information kept by static points), per data set and as JS divergences (issue 18).
+// along-track information kept by static points), per data set and as JS divergences.
 #include <cstdio>
 #include <memory>
 

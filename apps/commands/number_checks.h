@@ -1,5 +1,5 @@
 #pragma once
-// The one validation path for numeric command-line options (issue 24): a CLI11 validator that checks
+// The one validation path for numeric command-line options: a CLI11 validator that checks
 // finiteness and the allowed range where the option is parsed, before any conversion or allocation, and
 // names the option, the value and the range: "--init-extent: expected a finite number in (0, 100000] m,
 // found 'nan'". Numbers are decimal (no hexadecimal "0x10"), as in config files. It throws InputError (exit status 2, like every other bad input), the value quoted

@@ -1,4 +1,4 @@
-// steadymap config dump build|localize|experiment: the defaults as commented YAML (issue 20), printed
+// steadymap config dump build|localize|experiment: the defaults as commented YAML, printed
 // by the configuration readers' own dumps (the config table), so a dump is a valid --config file.
 #include <iostream>
 #include <memory>

@@ -52,7 +52,7 @@ std::string to_string(ExportFormat format) {
 }
 
 namespace {
-// --format and the file name must agree (issue 24): a PCD file under a .ply name is refused.
+// --format and the file name must agree: a PCD file under a .ply name is refused.
 void require_extension(const std::string& out_path, ExportFormat format) {
   if (is_special_file(out_path)) return;  // a device or a FIFO (`-o /dev/null`) has no name to agree with
   const char* extension = format == ExportFormat::kPcd                                     ? ".pcd"

@@ -160,7 +160,7 @@ SimulationSummary simulate(const SimulationConfig& config, const std::string& ou
   const bool created_out = !fs::exists(out_dir, ec);
   fs::create_directories(out_dir, ec);
   if (ec) throw InputError(located(out_dir, "", "cannot create output folder: " + ec.message()));
-  // A failed simulation (disk full, ...) removes what it created (issue 24): the output folder when it
+  // A failed simulation (disk full, ...) removes what it created: the output folder when it
   // made it, else the traversal folders it made in it; what was there before stays.
   std::vector<std::string> created;
   try {

@@ -14,7 +14,7 @@ under {OUT} (so no partial output at its -o / --out destination and no stray tem
 Whatever its status, no input may change: the case's copy of files/ must equal files/ afterwards, and
 every other existing path its arguments name outside {OUT} (a file, or a folder's whole tree) must
 hold the same bytes before and after.
-Every message is bounded and printable (issue 24): at most MAX_OUTPUT characters, no control bytes
+Every message is bounded and printable: at most MAX_OUTPUT characters, no control bytes
 (other than newline, tab, carriage return) and no bytes that are not UTF-8.
 """
 import argparse
@@ -52,7 +52,7 @@ MAX_OUTPUT = 4000
 
 
 def make_generated(folder):
-    """Inputs of issue 24 too large for git: a 5,000,000-character line in velodyne_left.timestamps."""
+    """Inputs too large for git: a 5,000,000-character line in velodyne_left.timestamps."""
     trav = os.path.join(folder, "trav_long_line")
     os.makedirs(trav, exist_ok=True)
     with open(os.path.join(trav, "velodyne_left.timestamps"), "w") as f:

@@ -31,7 +31,9 @@ def main():
     for p in missing:
         print(f"FAIL docs/ARCHITECTURE.md names {p}, which does not exist")
     print(f"{len(named) - len(missing)} passed, {len(missing)} failed")
-    return 1 if missing or not named else 0
+    assert named, "docs/ARCHITECTURE.md names no path: the pattern no longer matches the page"
+    assert not missing, f"docs/ARCHITECTURE.md names paths that do not exist: {missing}"
+    return 0
 
 
 if __name__ == "__main__":

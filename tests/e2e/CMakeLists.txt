@@ -4,7 +4,7 @@ add_test(NAME e2e_experiment_tiny
           -DPYTHON=/usr/bin/python3 -P ${CMAKE_CURRENT_SOURCE_DIR}/experiment_tiny.cmake)
 set_tests_properties(e2e_experiment_tiny PROPERTIES TIMEOUT 600 LABELS e2e)
 
-# Crash safety and output errors (issue 9 §3) on one simulated tiny data set, written once.
+# Crash safety and output errors on one simulated tiny data set, written once.
 set(TINY_DATA ${CMAKE_CURRENT_BINARY_DIR}/tiny_data)
 add_test(NAME e2e_tiny_data
   COMMAND /bin/sh -c "rm -rf '${TINY_DATA}' && '$<TARGET_FILE:steadymap>' simulate --preset tiny --out '${TINY_DATA}' --quiet")
@@ -15,11 +15,11 @@ add_test(NAME e2e_output_errors
 add_test(NAME e2e_kill_resume
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.py --steadymap $<TARGET_FILE:steadymap>
           --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
-# Issue 17: two worlds (the fixture's and one more seed) x two localiser profiles, cut short.
+# Two worlds (the fixture's and one more seed) x two localiser profiles, cut short.
 add_test(NAME e2e_experiment_worlds
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/experiment_worlds.py --steadymap $<TARGET_FILE:steadymap>
           --data ${TINY_DATA} --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/experiment_worlds)
-# Issue 24: clean interrupts, nothing left behind, "say when localisation did not work".
+# Clean interrupts, nothing left behind, "say when localisation did not work".
 add_test(NAME e2e_stale_and_silent
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/stale_and_silent.py --steadymap $<TARGET_FILE:steadymap>
           --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/stale_and_silent)
@@ -34,19 +34,19 @@ add_test(NAME e2e_provenance
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/provenance.py --steadymap $<TARGET_FILE:steadymap>
           --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/provenance)
 set_tests_properties(e2e_provenance PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 300 LABELS e2e)
-# Issue 19: a KITTI sequence and a PCD folder through build -> localize -> evaluate.
+# A KITTI sequence and a PCD folder through build -> localize -> evaluate.
 add_test(NAME e2e_sources
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/sources.py --steadymap $<TARGET_FILE:steadymap>
           --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/sources)
 set_tests_properties(e2e_sources PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 600 LABELS e2e)
 # Kill points scale with a reference run's wall time: keep the other heavy end-to-end runs apart.
 set_tests_properties(e2e_kill_resume e2e_experiment_tiny e2e_experiment_worlds PROPERTIES RESOURCE_LOCK e2e_timing)
-# Progress to a pipe: plain lines, no \r; --quiet: none (issue 20).
+# Progress to a pipe: plain lines, no \r; --quiet: none.
 add_test(NAME e2e_progress_plain
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/progress_plain.py --steadymap $<TARGET_FILE:steadymap>
           --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/progress_plain)
 set_tests_properties(e2e_progress_plain PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 600 LABELS e2e)
-# Issue 22: the experiment and a city-scale build plan through the scripts of --emit, on a one-node
+# The experiment and a city-scale build plan through the scripts of --emit, on a one-node
 # Slurm cluster the test starts (slurm-wlm, munge) and on GNU parallel, against the same plans run
 # here with --jobs 2 (the fixture, which also checks the merge against one build of both traversals).
 # The engine tests skip (77) only when their packages are not installed (scripts/install_deps.sh).
@@ -68,7 +68,7 @@ add_test(NAME e2e_experiment_content
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/experiment_content.py --steadymap $<TARGET_FILE:steadymap>
           --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/experiment_content)
 set_tests_properties(e2e_experiment_content PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 600 LABELS e2e)
-# Issue 19: the experiment on a KITTI data set and a PCD data set (written from the fixture's scans).
+# The experiment on a KITTI data set and a PCD data set (written from the fixture's scans).
 add_test(NAME e2e_experiment_sources
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/experiment_sources.py --steadymap $<TARGET_FILE:steadymap>
           --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/experiment_sources)

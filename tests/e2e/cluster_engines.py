@@ -1,5 +1,5 @@
 #!/usr/bin/python3 -s
-"""Issue 22: the experiment and a city-scale build through the scripts of --emit, on the real engines.
+"""The experiment and a city-scale build through the scripts of --emit, on the real engines.
 
 Usage: cluster_engines.py --engine slurm|parallel --steadymap BIN --data TINY_DATA --work DIR --reference DIR
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3 -s
-"""Issue 22: the reference of the cluster tests, run here with --jobs 2, and the merge against one build.
+"""The reference of the cluster tests, run here with --jobs 2, and the merge against one build.
 
 Usage: cluster_local.py --steadymap BIN --data TINY_DATA --work DIR
 

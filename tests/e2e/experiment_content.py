@@ -21,7 +21,7 @@ import shutil
 import subprocess
 import sys
 
-from e2e_util import arguments, check, run
+from e2e_util import arguments, run
 
 CONFIG = ("map_types: [baseline, static]\nmethods: [baseline]\nparticles: 100\nseed: 1\nthreads_per_job: 1\n"
           "build_args: [--max-scans, \"40\"]\nlocalize_args: [--max-scans, \"15\"]\n")
@@ -56,7 +56,7 @@ def rewrite_keeping_size_and_mtime(path):
         f.write(data)
     os.utime(path, ns=(before.st_atime_ns, before.st_mtime_ns))
     after = os.stat(path)
-    check(after.st_size == before.st_size and after.st_mtime_ns == before.st_mtime_ns, f"{path}: size or mtime changed")
+    assert after.st_size == before.st_size and after.st_mtime_ns == before.st_mtime_ns, f"{path}: size or mtime changed"
 
 
 def main():
@@ -69,7 +69,7 @@ def main():
     out = os.path.join(a.work, "exp")
     experiment = [a.steadymap, "experiment", "--config", config, "--data", data, "--out", out, "--jobs", "4", "--quiet"]
     first = run(experiment)
-    check("ran 6 " in first, f"2 maps, a partition score, a ground truth, 2 runs:\n{first}")
+    assert "ran 6 " in first, f"2 maps, a partition score, a ground truth, 2 runs:\n{first}"
     before = outputs(out)
 
     scans = sorted(n for n in os.listdir(os.path.join(traversal, "velodyne_left")) if n.endswith(".bin"))
@@ -79,8 +79,8 @@ def main():
     reading = {i for i, (command, _) in before.items() if traversal in command}
     rerun = {i for i in before if after[i][1] != before[i][1]}
     print(f"  a scan rewritten (size, mtime kept): re-run {sorted(rerun)}")
-    check(len(reading) == 4 and rerun == reading, f"re-run {sorted(rerun)}, expected the jobs that read it {sorted(reading)}")
-    check("reused 2 job(s) (fingerprint unchanged), ran 4 (4 of them stale" in second, second)
+    assert len(reading) == 4 and rerun == reading, f"re-run {sorted(rerun)}, expected the jobs that read it {sorted(reading)}"
+    assert "reused 2 job(s) (fingerprint unchanged), ran 4 (4 of them stale" in second, second
 
     results = {n: open(os.path.join(out, n), "rb").read() for n in ("results.csv", "results.md")}
     stamps = os.path.join(traversal, "velodyne_left.timestamps")
@@ -88,17 +88,17 @@ def main():
     open(stamps, "w").write("not a time stamp\n")
     failed = subprocess.run(experiment + ["--require-fresh"], capture_output=True, text=True, errors="replace")
     print(f"  --require-fresh with a broken traversal: exit {failed.returncode}, left: {sorted(os.listdir(out))}")
-    check(failed.returncode == 2, f"exit {failed.returncode}, expected 2:\n{failed.stderr}")
+    assert failed.returncode == 2, f"exit {failed.returncode}, expected 2:\n{failed.stderr}"
     for name, text in results.items():
-        check(not os.path.exists(os.path.join(out, name)), f"{name} left in place after a failed run")
+        assert not os.path.exists(os.path.join(out, name)), f"{name} left in place after a failed run"
         stale = os.path.join(out, name.replace("results.", "results.stale."))
-        check(os.path.exists(stale) and open(stale, "rb").read() == text, f"{stale}: not the previous {name}")
+        assert os.path.exists(stale) and open(stale, "rb").read() == text, f"{stale}: not the previous {name}"
 
     open(stamps, "wb").write(good_stamps)
     run(experiment)
     for name in results:
-        check(os.path.exists(os.path.join(out, name)), f"{name} not written again")
-        check(not os.path.exists(os.path.join(out, name.replace("results.", "results.stale."))), f"stale copy of {name} kept")
+        assert os.path.exists(os.path.join(out, name)), f"{name} not written again"
+        assert not os.path.exists(os.path.join(out, name.replace("results.", "results.stale."))), f"stale copy of {name} kept"
     print("all cases passed")
     return 0
 

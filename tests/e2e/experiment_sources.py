@@ -1,5 +1,5 @@
 #!/usr/bin/python3 -s
-"""Issue 19: `steadymap experiment` on a KITTI data set and a PCD data set, end to end.
+"""`steadymap experiment` on a KITTI data set and a PCD data set, end to end.
 
 Usage: experiment_sources.py --steadymap BIN --data TINY_DATA --work DIR
 

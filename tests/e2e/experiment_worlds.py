@@ -1,5 +1,5 @@
 #!/usr/bin/python3 -s
-"""Issue 17 §4-5: the experiment on two worlds x two localiser profiles, end to end, kept cheap.
+"""The experiment on two worlds x two localiser profiles, end to end, kept cheap.
 
 Usage: experiment_worlds.py --steadymap BIN --data TINY_DATA --source SOURCE_DIR --work DIR
 
@@ -8,7 +8,7 @@ here). Profiles: `paper` (configs/localizer_paper.yaml, every steadymap addition
 `steadymap` (the defaults). Matrix per world: static map (its first 200 scans) x methods baseline,
 combined x the day-1 traversal (its first 120 scans, 12 s, from the uniform +-20 m x [0, 2pi) start):
 8 runs. Checks:
-  - results.csv has issue 17's columns, in order, and one row per run;
+  - results.csv has the report's columns, in order, and one row per run;
   - ate_truth and ate_gt of every row are what `steadymap evaluate` recomputes from its `estimate`
     against the traversal's truth and the aligned radar ground truth (to the 4 decimals written);
   - one paired difference of results.md (finding 2, static map + combined - static map + baseline,

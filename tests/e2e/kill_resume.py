@@ -1,5 +1,5 @@
 #!/usr/bin/python3 -s
-"""Issue 9 §3: SIGKILL during `build` and `experiment` at random points, several times.
+"""SIGKILL during `build` and `experiment` at random points, several times.
 
 Usage: kill_resume.py --steadymap BIN --data TINY_DATA --work DIR [--seed S] [--kills K]
 

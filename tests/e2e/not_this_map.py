@@ -18,7 +18,7 @@ import os
 import subprocess
 import sys
 
-from e2e_util import arguments, check, run
+from e2e_util import arguments, run
 
 SCANS = "300"  # of each localised traversal: converged after ~40, the rest is the median's
 
@@ -67,35 +67,31 @@ def main():
 
     same_out = os.path.join(work, "same.tum")
     proc, s = localize(opts, map_h5, second, same_out)
-    check(proc.returncode == 0, f"same world: exit {proc.returncode}, expected 0: {proc.stderr[-600:]}")
-    check(s["written"] and os.path.exists(same_out), "same world: the estimate was not written")
-    check(s["failure"] == "", f"same world: failure {s['failure']!r}")
-    check(s["on_map_share"] >= s["min_on_map_share"], f"same world: on_map_share {s['on_map_share']}")
-    check(s["on_map_positions"] == int(SCANS) and s["on_map_position_source"] == "INS",
-          f"same world: {s['on_map_positions']} positions from {s['on_map_position_source']!r}")
-    check(s["match_fraction_median"] is not None and s["match_fraction_median"] >= s["min_match_fraction"],
-          f"same world: match_fraction_median {s['match_fraction_median']} below {s['min_match_fraction']}")
-    check(0 < s["match_fraction_scans"] <= int(SCANS), f"same world: match_fraction_scans {s['match_fraction_scans']}")
+    assert proc.returncode == 0, f"same world: exit {proc.returncode}, expected 0: {proc.stderr[-600:]}"
+    assert s["written"] and os.path.exists(same_out), "same world: the estimate was not written"
+    assert s["failure"] == "", f"same world: failure {s['failure']!r}"
+    assert s["on_map_share"] >= s["min_on_map_share"], f"same world: on_map_share {s['on_map_share']}"
+    assert s["on_map_positions"] == int(SCANS) and s["on_map_position_source"] == "INS", f"same world: {s['on_map_positions']} positions from {s['on_map_position_source']!r}"
+    assert s["match_fraction_median"] is not None and s["match_fraction_median"] >= s["min_match_fraction"], f"same world: match_fraction_median {s['match_fraction_median']} below {s['min_match_fraction']}"
+    assert 0 < s["match_fraction_scans"] <= int(SCANS), f"same world: match_fraction_scans {s['match_fraction_scans']}"
 
     other_out = os.path.join(work, "other.tum")
     proc, s = localize(opts, map_h5, other_traversal, other_out)
-    check(proc.returncode == 1, f"other world: exit {proc.returncode}, expected 1: {proc.stderr[-600:]}")
-    check("does not match the map" in proc.stderr, f"other world: stderr lacks the reason: {proc.stderr[-600:]}")
-    check("does not match the map" in s["failure"], f"other world: failure {s['failure']!r}")
-    check(s["on_map_share"] >= s["min_on_map_share"], f"other world: the same UTM origin, yet on_map_share {s['on_map_share']}")
-    check(s["match_fraction_median"] is not None and s["match_fraction_median"] < s["min_match_fraction"],
-          f"other world: match_fraction_median {s['match_fraction_median']}")
-    check(not s["written"] and not os.path.exists(other_out), "other world: an estimate was written")
+    assert proc.returncode == 1, f"other world: exit {proc.returncode}, expected 1: {proc.stderr[-600:]}"
+    assert "does not match the map" in proc.stderr, f"other world: stderr lacks the reason: {proc.stderr[-600:]}"
+    assert "does not match the map" in s["failure"], f"other world: failure {s['failure']!r}"
+    assert s["on_map_share"] >= s["min_on_map_share"], f"other world: the same UTM origin, yet on_map_share {s['on_map_share']}"
+    assert s["match_fraction_median"] is not None and s["match_fraction_median"] < s["min_match_fraction"], f"other world: match_fraction_median {s['match_fraction_median']}"
+    assert not s["written"] and not os.path.exists(other_out), "other world: an estimate was written"
 
     far = shifted_north(second, os.path.join(work, "km_away"), 5000.0)
     far_out = os.path.join(work, "far.tum")
     proc, s = localize(opts, map_h5, far, far_out)
-    check(proc.returncode == 1, f"km away: exit {proc.returncode}, expected 1: {proc.stderr[-600:]}")
-    check("is not on this map" in proc.stderr and "is not on this map" in s["failure"],
-          f"km away: the reason is missing: {proc.stderr[-600:]}")
-    check(s["on_map_share"] == 0.0 and s["on_map_positions"] == int(SCANS), f"km away: on_map_share {s['on_map_share']}")
-    check(s["scans"] == 0 and s["match_fraction_median"] is None, "km away: localised although not on the map")
-    check(not s["written"] and not os.path.exists(far_out), "km away: an estimate was written")
+    assert proc.returncode == 1, f"km away: exit {proc.returncode}, expected 1: {proc.stderr[-600:]}"
+    assert "is not on this map" in proc.stderr and "is not on this map" in s["failure"], f"km away: the reason is missing: {proc.stderr[-600:]}"
+    assert s["on_map_share"] == 0.0 and s["on_map_positions"] == int(SCANS), f"km away: on_map_share {s['on_map_share']}"
+    assert s["scans"] == 0 and s["match_fraction_median"] is None, "km away: localised although not on the map"
+    assert not s["written"] and not os.path.exists(far_out), "km away: an estimate was written"
     print("all cases passed")
     return 0
 

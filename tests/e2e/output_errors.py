@@ -1,5 +1,5 @@
 #!/usr/bin/python3 -s
-"""Issue 9 §3: every command that writes gives a clear error on a full disk and on a read-only
+"""Every command that writes gives a clear error on a full disk and on a read-only
 folder, exits with status 2 (not a signal), and leaves nothing at its destination.
 
 Usage: output_errors.py --steadymap BIN --data TINY_DATA --work DIR

@@ -1,4 +1,4 @@
-"""Progress without a terminal (issue 20): `build`, `localize`, `simulate` and `experiment` with stderr
+"""Progress without a terminal: `build`, `localize`, `simulate` and `experiment` with stderr
 in a pipe write plain lines with the rate and the ETA and never a carriage return; --quiet writes no
 progress at all (simulate and experiment: nothing on stderr). `-q --help` still prints the help, and
 -q on a command without its own silences its standard output."""

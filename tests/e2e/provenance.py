@@ -40,9 +40,7 @@ def main():
     r = subprocess.run(argv, capture_output=True, text=True, timeout=300)
     problems = []
     checked = 0
-    if r.returncode != 0:
-        print(r.stderr)
-        return 1
+    assert r.returncode == 0, f"build: exit {r.returncode}: {r.stderr[-600:]}"
     with h5py.File(out, "r") as f:
         line = f["provenance"].attrs["command_line"]
         line = line.decode() if isinstance(line, bytes) else str(line)
@@ -79,7 +77,9 @@ def main():
     for p in problems:
         print("FAIL " + p)
     print(f"{checked - len(problems)} passed, {len(problems)} failed")
-    return 1 if problems else 0
+    assert checked > 0, "no case was checked"
+    assert not problems, f"{len(problems)} case(s) failed:\n" + "\n".join(problems)
+    return 0
 
 
 if __name__ == "__main__":

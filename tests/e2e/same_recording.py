@@ -89,7 +89,9 @@ def main():
     for p in problems:
         print("FAIL " + p)
     print(f"{checked[0] - len(problems)} passed, {len(problems)} failed")
-    return 1 if problems else 0
+    assert checked[0] > 0, "no case was checked"
+    assert not problems, f"{len(problems)} case(s) failed:\n" + "\n".join(problems)
+    return 0
 
 
 if __name__ == "__main__":

@@ -1,4 +1,4 @@
-"""Issue 19 item 1: a KITTI-layout sequence and a PCD folder go through build -> localize -> evaluate
+"""A KITTI-layout sequence and a PCD folder go through build -> localize -> evaluate
 from the CLI. Both are written from the first scans of a simulated RobotCar traversal: the KITTI
 sequence as velodyne/*.bin (x y z intensity, z up), times.txt, calib.txt (Tr) and poses.txt; the
 PCD folder as binary PCD scans whose VIEWPOINT holds the pose. Neither has odometry: localize derives

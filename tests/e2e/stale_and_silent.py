@@ -1,5 +1,5 @@
 #!/usr/bin/python3 -s
-"""Issue 24 on the tiny data set: nothing left behind, clean interrupts, and "say when localisation did
+"""On the tiny data set: nothing left behind, clean interrupts, and "say when localisation did
 not work".
 
 Usage: stale_and_silent.py --steadymap BIN --data TINY_DATA --work DIR

@@ -140,7 +140,7 @@ TEST(Experiment, InterruptedExperimentCompletesOnlyTheMissingRuns) {
   EXPECT_TRUE(fs::exists(dir / "out" / "ate_vs_days.png"));
 }
 
-// Issue 24: a result is reused only while its fingerprint (command line, version, inputs) holds.
+// A result is reused only while its fingerprint (command line, version, inputs) holds.
 TEST(Experiment, ChangedJobsAndTheirDependantsAreReRunNotReused) {
   const fs::path dir = test::scratch_dir("experiment_fingerprint");
   make_dataset(dir / "data", 1);  // trav0 (mapping), trav1, trav2: 2 maps, 2 scores, 2 ground truths, 2 x 2 x 2 runs
@@ -150,7 +150,7 @@ TEST(Experiment, ChangedJobsAndTheirDependantsAreReRunNotReused) {
   const std::string exe = make_fake_exe(dir);
   std::ostringstream log;
   RunCounts c;
-  // Issue 20: the progress counts the jobs that run (done / total, the last call done == total).
+  // The progress counts the jobs that run (done / total, the last call done == total).
   std::vector<std::pair<std::size_t, std::size_t>> calls;
   const JobProgressFn progress = [&](std::size_t done, std::size_t total, const std::string& detail) {
     calls.emplace_back(done, total);

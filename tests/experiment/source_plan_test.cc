@@ -125,7 +125,7 @@ TEST(ExperimentSources, RobotCarTraversalWithoutTruthIsScoredAgainstItsGroundTru
   EXPECT_EQ(job_named(plan, "run_001").reference, data + "/trav2/truth/poses_velodyne.tum");
 }
 
-// Issue 24: a KITTI job whose poses file changes is stale, and so is one whose format changes.
+// A KITTI job whose poses file changes is stale, and so is one whose format changes.
 TEST(ExperimentSources, ChangedPosesOrFormatMakeTheJobStale) {
   const fs::path dir = test::scratch_dir("experiment_kitti_fingerprint");
   const std::string data = test::make_kitti_dataset(dir / "data").string();

@@ -1,4 +1,4 @@
-// Format 2 (issue 21): the digest and the superblock checksum against reference vectors, what the
+// Format 2: the digest and the superblock checksum against reference vectors, what the
 // writer produces (digests, checksummed superblock, no global heap, every dataset described),
 // format 1 archives still read, and migrate keeps every cell.
 #include <gtest/gtest.h>

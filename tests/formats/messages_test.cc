@@ -1,4 +1,4 @@
-// Issue 24: quoted input in messages is bounded and printable (quote_input).
+// Quoted input in messages is bounded and printable (quote_input).
 #include <gtest/gtest.h>
 
 #include <string>

@@ -46,7 +46,7 @@ if("pipeline" IN_LIST STEADYMAP_ENABLED_MODULES)
   steadymap_add_fuzz(localize_config LIBS steadymap::pipeline)
 endif()
 
-# Issue 21: the libhdf5 findings corrupted the same way in a format-2 archive are clean errors;
+# The libhdf5 findings corrupted the same way in a format-2 archive are clean errors;
 # with --isolate the CLI turns the format-1 crashes (and hangs) into exit 2.
 steadymap_add_test(fuzz_archive_findings_tests SOURCES archive_findings_test.cc LIBS steadymap::formats)
 target_include_directories(fuzz_archive_findings_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
@@ -58,7 +58,7 @@ if("inspectors" IN_LIST STEADYMAP_ENABLED_MODULES)
   set_tests_properties(fuzz_findings_isolate_cli PROPERTIES TIMEOUT 300)
 endif()
 
-# Limits (issue 9 §5): absurd sizes refused early, with a message.
+# Limits: absurd sizes refused early, with a message.
 steadymap_add_test(fuzz_limits_tests SOURCES limits_test.cc LIBS steadymap::converters)
 target_include_directories(fuzz_limits_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(fuzz_limits_tests PRIVATE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})

@@ -1,4 +1,4 @@
-// Issue 21: the archives on which libhdf5 1.10.8 crashed or hung (tests/fuzz/findings/archive/,
+// The archives on which libhdf5 1.10.8 crashed or hung (tests/fuzz/findings/archive/,
 // fuzzed from the format-1 seed corpus/archive/small.h5), corrupted the same way in the format-2
 // seed corpus/archive/small_v2.h5, give a clean InputError or the unchanged map; never a crash, a
 // hang or a different map. "The same way", twice: (1) the reproducer's changed bytes written at the

@@ -1,5 +1,5 @@
 #!/usr/bin/python3 -s
-"""`--isolate` (issue 21) on the format-1 archives that crash or hang libhdf5 1.10.8 itself
+"""`--isolate` on the format-1 archives that crash or hang libhdf5 1.10.8 itself
 (findings/archive/libhdf5/, and findings/archive/*.h5: one hangs in the global heap here too): every reading command ends with exit 2 and a message naming the file,
 whether the library crashed (signal), looped (--isolate-timeout) or failed cleanly (verify: exit 1
 with its report when the file could be read as a damaged archive), and a clean

@@ -1,4 +1,4 @@
-// Limits (issue 9 §5): inputs claiming absurd sizes are refused early, with a message, instead of
+// Limits: inputs claiming absurd sizes are refused early, with a message, instead of
 // exhausting memory. Big files are sparse (ftruncate), so the tests need no disk space.
 #include <hdf5.h>
 #include <unistd.h>

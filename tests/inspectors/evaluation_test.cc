@@ -49,7 +49,7 @@ TEST(Evaluation, NeverConvergedWhenErrorStaysLarge) {
   EXPECT_NEAR(r.ate_rmse, 5.0, 1e-9);
 }
 
-// Issue 17: a uniform start cloud's mean sits on the known initial pose, near the truth for the first
+// A uniform start cloud's mean sits on the known initial pose, near the truth for the first
 // seconds; a run that then drifts off for good has not converged. One that comes back has, from then.
 TEST(Evaluation, ConvergenceIsLostWhenTheErrorLeavesForAWindowAndRegainedOnReturn) {
   std::vector<StampedPose> ref, good_then_gone, gone_then_back, short_excursion;

@@ -1,5 +1,5 @@
 #!/usr/bin/python3 -s
-"""`steadymap realism` end to end (issue 18): real SemanticKITTI scans against a small simulated
+"""`steadymap realism` end to end: real SemanticKITTI scans against a small simulated
 traversal (`simulate --preset test`).
 
 Usage: realism_cli_test.py STEADYMAP SHARED_DATA WORK_DIR

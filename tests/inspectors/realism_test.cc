@@ -1,4 +1,4 @@
-// The realism statistics (issue 18) against known answers: hand-built walls and boxes, the JS
+// The realism statistics against known answers: hand-built walls and boxes, the JS
 // divergence of simple histograms, the shape of a line, a plane and a blob; then the real scans.
 #include <gtest/gtest.h>
 
@@ -238,7 +238,7 @@ ScanRealism real_scan(const RealismDataSet& set, std::size_t k) {
 }
 
 TEST(RealismReal, SemanticKittiScansKeepMostAlongTrackInformation) {
-  // Issue 18 measured 0.72–0.94 per scan on real labelled residential scans, these among them.
+  // Measured 0.72–0.94 per scan on real labelled residential scans, these among them.
   int n = 0;
   for (const char* folder : {"semantickitti/spvnas_sample", "semantickitti/ssc_seq08_loop_pair"}) {
     const RealismDataSet set = open_realism_data_set(test::shared_data(folder).string());
@@ -250,7 +250,7 @@ TEST(RealismReal, SemanticKittiScansKeepMostAlongTrackInformation) {
                   std::filesystem::path(set.scan_paths[k]).filename().c_str(), r.kept_share(), r.along_across(), r.semi_static_share());
       EXPECT_GE(r.kept_share(), 0.6);
       EXPECT_LE(r.kept_share(), 1.0);
-      EXPECT_GT(r.semi_static_share(), 0.002);  // cars 0.4–3.5 % (issue 18)
+      EXPECT_GT(r.semi_static_share(), 0.002);  // cars 0.4–3.5 %
       EXPECT_LT(r.semi_static_share(), 0.05);
     }
   }

@@ -1,4 +1,4 @@
-// `steadymap verify` as a library call (issue 21): a clean archive is clean, damage is named with
+// `steadymap verify` as a library call: a clean archive is clean, damage is named with
 // its place, files that are not archives are unreadable, and flipping any byte of a small format-2
 // archive gives either a report of damage or the unchanged map.
 #include <gtest/gtest.h>

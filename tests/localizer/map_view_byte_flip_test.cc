@@ -1,4 +1,4 @@
-// The localizer's loader on damaged maps (issue 21): flipping any single byte of a small format-2
+// The localizer's loader on damaged maps: flipping any single byte of a small format-2
 // archive gives an InputError from NdtMapView (open, or prepare loading every submap) or a view
 // identical to the undamaged one; never a crash, a hang or a silently different map.
 #include <gtest/gtest.h>

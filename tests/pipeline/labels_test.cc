@@ -1,5 +1,5 @@
 // Where labels come from (--labels auto|DIR|none) and the auto labeller's targets on the real
-// SemanticKITTI scans (issue 19: car recall >= 0.85, static precision >= 0.98).
+// SemanticKITTI scans (targets: car recall >= 0.85, static precision >= 0.98).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -97,7 +97,7 @@ std::vector<std::pair<std::string, LabelAgreement>> score_real_scans() {
   return out;
 }
 
-// Issue 19's targets, on the three scans together (car points: 544 + 1321 + 1588) and the static
+// The auto labeller's targets, on the three scans together (car points: 544 + 1321 + 1588) and the static
 // precision on each. docs/RESULTS.md ("Label-free partition") has the table (bench_auto_labels).
 TEST(AutoLabelsOnRealScans, CarRecallAndStaticPrecisionMeetTheTargets) {
   LabelAgreement all;

@@ -14,7 +14,7 @@ TEST(LocalizeMethod, NamesClassesAndFilters) {
   EXPECT_EQ(kept_classes(LocalizeMethod::kFiltered), ClassSet::parse("S,E"));
   EXPECT_EQ(kept_classes(LocalizeMethod::kCombined), ClassSet::static_only());
   EXPECT_TRUE(needs_labels(LocalizeMethod::kStatic));
-  EXPECT_TRUE(needs_labels(LocalizeMethod::kFiltered));  // the labelled dynamic filter (issue 17)
+  EXPECT_TRUE(needs_labels(LocalizeMethod::kFiltered));  // the labelled dynamic filter
   EXPECT_FALSE(needs_labels(LocalizeMethod::kBaseline));
   const PartitionConfig p = partition_for(LocalizeMethod::kFiltered);
   EXPECT_TRUE(p.dynamic_filter);

@@ -1,4 +1,4 @@
-// The two localiser profiles (issue 17 §1): configs/localizer_paper.yaml turns every steadymap
+// The two localiser profiles: configs/localizer_paper.yaml turns every steadymap
 // addition to NDT-MCL off and keeps the paper's settings; the default profile keeps them all on.
 #include <gtest/gtest.h>
 

@@ -166,7 +166,7 @@ TEST(MapBuild, StaticMapKeepsSemiStaticOutAndBaselineKeepsTheParkedCars) {
     parked_in_baseline += b.count(key);
   }
   ASSERT_GT(parked, 200u);
-  // Since the cars have glass above the belt line (issue 18's generator), rays that pass a car's
+  // Since the cars have glass above the belt line (the simulator's car model), rays that pass a car's
   // windows and return from inside or beyond carve more of its cells: 391 of 809 (0.48) remain,
   // measured 2026-12-18; with the opaque box cars before, more than 0.75 did.
   EXPECT_GT(parked_in_baseline, 0.4 * parked) << parked_in_baseline << " of " << parked;
@@ -501,7 +501,7 @@ TEST(MapBuild, ATraversalWithoutLabelsGetsAStaticMapFromAutoLabels) {
   const BuildSummary n = build_map(network);
   EXPECT_NE(s.points_fused, n.points_fused);
   // The auto labels keep parked cars out: 459 898 of 460 540 points were fused with 0.95 · points as
-  // the bound, measured 2026-12-18 on issue 18's towns (fewer parked cars than before).
+  // the bound, measured 2026-12-18 on the towns with frontage-limited parking.
   EXPECT_LT(s.points_fused, 0.97 * s.points);
   EXPECT_NE(ArchiveReader(automatic.output).metadata().extra.at("labels").find("auto:"), std::string::npos);
   EXPECT_NE(ArchiveReader(network.output).metadata().extra.at("labels").find("velodyne_left_labels (60 of 60 scans)"),
@@ -517,7 +517,7 @@ TEST(MapBuild, ATraversalWithoutLabelsGetsAStaticMapFromAutoLabels) {
   EXPECT_GT(a.car, 10000u);
   // 0.207 measured 2026-12-18 (0.806 before): the simulated cars' glass above the belt line returns
   // from inside or not at all, so the labeller, which wants a car's top at >= 0.8 m, misses most of
-  // them. On the real SemanticKITTI cars it finds 0.918 (AutoLabelsOnRealScans). Open (issues 18, 19).
+  // them. On the real SemanticKITTI cars it finds 0.918 (AutoLabelsOnRealScans).
   EXPECT_GT(a.car_recall(), 0.15);
   EXPECT_GT(a.static_recall(), 0.85);
 }
@@ -580,7 +580,7 @@ TEST(Localize, AMethodWithLabelsIsRefusedWithLabelsNone) {
   EXPECT_EQ(run_localize(o).scans, 5u);
 }
 
-// Issue 23: a thread of its own prepares the scans (read, deskew, labels, partition) while the
+// A thread of its own prepares the scans (read, deskew, labels, partition) while the
 // filter runs. The estimate must not depend on how far ahead it gets (a filter that waits on every
 // fifth scan lets the queue fill; one that does not keeps them in step) nor on the scoring threads.
 TEST(Localize, TheEstimateDoesNotDependOnTheThreadsNorOnHowFarTheScanPreparationRunsAhead) {
@@ -625,7 +625,7 @@ TEST(PartitionScore, TinyTraversalScoresAboveTheFloor) {
   EXPECT_GT(s.semi_static_recall, 0.7);
 }
 
-// Issue 17 §2: `filtered` runs the dynamic filter with the traversal's labels, as `combined` (and
+// `filtered` runs the dynamic filter with the traversal's labels, as `combined` (and
 // partition-score) do, so on the same scans both make the same dynamic-filter decision: the same
 // clusters, the same moving clusters and points. Filtered keeps every point but the moving ones
 // ({S, E}); before the fix it ran the filter without labels (every cluster movable).

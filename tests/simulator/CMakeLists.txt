@@ -13,7 +13,7 @@ add_test(NAME simulate_cli
   COMMAND ${CMAKE_COMMAND} -DSTEADYMAP=$<TARGET_FILE:steadymap> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/simulate_cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/simulate_cli.cmake)
 
-# Issue 18's along-track target on a sample of scans of every preset (the realism statistic).
+# The realism target of the along-track information on a sample of scans of every preset (the realism statistic).
 if(TARGET steadymap_inspectors)
   steadymap_add_test(simulator_realism_tests
     SOURCES realism_target_test.cc

@@ -58,7 +58,7 @@ TEST(Determinism, SameSeedSameBytesWhateverTheThreads) {
   EXPECT_EQ(same_bins, 0u) << "another seed gives other scans";
 }
 
-// Issue 20: the progress counts the scans of all traversals (the ETA is the whole job's) and names
+// The progress counts the scans of all traversals (the ETA is the whole job's) and names
 // the traversal being written; the last call is the whole data set done.
 TEST(Determinism, ProgressCountsTheScansOfAllTraversals) {
   const fs::path dir = test::scratch_dir("sim_progress");

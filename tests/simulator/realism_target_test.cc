@@ -1,4 +1,4 @@
-// Issue 18's target on every preset, on a sample of scans: the static world of the simulated town
+// The realism target on every preset, on a sample of scans: the static world of the simulated town
 // holds the position along the street as real streets do. For 24 scans spread over the first
 // (mapping) traversal of each of four worlds (seeds 1–4) of a preset, pooled, the share of
 // along-track information kept by the truly static points (inspectors/realism.h) and the share of
@@ -73,9 +73,9 @@ TEST_P(RealismTarget, StaticWorldKeepsTheAlongTrackInformationOfRealStreets) {
   double semi = 0.0;
   for (double x : s.semi_static) semi += x / static_cast<double>(s.semi_static.size());
   std::printf("%s: kept share median %.3f, p10 %.3f; semi-static share %.3f\n", GetParam(), median, p10, semi);
-  EXPECT_GE(median, 0.7) << "issue 18: median kept share >= 0.7";
-  EXPECT_GE(semi, 0.05) << "issue 18: semi-static share of points 5-20 %";
-  EXPECT_LE(semi, 0.20) << "issue 18: semi-static share of points 5-20 %";
+  EXPECT_GE(median, 0.7) << "Median kept share >= 0.7";
+  EXPECT_GE(semi, 0.05) << "Semi-static share of points 5-20 %";
+  EXPECT_LE(semi, 0.20) << "Semi-static share of points 5-20 %";
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, RealismTarget, ::testing::Values("tiny", "demo", "paper"));

@@ -18,7 +18,7 @@ struct RunResult {
   bool converged = false;
 };
 
-/// results.csv: one row per run, the columns of issue 17 (world, localizer, map_traversal,
+/// results.csv: one row per run, the columns (world, localizer, map_traversal,
 /// map_type, method, loc_traversal, days, seed, ate_truth, ate_gt, rpe, converged, convergence_s,
 /// estimate relative to the output folder) and run, ate_max, wall_time.
 void write_results_csv(const std::string& path, const std::vector<RunResult>& results);

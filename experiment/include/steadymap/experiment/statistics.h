@@ -1,5 +1,5 @@
 #pragma once
-// Statistics of the experiment's runs (issue 17 §4), pure functions: the cell summaries of
+// Statistics of the experiment's runs, pure functions: the cell summaries of
 // Table III, a percentile bootstrap confidence interval of a mean, and the paired comparisons of
 // the paper's findings with an exact two-sided sign test.
 #include <cstddef>

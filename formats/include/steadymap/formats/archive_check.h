@@ -1,5 +1,5 @@
 #pragma once
-// Checks of an archive that run before, or beside, reading its map (issue 21): the HDF5 superblock
+// Checks of an archive that run before, or beside, reading its map: the HDF5 superblock
 // validated without libhdf5, what a file is (archive, other HDF5, damaged, not HDF5), and a walk
 // over every object that makes libhdf5 verify every checksum. `steadymap verify` builds on these;
 // ArchiveReader runs check_superblock and identify_archive at open.

@@ -21,7 +21,7 @@ std::string located(const std::string& file, const std::string& where, const std
 /// the call and this names it ("No space left on device", "Read-only file system", ...).
 std::string system_reason(const std::string& fallback);
 
-/// Input quoted in a message, bounded and printable (issue 24): the text between single quotes, cut
+/// Input quoted in a message, bounded and printable: the text between single quotes, cut
 /// after `limit` bytes with the full length stated ("... (5000000 bytes)"), every byte that is not
 /// printable ASCII (control bytes, bytes >= 0x7f) as \xNN, and a leading UTF-8 byte order mark named
 /// ("a UTF-8 byte order mark, then '...'"). Every reader that echoes a line or a token uses it.

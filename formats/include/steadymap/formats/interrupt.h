@@ -1,5 +1,5 @@
 #pragma once
-// The one signal mechanism (issue 24): SIGINT and SIGTERM remove the temporary files this process is
+// The one signal mechanism: SIGINT and SIGTERM remove the temporary files this process is
 // writing and exit 130 / 143 (128 + the signal), so an interrupted build, checkpoint, export or
 // experiment leaves no "<dest>.tmp-<pid>-<n>" behind. temporary_path_for (atomic_file.h) registers each
 // temporary, and whoever renames or removes it forgets it; every writer of the project (the atomic

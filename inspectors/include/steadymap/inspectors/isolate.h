@@ -1,7 +1,7 @@
 #pragma once
 // `--isolate`: read archives in a child process, so that a crash (or hang) of libhdf5 on a crafted
-// file becomes an error of the command instead of taking the program down (issue 21;
-// formats/SCHEMA.md "What is guaranteed").
+// file becomes an error of the command instead of taking the program down
+// (formats/SCHEMA.md "What is guaranteed").
 #include <functional>
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The realism statistics of one lidar scan (issue 18): how far the points reach (range histogram),
+// The realism statistics of one lidar scan: how far the points reach (range histogram),
 // what shape their 0.6 m cells have (linearity, planarity, scattering) and how much the scan's
 // vertical planes constrain the position along the direction of travel, with all points and with
 // the static points alone. Everything is in the SENSOR frame of the scan: the heading line is the

@@ -1,5 +1,5 @@
 #pragma once
-// The realism report (`steadymap realism`, issue 18): the statistics of realism.h over real and
+// The realism report (`steadymap realism`): the statistics of realism.h over real and
 // simulated data sets of the same sensor, summarised per data set, and the Jensen–Shannon
 // divergence (bits) of every simulated set's pooled histograms to every real set's.
 //

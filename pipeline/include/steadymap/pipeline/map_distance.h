@@ -1,5 +1,5 @@
 #pragma once
-// How far a pose is from a map (issue 24, "say when localisation did not work"): the xy distance of a
+// How far a pose is from a map (a localisation that starts off the map says so): the xy distance of a
 // world point to the nearest cell centre of an archive. Submaps are visited nearest box first and the
 // search stops once no unread submap can hold a closer cell, so it reads one or a few submaps.
 #include <Eigen/Core>
