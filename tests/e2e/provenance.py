@@ -8,24 +8,19 @@ Cases: `build` with --extrinsics, --max-scans, --threads, --labels, --config, --
 with its value; `build --plan-only` with the same options: every per-traversal job of plan.json holds the options
 the builds get (--threads the plan sets itself).
 """
-import argparse
 import json
 import os
 import shlex
-import shutil
 import subprocess
 import sys
 
 import h5py
 
+from e2e_util import arguments
+
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    for name in ("--steadymap", "--data", "--work"):
-        ap.add_argument(name, required=True)
-    opts = ap.parse_args()
-    shutil.rmtree(opts.work, ignore_errors=True)
-    os.makedirs(opts.work)
+    opts = arguments()
     t1, t2 = sorted(os.path.join(opts.data, d) for d in os.listdir(opts.data) if d.endswith("-radar-oxford-10k"))[:2]
     config = os.path.join(opts.work, "build config.yaml")  # a space: the line must quote it
     with open(config, "w") as f:

@@ -11,12 +11,13 @@ Cases (each must hold):
   build ... -o /dev/null                exit 0, /dev/null is still a character device, no lock left
   localize --log L -o L                 exit 2: two outputs are one file
 """
-import argparse
 import os
 import shutil
 import stat
 import subprocess
 import sys
+
+from e2e_util import arguments
 
 
 def run(argv):
@@ -28,12 +29,7 @@ def traversals(data):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    for name in ("--steadymap", "--data", "--work"):
-        ap.add_argument(name, required=True)
-    opts = ap.parse_args()
-    shutil.rmtree(opts.work, ignore_errors=True)
-    os.makedirs(opts.work)
+    opts = arguments()
     t1, t2 = traversals(opts.data)[:2]
     copy = os.path.join(opts.work, "copy_of_" + os.path.basename(t1))
     shutil.copytree(t1, copy, symlinks=True)
