@@ -21,6 +21,7 @@ import signal
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 
 DAEMONS = ("munged", "slurmctld", "slurmd", "sbatch", "squeue", "scontrol", "scancel", "sinfo")
@@ -86,7 +87,11 @@ class SingleNodeSlurm:
         with open(key, "wb") as f:
             f.write(os.urandom(1024))
         os.chmod(key, 0o400)
-        self.munge_socket = os.path.join(munge, "socket", "munge.socket")
+        # munged requires every folder above its socket to be searchable by all; a clone in a private
+        # folder (mktemp -d makes it 0700) is not, so the socket lives in a folder of its own in /tmp.
+        self.socket_dir = tempfile.mkdtemp(prefix="steadymap-munge-", dir="/tmp")
+        os.chmod(self.socket_dir, 0o755)
+        self.munge_socket = os.path.join(self.socket_dir, "munge.socket")
         self._spawn("munged", [program("munged"), "-F", f"--key-file={key}", f"--socket={self.munge_socket}",
                                f"--pid-file={os.path.join(munge, 'munged.pid')}", f"--log-file={os.path.join(munge, 'munged.log')}",
                                f"--seed-file={os.path.join(munge, 'munged.seed')}"])
@@ -193,6 +198,8 @@ PartitionName=test Nodes={self.host} Default=YES MaxTime=INFINITE State=UP
                     p.kill()
                     p.wait()
         self.procs = []
+        if getattr(self, "socket_dir", None):
+            shutil.rmtree(self.socket_dir, ignore_errors=True)
 
 
 def main(argv):
