@@ -10,10 +10,10 @@
 #include "output_roles.h"
 #include "quiet.h"
 #include "usage.h"
-#include "steadymap/formats/archive.h"
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/interrupt.h"
-#include "steadymap/formats/version.h"
+#include "steadymap/formats/io/archive.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/util/interrupt.h"
+#include "steadymap/formats/core/version.h"
 
 int main(int argc, char** argv) {
   steadymap::skip_hdf5_exit_cleanup();  // a failed archive write must end in its error, not a crash

@@ -2,7 +2,7 @@
 
 #include <map>
 
-#include "steadymap/formats/output_guard.h"
+#include "steadymap/formats/util/output_guard.h"
 
 namespace steadymap::cli {
 namespace {

@@ -10,7 +10,7 @@
 #include <numeric>
 #include <sstream>
 
-#include "steadymap/formats/archive.h"
+#include "steadymap/formats/io/archive.h"
 
 namespace steadymap::bench {
 namespace {

@@ -26,9 +26,9 @@
 #include <vector>
 
 #include "steadymap/converters/traversal.h"
-#include "steadymap/formats/archive.h"
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/tum.h"
+#include "steadymap/formats/io/archive.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/io/tum.h"
 #include "steadymap/localizer/ndt_mcl.h"
 #include "steadymap/converters/sensor_trajectory.h"
 

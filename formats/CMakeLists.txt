@@ -1,30 +1,33 @@
-# formats: the map archive (HDF5), TUM trajectories and the core types. Eigen + HDF5 only.
-configure_file(src/version.cc.in ${CMAKE_CURRENT_BINARY_DIR}/version.cc @ONLY)
+# formats: split by job. core/: poses, keys, cells, the map in memory, errors, the one RNG;
+# io/: the map archive (HDF5) and TUM trajectories; util/: atomic files, locks, interrupts, the
+# output guard; config/: config files and tables. Eigen + HDF5 only.
+configure_file(src/core/version.cc.in ${CMAKE_CURRENT_BINARY_DIR}/version.cc @ONLY)
 steadymap_add_library(formats
   SOURCES
-    src/archive.cc
-    src/archive_compare.cc
-    src/archive_metadata.cc
-    src/archive_migrate.cc
-    src/archive_open.cc
-    src/archive_walk.cc
-    src/atomic_file.cc
-    src/cell_arrays.cc
-    src/config_file.cc
-    src/digest.cc
-    src/dynamic_class.cc
-    src/error.cc
-    src/exclusive_lock.cc
-    src/frame.cc
-    src/ndt_map.cc
-    src/output_guard.cc
-    src/hdf5_format2.cc
-    src/hdf5_util.cc
-    src/interrupt.cc
-    src/ndt_cell.cc
-    src/pose.cc
-    src/superblock.cc
-    src/tum.cc
+    src/core/dynamic_class.cc
+    src/core/error.cc
+    src/core/frame.cc
+    src/core/ndt_cell.cc
+    src/core/ndt_map.cc
+    src/core/pose.cc
+    src/io/archive.cc
+    src/io/archive_compare.cc
+    src/io/archive_metadata.cc
+    src/io/archive_migrate.cc
+    src/io/archive_open.cc
+    src/io/archive_walk.cc
+    src/io/cell_arrays.cc
+    src/io/digest.cc
+    src/io/hdf5_format2.cc
+    src/io/hdf5_util.cc
+    src/io/ndt_map_io.cc
+    src/io/superblock.cc
+    src/io/tum.cc
+    src/util/atomic_file.cc
+    src/util/exclusive_lock.cc
+    src/util/interrupt.cc
+    src/util/output_guard.cc
+    src/config/config_file.cc
     ${CMAKE_CURRENT_BINARY_DIR}/version.cc
   PUBLIC_LINK Eigen3::Eigen
   PRIVATE_LINK ${STEADYMAP_HDF5_LIBRARIES})

@@ -2,8 +2,8 @@
 // Archive checks of the commands that read maps in the main process.
 #include <string>
 
-#include "steadymap/formats/archive_check.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/io/archive_check.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap::cli {
 

@@ -9,8 +9,8 @@
 #include "number_checks.h"
 #include "steadymap/converters/ground_truth.h"
 #include "steadymap/converters/source.h"
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/tum.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/io/tum.h"
 
 namespace steadymap::cli {
 namespace {

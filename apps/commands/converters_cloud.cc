@@ -7,7 +7,7 @@
 #include "output_roles.h"
 #include "steadymap/converters/point_cloud.h"
 #include "steadymap/converters/source.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap::cli {
 namespace {

@@ -10,7 +10,7 @@
 #include "steadymap/experiment/process.h"
 #include "steadymap/experiment/report.h"
 #include "steadymap/experiment/runner.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap::cli {
 

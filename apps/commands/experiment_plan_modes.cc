@@ -9,7 +9,7 @@
 #include "output_roles.h"
 #include "progress.h"
 #include "steadymap/experiment/emit.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap::cli {
 namespace {

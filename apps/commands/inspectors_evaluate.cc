@@ -3,7 +3,7 @@
 #include "commands.h"
 #include "output_roles.h"
 #include "number_checks.h"
-#include "steadymap/formats/tum.h"
+#include "steadymap/formats/io/tum.h"
 #include "steadymap/inspectors/evaluation.h"
 
 namespace steadymap::cli {

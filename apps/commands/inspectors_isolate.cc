@@ -6,7 +6,7 @@
 
 #include "commands.h"
 #include "number_checks.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/inspectors/isolate.h"
 
 namespace steadymap::cli {

@@ -3,9 +3,9 @@
 #include "commands.h"
 #include "inspectors_isolate.h"
 #include "output_roles.h"
-#include "steadymap/formats/archive.h"
-#include "steadymap/formats/archive_check.h"
-#include "steadymap/formats/archive_migrate.h"
+#include "steadymap/formats/io/archive.h"
+#include "steadymap/formats/io/archive_check.h"
+#include "steadymap/formats/io/archive_migrate.h"
 
 namespace steadymap::cli {
 

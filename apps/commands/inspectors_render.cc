@@ -6,7 +6,7 @@
 #include "output_roles.h"
 #include "inspectors_isolate.h"
 #include "number_checks.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/inspectors/render.h"
 
 namespace steadymap::cli {

@@ -11,7 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap::cli {
 

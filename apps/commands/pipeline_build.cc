@@ -9,9 +9,9 @@
 #include "commands.h"
 #include "output_roles.h"
 #include "number_checks.h"
-#include "steadymap/formats/atomic_file.h"
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/shell_words.h"
+#include "steadymap/formats/util/atomic_file.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/util/shell_words.h"
 #include "steadymap/pipeline/map_build.h"
 #ifdef STEADYMAP_WITH_EXPERIMENT
 #include "experiment_plan_modes.h"

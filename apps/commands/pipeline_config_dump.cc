@@ -5,7 +5,7 @@
 #include <string>
 
 #include "commands/commands.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/pipeline/localize_config.h"
 #include "steadymap/pipeline/mapper_config.h"
 #ifdef STEADYMAP_WITH_EXPERIMENT

@@ -9,7 +9,7 @@
 #include "commands/number_checks.h"
 #include "output_roles.h"
 #include "progress.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/pipeline/localize_job.h"
 
 namespace steadymap::cli {

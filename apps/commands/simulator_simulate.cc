@@ -7,7 +7,7 @@
 #include "output_roles.h"
 #include "number_checks.h"
 #include "progress.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/simulator/presets.h"
 #include "steadymap/simulator/simulate.h"
 

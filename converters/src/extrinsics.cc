@@ -3,8 +3,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/core/pose.h"
 #include "text_reader.h"
 
 namespace steadymap {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "steadymap/converters/sensor_trajectory.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 namespace {

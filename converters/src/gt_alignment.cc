@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "steadymap/converters/sensor_trajectory.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 namespace {

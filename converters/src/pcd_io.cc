@@ -18,7 +18,7 @@
 
 #include "steadymap/converters/point_sink.h"
 #include "steadymap/converters/source.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "text_reader.h"
 
 namespace steadymap {

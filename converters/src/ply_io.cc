@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "steadymap/converters/point_cloud.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "text_reader.h"
 
 namespace steadymap {

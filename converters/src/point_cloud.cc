@@ -6,7 +6,7 @@
 #include "steadymap/converters/ins_poses.h"
 #include "steadymap/converters/point_sink.h"
 #include "steadymap/converters/source.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 namespace {

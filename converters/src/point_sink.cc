@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "steadymap/converters/point_sink.h"
-#include "steadymap/formats/atomic_file.h"
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/interrupt.h"
+#include "steadymap/formats/util/atomic_file.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/util/interrupt.h"
 
 namespace steadymap {
 namespace {

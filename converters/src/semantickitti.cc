@@ -6,8 +6,8 @@
 #include <iterator>
 
 #include "steadymap/converters/velodyne.h"
-#include "steadymap/formats/atomic_file.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/util/atomic_file.h"
+#include "steadymap/formats/core/error.h"
 #include "text_reader.h"
 
 namespace steadymap {

@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "steadymap/converters/semantickitti.h"
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/tum.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/io/tum.h"
 #include "text_reader.h"
 
 namespace fs = std::filesystem;

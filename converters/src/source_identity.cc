@@ -2,8 +2,8 @@
 
 #include <map>
 
-#include "steadymap/formats/digest.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/io/digest.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 

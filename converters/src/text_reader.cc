@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <iterator>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap::detail {
 

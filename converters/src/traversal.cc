@@ -5,7 +5,7 @@
 
 #include "steadymap/converters/semantickitti.h"
 #include "steadymap/converters/timestamps.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace fs = std::filesystem;
 

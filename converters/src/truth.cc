@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "steadymap/converters/velodyne.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "text_reader.h"
 
 namespace steadymap {

@@ -12,8 +12,8 @@
 
 #include "steadymap/converters/png.h"
 #include "steadymap/converters/velodyne.h"
-#include "steadymap/formats/atomic_file.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/util/atomic_file.h"
+#include "steadymap/formats/core/error.h"
 #include "png_errors.h"
 
 namespace steadymap {

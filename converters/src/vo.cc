@@ -1,6 +1,6 @@
 #include "steadymap/converters/vo.h"
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "text_reader.h"
 
 namespace steadymap {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include <steadymap/formats/archive.h>
+#include <steadymap/formats/io/archive.h>
 #include <steadymap/localizer/ndt_mcl.h>
 
 namespace {

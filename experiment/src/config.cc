@@ -4,9 +4,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "steadymap/formats/config_table.h"
-#include "steadymap/formats/config_file.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/config/config_table.h"
+#include "steadymap/formats/config/config_file.h"
+#include "steadymap/formats/core/error.h"
 #include "profiles.h"
 
 namespace steadymap {

@@ -11,9 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include "steadymap/converters/source.h"
-#include "steadymap/formats/config_file.h"
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/output_guard.h"
+#include "steadymap/formats/config/config_file.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/util/output_guard.h"
 
 namespace steadymap {
 namespace fs = std::filesystem;

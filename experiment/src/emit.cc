@@ -8,9 +8,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "steadymap/formats/shell_words.h"
-#include "steadymap/formats/atomic_file.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/util/shell_words.h"
+#include "steadymap/formats/util/atomic_file.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 namespace fs = std::filesystem;

@@ -10,7 +10,7 @@
 
 #include "steadymap/experiment/report.h"
 #include "steadymap/experiment/statistics.h"
-#include "steadymap/formats/atomic_file.h"
+#include "steadymap/formats/util/atomic_file.h"
 #include "decimal.h"
 
 namespace steadymap {

@@ -21,9 +21,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "steadymap/formats/atomic_file.h"
-#include "steadymap/formats/digest.h"
-#include "steadymap/formats/version.h"
+#include "steadymap/formats/util/atomic_file.h"
+#include "steadymap/formats/io/digest.h"
+#include "steadymap/formats/core/version.h"
 
 namespace steadymap {
 namespace fs = std::filesystem;

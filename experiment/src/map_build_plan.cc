@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <set>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 namespace fs = std::filesystem;

@@ -9,9 +9,9 @@
 
 #include "steadymap/experiment/fingerprint.h"
 #include "steadymap/experiment/plan_checks.h"
-#include "steadymap/formats/atomic_file.h"
-#include "steadymap/formats/output_guard.h"
-#include "steadymap/formats/shell_words.h"
+#include "steadymap/formats/util/atomic_file.h"
+#include "steadymap/formats/util/output_guard.h"
+#include "steadymap/formats/util/shell_words.h"
 
 namespace steadymap {
 namespace fs = std::filesystem;

@@ -7,7 +7,7 @@
 
 #include "steadymap/experiment/dataset_index.h"
 #include "steadymap/experiment/process.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 namespace fs = std::filesystem;

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "steadymap/experiment/process.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 namespace fs = std::filesystem;

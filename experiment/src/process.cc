@@ -8,7 +8,7 @@
 #include <cerrno>
 #include <climits>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 

@@ -5,9 +5,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include "profiles.h"
-#include "steadymap/formats/config_table.h"
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/yaml_key.h"
+#include "steadymap/formats/config/config_table.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/config/yaml_key.h"
 
 namespace steadymap {
 namespace fs = std::filesystem;

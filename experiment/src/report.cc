@@ -12,8 +12,8 @@
 
 #include "steadymap/experiment/plot.h"
 #include "steadymap/experiment/statistics.h"
-#include "steadymap/formats/atomic_file.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/util/atomic_file.h"
+#include "steadymap/formats/core/error.h"
 #include "decimal.h"
 
 namespace steadymap {

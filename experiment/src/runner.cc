@@ -11,10 +11,10 @@
 #include "steadymap/experiment/fingerprint.h"
 #include "steadymap/experiment/process.h"
 #include "steadymap/experiment/report.h"
-#include "steadymap/formats/atomic_file.h"
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/interrupt.h"
-#include "steadymap/formats/tum.h"
+#include "steadymap/formats/util/atomic_file.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/util/interrupt.h"
+#include "steadymap/formats/io/tum.h"
 #include "steadymap/inspectors/evaluation.h"
 
 namespace steadymap {

@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "steadymap/formats/archive_compare.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/io/archive_compare.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/inspectors/diff.h"
 
 namespace steadymap {

@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 namespace {

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "steadymap/formats/atomic_file.h"
-#include "steadymap/formats/detail/hdf5_util.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/util/atomic_file.h"
+#include "steadymap/formats/io/detail/hdf5_util.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/inspectors/export.h"
 
 namespace steadymap {

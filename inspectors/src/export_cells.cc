@@ -2,7 +2,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/inspectors/export.h"
 #include "steadymap/inspectors/render_palette.h"
 

@@ -11,8 +11,8 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "steadymap/formats/atomic_file.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/util/atomic_file.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/inspectors/export.h"
 
 namespace steadymap {

@@ -5,8 +5,8 @@
 
 #include <octomap/OcTree.h>
 
-#include "steadymap/formats/atomic_file.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/util/atomic_file.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/inspectors/exporters.h"
 
 namespace steadymap {

@@ -1,8 +1,8 @@
 // Format names, the dispatcher and the point-sink choice by extension.
 #include <algorithm>
 
-#include "steadymap/formats/atomic_file.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/util/atomic_file.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/inspectors/exporters.h"
 
 namespace steadymap {

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "steadymap/formats/detail/hdf5_util.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/io/detail/hdf5_util.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 namespace {

@@ -9,7 +9,7 @@
 #include <cstring>
 #include <iostream>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 

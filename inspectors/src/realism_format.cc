@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "steadymap/formats/atomic_file.h"
+#include "steadymap/formats/util/atomic_file.h"
 #include "steadymap/inspectors/realism_report.h"
 
 namespace steadymap {

@@ -8,7 +8,7 @@
 #include "steadymap/converters/traversal.h"
 #include "steadymap/converters/truth.h"
 #include "steadymap/converters/velodyne.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/inspectors/realism_report.h"
 
 namespace fs = std::filesystem;

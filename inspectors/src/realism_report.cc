@@ -11,7 +11,7 @@
 #include <thread>
 #include <tuple>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 namespace {

@@ -10,8 +10,8 @@
 #include <tuple>
 
 #include "render_internal.h"
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/tum.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/io/tum.h"
 #include "steadymap/inspectors/diff.h"
 
 namespace steadymap {

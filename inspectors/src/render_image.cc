@@ -7,8 +7,8 @@
 
 #include "render_internal.h"
 #include "steadymap/converters/png.h"
-#include "steadymap/formats/atomic_file.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/util/atomic_file.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap::render {
 

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "steadymap/formats/archive.h"
+#include "steadymap/formats/io/archive.h"
 #include "steadymap/inspectors/render.h"
 #include "steadymap/inspectors/render_palette.h"
 

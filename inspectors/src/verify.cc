@@ -8,9 +8,9 @@
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
-#include "steadymap/formats/archive.h"
-#include "steadymap/formats/archive_check.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/io/archive.h"
+#include "steadymap/formats/io/archive_check.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 namespace {

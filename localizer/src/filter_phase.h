@@ -18,7 +18,7 @@
 
 #include "motion_model.h"
 #include "status_tracker.h"
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/pose.h"
 #include "steadymap/localizer/ndt_mcl_config.h"
 
 namespace steadymap::internal {

@@ -12,7 +12,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/pose.h"
 #include "steadymap/localizer/ndt_mcl_config.h"
 
 namespace steadymap::internal {

@@ -10,8 +10,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
-#include "steadymap/formats/cell_key.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/cell_key.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 namespace {

@@ -5,7 +5,7 @@
 
 #include "ndt_mcl_state.h"
 #include "rng.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 namespace {

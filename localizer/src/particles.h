@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/pose.h"
 
 namespace steadymap::internal {
 

@@ -16,7 +16,7 @@
 #include <Eigen/Core>
 
 #include "measurement_model.h"
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/pose.h"
 #include "steadymap/localizer/ndt_map_view.h"
 #include "steadymap/localizer/ndt_mcl_config.h"
 #include "worker_pool.h"

@@ -6,7 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "steadymap/formats/ndt_cell.h"
+#include "steadymap/formats/core/ndt_cell.h"
 
 namespace steadymap {
 

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "steadymap/formats/flat_table.h"
+#include "steadymap/formats/core/flat_table.h"
 
 namespace steadymap::internal {
 

@@ -4,7 +4,7 @@
 
 #include "steadymap/converters/semantickitti.h"
 #include "steadymap/converters/truth.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/partition/auto_labels.h"
 #include "steadymap/pipeline/build_plan.h"
 #include "steadymap/pipeline/scan_preparer.h"

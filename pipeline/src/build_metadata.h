@@ -3,7 +3,7 @@
 // to the inputs and options of its build.
 #include <string>
 
-#include "steadymap/formats/archive.h"
+#include "steadymap/formats/io/archive.h"
 #include "steadymap/partition/label_table.h"
 #include "steadymap/pipeline/build_plan.h"
 

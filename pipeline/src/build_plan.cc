@@ -6,8 +6,8 @@
 #include "steadymap/converters/ground_truth.h"
 #include "steadymap/converters/radar_odometry.h"
 #include "steadymap/converters/source_identity.h"
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/tum.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/io/tum.h"
 
 namespace steadymap {
 

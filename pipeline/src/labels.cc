@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "steadymap/converters/semantickitti.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 namespace fs = std::filesystem;

@@ -12,9 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include "steadymap/converters/source.h"
-#include "steadymap/formats/atomic_file.h"
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/tum.h"
+#include "steadymap/formats/util/atomic_file.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/io/tum.h"
 #include "steadymap/inspectors/evaluation.h"
 #include "steadymap/localizer/ndt_mcl.h"
 #include "steadymap/partition/partition.h"

@@ -1,6 +1,6 @@
 #include "steadymap/pipeline/localize_method.h"
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 

@@ -17,8 +17,8 @@
 #include "steadymap/pipeline/build_plan.h"
 #include "steadymap/pipeline/scan_preparer.h"
 #include "scan_queue.h"
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/exclusive_lock.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/util/exclusive_lock.h"
 #include "steadymap/pipeline/checkpoint.h"
 #include "tile_schedule.h"
 

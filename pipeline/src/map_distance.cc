@@ -6,8 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include "steadymap/formats/archive.h"
-#include "steadymap/formats/cell_key.h"
+#include "steadymap/formats/io/archive.h"
+#include "steadymap/formats/core/cell_key.h"
 
 namespace steadymap {
 

@@ -7,11 +7,11 @@
 #include <map>
 #include <set>
 
-#include "steadymap/formats/archive_compare.h"
-#include "steadymap/formats/digest.h"
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/exclusive_lock.h"
-#include "steadymap/formats/output_guard.h"
+#include "steadymap/formats/io/archive_compare.h"
+#include "steadymap/formats/io/digest.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/util/exclusive_lock.h"
+#include "steadymap/formats/util/output_guard.h"
 #include "steadymap/ndt_om/map_merge.h"
 #include "steadymap/pipeline/map_build.h"
 #include "steadymap/pipeline/mapper_config.h"

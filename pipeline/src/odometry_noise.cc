@@ -2,28 +2,15 @@
 
 #include <cmath>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/core/rng.h"
 
 namespace steadymap {
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586;
-
-constexpr std::uint64_t mix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-/// Uniform in (0, 1] from (seed, k, j).
-double uniform(std::uint64_t seed, std::uint64_t k, std::uint64_t j) {
-  return (static_cast<double>(mix(mix(mix(seed) ^ k) ^ j) >> 11) + 1.0) * 0x1.0p-53;
-}
-
-/// Standard normal number j of step k (Box–Muller).
+/// Standard normal number j of step k: Box–Muller on the uniforms (seed, k, 2j) and (seed, k, 2j + 1).
 double normal(std::uint64_t seed, std::uint64_t k, std::uint64_t j) {
-  return std::sqrt(-2.0 * std::log(uniform(seed, k, 2 * j))) * std::cos(kTwoPi * uniform(seed, k, 2 * j + 1));
+  return box_muller(unit_interval_open_low(stream_seed(seed, k, 2 * j)), unit_interval_open_low(stream_seed(seed, k, 2 * j + 1))).first;
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "steadymap/converters/truth.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/partition/partition.h"
 #include "steadymap/pipeline/build_plan.h"
 #include "steadymap/pipeline/scan_preparer.h"

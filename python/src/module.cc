@@ -11,9 +11,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/frame.h"
-#include "steadymap/formats/ndt_map.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/core/frame.h"
+#include "steadymap/formats/core/ndt_map.h"
 #include "steadymap/localizer/ndt_mcl.h"
 #include "steadymap/ndt_om/map_builder.h"
 #include "steadymap/pipeline/localize_config.h"

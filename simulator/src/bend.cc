@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/pose.h"
 #include "steadymap/simulator/rng.h"
 
 namespace steadymap::sim {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/pose.h"
 
 namespace steadymap::sim {
 namespace {

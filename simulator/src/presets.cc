@@ -1,6 +1,6 @@
 #include "steadymap/simulator/presets.h"
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap::sim {
 namespace {

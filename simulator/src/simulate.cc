@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "steadymap/formats/atomic_file.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/util/atomic_file.h"
+#include "steadymap/formats/core/error.h"
 #include "truth_text.h"
 
 namespace steadymap::sim {

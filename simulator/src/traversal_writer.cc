@@ -8,8 +8,8 @@
 #include <mutex>
 #include <thread>
 
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/tum.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/io/tum.h"
 #include "steadymap/simulator/labels.h"
 #include "steadymap/simulator/robotcar.h"
 #include "steadymap/simulator/simulate.h"

@@ -8,7 +8,7 @@
 
 #include "steadymap/converters/png.h"
 #include "steadymap/converters/velodyne.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/simulator/robotcar.h"
 
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the RobotCar files are little-endian; this writer assumes an LE host");

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "steadymap/converters/png.h"
-#include "steadymap/formats/tum.h"
+#include "steadymap/formats/io/tum.h"
 #include "steadymap/simulator/presets.h"
 #include "steadymap/simulator/robotcar.h"
 #include "steadymap/simulator/town.h"

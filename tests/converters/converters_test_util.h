@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "test_util.h"
 
 namespace steadymap::test {

@@ -7,7 +7,7 @@
 
 #include "converters_test_util.h"
 #include "steadymap/converters/timestamps.h"
-#include "steadymap/formats/tum.h"
+#include "steadymap/formats/io/tum.h"
 
 namespace steadymap {
 namespace {

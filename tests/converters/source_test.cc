@@ -10,7 +10,7 @@
 
 #include "converters_test_util.h"
 #include "steadymap/converters/semantickitti.h"
-#include "steadymap/formats/tum.h"
+#include "steadymap/formats/io/tum.h"
 
 namespace steadymap {
 namespace {

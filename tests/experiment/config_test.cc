@@ -5,7 +5,7 @@
 #include <string>
 
 #include "steadymap/experiment/config.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "test_util.h"
 
 namespace steadymap {

@@ -8,8 +8,8 @@
 #include <sstream>
 #include <string>
 
-#include "steadymap/formats/pose.h"
-#include "steadymap/formats/tum.h"
+#include "steadymap/formats/core/pose.h"
+#include "steadymap/formats/io/tum.h"
 #include "test_util.h"
 
 namespace steadymap::test {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "steadymap/experiment/dataset_index.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "dataset_index.h"
 #include "test_util.h"
 

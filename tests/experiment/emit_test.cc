@@ -18,7 +18,7 @@
 #include "steadymap/experiment/map_build_plan.h"
 #include "steadymap/experiment/plan.h"
 #include "steadymap/experiment/runner.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "test_util.h"
 
 namespace steadymap {

@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/tum.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/io/tum.h"
 #include "steadymap/experiment/plan.h"
 #include "steadymap/experiment/plan_checks.h"
 #include "steadymap/experiment/report.h"

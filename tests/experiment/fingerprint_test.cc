@@ -14,7 +14,7 @@
 #include <thread>
 
 #include "steadymap/experiment/fingerprint.h"
-#include "steadymap/formats/digest.h"
+#include "steadymap/formats/io/digest.h"
 #include "test_util.h"
 
 namespace steadymap {

@@ -9,7 +9,7 @@
 
 #include "steadymap/experiment/plot.h"
 #include "steadymap/experiment/report.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "test_util.h"
 
 namespace steadymap {

@@ -1,6 +1,6 @@
 steadymap_add_test(formats_tests
   SOURCES archive_test.cc archive_errors_test.cc archive_format2_test.cc exclusive_lock_test.cc frame_test.cc messages_test.cc
-          ndt_cell_test.cc output_guard_test.cc pose_test.cc tum_test.cc
+          ndt_cell_test.cc output_guard_test.cc pose_test.cc rng_test.cc tum_test.cc
   LIBS steadymap::formats)
 target_include_directories(formats_tests PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(formats_tests PRIVATE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})

@@ -7,7 +7,7 @@
 
 #include "formats/chunk_flip.h"
 #include "formats/sample_archive.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "test_util.h"
 
 namespace steadymap {

@@ -11,10 +11,10 @@
 
 #include "formats/sample_archive.h"
 #include "formats/whole_map.h"
-#include "steadymap/formats/archive_check.h"
-#include "steadymap/formats/archive_migrate.h"
-#include "steadymap/formats/digest.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/io/archive_check.h"
+#include "steadymap/formats/io/archive_migrate.h"
+#include "steadymap/formats/io/digest.h"
+#include "steadymap/formats/core/error.h"
 #include "test_util.h"
 
 namespace steadymap {

@@ -12,7 +12,7 @@
 #include <map>
 
 #include "formats/sample_archive.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "test_util.h"
 
 namespace steadymap {

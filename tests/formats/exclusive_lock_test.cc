@@ -1,5 +1,5 @@
 // ExclusiveLock: one writer per output, released when the holder goes, however it goes.
-#include "steadymap/formats/exclusive_lock.h"
+#include "steadymap/formats/util/exclusive_lock.h"
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -8,7 +8,7 @@
 
 #include <filesystem>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "test_util.h"
 
 namespace steadymap {

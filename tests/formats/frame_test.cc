@@ -1,8 +1,8 @@
 // formats/frame.h: FRD ↔ FLU (REP-103) for points, covariances and cells, a known cell both ways.
 #include <gtest/gtest.h>
 
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/frame.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/core/frame.h"
 
 namespace steadymap {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <random>
 
-#include "steadymap/formats/cell_key.h"
-#include "steadymap/formats/ndt_cell.h"
+#include "steadymap/formats/core/cell_key.h"
+#include "steadymap/formats/core/ndt_cell.h"
 
 namespace steadymap {
 namespace {

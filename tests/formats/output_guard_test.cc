@@ -1,6 +1,6 @@
 // The output guard, writes through special files, and the config-file reader: known answers on
 // files made here (hard links, symlinks, folders, FIFOs, /dev/null).
-#include "steadymap/formats/output_guard.h"
+#include "steadymap/formats/util/output_guard.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -12,10 +12,10 @@
 #include <thread>
 #include <vector>
 
-#include "steadymap/formats/atomic_file.h"
-#include "steadymap/formats/config_file.h"
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/exclusive_lock.h"
+#include "steadymap/formats/util/atomic_file.h"
+#include "steadymap/formats/config/config_file.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/util/exclusive_lock.h"
 #include "test_util.h"
 
 namespace steadymap {

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/core/pose.h"
 
 namespace steadymap {
 namespace {

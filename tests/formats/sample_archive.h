@@ -4,7 +4,7 @@
 #include <random>
 #include <vector>
 
-#include "steadymap/formats/archive.h"
+#include "steadymap/formats/io/archive.h"
 
 namespace steadymap::testing {
 

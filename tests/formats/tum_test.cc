@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/tum.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/io/tum.h"
 #include "test_util.h"
 
 namespace steadymap {

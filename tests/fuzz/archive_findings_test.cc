@@ -15,8 +15,8 @@
 #include <map>
 
 #include "formats/whole_map.h"
-#include "steadymap/formats/archive_check.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/io/archive_check.h"
+#include "steadymap/formats/core/error.h"
 #include "test_util.h"
 
 namespace steadymap {

@@ -1,8 +1,8 @@
 // libFuzzer harness: ArchiveReader on mutated archives (format 1 and 2 seeds): open, read the
 // metadata and index, load every submap (digests checked in format 2); then the object walk of
 // `steadymap verify` (every object, attribute and dataset read).
-#include "steadymap/formats/archive.h"
-#include "steadymap/formats/archive_check.h"
+#include "steadymap/formats/io/archive.h"
+#include "steadymap/formats/io/archive_check.h"
 #include "fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -10,7 +10,7 @@
 #include <fstream>
 #include <string>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap::fuzz {
 

@@ -12,8 +12,8 @@
 #include "steadymap/converters/semantickitti.h"
 #include "steadymap/converters/traversal.h"
 #include "steadymap/converters/velodyne.h"
-#include "steadymap/formats/archive.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/io/archive.h"
+#include "steadymap/formats/core/error.h"
 #include "test_util.h"
 
 namespace steadymap {

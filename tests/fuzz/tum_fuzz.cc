@@ -1,5 +1,5 @@
 // libFuzzer harness: read_tum (formats/tum.h).
-#include "steadymap/formats/tum.h"
+#include "steadymap/formats/io/tum.h"
 #include "fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

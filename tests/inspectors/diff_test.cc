@@ -5,7 +5,7 @@
 
 #include "formats/sample_archive.h"
 #include "io_test_maps.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/inspectors/diff.h"
 #include "steadymap/inspectors/inspect.h"
 #include "test_util.h"

@@ -1,7 +1,7 @@
 // evaluate against hand-computed ATE / RPE, with missing and extra stamps.
 #include <gtest/gtest.h>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/inspectors/evaluation.h"
 
 namespace steadymap {

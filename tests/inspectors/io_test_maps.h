@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "steadymap/formats/archive.h"
+#include "steadymap/formats/io/archive.h"
 
 namespace steadymap::testing {
 

@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "steadymap/converters/semantickitti.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/inspectors/realism.h"
 #include "steadymap/inspectors/realism_report.h"
 #include "test_util.h"

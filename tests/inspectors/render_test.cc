@@ -5,7 +5,7 @@
 #include <cstring>
 
 #include "io_test_maps.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/inspectors/render.h"
 #include "steadymap/inspectors/render_palette.h"
 #include "test_util.h"

@@ -12,7 +12,7 @@ function(run step)
   set(last_output "${out}" PARENT_SCOPE)
 endfunction()
 run("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK}/prefix)
-foreach(header steadymap/localizer/ndt_mcl.h steadymap/formats/archive.h steadymap/formats/ndt_map.h
+foreach(header steadymap/localizer/ndt_mcl.h steadymap/formats/io/archive.h steadymap/formats/core/ndt_map.h
                steadymap/ndt_om/map_builder.h steadymap/pipeline/localize_method.h steadymap/pipeline/localize_config.h)
   if(NOT EXISTS ${WORK}/prefix/include/${header})
     message(FATAL_ERROR "install: ${WORK}/prefix/include/${header} is missing")

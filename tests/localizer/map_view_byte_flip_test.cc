@@ -6,7 +6,7 @@
 #include <cstring>
 
 #include "formats/byte_flip.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/localizer/ndt_map_view.h"
 #include "test_util.h"
 

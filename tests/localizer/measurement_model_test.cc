@@ -9,7 +9,7 @@
 #include <unistd.h>
 
 #include "measurement_model.h"
-#include "steadymap/formats/archive.h"
+#include "steadymap/formats/io/archive.h"
 #include "test_util.h"
 
 namespace steadymap::internal {

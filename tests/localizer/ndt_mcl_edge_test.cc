@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/localizer/ndt_mcl.h"
 #include "toy_scenario.h"
 

@@ -14,7 +14,7 @@
 #include "motion_model.h"
 #include "pose_refinement.h"
 #include "steadymap/localizer/ndt_mcl.h"
-#include "steadymap/formats/archive.h"
+#include "steadymap/formats/io/archive.h"
 #include "test_util.h"
 #include "toy_scenario.h"
 #include "toy_world.h"

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "steadymap/formats/ndt_cell.h"
+#include "steadymap/formats/core/ndt_cell.h"
 #include "steadymap/localizer/scan_ndt.h"
 
 namespace steadymap {

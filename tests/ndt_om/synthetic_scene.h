@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "steadymap/formats/dynamic_class.h"
+#include "steadymap/formats/core/dynamic_class.h"
 #include "steadymap/ndt_om/ndt_om_builder.h"
 
 namespace steadymap::test {

@@ -1,7 +1,7 @@
 // The label → dynamic class table: defaults, the shipped YAML file, and malformed files.
 #include <gtest/gtest.h>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/partition/label_table.h"
 
 namespace steadymap {

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/partition/partition.h"
 
 namespace steadymap {

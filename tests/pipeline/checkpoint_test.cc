@@ -1,7 +1,7 @@
 // Checkpoint files: exact round trip, and clear errors for truncated or foreign files.
 #include <gtest/gtest.h>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/pipeline/checkpoint.h"
 #include "test_util.h"
 

@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "steadymap/converters/semantickitti.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/pipeline/auto_label_score.h"
 #include "steadymap/pipeline/labels.h"
 #include "test_util.h"

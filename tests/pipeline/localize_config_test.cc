@@ -2,7 +2,7 @@
 // the key and its line, the commented dump read back.
 #include <gtest/gtest.h>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/pipeline/localize_config.h"
 #include "steadymap/pipeline/mapper_config.h"
 

@@ -1,7 +1,7 @@
 // The four methods' point filters (localize_method.h), as an embedding program uses them.
 #include <gtest/gtest.h>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/pipeline/localize_method.h"
 
 namespace steadymap {

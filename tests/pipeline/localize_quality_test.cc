@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/ndt_map.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/core/ndt_map.h"
 #include "steadymap/localizer/ndt_map_view.h"
 #include "steadymap/pipeline/localize_config.h"
 #include "steadymap/pipeline/localize_job.h"

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <functional>
 
-#include "steadymap/formats/archive.h"
-#include "steadymap/formats/error.h"
-#include "steadymap/formats/ndt_map.h"
+#include "steadymap/formats/io/archive.h"
+#include "steadymap/formats/core/error.h"
+#include "steadymap/formats/core/ndt_map.h"
 #include "steadymap/pipeline/map_merge.h"
 #include "steadymap/pipeline/mapper_config.h"
 #include "test_util.h"

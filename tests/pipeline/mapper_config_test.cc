@@ -1,7 +1,7 @@
 // The build configuration: the shipped default file, round trips, and errors naming the key.
 #include <gtest/gtest.h>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/pipeline/mapper_config.h"
 
 namespace steadymap {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/pose.h"
 #include "steadymap/simulator/bend.h"
 #include "steadymap/simulator/ground.h"
 #include "steadymap/simulator/path.h"

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <map>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/simulator/nav.h"
 #include "steadymap/simulator/presets.h"
 #include "steadymap/simulator/simulate.h"

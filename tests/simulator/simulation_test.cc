@@ -21,7 +21,7 @@
 #include "steadymap/converters/timestamps.h"
 #include "steadymap/converters/traversal.h"
 #include "steadymap/converters/velodyne.h"
-#include "steadymap/formats/tum.h"
+#include "steadymap/formats/io/tum.h"
 #include "steadymap/simulator/labels.h"
 #include "steadymap/simulator/nav.h"
 #include "steadymap/simulator/robotcar.h"

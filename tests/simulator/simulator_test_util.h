@@ -13,7 +13,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include "steadymap/formats/tum.h"
+#include "steadymap/formats/io/tum.h"
 #include "steadymap/simulator/presets.h"
 #include "steadymap/simulator/simulate.h"
 #include "test_util.h"

@@ -11,8 +11,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "steadymap/formats/archive.h"
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/io/archive.h"
+#include "steadymap/formats/core/pose.h"
 
 namespace steadymap::test {
 

@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "ndt_om_internal.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 

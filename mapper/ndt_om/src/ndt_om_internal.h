@@ -6,7 +6,7 @@
 
 #include <tbb/task_arena.h>
 
-#include "steadymap/formats/flat_table.h"
+#include "steadymap/formats/core/flat_table.h"
 #include "steadymap/ndt_om/block_map.h"
 #include "steadymap/ndt_om/free_space.h"
 #include "steadymap/ndt_om/ndt_om_builder.h"

@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "ndt_om_internal.h"
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <tuple>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 #include "steadymap/partition/cluster_motion.h"
 
 namespace steadymap {

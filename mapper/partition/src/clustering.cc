@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "steadymap/formats/flat_table.h"
+#include "steadymap/formats/core/flat_table.h"
 
 namespace steadymap {
 

@@ -5,7 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "steadymap/formats/error.h"
+#include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 namespace {

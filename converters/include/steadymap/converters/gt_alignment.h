@@ -10,7 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "steadymap/converters/ins_poses.h"
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/pose.h"
 
 namespace steadymap {
 

@@ -9,8 +9,8 @@
 
 #include "steadymap/converters/gps.h"
 #include "steadymap/converters/ins.h"
-#include "steadymap/formats/archive.h"
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/io/archive.h"
+#include "steadymap/formats/core/pose.h"
 
 namespace steadymap {
 

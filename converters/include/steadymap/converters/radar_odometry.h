@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/pose.h"
 
 namespace steadymap {
 

@@ -12,7 +12,7 @@
 #include "steadymap/converters/ins_poses.h"
 #include "steadymap/converters/sweep.h"
 #include "steadymap/converters/traversal.h"
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/pose.h"
 
 namespace steadymap {
 

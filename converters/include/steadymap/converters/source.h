@@ -23,7 +23,7 @@
 #include "steadymap/converters/sensor_trajectory.h"
 #include "steadymap/converters/traversal.h"
 #include "steadymap/converters/velodyne.h"
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/pose.h"
 
 namespace steadymap {
 

@@ -10,7 +10,7 @@
 #include "steadymap/converters/ins.h"
 #include "steadymap/converters/radar_odometry.h"
 #include "steadymap/converters/velodyne.h"
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/pose.h"
 
 namespace steadymap {
 

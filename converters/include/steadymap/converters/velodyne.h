@@ -15,7 +15,7 @@
 #include <Eigen/Core>
 
 #include "steadymap/converters/hdl32e.h"
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/pose.h"
 
 namespace steadymap {
 

@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "steadymap/formats/archive.h"
-#include "steadymap/formats/archive_compare.h"
+#include "steadymap/formats/io/archive.h"
+#include "steadymap/formats/io/archive_compare.h"
 #include "steadymap/inspectors/export.h"
 
 namespace steadymap {

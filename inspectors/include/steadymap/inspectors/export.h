@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "steadymap/converters/point_sink.h"
-#include "steadymap/formats/archive.h"
-#include "steadymap/formats/frame.h"
+#include "steadymap/formats/io/archive.h"
+#include "steadymap/formats/core/frame.h"
 
 namespace steadymap {
 

@@ -5,7 +5,7 @@
 #include <array>
 #include <cstdint>
 
-#include "steadymap/formats/ndt_cell.h"
+#include "steadymap/formats/core/ndt_cell.h"
 
 namespace steadymap {
 

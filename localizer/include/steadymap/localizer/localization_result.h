@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/pose.h"
 
 namespace steadymap {
 

@@ -15,9 +15,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "steadymap/formats/archive.h"
-#include "steadymap/formats/flat_table.h"
-#include "steadymap/formats/ndt_map.h"
+#include "steadymap/formats/io/archive.h"
+#include "steadymap/formats/core/flat_table.h"
+#include "steadymap/formats/core/ndt_map.h"
 #include "steadymap/localizer/ndt_mcl_config.h"
 
 namespace steadymap {

@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "steadymap/formats/flat_table.h"
+#include "steadymap/formats/core/flat_table.h"
 
 namespace steadymap {
 

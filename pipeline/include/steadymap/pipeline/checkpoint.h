@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "steadymap/formats/archive.h"
+#include "steadymap/formats/io/archive.h"
 #include "steadymap/ndt_om/ndt_om_builder.h"
 #include "steadymap/partition/cluster_tracker.h"
 

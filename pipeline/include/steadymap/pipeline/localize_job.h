@@ -14,8 +14,8 @@
 #include <Eigen/Core>
 
 #include "steadymap/converters/source.h"
-#include "steadymap/formats/archive.h"
-#include "steadymap/formats/dynamic_class.h"
+#include "steadymap/formats/io/archive.h"
+#include "steadymap/formats/core/dynamic_class.h"
 #include "steadymap/pipeline/labels.h"
 #include "steadymap/pipeline/localize_config.h"
 #include "steadymap/pipeline/localize_method.h"

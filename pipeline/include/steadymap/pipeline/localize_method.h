@@ -14,8 +14,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "steadymap/formats/dynamic_class.h"
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/dynamic_class.h"
+#include "steadymap/formats/core/pose.h"
 #include "steadymap/partition/label_table.h"
 #include "steadymap/partition/partition.h"
 

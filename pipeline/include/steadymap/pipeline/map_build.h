@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "steadymap/converters/source.h"
-#include "steadymap/formats/dynamic_class.h"
+#include "steadymap/formats/core/dynamic_class.h"
 #include "steadymap/pipeline/labels.h"
 #include "steadymap/pipeline/mapper_config.h"
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "steadymap/converters/sensor_trajectory.h"
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/pose.h"
 
 namespace steadymap {
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/pose.h"
 #include "steadymap/simulator/rng.h"
 
 namespace steadymap::sim {

@@ -7,7 +7,7 @@
 
 #include <Eigen/Geometry>
 
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/pose.h"
 #include "steadymap/simulator/traversal.h"
 
 namespace steadymap::sim {

@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "steadymap/formats/dynamic_class.h"
+#include "steadymap/formats/core/dynamic_class.h"
 
 namespace steadymap::sim {
 

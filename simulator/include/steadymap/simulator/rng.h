@@ -1,29 +1,24 @@
 #pragma once
 // Deterministic random numbers. Every work item (the town, a day, a traversal, a scan, an actor)
-// gets its own stream derived by hashing the seed with the item's ids, so the files never depend on
-// the thread count or on the order in which workers pick up scans. The generators are written out
-// here (splitmix64, xoshiro256**) instead of std:: distributions, whose output differs between
-// standard libraries.
+// gets its own stream derived by hashing the seed with the item's ids (formats/core/rng.h), so the
+// files never depend on the thread count or on the order in which workers pick up scans. The
+// simulator's generator is xoshiro256** seeded by splitmix64, written out instead of std::
+// distributions, whose output differs between standard libraries.
 #include <cmath>
 #include <cstdint>
 
+#include "steadymap/formats/core/rng.h"
+
 namespace steadymap::sim {
 
-constexpr std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-/// The seed of the stream of one work item: (seed, a, b, c) hashed.
+/// The seed of the stream of one work item: (seed, a, b, c) hashed (formats/core/rng.h).
 constexpr std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b = 0, std::uint64_t c = 0) {
-  return splitmix64(splitmix64(splitmix64(splitmix64(seed) ^ a) ^ b) ^ c);
+  return steadymap::stream_seed(seed, a, b, c);
 }
 
 /// A uniform number in [0, 1) from a hash of ids: for per-ray decisions that must not consume a stream.
 constexpr double hash_uniform(std::uint64_t a, std::uint64_t b, std::uint64_t c = 0) {
-  return static_cast<double>(stream_seed(a, b, c) >> 11) * 0x1.0p-53;
+  return unit_interval(stream_seed(a, b, c));
 }
 
 /// Stream ids of the work items (the `a` argument of stream_seed).
@@ -55,7 +50,7 @@ class Rng {
     return result;
   }
   /// Uniform in [0, 1).
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  double uniform() { return unit_interval(next()); }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   /// Uniform integer in [0, n).
   int index(int n) { return static_cast<int>(uniform() * n); }

@@ -11,10 +11,10 @@
 #include <map>
 #include <vector>
 
-#include "steadymap/formats/cell_key.h"
-#include "steadymap/formats/flat_table.h"
-#include "steadymap/formats/ndt_cell.h"
-#include "steadymap/formats/packed_key.h"
+#include "steadymap/formats/core/cell_key.h"
+#include "steadymap/formats/core/flat_table.h"
+#include "steadymap/formats/core/ndt_cell.h"
+#include "steadymap/formats/core/packed_key.h"
 
 namespace steadymap {
 

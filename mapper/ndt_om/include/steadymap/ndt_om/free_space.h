@@ -10,8 +10,8 @@
 //    (between log(0.4/0.6) = −0.405 and log(0.485/0.515) = −0.060 with the defaults).
 #include <Eigen/Core>
 
-#include "steadymap/formats/archive.h"
-#include "steadymap/formats/ndt_cell.h"
+#include "steadymap/formats/io/archive.h"
+#include "steadymap/formats/core/ndt_cell.h"
 
 namespace steadymap {
 

@@ -16,7 +16,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "steadymap/formats/ndt_map.h"
+#include "steadymap/formats/core/ndt_map.h"
 #include "steadymap/ndt_om/ndt_om_builder.h"
 
 namespace steadymap {

@@ -16,7 +16,7 @@
 // differently (one traversal's rays carving the other's cells) is in docs/CONVENTIONS.md §3.
 #include <vector>
 
-#include "steadymap/formats/archive.h"
+#include "steadymap/formats/io/archive.h"
 #include "steadymap/ndt_om/ndt_om_builder.h"
 
 namespace steadymap {

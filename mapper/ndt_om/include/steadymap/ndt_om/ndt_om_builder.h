@@ -20,10 +20,10 @@
 
 #include <Eigen/Core>
 
-#include "steadymap/formats/archive.h"
-#include "steadymap/formats/cell_key.h"
-#include "steadymap/formats/dynamic_class.h"
-#include "steadymap/formats/ndt_cell.h"
+#include "steadymap/formats/io/archive.h"
+#include "steadymap/formats/core/cell_key.h"
+#include "steadymap/formats/core/dynamic_class.h"
+#include "steadymap/formats/core/ndt_cell.h"
 
 namespace steadymap {
 

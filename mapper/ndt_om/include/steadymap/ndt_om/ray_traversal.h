@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "steadymap/formats/cell_key.h"
+#include "steadymap/formats/core/cell_key.h"
 
 namespace steadymap {
 

@@ -29,7 +29,7 @@
 
 #include <Eigen/Core>
 
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/pose.h"
 #include "steadymap/partition/cluster_motion.h"
 
 namespace steadymap {

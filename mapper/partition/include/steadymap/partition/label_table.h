@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "steadymap/formats/dynamic_class.h"
+#include "steadymap/formats/core/dynamic_class.h"
 
 namespace steadymap {
 

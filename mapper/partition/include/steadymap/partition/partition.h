@@ -15,8 +15,8 @@
 
 #include <Eigen/Geometry>
 
-#include "steadymap/formats/dynamic_class.h"
-#include "steadymap/formats/pose.h"
+#include "steadymap/formats/core/dynamic_class.h"
+#include "steadymap/formats/core/pose.h"
 #include "steadymap/partition/cluster_tracker.h"
 #include "steadymap/partition/clustering.h"
 #include "steadymap/partition/ground_segmentation.h"
