@@ -57,8 +57,6 @@ TEST(PoseRefinement, ReturnsToTheTruePoseFromAnOffsetStart) {
   ASSERT_EQ(f.points.size(), f.config.refinement.max_points) << "the toy scans have more voxel means than the cap";
   const Pose2 start{f.truth.x + 0.25, f.truth.y - 0.15, wrap_angle(f.truth.yaw + 0.01)};
   const RefinedPose r = f.refine(start, f.config.refinement, 2);
-  std::printf("refined in %zu iterations on %zu pairs: error %.4f m, %.5f rad\n", r.iterations, r.pairs,
-              std::hypot(r.pose.x - f.truth.x, r.pose.y - f.truth.y), wrap_angle(r.pose.yaw - f.truth.yaw));
   ASSERT_TRUE(r.accepted) << r.why;
   EXPECT_LT(std::hypot(r.pose.x - f.truth.x, r.pose.y - f.truth.y), 0.01);
   EXPECT_LT(std::abs(wrap_angle(r.pose.yaw - f.truth.yaw)), 0.001);
@@ -74,7 +72,6 @@ TEST(PoseRefinement, LeavesTheHeightAloneWhereTheMapHasNoGround) {
   for (PreparedScanCell& c : f.scored) c.az += 0.2;
   const Pose2 start{f.truth.x + 0.1, f.truth.y - 0.1, f.truth.yaw};
   const RefinedPose r = f.refine(start, f.config.refinement, 2);
-  std::printf("z correction %.4f m, error %.4f m\n", r.dz, std::hypot(r.pose.x - f.truth.x, r.pose.y - f.truth.y));
   ASSERT_TRUE(r.accepted) << r.why;
   EXPECT_EQ(r.dz, 0.0);
   EXPECT_LT(std::hypot(r.pose.x - f.truth.x, r.pose.y - f.truth.y), 0.02);
@@ -93,7 +90,6 @@ TEST(PoseRefinement, CorrectsTheHeightFromTheGround) {
   for (PreparedScanCell& c : f.scored) c.az += 0.2;
   const Pose2 start{f.truth.x + 0.1, f.truth.y - 0.1, f.truth.yaw};
   const RefinedPose r = f.refine(start, f.config.refinement, 2);
-  std::printf("z correction %.4f m, error %.4f m\n", r.dz, std::hypot(r.pose.x - f.truth.x, r.pose.y - f.truth.y));
   ASSERT_TRUE(r.accepted) << r.why;
   EXPECT_NEAR(r.dz, -0.2, 0.02);
   EXPECT_LT(std::hypot(r.pose.x - f.truth.x, r.pose.y - f.truth.y), 0.02);
@@ -130,7 +126,6 @@ TEST(PoseRefinement, CorrectsTheHeightFromTheGround) {
   wide.prepare(Eigen::AlignedBox2d(Eigen::Vector2d(f.truth.x - 30, f.truth.y - 30), Eigen::Vector2d(f.truth.x + 30, f.truth.y + 30)));
   const Pose2 off{f.truth.x + 3.0, f.truth.y - 2.0, wrap_angle(f.truth.yaw + 0.2)};
   const double dz = ground_height_offset(off, prepare_scan(horizontal, high), wide, 1.5);
-  std::printf("ground offset %.4f m from %zu horizontal cells\n", dz, horizontal.size());
   EXPECT_NEAR(dz, 0.4, 0.03);
   // Without ground in the map there is nothing to pair with.
   NdtMapView walls(test::toy_scenario().archive);
@@ -240,8 +235,6 @@ TEST(PoseRefinement, DirectionsTheScanDoesNotConstrainStayAtThePrior) {
   const Eigen::Matrix3d prior = Eigen::Vector3d(0.3 * 0.3, 0.3 * 0.3, 0.03 * 0.03).asDiagonal();
   const Pose2 start{truth.x + 0.5, truth.y + 0.05, 0.0};
   const RefinedPose r = refine_pose(start, prior, points, scored, map, config.measurement, config.refinement, fine, &pool);
-  std::printf("corridor: %zu points, %zu pairs: x %+.4f (start %+.1f), y %+.4f, yaw %+.5f\n", points.size(), r.pairs,
-              r.pose.x - truth.x, start.x - truth.x, r.pose.y - truth.y, r.pose.yaw);
   ASSERT_TRUE(r.accepted) << r.why;
   EXPECT_NEAR(r.pose.y, truth.y, 0.01);       // across the corridor: back to the truth
   // Along it: where the prior put it, up to the pull of the cells' own extent along the wall
@@ -266,8 +259,6 @@ TEST(PoseRefinement, LowersTheTrackingErrorOfTheFilter) {
     ate[refine] = test::rmse(steps, 10);
     std::size_t refined = 0;
     for (const auto& st : steps) refined += st.result.refined;
-    std::printf("refinement %s: ATE RMSE %.4f m, %zu of %zu estimates refined\n", refine ? "on" : "off", ate[refine],
-                refined, steps.size());
     if (refine == 0) {
       EXPECT_EQ(refined, 0u);
     } else {

@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <vector>
 
 #include "steadymap/converters/hdl32e.h"
@@ -69,10 +68,9 @@ TEST_P(RealismTarget, StaticWorldKeepsTheAlongTrackInformationOfRealStreets) {
     s.semi_static.insert(s.semi_static.end(), world.semi_static.begin(), world.semi_static.end());
   }
   ASSERT_GE(s.kept.size(), 90u);
-  const double median = quantile(s.kept, 0.5), p10 = quantile(s.kept, 0.1);
+  const double median = quantile(s.kept, 0.5);
   double semi = 0.0;
   for (double x : s.semi_static) semi += x / static_cast<double>(s.semi_static.size());
-  std::printf("%s: kept share median %.3f, p10 %.3f; semi-static share %.3f\n", GetParam(), median, p10, semi);
   EXPECT_GE(median, 0.7) << "Median kept share >= 0.7";
   EXPECT_GE(semi, 0.05) << "Semi-static share of points 5-20 %";
   EXPECT_LE(semi, 0.20) << "Semi-static share of points 5-20 %";
