@@ -8,6 +8,7 @@ steadymap_add_library(formats
     src/core/error.cc
     src/core/frame.cc
     src/core/ndt_cell.cc
+    src/core/map_parameters.cc
     src/core/ndt_map.cc
     src/core/pose.cc
     src/io/archive.cc

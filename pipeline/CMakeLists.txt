@@ -29,7 +29,6 @@ steadymap_add_library(pipeline
     src/mapper_config.cc
     src/partition_score.cc
     src/scan_preparer.cc
-    src/tile_schedule.cc
   PUBLIC_LINK steadymap::formats steadymap::converters steadymap::partition steadymap::ndt_om steadymap::localizer
     steadymap::localize
   PRIVATE_LINK steadymap_inspectors yaml-cpp nlohmann_json::nlohmann_json Boost::serialization Threads::Threads)

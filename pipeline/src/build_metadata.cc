@@ -17,12 +17,7 @@ std::string fingerprint(const BuildOptions& o) {
 }
 
 ArchiveMetadata make_metadata(const BuildOptions& o, const Plan& plan, const NdtOmConfig& mc, const LabelTable& table) {
-  ArchiveMetadata m;
-  m.voxel_size = mc.voxel_size;
-  m.tiling = mc.tiling;
-  m.map_classes = mc.map_classes;
-  m.occupancy = mc.occupancy;
-  m.gaussian = mc.gaussian;
+  ArchiveMetadata m;  // the map's parameters come from the builder (MapBuilder)
   m.georeference.utm_zone = plan.world.utm_zone;
   m.georeference.origin_ned = plan.world.origin_ned;
   m.georeference.origin_rpy = plan.world.origin_rpy;

@@ -1,5 +1,5 @@
-// build_map: plan → (producer thread: read, partition, deskew) → builder → final submaps streamed
-// to the archive writer; checkpoints every N scans.
+// build_map: plan → (producer thread: read, partition, deskew) → MapBuilder → finished submaps
+// streamed to the archive writer; checkpoints every N scans.
 #include "steadymap/pipeline/map_build.h"
 
 #include <signal.h>
@@ -19,8 +19,8 @@
 #include "scan_queue.h"
 #include "steadymap/formats/core/error.h"
 #include "steadymap/formats/util/exclusive_lock.h"
+#include "steadymap/ndt_om/map_builder.h"
 #include "steadymap/pipeline/checkpoint.h"
-#include "tile_schedule.h"
 
 namespace steadymap {
 namespace fs = std::filesystem;
@@ -71,7 +71,7 @@ struct Run {
   const BuildOptions& options;
   std::string dir;  // checkpoint folder
   std::unique_ptr<ArchiveWriter> writer;
-  std::unique_ptr<NdtOmBuilder> builder;
+  std::unique_ptr<MapBuilder> builder;
   std::vector<TileKey> streamed;
   std::uint64_t scans_used = 0;
   std::size_t cells_written = 0;
@@ -83,17 +83,13 @@ struct Run {
     streamed.push_back(s.key);
     writer->add_submap(std::move(s));
   }
-  void flush_final(build::TileSchedule& schedule, std::uint64_t done_scan) {
-    for (const TileKey& t : builder->tiles()) {
-      if (schedule.last_scan(t) <= done_scan) stream(builder->take_submap(t));
-    }
-  }
   void checkpoint(const std::string& print, const build::PreparedScan& ps) {
     CheckpointState s;
     s.fingerprint = print;
-    s.next_scan = ps.global_index + 1;
-    s.counters = builder->counters();
-    for (const TileKey& t : builder->tiles()) s.submaps.push_back(builder->snapshot_submap(t));
+    BuilderSnapshot b = builder->snapshot();
+    s.next_scan = b.scans_inserted;
+    s.counters = b.counters;
+    s.submaps = std::move(b.submaps);
     s.tracks = ps.snapshot.tracks;
     s.next_track_id = ps.snapshot.next_id;
     s.tracker_last_stamp = ps.snapshot.last_stamp;
@@ -117,7 +113,7 @@ struct Run {
       cells_written += sub.keys.size();
       writer->add_submap(std::move(sub));
     }
-    builder->restore(s.submaps, s.counters);
+    builder->restore({s.submaps, s.counters, s.next_scan});
     scans_used = s.scans_used;
     const std::size_t tracker_traversal = s.tracker_traversal;
     if (s.next_scan < plan.total_scans && plan.locate(s.next_scan).first == tracker_traversal) {
@@ -127,12 +123,13 @@ struct Run {
   }
 };
 
-build::TileSchedule make_schedule(const build::Plan& plan, const MapperConfig& config, const NdtOmConfig& mc) {
+/// The sensor origin of every scan of the plan, in build order [m, world].
+std::vector<Eigen::Vector3d> scan_origins(const build::Plan& plan, const MapperConfig& config) {
   std::vector<Eigen::Vector3d> origins;
   for (const build::TraversalPlan& t : plan.traversals) {
     for (Timestamp s : t.stamps) origins.push_back(t.pose(t.sweep_stamp(s, config.scan_period)).translation());
   }
-  return build::TileSchedule(origins, mc.tiling, mc.occupancy.max_ray_length + mc.voxel_size * std::sqrt(3.0) + 1e-3);
+  return origins;
 }
 
 BuildProgress progress_of(const Run& run, std::uint64_t done, std::uint64_t total, std::uint64_t first, Clock::time_point start) {
@@ -188,14 +185,14 @@ BuildSummary build_map(const BuildOptions& options, const ProgressFn& progress) 
   const LabelTable table = config.label_table.empty() ? LabelTable::semantickitti() : LabelTable::load(config.label_table);
   NdtOmConfig mc = config.map;
   mc.map_classes = options.map_classes;
-  build::TileSchedule schedule = make_schedule(plan, config, mc);
 
   Run run{options, options.checkpoint_dir.empty() ? options.output + ".checkpoint" : options.checkpoint_dir};
   std::optional<ExclusiveLock> checkpoint_lock;  // a --checkpoint-dir may be shared by two outputs
   if (options.checkpoint_every || options.resume) checkpoint_lock.emplace(run.dir, "checkpoint");
   const std::string print = build::fingerprint(options);
-  run.writer = std::make_unique<ArchiveWriter>(options.output, build::make_metadata(options, plan, mc, table));
-  run.builder = std::make_unique<NdtOmBuilder>(mc);
+  run.builder = std::make_unique<MapBuilder>(mc, build::make_metadata(options, plan, mc, table));
+  run.writer = std::make_unique<ArchiveWriter>(options.output, run.builder->metadata());
+  run.builder->stream_finished_submaps(scan_origins(plan, config), [&run](Submap s) { run.stream(std::move(s)); });
   build::ScanPreparer preparer(plan, config, table);
   std::uint64_t first = 0;
   // --resume without a checkpoint (killed before the first one) starts from the first scan, so a
@@ -225,7 +222,6 @@ BuildSummary build_map(const BuildOptions& options, const ProgressFn& progress) 
                                std::string(e.what()) + " (placed with the pose from " + t.poses_used + ")"));
     }
     ++run.scans_used;
-    run.flush_final(schedule, ps.global_index);
     if (ps.has_snapshot) run.checkpoint(print, ps);
     const bool last = ps.global_index + 1 == plan.total_scans;
     if (progress && (Clock::now() - last_report > std::chrono::seconds(1) || last)) {
@@ -234,7 +230,7 @@ BuildSummary build_map(const BuildOptions& options, const ProgressFn& progress) 
     }
   }
   join.finish();  // rethrows a producer error
-  for (const TileKey& t : run.builder->tiles()) run.stream(run.builder->take_submap(t));
+  run.builder->finish();  // the submaps still in memory, to the writer
   run.writer->commit();
   if (options.checkpoint_every || options.resume) remove_checkpoint(run.dir);
   BuildSummary summary = summarize(run, plan, first, start, run_start);

@@ -28,11 +28,7 @@ NdtOmConfig builder_settings(const ArchiveReader& r) {
   const auto it = r.metadata().extra.find("mapper_config");
   NdtOmConfig c = it == r.metadata().extra.end() ? NdtOmConfig{}
                                                  : parse_mapper_config(it->second, r.path() + ": /provenance@mapper_config").map;
-  c.voxel_size = r.metadata().voxel_size;
-  c.tiling = r.metadata().tiling;
-  c.map_classes = r.metadata().map_classes;
-  c.occupancy = r.metadata().occupancy;
-  c.gaussian = r.metadata().gaussian;
+  c.map_parameters() = r.metadata().map_parameters();
   return c;
 }
 

@@ -22,6 +22,7 @@
 #include "steadymap/formats/io/archive.h"
 #include "steadymap/formats/core/error.h"
 #include "steadymap/formats/util/exclusive_lock.h"
+#include "steadymap/ndt_om/map_builder.h"
 #include "steadymap/pipeline/auto_label_score.h"
 #include "steadymap/pipeline/build_plan.h"
 #include "steadymap/pipeline/checkpoint.h"
@@ -181,8 +182,6 @@ TEST(MapBuild, StaticMapKeepsSemiStaticOutAndBaselineKeepsTheParkedCars) {
     unexplained += cell.n > t.static_labelled_static + t.nonstatic_labelled_static;
     nonstatic_s += t.nonstatic_in_static_map();
   }
-  std::printf("parked-car cells in the baseline %zu of %zu; non-static cells: baseline %zu, static %zu; label noise %.3f\n",
-              parked_in_baseline, parked, nonstatic_b, nonstatic_s, noise);
   EXPECT_GT(noise, 0.01);  // the preset's label noise (vehicle edges labelled building, ...)
   EXPECT_LT(noise, 0.3);
   ASSERT_GT(nonstatic_b, 300u);
@@ -242,8 +241,8 @@ void write_other_layouts(const std::string& traversal, std::size_t n, double sca
 }
 
 /// Cell by cell: the same keys, point counts and classes; means, scatters and log-odds within
-/// float tolerance. Returns the largest differences (mean [m], scatter [m²], log-odds).
-std::array<double, 3> expect_same_cells_within(const std::string& a, const std::string& b) {
+/// float tolerance (mean 1e-5 m, scatter 1e-3 m², log-odds 1e-4).
+void expect_same_cells_within(const std::string& a, const std::string& b) {
   const std::vector<Submap> sa = read_all(a), sb = read_all(b);
   std::array<double, 3> worst{};
   EXPECT_EQ(sa.size(), sb.size());
@@ -265,7 +264,6 @@ std::array<double, 3> expect_same_cells_within(const std::string& a, const std::
   EXPECT_LT(worst[0], 1e-5);
   EXPECT_LT(worst[1], 1e-3);
   EXPECT_LT(worst[2], 1e-4);
-  return worst;
 }
 
 TEST(MapBuild, TheSameScansAsRobotCarKittiAndPcdGiveTheSameMap) {
@@ -288,10 +286,8 @@ TEST(MapBuild, TheSameScansAsRobotCarKittiAndPcdGiveTheSameMap) {
   pcd.output = (dir / "pcd.h5").string();
   EXPECT_NE(build_map(kitti).poses_used.find("inv(Tr)"), std::string::npos);
   build_map(pcd);
-  const std::array<double, 3> k = expect_same_cells_within(rc.output, kitti.output);
-  const std::array<double, 3> p = expect_same_cells_within(rc.output, pcd.output);
-  std::printf("robotcar vs kitti: max |Δmean| %.3g m, |Δscatter| %.3g m², |Δlog-odds| %.3g; vs pcd: %.3g m, %.3g m², %.3g\n", k[0], k[1], k[2],
-              p[0], p[1], p[2]);
+  expect_same_cells_within(rc.output, kitti.output);
+  expect_same_cells_within(rc.output, pcd.output);
 }
 
 TEST(MapBuild, OneAndTwoThreadsWriteTheSameCells) {
@@ -305,6 +301,29 @@ TEST(MapBuild, OneAndTwoThreadsWriteTheSameCells) {
   build_map(one);
   build_map(two);
   expect_same_cells(one.output, two.output);
+}
+
+TEST(MapBuild, TheBuildJobAndMapBuilderFromTheSameScansGiveTheSameMap) {
+  // The build job streams submaps out behind the vehicle through MapBuilder; a MapBuilder holding
+  // the whole map, fed the job's prepared scans, must give the same cells to the bit.
+  const std::string trav = tiny_traversal();
+  const fs::path dir = test::scratch_dir("mapper_job_vs_map_builder");
+  BuildOptions job = options(trav, (dir / "job.h5").string(), ClassSet::static_only());
+  job.max_scans = 120;
+  build_map(job);
+  const build::Plan plan = build::make_plan(job);
+  build::ScanPreparer prep(plan, job.config, LabelTable::semantickitti());
+  NdtOmConfig mc = job.config.map;
+  mc.map_classes = job.map_classes;
+  MapBuilder builder(mc);
+  build::PreparedScan ps;
+  for (std::uint64_t g = 0; g < plan.total_scans; ++g) {
+    prep.prepare(g, false, &ps);
+    builder.insert(ps.scan);
+  }
+  write_map((dir / "map_builder.h5").string(), builder.finish());
+  expect_same_cells(job.output, (dir / "map_builder.h5").string());
+  EXPECT_GT(ArchiveReader(job.output).index().size(), 1u);  // more than one submap: streaming was at work
 }
 
 /// Runs the CLI with `args`; returns its pid (the caller waits).
@@ -512,14 +531,12 @@ TEST(MapBuild, ATraversalWithoutLabelsGetsAStaticMapFromAutoLabels) {
   score.max_scans = 60;
   score.labels = LabelSelection::parse("auto");
   const LabelAgreement a = score_labels_against_truth(score);
-  std::printf("auto labels, first 60 scans: car recall %.3f of %llu, static recall %.3f, static precision %.4f\n", a.car_recall(),
-              static_cast<unsigned long long>(a.car), a.static_recall(), a.static_precision());
   EXPECT_GT(a.car, 10000u);
   // 0.207 measured 2026-12-18 (0.806 before): the simulated cars' glass above the belt line returns
   // from inside or not at all, so the labeller, which wants a car's top at >= 0.8 m, misses most of
   // them. On the real SemanticKITTI cars it finds 0.918 (AutoLabelsOnRealScans).
-  EXPECT_GT(a.car_recall(), 0.15);
-  EXPECT_GT(a.static_recall(), 0.85);
+  EXPECT_GT(a.car_recall(), 0.15) << "of " << a.car << " car points";
+  EXPECT_GT(a.static_recall(), 0.85) << "static precision " << a.static_precision();
 }
 
 TEST(MapBuild, LabelsNoneOrAFolderMissingAFileRefuseAStaticMap) {

@@ -53,14 +53,25 @@ struct Georeference {
   Eigen::Vector3d origin_rpy = Eigen::Vector3d::Zero();  ///< Roll, pitch, yaw of the origin, body→NED [rad].
 };
 
-/// Everything the root of an archive says about the map.
-struct ArchiveMetadata {
+/// What makes a map the map it is: its lattice, the classes it holds and the constants its cells
+/// were built with. The builder's config (NdtOmConfig) and an archive's metadata (ArchiveMetadata)
+/// both are MapParameters, so the parameters are declared, defaulted and checked once.
+struct MapParameters {
+  double voxel_size = 0.6;                 ///< Cell edge [m] (paper: 0.6).
+  Tiling tiling;                           ///< Submaps, 200 × 200 × 20 m by default [m, world].
+  ClassSet map_classes = ClassSet::all();  ///< δm: dynamic classes whose points go into the map.
+  OccupancyParams occupancy;               ///< Log-odds constants.
+  GaussianParams gaussian;                 ///< When a cell's statistics make a Gaussian.
+
+  MapParameters& map_parameters() { return *this; }
+  const MapParameters& map_parameters() const { return *this; }
+  /// Empty when valid, else a message naming the first bad field.
+  std::string validate() const;
+};
+
+/// Everything the root of an archive says about the map: its parameters and where it came from.
+struct ArchiveMetadata : MapParameters {
   std::string writer_version;                ///< Filled by the writer when empty.
-  double voxel_size = 0.6;                   ///< Cell edge [m].
-  Tiling tiling;                             ///< Submap size and origin.
-  ClassSet map_classes = ClassSet::all();    ///< δm: dynamic classes whose points went into the map.
-  OccupancyParams occupancy;
-  GaussianParams gaussian;
   Georeference georeference;
   std::vector<SourceTraversal> sources;
   std::map<std::string, std::string> extra;  ///< Free-form provenance (e.g. "poses": "gt").

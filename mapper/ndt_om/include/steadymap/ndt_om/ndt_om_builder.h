@@ -20,19 +20,16 @@
 
 #include <Eigen/Core>
 
-#include "steadymap/formats/io/archive.h"
+#include "steadymap/formats/core/map_metadata.h"
 #include "steadymap/formats/core/cell_key.h"
 #include "steadymap/formats/core/dynamic_class.h"
 #include "steadymap/formats/core/ndt_cell.h"
 
 namespace steadymap {
 
-struct NdtOmConfig {
-  double voxel_size = 0.6;                 ///< Cell edge [m] (paper: 0.6).
-  Tiling tiling;                           ///< Submaps, 200 × 200 × 20 m by default [m, world].
-  ClassSet map_classes = ClassSet::all();  ///< δm: classes whose points are fused into cells.
-  OccupancyParams occupancy;               ///< Log-odds constants (stored in the archive).
-  GaussianParams gaussian;                 ///< When a cell's statistics make a Gaussian.
+/// The map's parameters (voxel size, tiling, δm, occupancy and Gaussian constants: what the archive
+/// keeps, formats/core/map_metadata.h) and how the builder gets there.
+struct NdtOmConfig : MapParameters {
   /// Rays ending on points outside δm (a parked car in a static map) still carve the space before
   /// them: it was observed empty. False: only rays of fused points carve.
   bool carve_with_all_rays = true;
