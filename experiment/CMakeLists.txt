@@ -1,9 +1,7 @@
 # experiment: the paper's matrix (§V) as a plan of independent jobs, a runner that fork/execs the
 # steadymap executable per job (crash isolation, resume), and the reports (results.csv, results.md,
-# figures through scripts/plot_experiment.py). Evaluation of a run comes from inspectors.
-if(NOT TARGET steadymap_inspectors)
-  message(FATAL_ERROR "the experiment module needs the inspectors module (add it to STEADYMAP_MODULES)")
-endif()
+# figures through scripts/plot_experiment.py). Runs are scored with the trajectory metrics of
+# formats/core/trajectory_metrics.h.
 steadymap_add_library(experiment
   SOURCES
     src/config.cc
@@ -21,7 +19,7 @@ steadymap_add_library(experiment
     src/runner.cc
     src/statistics.cc
   PUBLIC_LINK steadymap::formats
-  PRIVATE_LINK steadymap_inspectors steadymap::converters nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
+  PRIVATE_LINK steadymap::converters nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
 
 # The plot script is found at run time at <exe_dir>/../share/steadymap/plot_experiment.py (plot.h):
 # in the build tree beside bin/ (copied at configure time, again whenever it changes), and installed.

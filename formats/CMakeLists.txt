@@ -11,6 +11,7 @@ steadymap_add_library(formats
     src/core/map_parameters.cc
     src/core/ndt_map.cc
     src/core/pose.cc
+    src/core/trajectory_metrics.cc
     src/io/archive.cc
     src/io/archive_compare.cc
     src/io/archive_metadata.cc

@@ -31,4 +31,4 @@ steadymap_add_library(pipeline
     src/scan_preparer.cc
   PUBLIC_LINK steadymap::formats steadymap::converters steadymap::partition steadymap::ndt_om steadymap::localizer
     steadymap::localize
-  PRIVATE_LINK steadymap_inspectors yaml-cpp nlohmann_json::nlohmann_json Boost::serialization Threads::Threads)
+  PRIVATE_LINK yaml-cpp nlohmann_json::nlohmann_json Boost::serialization Threads::Threads)

@@ -15,7 +15,7 @@
 #include "steadymap/formats/core/error.h"
 #include "steadymap/formats/util/interrupt.h"
 #include "steadymap/formats/io/tum.h"
-#include "steadymap/inspectors/evaluation.h"
+#include "steadymap/formats/core/trajectory_metrics.h"
 
 namespace steadymap {
 namespace fs = std::filesystem;

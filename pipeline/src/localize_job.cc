@@ -15,7 +15,7 @@
 #include "steadymap/formats/util/atomic_file.h"
 #include "steadymap/formats/core/error.h"
 #include "steadymap/formats/io/tum.h"
-#include "steadymap/inspectors/evaluation.h"
+#include "steadymap/formats/core/trajectory_metrics.h"
 #include "steadymap/localizer/ndt_mcl.h"
 #include "steadymap/partition/partition.h"
 #include "steadymap/pipeline/localize_config.h"
