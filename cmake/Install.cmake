@@ -31,6 +31,7 @@ install(TARGETS ${_steadymap_export_targets} EXPORT steadymapTargets
 install(DIRECTORY ${_steadymap_header_dirs} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(TARGET steadymap_localize)
   install(FILES pipeline/include/steadymap/pipeline/localize_config.h pipeline/include/steadymap/pipeline/localize_method.h
+    pipeline/include/steadymap/pipeline/scan_config.h
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/steadymap/pipeline)
 endif()
 install(EXPORT steadymapTargets NAMESPACE steadymap:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/steadymap)

@@ -99,7 +99,7 @@ TraversalLabels resolve_labels(const LabelSelection& selection, const std::share
   return out;
 }
 
-ScanLabels::ScanLabels(const TraversalLabels& labels, const MapperConfig& config) : labels_(labels) {
+ScanLabels::ScanLabels(const TraversalLabels& labels, const ScanConfig& config) : labels_(labels) {
   if (labels.kind == TraversalLabels::Kind::kAuto) {
     labeller_ = std::make_unique<AutoLabeller>(config.auto_labels, config.partition.dynamic.ground, config.partition.dynamic.cluster);
   }

@@ -9,11 +9,12 @@
 #include "steadymap/formats/config/config_table.h"
 #include "steadymap/formats/config/config_file.h"
 #include "steadymap/formats/core/error.h"
+#include "scan_config_table.h"
 
 namespace steadymap {
 namespace {
 
-using Table = ConfigTable<YAML::Node, YAML::Emitter>;
+using Table = ScanConfigTable;
 
 void add_axis(Table* t, const std::string& name, MotionAxisNoise* a, const std::string& unit) {
   const std::string key = "localizer.motion." + name;
@@ -115,9 +116,8 @@ Table table(NdtMclConfig& c) {
   return t;
 }
 
-/// Every key of the `quality:` section (LocalizeQualityConfig, localize_config.h).
-Table quality_table(LocalizeQualityConfig& q) {
-  Table t;
+/// Adds every key of the `quality:` section (LocalizeQualityConfig, localize_config.h) to t.
+void add_quality_keys(Table& t, LocalizeQualityConfig& q) {
   t.set_section_doc("quality", "whether the traversal belongs to the map; --strict fails on either measure");
   t.add("quality.on_map_margin", &q.on_map_margin,
         "a position is on the map within this xy distance of a submap that holds cells", "m", in_range(0.0, 1e6));
@@ -132,6 +132,13 @@ Table quality_table(LocalizeQualityConfig& q) {
         "--strict fails when the median share of the scan points that match (those on flat cells only left out) "
         "after convergence is below this", "1",
         in_range(0.0, 1.0));
+}
+
+/// Every key of a localize config file: localizer, quality, then how scans are prepared.
+Table all_keys(LocalizeConfig& c) {
+  Table t = table(c.mcl);
+  add_quality_keys(t, c.quality);
+  add_scan_config_keys(&t, &c.scans);
   return t;
 }
 
@@ -147,29 +154,9 @@ LocalizeConfig parse_localize_config(const std::string& yaml_text, const std::st
   LocalizeConfig config;
   if (root.IsNull()) return config;
   if (!root.IsMap()) throw InputError(located(source, "top level", "expected a map of sections"));
-  require_unique_keys(root, source);  // here, where the lines are the file's own
-  YAML::Node rest(YAML::NodeType::Map);
-  for (const auto& section : root) {
-    const std::string name = yaml_key_text(section.first, source);
-    if (name == "quality") {
-      if (!section.second.IsMap()) throw InputError(located(source, "quality", "expected a map of keys"));
-      quality_table(config.quality).read(section.second, source, "quality");
-      continue;
-    }
-    if (name != "localizer") {
-      if (section.second.IsMap()) require_unique_keys(section.second, source, name);
-      rest[name] = section.second;
-      continue;
-    }
-    if (!section.second.IsMap()) throw InputError(located(source, "localizer", "expected a map of keys"));
-    table(config.mcl).read(section.second, source, "localizer");
-  }
+  all_keys(config).read(root, source);
   if (const std::string error = config.mcl.validate(); !error.empty()) throw InputError(located(source, "localizer", error));
-  if (rest.size() > 0) {
-    YAML::Emitter out;
-    out << rest;
-    config.mapper_yaml = out.c_str();
-  }
+  if (const std::string error = config.scans.validate(); !error.empty()) throw InputError(located(source, "", error));
   return config;
 }
 
@@ -178,12 +165,8 @@ LocalizeConfig load_localize_config(const std::string& path) {
 }
 
 std::string dump_localize_config_yaml(const LocalizeConfig& config) {
-  NdtMclConfig copy = config.mcl;
-  LocalizeQualityConfig quality = config.quality;
-  std::string out = table(copy).dump("steadymap localize configuration (--config): every localizer and quality key with its effective value.");
-  out += quality_table(quality).dump();
-  if (!config.mapper_yaml.empty()) out += config.mapper_yaml + "\n";  // the partition sections, as given
-  return out;
+  LocalizeConfig copy = config;
+  return all_keys(copy).dump("steadymap localize configuration (--config): every key with its effective value.");
 }
 
 }  // namespace steadymap

@@ -20,7 +20,7 @@
 #include "steadymap/partition/partition.h"
 #include "steadymap/pipeline/localize_config.h"
 #include "steadymap/pipeline/map_distance.h"
-#include "steadymap/pipeline/mapper_config.h"
+#include "steadymap/pipeline/scan_config.h"
 #include "steadymap/converters/sensor_trajectory.h"
 #include "scan_queue.h"
 
@@ -53,9 +53,9 @@ SensorTrajectory read_odometry(const LocalizeOptions& o, const Source& source, c
 
 /// The method's labels for the scans: refused naming the reason when some scan has none.
 TraversalLabels method_labels(const LocalizeOptions& o, const std::shared_ptr<const Source>& t, const std::vector<Timestamp>& stamps,
-                              const MapperConfig& mapper) {
+                              const ScanConfig& scans) {
   if (!needs_labels(o.method)) return {};
-  const TraversalLabels labels = resolve_labels(o.labels, t, stamps, mapper.auto_labels);
+  const TraversalLabels labels = resolve_labels(o.labels, t, stamps, scans.auto_labels);
   if (!labels.complete()) {
     const char* uses = o.method == LocalizeMethod::kFiltered ? " uses the labelled dynamic filter" : " uses the semantic filter";
     const std::string need = std::string("method ") + to_string(o.method) + uses + " and needs a label per scan";
@@ -89,18 +89,18 @@ std::vector<Timestamp> usable_stamps(const Source& t, const SensorTrajectory& od
 }
 
 /// The points of a scan in the sensor frame at the scan stamp (motion compensated with the
-/// odometry when the mapper config says deskew, as the map was built).
+/// odometry when the scan config says deskew, as the map was built).
 class SweepCompensator {
  public:
-  SweepCompensator(const MapperConfig& mapper, bool compensated) : mapper_(mapper), compensated_(compensated) {}
+  SweepCompensator(const ScanConfig& scans, bool compensated) : scans_(scans), compensated_(compensated) {}
   const std::vector<Eigen::Vector3f>& apply(const VelodyneScan& scan, const SensorTrajectory& odometry) {
-    if (!mapper_.deskew || compensated_) return scan.points_sensor;
-    deskew_to_scan_stamp(scan, odometry, mapper_.scan_period, &timing_, &points_);
+    if (!scans_.deskew || compensated_) return scan.points_sensor;
+    deskew_to_scan_stamp(scan, odometry, scans_.scan_period, &timing_, &points_);
     return points_;
   }
 
  private:
-  const MapperConfig& mapper_;
+  const ScanConfig& scans_;
   bool compensated_ = false;  ///< The source's scans are motion compensated already (kitti, pcd).
   SweepTiming timing_;
   std::vector<Eigen::Vector3f> points_;
@@ -109,11 +109,11 @@ class SweepCompensator {
 /// The method's points of one scan (sensor frame): the scan's labels (labels.h) into the MethodFilter.
 class PointSelector {
  public:
-  PointSelector(LocalizeMethod method, const MapperConfig& mapper, const TraversalLabels& labels)
-      : filter_(method, mapper.partition,
-                method == LocalizeMethod::kBaseline || mapper.label_table.empty() ? LabelTable::semantickitti()
-                                                                                  : LabelTable::load(mapper.label_table)) {
-    if (needs_labels(method)) labels_ = std::make_unique<ScanLabels>(labels, mapper);
+  PointSelector(LocalizeMethod method, const ScanConfig& scans, const TraversalLabels& labels)
+      : filter_(method, scans.partition,
+                method == LocalizeMethod::kBaseline || scans.label_table.empty() ? LabelTable::semantickitti()
+                                                                                 : LabelTable::load(scans.label_table)) {
+    if (needs_labels(method)) labels_ = std::make_unique<ScanLabels>(labels, scans);
   }
   /// points_velo: the scan's points (deskewed, file order) in the Velodyne frame at its stamp.
   const std::vector<Eigen::Vector3f>& select(const VelodyneScan& scan, const std::vector<Eigen::Vector3f>& points_velo,
@@ -173,13 +173,11 @@ namespace {
 struct Job {
   explicit Job(const LocalizeOptions& o)
       : config(effective_localize_config(o)),
-        mapper(config.mapper_yaml.empty() ? MapperConfig{} : parse_mapper_config(config.mapper_yaml, o.config)),
         source(open_source(o.traversal, o.source)) {
     map = std::make_shared<NdtMapView>(o.map, config.mcl.map);
     odometry = read_odometry(o, *source, *map, &odometry_used);
   }
   LocalizeConfig config;
-  MapperConfig mapper;
   std::shared_ptr<const Source> source;
   std::string odometry_used;
   std::shared_ptr<NdtMapView> map;
@@ -328,8 +326,8 @@ LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn&
     summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return summary;
   }
-  PointSelector selector(o.method, job.mapper, method_labels(o, job.source, stamps, job.mapper));
-  SweepCompensator compensator(job.mapper, job.source->motion_compensated());
+  PointSelector selector(o.method, job.config.scans, method_labels(o, job.source, stamps, job.config.scans));
+  SweepCompensator compensator(job.config.scans, job.source->motion_compensated());
   NdtMcl mcl(job.config.mcl, job.map);
   initialise(o, T0, &mcl);
   const std::vector<std::size_t> order = scan_order(stamps.size(), o.kidnap_at, o.kidnap_skip);

@@ -28,7 +28,7 @@ TEST(LocalizeConfig, ReadsNestedKeysOverTheDefaults) {
   EXPECT_DOUBLE_EQ(c.mcl.motion.x.yaw_coeff, 0.05);
   EXPECT_EQ(c.mcl.measurement.model, ScoreModel::kNormalizedLogLik);
   EXPECT_EQ(c.mcl.search_particles, 5000u);
-  EXPECT_DOUBLE_EQ(parse_mapper_config(c.mapper_yaml, "loc.yaml").partition.dynamic.tracker.gate, 2.0);
+  EXPECT_DOUBLE_EQ(c.scans.partition.dynamic.tracker.gate, 2.0);
 }
 
 TEST(LocalizeConfig, BadFilesNameTheKeyAndTheLine) {
@@ -44,7 +44,7 @@ TEST(LocalizeConfig, AKeyGivenTwiceNamesBothLines) {
   EXPECT_EQ(error_of("localizer:\n  seed: 1\n  motion: {gap_translation: 5}\n  seed: 2\n"),
             "loc.yaml: localizer.seed (line 4): key given twice, on lines 2 and 4");
   EXPECT_EQ(error_of("localizer:\n  seed: 1\nlocalizer:\n  seed: 2\n"), "loc.yaml: localizer (line 3): key given twice, on lines 1 and 3");
-  // The partition sections too, with the file's own lines (they are parsed later, from re-emitted text).
+  // The sections of how scans are prepared too.
   EXPECT_EQ(error_of("tracker:\n  gate: 2\n  gate: 3\n"), "loc.yaml: tracker.gate (line 3): key given twice, on lines 2 and 3");
 }
 
@@ -59,7 +59,7 @@ TEST(LocalizeConfig, CommentedDumpReadsBackToTheSameConfig) {
   EXPECT_EQ(dump_localize_config_yaml(back), text);
   EXPECT_EQ(back.mcl.measurement.neighbours, MapNeighbours::kFaces);
   EXPECT_EQ(back.mcl.seed, 7u);
-  EXPECT_EQ(back.mapper_yaml, c.mapper_yaml);
+  EXPECT_DOUBLE_EQ(back.scans.partition.dynamic.tracker.gate, 2.0);
   EXPECT_NE(text, defaults);
 }
 

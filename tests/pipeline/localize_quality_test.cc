@@ -148,7 +148,6 @@ TEST(LocalizeQualityConfig, ReadsValidatesAndDumpsTheQualitySection) {
   EXPECT_DOUBLE_EQ(c.quality.on_map_margin, 10.0);
   EXPECT_DOUBLE_EQ(c.quality.min_on_map_share, LocalizeQualityConfig{}.min_on_map_share);
   EXPECT_EQ(c.mcl.seed, 3u);
-  EXPECT_TRUE(c.mapper_yaml.empty());  // not handed to the partition's parser
   EXPECT_EQ(error_of("quality:\n  min_match_fraction: 1.5\n"),
             "loc.yaml: quality.min_match_fraction (line 2): expected a value in [0, 1], found 1.5");
   EXPECT_EQ(error_of("quality:\n  on_map_margin: -1\n"),

@@ -18,7 +18,7 @@
 #include "steadymap/converters/source.h"
 #include "steadymap/converters/traversal.h"
 #include "steadymap/partition/auto_labels.h"
-#include "steadymap/pipeline/mapper_config.h"
+#include "steadymap/pipeline/scan_config.h"
 
 namespace steadymap {
 
@@ -68,7 +68,7 @@ TraversalLabels resolve_labels(const LabelSelection& selection, const Traversal&
 /// odometry pose), so it must be asked in scan order.
 class ScanLabels {
  public:
-  ScanLabels(const TraversalLabels& labels, const MapperConfig& config);
+  ScanLabels(const TraversalLabels& labels, const ScanConfig& config);
   ~ScanLabels();
   /// The labels of the scan at `stamp` with point_count points: from its file, or from the auto
   /// labeller on points_sensor [m, sensor frame] with T_world_sensor (its odometry pose; both are

@@ -1,13 +1,14 @@
 #pragma once
 // The --config file of `steadymap localize`: YAML with a `localizer:` section for NdtMclConfig
 // (keys nested as in the struct, e.g. localizer: {motion: {x: {trans_coeff: 0.1}}}), a `quality:`
-// section for LocalizeQualityConfig and optionally the mapper's partition sections (partition,
-// ground, cluster, tracker), which are handed to the build configuration's own parser
-// (parse_mapper_config). Unknown keys and keys given twice are errors.
+// section for LocalizeQualityConfig and optionally the sections of how scans are prepared
+// (ScanConfig: partition, auto_labels, ground, cluster, tracker, build.deskew), with the same keys
+// as the build's config file. Unknown keys and keys given twice are errors.
 #include <cstddef>
 #include <string>
 
 #include "steadymap/localizer/ndt_mcl_config.h"
+#include "steadymap/pipeline/scan_config.h"
 
 namespace steadymap {
 
@@ -37,19 +38,19 @@ struct LocalizeQualityConfig {
   double min_match_fraction = 0.4;
 };
 
-/// The localizer config and the partition keys of a --config file, over the defaults.
+/// A --config file of localize, over the defaults.
 struct LocalizeConfig {
   NdtMclConfig mcl;
   LocalizeQualityConfig quality;
-  std::string mapper_yaml;  ///< The file's other sections (partition, ground, cluster, tracker), as YAML.
+  ScanConfig scans;  ///< How scans are read and filtered: as the map's build prepared them.
 };
-/// Reads the YAML file: sections `localizer` and `quality` (see the keys in localize_config.cc),
-/// the rest is for the mapper's partition config. Throws InputError naming the file and the key.
+/// Reads the YAML file: sections `localizer` and `quality` (see the keys in localize_config.cc) and
+/// those of ScanConfig. Throws InputError naming the file and the key.
 LocalizeConfig load_localize_config(const std::string& path);
 /// Parses YAML text as load_localize_config does; `source` names it in errors.
 LocalizeConfig parse_localize_config(const std::string& yaml_text, const std::string& source);
-/// The configuration as commented YAML: the `localizer:` and `quality:` sections (every key with
-/// its doc and unit), then the partition sections as given. parse_localize_config reads it back.
+/// The configuration as commented YAML: every key with its doc and unit. parse_localize_config
+/// reads it back.
 std::string dump_localize_config_yaml(const LocalizeConfig& config);
 
 }  // namespace steadymap

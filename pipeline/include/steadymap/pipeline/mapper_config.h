@@ -2,32 +2,22 @@
 // Every tunable of `steadymap build` in one aggregate, read from an optional YAML file (--config).
 // All keys are optional; unknown keys and keys given twice are errors. The effective configuration is written, as YAML,
 // into the archive's provenance. See pipeline/config/build_default.yaml for every key and default.
-// It aggregates the NDT-OM builder's and the partition's settings plus the build's own (deskew),
-// so it is the build job's config; `localize` reads its partition and deskew keys too.
+// It is the NDT-OM builder's settings plus how the scans are prepared (ScanConfig: partition,
+// labels, deskew), which `localize` reads from its own config file too.
 #include <string>
 
 #include "steadymap/ndt_om/ndt_om_builder.h"
-#include "steadymap/partition/auto_labels.h"
-#include "steadymap/partition/partition.h"
+#include "steadymap/pipeline/scan_config.h"
 
 namespace steadymap {
 
-struct MapperConfig {
+/// The build's config: the map's (the NDT-OM builder) and how scans are prepared (ScanConfig).
+struct MapperConfig : ScanConfig {
   /// Voxels, submaps, occupancy, Gaussians, traversal threads. One thread reads, partitions and
   /// deskews the scans while the map is built; the ray traversal, most of the building, is split on
   /// num_threads = 2 threads by default (1.3× the scans per second of 1 on 2 cores, docs/RESULTS.md).
   NdtOmConfig map;
-  PartitionConfig partition;    ///< f_d for mapping. Default: semantic filter when labels exist, no dynamic filter (the paper's maps).
-  std::string label_table;      ///< Label table file; empty = the built-in SemanticKITTI table.
-  /// The auto labeller (`--labels auto`, and the default for traversals without labels); it segments
-  /// and clusters with partition.dynamic's ground and cluster settings.
-  AutoLabelConfig auto_labels;
-  bool deskew = true;           ///< Place each point with the pose at its own time (azimuth within the sweep).
-  double scan_period = 0.05;    ///< Sweep duration used for deskewing [s] (HDL-32E at 20 Hz).
-  MapperConfig() {
-    partition.dynamic_filter = false;
-    map.num_threads = 2;
-  }
+  MapperConfig() { map.num_threads = 2; }
   std::string validate() const;
 };
 
