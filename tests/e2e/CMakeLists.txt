@@ -79,3 +79,8 @@ add_test(NAME e2e_not_this_map
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/not_this_map.py --steadymap $<TARGET_FILE:steadymap>
           --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/not_this_map)
 set_tests_properties(e2e_not_this_map PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 300 LABELS e2e)
+# Both localiser profiles through the CLI: the same TUM with 1 and 2 threads, and the recorded estimates.
+add_test(NAME e2e_localize_golden
+  COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/localize_golden.py --steadymap $<TARGET_FILE:steadymap>
+          --data ${TINY_DATA} --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/localize_golden)
+set_tests_properties(e2e_localize_golden PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 600 LABELS e2e)

@@ -5,6 +5,11 @@ steadymap_add_test(pipeline_tests
     map_merge_job_test.cc localize_quality_test.cc
   LIBS steadymap::pipeline)
 
+# Golden estimates of both localiser profiles on the toy world, any thread count (about 6 s).
+steadymap_add_test(localizer_golden_tests
+  SOURCES localizer_golden_test.cc
+  LIBS steadymap::pipeline steadymap_test_support)
+
 if(TARGET steadymap_simulator AND TARGET steadymap)
   steadymap_add_test(pipeline_build_tests
     SOURCES map_build_test.cc
