@@ -1,39 +1,56 @@
 // The auto labeller (mapper/partition/auto_labels.h) against real labels: every labelled
-// SemanticKITTI scan of ../shared/data/semantickitti, as a table (docs/RESULTS.md, "Label-free
-// partition"), then the three full scans without the split of oversize clusters and with persons;
-// with --traversal SIM, also a simulated traversal's auto and network-like labels against its truth.
+// SemanticKITTI scan of ../shared/data/semantickitti with at least 1000 points, as recorded
+// (64 beams) and thinned to 32 beams (every other ring, partition/vehicle_agreement.h), one row per
+// scan and pooled over the tuning scans and over the others (docs/RESULTS.md §9); the labeller's
+// time per scan (labelling only, one thread); the moving objects' points it keeps out of the
+// static class. With --traversal SIM, also a simulated traversal's auto and network-like labels
+// against its truth.
 // Usage: bench_auto_labels [DATA_DIR] [--traversal SIM_TRAVERSAL] (DATA_DIR: the shared data folder).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <exception>
 #include <string>
 
+#include "steadymap/converters/semantickitti.h"
+#include "steadymap/partition/auto_labels.h"
+#include "steadymap/partition/label_table.h"
+#include "steadymap/partition/vehicle_agreement.h"
 #include "steadymap/pipeline/auto_label_score.h"
 
 namespace {
 
 using namespace steadymap;
 
-const char* const kScans[][2] = {{"spvnas_sample/000000", "spvnas_sample/000000"},
-                                 {"ssc_seq08_loop_pair/000720", "ssc_seq08_loop_pair/000720"},
-                                 {"ssc_seq08_loop_pair/001500", "ssc_seq08_loop_pair/001500"},
-                                 {"mmdet3d_tiny/sequences/00/velodyne/000000", "mmdet3d_tiny/sequences/00/labels/000000"}};
+struct RealScan {
+  const char* name;
+  const char* bin;
+  const char* label;
+  bool tuning;  ///< The labeller's thresholds were set looking at this scan.
+};
 
-/// Scores every scan (rows when `print`); returns the three full scans together.
-LabelAgreement score_scans(const std::string& kitti, const MapperConfig& config, bool print, double* ms_per_scan = nullptr) {
-  LabelAgreement full;
-  double ms = 0.0;
-  for (const auto& s : kScans) {
-    const auto start = std::chrono::steady_clock::now();
-    const LabelAgreement a = score_auto_labels_semantickitti(kitti + s[0] + ".bin", kitti + s[1] + ".label", config);
-    if (print) std::fputs(label_agreement_row(s[0], a).c_str(), stdout);
-    if (a.points < 1000) continue;  // the 50-point sample
-    full += a;
-    ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / 3.0;
-  }
-  if (ms_per_scan) *ms_per_scan = ms;
-  return full;
+const RealScan kScans[] = {
+    {"segnet4d_street/000000", "segnet4d_street/velodyne/000000", "segnet4d_street/labels/000000", true},
+    {"ssc_seq08_loop_pair/000720", "ssc_seq08_loop_pair/000720", "ssc_seq08_loop_pair/000720", true},
+    {"segnet4d_street/000001", "segnet4d_street/velodyne/000001", "segnet4d_street/labels/000001", false},
+    {"segnet4d_street/000002", "segnet4d_street/velodyne/000002", "segnet4d_street/labels/000002", false},
+    {"segnet4d_street/000003", "segnet4d_street/velodyne/000003", "segnet4d_street/labels/000003", false},
+    {"spvnas_sample/000000", "spvnas_sample/000000", "spvnas_sample/000000", false},
+    {"ssc_seq08_loop_pair/001500", "ssc_seq08_loop_pair/001500", "ssc_seq08_loop_pair/001500", false},
+};
+
+void print_row(const std::string& name, const VehicleAgreement& a, double ms) {
+  std::printf("| %s | %llu | %.3f (%llu) | %.4f | %.4f | %.3f |", name.c_str(), static_cast<unsigned long long>(a.points),
+              a.vehicle_recall(), static_cast<unsigned long long>(a.vehicle), a.static_precision(), a.static_recall(),
+              a.vehicle_precision());
+  if (ms > 0.0) std::printf(" %.1f |\n", ms);
+  else std::printf(" |\n");
 }
+
+/// Moving objects (252 moving car, 254 moving person) and how many of their points the labels keep out of the static class.
+struct Moving {
+  std::uint64_t points[2] = {0, 0}, kept_out[2] = {0, 0};
+};
 
 }  // namespace
 
@@ -47,24 +64,69 @@ int main(int argc, char** argv) {
   const std::string kitti = data + "/semantickitti/";
   MapperConfig config;
   config.partition.dynamic.ground.sensor_height = kKittiSensorHeight;
+  const LabelTable table = LabelTable::semantickitti();
   try {
-    std::fputs(label_agreement_header().c_str(), stdout);
-    double ms = 0.0;
-    std::fputs(label_agreement_row("the three full scans", score_scans(kitti, config, true, &ms)).c_str(), stdout);
-    MapperConfig no_split = config;
-    no_split.auto_labels.split_cell_size = 0.0;
-    std::fputs(label_agreement_row("the three, no split (split_cell_size 0)", score_scans(kitti, no_split, false)).c_str(), stdout);
-    MapperConfig persons = config;
-    persons.auto_labels.persons = true;
-    const LabelAgreement p = score_scans(kitti, persons, false);
-    std::fputs(label_agreement_row("the three, persons on", p).c_str(), stdout);
-    std::printf("persons on: person recall %.3f of %llu points, person precision %.3f; labeller %.0f ms per full scan (read, label, score)\n",
-                p.person_recall(), static_cast<unsigned long long>(p.person), p.person_precision(), ms);
+    AutoLabeller labeller(config.auto_labels, config.partition.dynamic.ground, config.partition.dynamic.cluster);
+    std::printf("| scan | beams | points | vehicle recall (n) | static precision | static recall | vehicle precision | ms per scan (labeller) |\n");
+    std::printf("|---|---|---|---|---|---|---|---|\n");
+    VehicleAgreement pooled[2][2];  // [tuning][beams 64, 32]
+    Moving moving;
+    double ms_64 = 0.0, points_64 = 0.0;
+    for (const RealScan& s : kScans) {
+      const SemanticKittiScan scan = read_semantickitti_bin(kitti + s.bin + ".bin");
+      const std::vector<std::uint32_t> reference = read_labels(kitti + s.label + ".label", scan.size());
+      const std::vector<int> rings = kitti_rings(scan.points_sensor);
+      Eigen::Isometry3d T_level_sensor = Eigen::Isometry3d::Identity();  // KITTI z up → level z down
+      T_level_sensor.linear() = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal().toDenseMatrix();
+      for (int beams : {64, 32}) {
+        std::vector<Eigen::Vector3f> points;
+        std::vector<std::uint32_t> truth;
+        for (std::size_t i = 0; i < scan.size(); ++i) {
+          if (beams == 32 && rings[i] % 2) continue;
+          points.push_back(scan.points_sensor[i]);
+          truth.push_back(reference[i]);
+        }
+        std::vector<std::uint32_t> labels;
+        double best = 1e30;
+        for (int repeat = 0; repeat < 3; ++repeat) {  // best of three: the labeller alone, one thread
+          const auto start = std::chrono::steady_clock::now();
+          labeller.label(points, T_level_sensor, &labels);
+          best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        }
+        VehicleAgreement a;
+        tally_vehicles(labels, truth, table, &a);
+        pooled[s.tuning ? 1 : 0][beams == 64 ? 0 : 1] += a;
+        print_row(std::string(s.name) + (s.tuning ? " (tuning)" : "") + " | " + std::to_string(beams), a, best);
+        if (beams == 64) {
+          ms_64 += best, points_64 += static_cast<double>(points.size());
+          for (std::size_t i = 0; i < truth.size(); ++i) {
+            const std::uint32_t t = truth[i] & 0xFFFFu;
+            if (t != 252 && t != 254) continue;
+            const int k = t == 252 ? 0 : 1;
+            ++moving.points[k];
+            moving.kept_out[k] += table.class_of(labels[i]) != DynamicClass::kStatic;
+          }
+        }
+      }
+    }
+    const char* beams_name[2] = {"64", "32"};
+    for (int b = 0; b < 2; ++b) {
+      print_row(std::string("**pooled, held-out scans** | ") + beams_name[b], pooled[0][b], 0.0);
+      print_row(std::string("pooled, tuning scans | ") + beams_name[b], pooled[1][b], 0.0);
+    }
+    const double n_scans = sizeof kScans / sizeof kScans[0];
+    std::printf("labeller: %.1f ms per 64-beam scan of %.0f points on average (best of 3, one thread)\n", ms_64 / n_scans,
+                points_64 / n_scans);
+    std::printf("moving points (64 beams) out of the static class by the labels alone: moving-car (252) %llu of %llu, "
+                "moving-person (254) %llu of %llu\n",
+                static_cast<unsigned long long>(moving.kept_out[0]), static_cast<unsigned long long>(moving.points[0]),
+                static_cast<unsigned long long>(moving.kept_out[1]), static_cast<unsigned long long>(moving.points[1]));
     if (!traversal.empty()) {
       PartitionScoreOptions o;
       o.traversal = traversal;
       o.poses = PoseSource::kTruth;
       o.labels = LabelSelection::parse("auto");
+      std::fputs(label_agreement_header().c_str(), stdout);
       std::fputs(label_agreement_row("simulated: auto labels", score_labels_against_truth(o)).c_str(), stdout);
       o.labels = LabelSelection::parse("");
       std::fputs(label_agreement_row("simulated: its network-like labels", score_labels_against_truth(o)).c_str(), stdout);

@@ -5,11 +5,13 @@ steadymap_add_library(partition
   SOURCES
     src/auto_labels.cc
     src/cluster_motion.cc
+    src/cluster_shape.cc
     src/cluster_tracker.cc
     src/clustering.cc
     src/footprint.cc
     src/ground_segmentation.cc
     src/label_table.cc
     src/partition.cc
+    src/vehicle_agreement.cc
   PUBLIC_LINK steadymap::formats
   PRIVATE_LINK yaml-cpp)

@@ -96,7 +96,7 @@ TEST(AutoLabeller, VehiclesAreCarsGroundIsRoadAndTheRestIsStatic) {
   Scene s;
   const int car = s.add_box(12.0, 4.0, 0.4, 4.5, 1.8, 1.5);
   const int van = s.add_box(-15.0, -6.0, 1.2, 6.0, 2.0, 2.6);           // taller than a car, van-long
-  const int lorry = s.add_box(20.0, -12.0, 0.0, 10.0, 2.5, 3.6);        // beyond the van priors
+  const int lorry = s.add_box(20.0, -12.0, 0.0, 10.0, 2.5, 3.6);        // a lorry: 10 m, within the lorry priors
   const int bush = s.add_box(-8.0, 9.0, 0.0, 1.6, 1.4, 2.5, 0.0);       // car-sized but too tall for a car
   const int pole = s.add_box(5.0, -10.0, 0.0, 0.3, 0.3, 4.0, 0.0);
   const int wall = s.add_box(0.0, 25.0, 0.0, 12.0, 0.3, 3.0, 0.0);
@@ -105,10 +105,11 @@ TEST(AutoLabeller, VehiclesAreCarsGroundIsRoadAndTheRestIsStatic) {
   const std::vector<std::uint32_t> labels = label(s, {}, &stats);
   EXPECT_GT(share(s, labels, car, auto_label::kCar), 0.99);
   EXPECT_GT(share(s, labels, van, auto_label::kCar), 0.99);
-  for (int other : {lorry, bush, pole, wall, floating}) EXPECT_EQ(share(s, labels, other, auto_label::kCar), 0.0) << "box " << other;
+  EXPECT_GT(share(s, labels, lorry, auto_label::kCar), 0.99);
+  for (int other : {bush, pole, wall, floating}) EXPECT_EQ(share(s, labels, other, auto_label::kCar), 0.0) << "box " << other;
   EXPECT_GT(share(s, labels, wall, auto_label::kOther), 0.85);  // the rest, its foot, is ground
   EXPECT_GT(share(s, labels, -1, auto_label::kGround), 0.98);
-  EXPECT_EQ(stats.vehicles, 2u);
+  EXPECT_EQ(stats.vehicles, 3u);
   // The labels go through the semantic filter like a network's: cars semi-static, the rest static.
   const LabelTable table = LabelTable::semantickitti();
   EXPECT_EQ(table.class_of(auto_label::kCar), DynamicClass::kSemiStatic);
@@ -157,14 +158,87 @@ TEST(AutoLabeller, PointsInsideAVehiclesBoxArePartOfIt) {
   Scene s;
   s.add_box(12.0, 0.0, 0.0, 4.5, 1.8, 1.5);
   const std::size_t under = s.points.size();
-  s.add(12.0, 0.5, 0.05, -1);   // a return under the car at ground height, in no cell of the body
-  s.add(12.0, 1.6, 0.05, -1);   // the road beside the car
+  s.add(12.0, 0.5, 0.1, -1);    // a return under the car near the ground, in no cell of the body
+  s.add(12.0, 1.6, 0.1, -1);    // the road beside the car
+  s.add(12.0, -0.5, 0.02, -1);  // the road under the car, below vehicle_floor
   const std::vector<std::uint32_t> labels = label(s);
   EXPECT_EQ(labels[under], auto_label::kCar);
   EXPECT_EQ(labels[under + 1], auto_label::kGround);
+  EXPECT_EQ(labels[under + 2], auto_label::kGround);
   AutoLabelConfig no_box;
   no_box.box_margin = 0.0;
   EXPECT_EQ(label(s, no_box)[under], auto_label::kGround);
+}
+
+/// Share of the points of box `id` whose label the semantic filter calls semi-static.
+double semi_static_share(const Scene& s, const std::vector<std::uint32_t>& labels, int id) {
+  const LabelTable table = LabelTable::semantickitti();
+  std::size_t n = 0, hit = 0;
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (s.object[i] != id) continue;
+    ++n;
+    hit += table.class_of(labels[i]) == DynamicClass::kSemiStatic;
+  }
+  return n ? static_cast<double>(hit) / static_cast<double>(n) : -1.0;
+}
+
+TEST(AutoLabellerKnownAnswers, ALorrySizedBoxOnTheGroundIsSemiStatic) {
+  // 11 m × 2.55 m × 3.8 m (a rigid lorry near the EU maxima), its body from 0.3 m on its wheels.
+  Scene s;
+  const int lorry = s.add_box(14.0, -5.0, 0.3, 11.0, 2.55, 3.8, 0.3);
+  EXPECT_GT(semi_static_share(s, label(s), lorry), 0.99);
+  Scene longer;  // longer than any rigid vehicle: not a vehicle in one piece
+  const int train = longer.add_box(14.0, -5.0, 0.3, 14.0, 2.55, 3.8, 0.3);
+  EXPECT_EQ(semi_static_share(longer, label(longer), train), 0.0);
+}
+
+TEST(AutoLabellerKnownAnswers, ACarSizedBoxWithAGapUnderItIsSemiStaticAndOneStandingOnTheGroundIsNot) {
+  Scene s;
+  const int car = s.add_box(9.0, 3.0, 0.2, 4.4, 1.8, 1.5, 0.3);   // sills 0.3 m above the road
+  const int planter = s.add_box(-9.0, -3.0, 0.2, 4.4, 1.8, 1.5, 0.1);  // the same box down to the ground
+  const std::vector<std::uint32_t> labels = label(s);
+  EXPECT_GT(semi_static_share(s, labels, car), 0.99);
+  EXPECT_EQ(semi_static_share(s, labels, planter), 0.0);
+  AutoLabelConfig no_gap;
+  no_gap.structure.max_grounded_share = 1.0;
+  EXPECT_GT(semi_static_share(s, label(s, no_gap), planter), 0.99);  // the gap cue tells them apart
+}
+
+TEST(AutoLabellerKnownAnswers, AHedgeLikeScatteredVolumeOfACarsSizeIsStatic) {
+  // Rings as a lidar records them (each ring's points in bearing order, 0.2° apart) over a hedge of
+  // a car's size, 4 m × 1.6 m × 1.5 m high, standing 0.35 m off the ground on its stems (so that
+  // only the scatter tells it from a car): leaves at depths varying by up to 0.6 m from beam to
+  // beam. The same volume with a smooth face is a vehicle.
+  for (const bool leafy : {true, false}) {
+    Scene s;
+    const int hedge = s.boxes++;
+    const double range = 10.0, step = 0.2 * kPi / 180.0;
+    std::uint32_t lcg = 12345u;
+    for (double h = 0.35; h <= 1.5; h += 0.08) {
+      for (double a = -0.2; a <= 0.2; a += step) {  // 4 m wide at 10 m
+        lcg = lcg * 1664525u + 1013904223u;
+        const double depth = leafy ? 0.6 * ((lcg >> 8) % 1000) / 1000.0 : 0.0;
+        s.add((range + depth) * std::cos(a), (range + depth) * std::sin(a), h, hedge);
+      }
+    }
+    const double semi = semi_static_share(s, label(s), hedge);
+    if (leafy) EXPECT_EQ(semi, 0.0);
+    else EXPECT_GT(semi, 0.99);
+  }
+}
+
+TEST(AutoLabeller, RingNeighboursFlagScatter) {
+  // Five points of one cluster on a ring 0.1° apart; the middle one 0.3 m deeper.
+  std::vector<Eigen::Vector3f> p;
+  for (int k = 0; k < 5; ++k) {
+    const double a = k * 0.1 * kPi / 180.0, r = k == 2 ? 10.3 : 10.0;
+    p.emplace_back(static_cast<float>(r * std::cos(a)), static_cast<float>(r * std::sin(a)), 1.0f);
+  }
+  std::vector<std::int8_t> flags;
+  flag_scattered(p, {0, 0, 0, 0, 0}, StructureCues{}, &flags);
+  EXPECT_EQ(flags, (std::vector<std::int8_t>{-1, 1, 1, 1, -1}));  // its neighbours leave their neighbours' mean by 0.15 m
+  flag_scattered(p, {0, 0, 1, 0, 0}, StructureCues{}, &flags);   // another cluster between them: no ring neighbours
+  EXPECT_EQ(flags, (std::vector<std::int8_t>{-1, -1, -1, -1, -1}));
 }
 
 TEST(AutoLabeller, PersonsOnlyWhenAskedFor) {

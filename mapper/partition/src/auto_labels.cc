@@ -16,6 +16,23 @@ std::string VehiclePriors::validate() const {
   if (!(min_visible_top > 0.0 && min_visible_top < max_height)) return "auto_labels.vehicle_min_visible_top must be in (0, vehicle_max_height)";
   if (!(min_visible_side >= 0.0 && min_visible_side <= max_length)) return "auto_labels.vehicle_min_visible_side must be in [0, vehicle_max_length]";
   if (!(max_clearance >= 0.0 && max_clearance < min_visible_top)) return "auto_labels.vehicle_max_clearance must be in [0, vehicle_min_visible_top)";
+  if (!(max_lorry_length >= max_length)) return "auto_labels.vehicle_max_lorry_length must be >= vehicle_max_length";
+  if (!(max_lorry_height >= max_height)) return "auto_labels.vehicle_max_lorry_height must be >= vehicle_max_height";
+  if (!(min_lorry_length >= 0.0 && min_lorry_length <= max_lorry_length)) return "auto_labels.vehicle_min_lorry_length must be in [0, vehicle_max_lorry_length]";
+  return "";
+}
+
+std::string StructureCues::validate() const {
+  if (!(ring_step_deg > 0.0 && ring_step_deg <= 10.0)) return "auto_labels.ring_step_deg must be in (0, 10]";
+  if (!(scatter_step > 0.0)) return "auto_labels.scatter_step must be > 0 m";
+  if (!(max_scatter >= 0.0 && max_scatter <= 1.0)) return "auto_labels.max_scatter must be in [0, 1]";
+  if (min_scatter_points < 1) return "auto_labels.min_scatter_points must be >= 1";
+  if (!(low_band_top > 0.0 && body_band_top > low_band_top)) return "auto_labels.low_band_top must be in (0, auto_labels.body_band_top)";
+  if (!(min_low_share >= 0.0 && min_low_share <= 1.0)) return "auto_labels.min_low_share must be in [0, 1]";
+  if (!(min_body_share >= 0.0 && min_body_share <= 1.0)) return "auto_labels.min_body_share must be in [0, 1]";
+  if (!(column_size > 0.0)) return "auto_labels.column_size must be > 0 m";
+  if (!(sill_height > 0.0 && sill_height < low_band_top)) return "auto_labels.sill_height must be in (0, auto_labels.low_band_top)";
+  if (!(max_grounded_share >= 0.0 && max_grounded_share <= 1.0)) return "auto_labels.max_grounded_share must be in [0, 1]";
   return "";
 }
 
@@ -28,11 +45,13 @@ std::string PersonPriors::validate() const {
 
 std::string AutoLabelConfig::validate() const {
   if (std::string e = vehicle.validate(); !e.empty()) return e;
+  if (std::string e = structure.validate(); !e.empty()) return e;
   if (std::string e = person.validate(); !e.empty()) return e;
   if (!(size_tolerance >= 0.0 && size_tolerance < 1.0)) return "auto_labels.size_tolerance must be in [0, 1) m";
   if (min_points < 2) return "auto_labels.min_points must be >= 2";
   if (!(angle_step_deg > 0.0 && angle_step_deg <= 15.0)) return "auto_labels.angle_step_deg must be in (0, 15]";
   if (!(box_margin >= 0.0 && box_margin < 1.0)) return "auto_labels.box_margin must be in [0, 1) m";
+  if (!(vehicle_floor >= 0.0 && vehicle_floor < vehicle.max_clearance + 1.0)) return "auto_labels.vehicle_floor must be >= 0 m";
   if (!(split_cell_size >= 0.0)) return "auto_labels.split_cell_size must be >= 0 m";
   return "";
 }
@@ -44,49 +63,36 @@ AutoLabeller::AutoLabeller(const AutoLabelConfig& config, const GroundConfig& gr
   }
 }
 
-std::uint32_t AutoLabeller::classify(const ClusterShape& s) const {
-  if (s.points < static_cast<std::uint32_t>(config_.min_points)) return auto_label::kOther;
+bool AutoLabeller::vehicle_sized(const ClusterShape& s) const {
+  if (s.points < static_cast<std::uint32_t>(config_.min_points)) return false;
   const double tol = config_.size_tolerance;
   const VehiclePriors& v = config_.vehicle;
   const Footprint& f = s.footprint;
-  // Taller than a car: a van, whose visible side must be van-long (an end-on van looks like a tree).
-  const bool height = s.top <= v.max_car_height + tol || (s.top <= v.max_height + tol && f.length >= v.min_van_length - tol);
-  const bool vehicle = s.bottom <= v.max_clearance + tol && s.top >= v.min_visible_top - tol && height &&
-                       f.length <= v.max_length + tol && f.width <= v.max_width + tol && f.length >= v.min_visible_side - tol;
-  if (vehicle) return auto_label::kCar;
+  if (!(s.bottom <= v.max_clearance + tol && s.top >= v.min_visible_top - tol && f.width <= v.max_width + tol &&
+        f.length >= v.min_visible_side - tol)) {
+    return false;
+  }
+  // A car; taller than a car, a van, whose visible side must be van-long (an end-on van looks like
+  // a tree); taller or longer than a van, a lorry or a bus, lorry-long.
+  const bool car_or_van = f.length <= v.max_length + tol &&
+                          (s.top <= v.max_car_height + tol || (s.top <= v.max_height + tol && f.length >= v.min_van_length - tol));
+  const bool lorry = f.length <= v.max_lorry_length + tol && s.top <= v.max_lorry_height + tol && f.length >= v.min_lorry_length - tol;
+  return car_or_van || lorry;
+}
+
+std::uint32_t AutoLabeller::classify(const ClusterShape& s) const {
+  const StructureCues& c = config_.structure;
+  const bool structure = (s.scatter < 0.0 || s.scatter <= c.max_scatter) && s.low_share >= c.min_low_share &&
+                         s.body_share >= c.min_body_share && s.grounded_share <= c.max_grounded_share;
+  if (structure && vehicle_sized(s)) return auto_label::kCar;
+  if (s.points < static_cast<std::uint32_t>(config_.min_points)) return auto_label::kOther;
+  const double tol = config_.size_tolerance;
+  const Footprint& f = s.footprint;
   const PersonPriors& p = config_.person;
   const bool person = config_.persons && s.bottom <= p.max_clearance + tol && s.top >= p.min_height - tol &&
                       s.top <= p.max_height + tol && f.length <= p.max_side + tol;
   return person ? auto_label::kPerson : auto_label::kOther;
 }
-
-namespace {
-
-/// The shape of every cluster: the highest and lowest point above the ground, and the footprint of
-/// the body points (seed heights up to body_top: canopy or a balcony above, which joins a cluster
-/// as a column, must not widen it).
-void measure_shapes(const std::vector<Eigen::Vector3f>& level, const std::vector<float>& hag, const std::vector<std::int32_t>& cluster_of,
-                    std::size_t clusters, double seed_height, double body_top, double angle_step, std::vector<ClusterShape>* shapes) {
-  std::vector<std::vector<Eigen::Vector2f>> body(clusters);
-  shapes->assign(clusters, ClusterShape{});
-  for (ClusterShape& s : *shapes) {
-    s.top = -std::numeric_limits<double>::infinity();
-    s.bottom = std::numeric_limits<double>::infinity();
-  }
-  for (std::size_t i = 0; i < level.size(); ++i) {
-    const std::int32_t c = cluster_of[i];
-    if (c < 0) continue;
-    const double h = hag[i];
-    ClusterShape& s = (*shapes)[c];
-    s.top = std::max(s.top, h);
-    s.bottom = std::min(s.bottom, h);
-    ++s.points;
-    if (h >= seed_height && h <= body_top) body[c].push_back(level[i].head<2>());
-  }
-  for (std::size_t c = 0; c < clusters; ++c) (*shapes)[c].footprint = fit_footprint(body[c], angle_step);
-}
-
-}  // namespace
 
 void AutoLabeller::label(const std::vector<Eigen::Vector3f>& points_sensor, const Eigen::Isometry3d& T_world_sensor,
                          std::vector<std::uint32_t>* labels, AutoLabelStats* stats) {
@@ -95,9 +101,10 @@ void AutoLabeller::label(const std::vector<Eigen::Vector3f>& points_sensor, cons
   ClusterConfig coarse = cluster_config_;
   if (config_.split_cell_size > 0.0) coarse.max_extent = std::numeric_limits<double>::max();  // long ones are split below
   cluster_points(level_, ground_.height_above_ground, nullptr, coarse, &cluster_of_, &clusters_);
-  const double body_top = config_.vehicle.max_height + config_.size_tolerance;
+  flag_scattered(level_, cluster_of_, config_.structure, &scattered_);
+  const double body_top = config_.vehicle.max_lorry_height + config_.size_tolerance;
   const double step = config_.angle_step_deg * 3.141592653589793 / 180.0;
-  measure_shapes(level_, ground_.height_above_ground, cluster_of_, clusters_.size(), cluster_config_.min_height, body_top, step, &shapes_);
+  measure(nullptr, cluster_of_, clusters_.size(), body_top, step, &shapes_);
   cluster_labels_.resize(clusters_.size());
   for (std::size_t c = 0; c < clusters_.size(); ++c) cluster_labels_[c] = classify(shapes_[c]);
   AutoLabelStats st;
@@ -111,8 +118,12 @@ void AutoLabeller::label(const std::vector<Eigen::Vector3f>& points_sensor, cons
   labels->assign(level_.size(), auto_label::kOther);
   for (std::size_t i = 0; i < level_.size(); ++i) {
     const std::int32_t c = cluster_of_[i];
-    if (c >= 0 && cluster_labels_[c] != auto_label::kOther) (*labels)[i] = cluster_labels_[c];
-    else if (ground_.is_ground[i]) (*labels)[i] = auto_label::kGround;
+    const bool object = c >= 0 && cluster_labels_[c] != auto_label::kOther;
+    if (object && (cluster_labels_[c] != auto_label::kCar || ground_.height_above_ground[i] >= config_.vehicle_floor)) {
+      (*labels)[i] = cluster_labels_[c];
+    } else if (ground_.is_ground[i]) {
+      (*labels)[i] = auto_label::kGround;
+    }
   }
   if (config_.box_margin > 0.0) fill_vehicle_boxes(labels);
   for (std::uint32_t l : *labels) {
@@ -139,8 +150,10 @@ void AutoLabeller::split_oversize(double body_top, double angle_step) {
   std::vector<Cluster> parts;
   std::vector<ClusterShape> part_shapes;
   for (std::size_t c = 0; c < n_clusters; ++c) {
+    // Vehicles stay whole; so do clusters that fit inside a car's box (nothing to split off).
     const Footprint& f = shapes_[c].footprint;
-    if (f.length <= config_.vehicle.max_length + tol && f.width <= config_.vehicle.max_width + tol) continue;
+    if (cluster_labels_[c] == auto_label::kCar || members[c].size() < 2 * static_cast<std::size_t>(config_.min_points)) continue;
+    if (f.length <= config_.vehicle.min_visible_side + tol && f.width <= config_.vehicle.max_width + tol) continue;
     points.clear();
     hag.clear();
     for (std::uint32_t i : members[c]) {
@@ -148,7 +161,7 @@ void AutoLabeller::split_oversize(double body_top, double angle_step) {
       hag.push_back(ground_.height_above_ground[i]);
     }
     cluster_points(points, hag, nullptr, fine, &part_of, &parts);
-    measure_shapes(points, hag, part_of, parts.size(), fine.min_height, body_top, angle_step, &part_shapes);
+    measure(&members[c], part_of, parts.size(), body_top, angle_step, &part_shapes);
     const std::int32_t first = static_cast<std::int32_t>(clusters_.size());
     for (std::size_t k = 0; k < parts.size(); ++k) {
       clusters_.push_back(parts[k]);
@@ -180,7 +193,7 @@ void AutoLabeller::fill_vehicle_boxes(std::vector<std::uint32_t>* labels) const 
   }
   for (std::size_t i = 0; i < level_.size(); ++i) {
     const float h = ground_.height_above_ground[i];
-    if ((*labels)[i] == auto_label::kCar || !std::isfinite(h)) continue;
+    if ((*labels)[i] == auto_label::kCar || !std::isfinite(h) || h < config_.vehicle_floor) continue;
     const Eigen::Vector2d p = level_[i].head<2>().cast<double>();
     for (const Box& b : boxes) {
       if (h > b.top || (p.array() < b.lo.array()).any() || (p.array() > b.hi.array()).any()) continue;
