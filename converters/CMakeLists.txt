@@ -15,9 +15,14 @@ steadymap_add_library(converters
     src/png_write.cc
     src/point_cloud.cc
     src/point_sink.cc
+    src/pose_source.cc
     src/radar_odometry.cc
     src/semantickitti.cc
     src/source.cc
+    src/source_formats.cc
+    src/source_kitti.cc
+    src/source_pcd.cc
+    src/source_robotcar.cc
     src/source_identity.cc
     src/sensor_trajectory.cc
     src/sweep.cc

@@ -3,6 +3,8 @@
 // callback calls the library that does the work. Errors are thrown as InputError and printed by main.
 #include <CLI/CLI.hpp>
 
+#include "steadymap/converters/source.h"
+
 namespace steadymap::cli {
 
 /// Thrown by a callback that finished its work but must end with another status than 0, e.g. `diff`
@@ -33,10 +35,9 @@ inline constexpr const char* kLabelsHelp =
     "files; NNNNNN.label after the scan for kitti and pcd) or none; default: the source's labels if present "
     "(velodyne_left_labels/, KITTI labels/, a PCD label field), else auto";
 
-/// The help of --format (every command that reads a sequence; converters/source.h).
-inline constexpr const char* kFormatHelp =
-    "Sequence layout: robotcar, kitti (velodyne/*.bin, times.txt, poses.txt + calib.txt) or pcd (*.pcd with VIEWPOINT); "
-    "default: detected from the folder";
+/// The help of --format (every command that reads a sequence), from the registry of formats
+/// (converters/source.h).
+inline const std::string kFormatHelp = source_format_help();
 
 // pipeline_*.cc: build, partition-score, localize, merge
 void add_pipeline_commands(CLI::App& app);

@@ -40,18 +40,16 @@ void add_cloud_command(CLI::App& app) {
     }
     SourceOptions source_options;
     source_options.format = args->format;
-    const SourceFormat format = args->format.empty() ? detect_source_format(args->traversal) : parse_source_format(args->format);
-    if (format != SourceFormat::kRobotCar && args->poses != "gt") source_options.poses_tum = args->poses;  // a KITTI/PCD source's TUM file
-    const std::unique_ptr<Source> source = open_source(args->traversal, source_options);
     CloudOptions options;
+    options.poses.poses = parse_pose_argument(args->poses, {PoseSource::kGroundTruth, PoseSource::kIns}, &source_options);
+    const std::unique_ptr<Source> source = open_source(args->traversal, source_options);
     options.from_us = args->from_us;
     options.to_us = args->to_us;
-    options.poses = source->robotcar() ? parse_cloud_poses(args->poses) : CloudPoses::kGroundTruth;
     options.frame = parse_cloud_frame(args->frame);
-    options.ground_truth.odometry = parse_odometry_source(args->odometry);
-    options.ground_truth.extrinsics_dir = args->extrinsics;
-    const PointCloud cloud = source->robotcar() ? build_point_cloud(*source->robotcar(), Traversal(args->reference.empty() ? args->traversal : args->reference), options)
-                                                : build_point_cloud(*source, options);
+    options.poses.align_to = parse_pose_source(args->odometry, {PoseSource::kAuto, PoseSource::kIns, PoseSource::kGps}, "--odometry");
+    options.poses.extrinsics_dir = args->extrinsics;
+    if (source->georeferenced() && !args->reference.empty()) options.poses.world = open_source(args->reference)->world_frame();
+    const PointCloud cloud = build_point_cloud(*source, options);
     write_point_cloud(args->output, cloud);
     std::printf("wrote %zu points (frame %s) to %s\n", cloud.size(), cloud.frame.c_str(), args->output.c_str());
   });

@@ -152,7 +152,7 @@ void add_build_command(CLI::App& app) {
     o.map_classes = map_classes(*a);
     o.labels = LabelSelection::parse(a->labels);
     o.source.format = a->format;
-    o.poses = parse_pose_argument(a->poses, &o.source);
+    o.poses = parse_pose_argument(a->poses, {PoseSource::kGroundTruth, PoseSource::kTruth}, &o.source);
     o.extrinsics_dir = a->extrinsics;
     if (!a->config.empty()) o.config = load_mapper_config(a->config);
     if (a->threads > 0) o.config.map.num_threads = a->threads;

@@ -27,7 +27,7 @@ void add_partition_score_command(CLI::App& app) {
   cmd->callback([a] {
     PartitionScoreOptions o;
     o.traversal = a->traversal;
-    o.poses = parse_pose_source(a->poses);
+    o.poses = parse_pose_source(a->poses, {PoseSource::kGroundTruth, PoseSource::kTruth}, "--poses");
     o.labels = LabelSelection::parse(a->labels);
     o.extrinsics_dir = a->extrinsics;
     if (!a->config.empty()) o.config = load_mapper_config(a->config);

@@ -9,10 +9,10 @@
 namespace steadymap {
 namespace {
 
-OdometrySource resolve(const Traversal& traversal, OdometrySource requested) {
-  if (requested != OdometrySource::kAuto) return requested;
-  if (traversal.has_ins()) return OdometrySource::kIns;
-  if (traversal.has_gps()) return OdometrySource::kGps;
+PoseSource resolve(const Traversal& traversal, PoseSource requested) {
+  if (requested == PoseSource::kIns || requested == PoseSource::kGps) return requested;
+  if (traversal.has_ins()) return PoseSource::kIns;
+  if (traversal.has_gps()) return PoseSource::kGps;
   throw InputError(located(traversal.dir(), "", "expected UTM odometry (gps/ins.csv or gps/gps.csv), found neither"));
 }
 
@@ -29,25 +29,6 @@ std::vector<StampedPosition> ins_radar_positions(const InsLog& log, const WorldF
 
 }  // namespace
 
-OdometrySource parse_odometry_source(const std::string& name) {
-  if (name == "auto") return OdometrySource::kAuto;
-  if (name == "ins") return OdometrySource::kIns;
-  if (name == "gps") return OdometrySource::kGps;
-  throw InputError("odometry source: expected 'auto', 'ins' or 'gps', found " + quote_input(name));
-}
-
-const char* to_string(OdometrySource source) {
-  switch (source) {
-    case OdometrySource::kIns:
-      return "ins";
-    case OdometrySource::kGps:
-      return "gps";
-    case OdometrySource::kAuto:
-      break;
-  }
-  return "auto";
-}
-
 WorldFrame world_frame_of(const Traversal& reference) {
   if (reference.has_ins()) return world_frame_from_ins(reference.read_ins());
   if (reference.has_gps()) return world_frame_from_gps(reference.read_gps(), reference.gps_path());
@@ -55,11 +36,11 @@ WorldFrame world_frame_of(const Traversal& reference) {
       located(reference.dir(), "", "expected gps/ins.csv or gps/gps.csv to define the world frame, found neither"));
 }
 
-std::vector<StampedPosition> odometry_positions(const Traversal& traversal, OdometrySource source,
+std::vector<StampedPosition> odometry_positions(const Traversal& traversal, PoseSource source,
                                                 const WorldFrame& world, const Extrinsics& extrinsics,
                                                 std::size_t* not_good) {
   *not_good = 0;
-  if (resolve(traversal, source) == OdometrySource::kIns) {
+  if (resolve(traversal, source) == PoseSource::kIns) {
     const InsLog log = traversal.read_ins();
     *not_good = log.not_good;
     return ins_radar_positions(log, world, extrinsics);
@@ -88,20 +69,19 @@ Trajectory with_ins_elevation(const Trajectory& T_world_radar_planar, const Traj
   return Trajectory(std::move(out), "ground truth with INS elevation");
 }
 
-GroundTruthResult align_ground_truth(const Traversal& traversal, const Traversal& reference,
-                                     const GroundTruthOptions& options) {
+GroundTruthResult align_ground_truth(const Traversal& traversal, const WorldFrame& world, const PoseOptions& options) {
   GroundTruthResult r;
-  r.world = world_frame_of(reference);
+  r.world = world;
   r.extrinsics = load_extrinsics(traversal.dir(), options.extrinsics_dir);
-  r.odometry = resolve(traversal, options.odometry);
-  r.odometry_file = r.odometry == OdometrySource::kIns ? traversal.ins_path() : traversal.gps_path();
+  r.odometry = resolve(traversal, options.align_to);
+  r.odometry_file = r.odometry == PoseSource::kIns ? traversal.ins_path() : traversal.gps_path();
   const std::vector<StampedPosition> odometry =
       odometry_positions(traversal, r.odometry, r.world, r.extrinsics, &r.ins_not_good);
   r.odometry_samples = odometry.size();
   const Trajectory T_G_radar = chain_radar_odometry(traversal.read_radar_odometry());
   r.alignment = fit_se2_ceres(match_pairs(T_G_radar, odometry, options.alignment), options.alignment);
   r.T_world_radar = aligned_radar_trajectory(T_G_radar, r.alignment);
-  if (r.odometry == OdometrySource::kIns) {
+  if (r.odometry == PoseSource::kIns) {
     r.T_world_radar = with_ins_elevation(r.T_world_radar, ins_trajectory(traversal.read_ins(), r.world), r.extrinsics.T_ins_radar());
   }
   if (traversal.has_velodyne()) {

@@ -3,46 +3,12 @@
 #include <algorithm>
 #include <limits>
 
-#include "steadymap/converters/ins_poses.h"
 #include "steadymap/converters/point_sink.h"
 #include "steadymap/converters/source.h"
 #include "steadymap/formats/core/error.h"
 
 namespace steadymap {
 namespace {
-
-std::vector<Timestamp> scans_in_range(const Traversal& traversal, const CloudOptions& o) {
-  const std::vector<Timestamp>& all = traversal.velodyne_stamps();
-  const Timestamp from = o.from_us != 0 ? o.from_us : all.front();
-  const Timestamp to = o.to_us != 0 ? o.to_us : all.back();
-  std::vector<Timestamp> stamps = traversal.velodyne_stamps_between(from, to);
-  if (stamps.empty()) {
-    throw InputError(located(traversal.velodyne_timestamps_path(), "",
-                             "expected at least one scan stamp in [" + std::to_string(from) + ", " +
-                                 std::to_string(to) + "], found none (scans span " + std::to_string(all.front()) +
-                                 " … " + std::to_string(all.back()) + ")"));
-  }
-  return stamps;
-}
-
-/// T_world_velo at the stamps, from the ground truth or the INS (for frame = sensor, any world will do).
-Trajectory world_poses(const Traversal& traversal, const Traversal& reference, const CloudOptions& o,
-                       const std::vector<Timestamp>& stamps) {
-  if (o.poses == CloudPoses::kGroundTruth && o.frame == CloudFrame::kSensor) {
-    // Relative placement only: the chained ground truth (frame G) serves, no alignment needed.
-    const Extrinsics extrinsics = load_extrinsics(traversal.dir(), o.ground_truth.extrinsics_dir);
-    return velodyne_trajectory(chain_radar_odometry(traversal.read_radar_odometry()), extrinsics.T_radar_velo(),
-                               stamps);
-  }
-  if (o.poses == CloudPoses::kGroundTruth) {
-    const GroundTruthResult gt = align_ground_truth(traversal, reference, o.ground_truth);
-    return velodyne_trajectory(gt.T_world_radar, gt.extrinsics.T_radar_velo(), stamps);
-  }
-  const WorldFrame world = world_frame_of(reference);
-  const Extrinsics extrinsics = load_extrinsics(traversal.dir(), o.ground_truth.extrinsics_dir);
-  const Trajectory T_world_ins = ins_trajectory(traversal.read_ins(), world);
-  return ins_velodyne_trajectory(T_world_ins, extrinsics.T_ins_velo(), stamps, o.ins_max_gap_us);
-}
 
 /// The rows of write_pcd / write_ply: x y z intensity, float32.
 void write_rows(const PointCloud& cloud, PointSink* sink) {
@@ -59,12 +25,6 @@ std::vector<PointField> point_cloud_fields() {
 }
 
 }  // namespace
-
-CloudPoses parse_cloud_poses(const std::string& name) {
-  if (name == "gt") return CloudPoses::kGroundTruth;
-  if (name == "ins") return CloudPoses::kIns;
-  throw InputError("cloud poses: expected 'gt' or 'ins', found " + quote_input(name));
-}
 
 CloudFrame parse_cloud_frame(const std::string& name) {
   if (name == "sensor") return CloudFrame::kSensor;
@@ -105,15 +65,7 @@ PointCloud place_scans(const std::vector<Timestamp>& stamps, const Trajectory& T
 
 }  // namespace
 
-PointCloud build_point_cloud(const Traversal& traversal, const Traversal& reference, const CloudOptions& options) {
-  const std::vector<Timestamp> stamps = scans_in_range(traversal, options);
-  const bool single_sensor = options.frame == CloudFrame::kSensor && stamps.size() == 1;
-  const Trajectory T_world_velo = single_sensor ? Trajectory() : world_poses(traversal, reference, options, stamps);
-  return place_scans(stamps, T_world_velo, options, "velodyne_left", [&](Timestamp t) { return traversal.read_scan(t); });
-}
-
 PointCloud build_point_cloud(const Source& source, const CloudOptions& options) {
-  if (const Traversal* t = source.robotcar()) return build_point_cloud(*t, *t, options);
   const std::vector<Timestamp>& all = source.stamps();
   const Timestamp from = options.from_us != 0 ? options.from_us : all.front();
   const Timestamp to = options.to_us != 0 ? options.to_us : all.back();
@@ -124,12 +76,12 @@ PointCloud build_point_cloud(const Source& source, const CloudOptions& options) 
   }
   Trajectory T_world_velo;
   if (!(options.frame == CloudFrame::kSensor && stamps.size() == 1)) {
-    const SensorTrajectory poses = source.poses();
-    std::vector<StampedPose> p;
-    for (Timestamp s : stamps) p.push_back({s, poses.T_world_sensor(s)});
-    T_world_velo = Trajectory(std::move(p), source.dir());
+    PoseOptions poses = options.poses;
+    poses.relative_only = options.frame == CloudFrame::kSensor;
+    if (poses.poses == PoseSource::kIns) poses.max_gap_us = options.ins_max_gap_us;
+    T_world_velo = source.ground_truth(poses).at(stamps);
   }
-  return place_scans(stamps, T_world_velo, options, "sensor", [&](Timestamp t) { return source.read_scan(t); });
+  return place_scans(stamps, T_world_velo, options, source.sensor_frame(), [&](Timestamp t) { return source.read_scan(t); });
 }
 
 void write_pcd(const std::string& path, const PointCloud& cloud) {

@@ -84,11 +84,10 @@ class EntryReader {
     e->format_given = has("format");
     if (e->format_given) {
       e->format = text("format");
-      if (e->format != "robotcar" && e->format != "kitti" && e->format != "pcd")
-        refuse("format: expected robotcar, kitti or pcd, found " + quote_input(e->format));
+      if (!find_source_format(e->format)) refuse("format: expected " + source_format_names() + ", found " + quote_input(e->format));
     } else {
       try {
-        e->format = to_string(detect_source_format(e->path));
+        e->format = detect_source_format(e->path);
       } catch (const InputError& error) {
         refuse(std::string("no \"format\" given and none detected: ") + error.what());
       }

@@ -62,7 +62,7 @@ std::string auto_description(const AutoLabelConfig& c) {
 
 TraversalLabels resolve_labels(const LabelSelection& selection, const Traversal& traversal, const std::vector<Timestamp>& stamps,
                                const AutoLabelConfig& auto_config) {
-  return resolve_labels(selection, std::shared_ptr<const Source>(open_robotcar_source(traversal.dir())), stamps, auto_config);
+  return resolve_labels(selection, std::shared_ptr<const Source>(open_source(traversal.dir(), {"robotcar", "", 0.1})), stamps, auto_config);
 }
 
 TraversalLabels resolve_labels(const LabelSelection& selection, const std::shared_ptr<const Source>& source,
@@ -93,7 +93,7 @@ TraversalLabels resolve_labels(const LabelSelection& selection, const std::share
     out.description = auto_description(auto_config) + " (the traversal has no labels)";
     return out;
   }
-  const std::string where = source->format() == SourceFormat::kPcd && out.from_source ? "label fields of " + out.dir : out.dir;
+  const std::string where = source->format() == "pcd" && out.from_source ? "label fields of " + out.dir : out.dir;
   out.description = (selection.kind == Kind::kDirectory ? "--labels " : "the traversal's ") + where + " (" +
                     std::to_string(stamps.size() - out.missing) + " of " + std::to_string(stamps.size()) + " scans)";
   return out;

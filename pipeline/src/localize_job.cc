@@ -35,10 +35,13 @@ constexpr Timestamp kGapUs = 500000;  ///< INS samples further apart than this: 
 /// The sensor's odometry: a RobotCar traversal's INS, T_world_velo(t) = T_world_ins(t) · T_ins_velo;
 /// for other sources --odometry FILE.tum, else the poses with noise (odometry_noise.h).
 SensorTrajectory read_odometry(const LocalizeOptions& o, const Source& source, const NdtMapView& map, std::string* used) {
-  if (const Traversal* t = source.robotcar()) {
-    if (!t->has_ins()) throw InputError(located(t->ins_path(), "", "localize needs the INS odometry (gps/ins.csv), found no file"));
-    *used = "INS";
-    return ins_odometry(*t, world_frame_of_map(map.metadata(), o.map), o.extrinsics);
+  if (source.has_odometry() || (o.odometry.empty() && source.georeferenced())) {
+    PoseOptions asked;
+    asked.extrinsics_dir = o.extrinsics;
+    if (source.georeferenced()) asked.world = world_frame_of_map(map.metadata(), o.map);
+    SourcePoses odometry = source.odometry(asked);
+    *used = odometry.name;
+    return std::move(odometry.trajectory);
   }
   if (!o.odometry.empty()) {
     *used = "odometry " + o.odometry;
@@ -48,7 +51,7 @@ SensorTrajectory read_odometry(const LocalizeOptions& o, const Source& source, c
     throw InputError(located(source.dir(), "", "localize needs odometry: --odometry FILE.tum, or sensor poses to derive it from, found neither"));
   }
   *used = "odometry from the poses with noise";
-  return SensorTrajectory(odometry_from_poses(source.poses(), source.stamps(), o.odometry_noise), Eigen::Isometry3d::Identity());
+  return SensorTrajectory(odometry_from_poses(source.ground_truth({}).trajectory, source.stamps(), o.odometry_noise), Eigen::Isometry3d::Identity());
 }
 
 /// The method's labels for the scans: refused naming the reason when some scan has none.
@@ -234,8 +237,8 @@ void log_line(std::ostream& out, Timestamp stamp, const LocalizationResult& r, s
 /// (its odometry, placed by the map's georeference), a KITTI or PCD source's poses, else the
 /// odometry given; *what says which.
 std::vector<Eigen::Vector2d> traversal_positions(const Job& job, const std::vector<Timestamp>& stamps, std::string* what) {
-  const bool poses = job.source->robotcar() == nullptr && job.source->has_poses();
-  const SensorTrajectory trajectory = poses ? job.source->poses() : job.odometry;
+  const bool poses = job.source->has_poses();
+  const SensorTrajectory trajectory = poses ? job.source->ground_truth({}).trajectory : job.odometry;
   *what = poses ? "the source's poses" : job.odometry_used;
   std::vector<Eigen::Vector2d> out;
   out.reserve(stamps.size());

@@ -88,9 +88,9 @@ PartitionScore score_partition(const PartitionScoreOptions& o) {
   const LabelTable table = o.config.label_table.empty() ? LabelTable::semantickitti() : LabelTable::load(o.config.label_table);
   build::ScanPreparer preparer(plan, bo.config, table);
   const build::TraversalPlan& t = plan.traversals.front();
-  if (t.source->format() != SourceFormat::kRobotCar) {
+  if (t.source->format() != "robotcar") {
     throw InputError(located(t.dir, "", std::string("partition-score needs the simulator's truth (truth/ of a RobotCar-layout traversal written by "
-                                                    "steadymap simulate); this is a ") + to_string(t.source->format()) + " sequence without it"));
+                                                    "steadymap simulate); this is a ") + t.source->format() + " sequence without it"));
   }
   PartitionScore s;
   s.poses_used = t.poses_used;

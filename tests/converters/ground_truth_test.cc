@@ -72,8 +72,8 @@ fs::path write_ins_traversal(const std::string& name) {
 
 TEST(GroundTruth, InsAlignmentRecoversTheTruth) {
   const Traversal traversal(write_ins_traversal("ground_truth_ins").string());
-  const GroundTruthResult r = align_ground_truth(traversal, traversal, GroundTruthOptions{});
-  EXPECT_EQ(r.odometry, OdometrySource::kIns);
+  const GroundTruthResult r = align_ground_truth(traversal, world_frame_of(traversal), PoseOptions{});
+  EXPECT_EQ(r.odometry, PoseSource::kIns);
   EXPECT_EQ(r.ins_not_good, 50u);
   EXPECT_EQ(r.extrinsics.source, traversal.extrinsics_dir());
   EXPECT_EQ(r.world.origin_stamp_us, kStart + 1000000);  // the first GOOD row
@@ -104,7 +104,7 @@ TEST(GroundTruth, ReferenceTraversalDefinesTheWorld) {
   const Traversal traversal(write_ins_traversal("ground_truth_reference").string());
   const Traversal sample(test::robotcar_sample());
   // The sample (GPS only) as the reference: world = its first GPS fix, axes along NED.
-  const GroundTruthResult r = align_ground_truth(traversal, sample, GroundTruthOptions{});
+  const GroundTruthResult r = align_ground_truth(traversal, world_frame_of(sample), PoseOptions{});
   EXPECT_EQ(r.world.source.rfind("gps ", 0), 0u);
   EXPECT_LT(r.alignment.rmse_m, 2e-3);
   Eigen::Isometry3d T;

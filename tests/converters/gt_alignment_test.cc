@@ -86,8 +86,8 @@ TEST(GtAlignment, MatchingInterpolatesAndRespectsGapsAndWindow) {
 
 TEST(GtAlignment, RealSampleAlignsToGpsWithinAFewMetres) {
   const Traversal traversal(test::robotcar_sample());
-  const GroundTruthResult r = align_ground_truth(traversal, traversal, GroundTruthOptions{});
-  EXPECT_EQ(r.odometry, OdometrySource::kGps);  // the sample has no ins.csv
+  const GroundTruthResult r = align_ground_truth(traversal, world_frame_of(traversal), PoseOptions{});
+  EXPECT_EQ(r.odometry, PoseSource::kGps);  // the sample has no ins.csv
   EXPECT_EQ(r.world.utm_zone, "30U");
   EXPECT_EQ(r.world.source.rfind("gps ", 0), 0u);
   EXPECT_TRUE(r.alignment.converged) << r.alignment.message;
@@ -96,7 +96,7 @@ TEST(GtAlignment, RealSampleAlignsToGpsWithinAFewMetres) {
   EXPECT_LT(r.alignment.rmse_m, 5.0);
   EXPECT_GT(r.alignment.initial_rmse_m, 100.0);
   std::size_t not_good = 0;
-  const auto gps = odometry_positions(traversal, OdometrySource::kGps, r.world, r.extrinsics, &not_good);
+  const auto gps = odometry_positions(traversal, PoseSource::kGps, r.world, r.extrinsics, &not_good);
   EXPECT_EQ(not_good, 0u);
   const Pose2 closed = fit_se2_closed_form(match_pairs(chain_radar_odometry(traversal.read_radar_odometry()), gps, {}));
   EXPECT_NEAR(r.alignment.T_world_G.y, closed.y, 1e-5);
@@ -129,12 +129,12 @@ TEST(GtAlignment, RealSampleAlignsToGpsWithinAFewMetres) {
 
 TEST(GtAlignment, ErrorsWithoutOdometryOrOverlap) {
   const Traversal gt_only(test::shared_data("oxford_radar_robotcar_2019-01-10-11-46-21_gt").string());
-  EXPECT_INPUT_ERROR(align_ground_truth(gt_only, gt_only, GroundTruthOptions{}), "expected gps/ins.csv or gps/gps.csv");
+  EXPECT_INPUT_ERROR(align_ground_truth(gt_only, world_frame_of(gt_only), PoseOptions{}), "expected gps/ins.csv or gps/gps.csv");
   const Traversal sample(test::robotcar_sample());
-  GroundTruthOptions ins;
-  ins.odometry = OdometrySource::kIns;
-  EXPECT_INPUT_ERROR(align_ground_truth(sample, sample, ins), "gps/ins.csv", "cannot open INS file");
-  EXPECT_INPUT_ERROR(parse_odometry_source("radar"), "expected 'auto', 'ins' or 'gps', found 'radar'");
+  PoseOptions ins;
+  ins.align_to = PoseSource::kIns;
+  EXPECT_INPUT_ERROR(align_ground_truth(sample, world_frame_of(sample), ins), "gps/ins.csv", "cannot open INS file");
+  EXPECT_INPUT_ERROR(parse_pose_source("radar", {PoseSource::kAuto, PoseSource::kIns, PoseSource::kGps}, "--odometry"), "expected 'auto', 'ins' or 'gps', found 'radar'");
 }
 
 // A Velodyne log may begin before the radar's first sweep or end after its last: align-gt gives

@@ -157,7 +157,7 @@ TEST_F(PcdLimits, MissingViewpointIsRefusedUnlessTheTumFileGivesThePoses) {
   o.poses_tum = file("poses.tum", "5.0 1 2 3 0 0 0 1\n");
   const std::unique_ptr<Source> s = open_source(dir_.string(), o);
   EXPECT_EQ(s->stamps(), std::vector<Timestamp>{5000000});
-  EXPECT_TRUE(s->poses().T_world_sensor(5000000).translation().isApprox(Eigen::Vector3d(1, -2, -3), 1e-12));
+  EXPECT_TRUE(s->ground_truth({}).trajectory.T_world_sensor(5000000).translation().isApprox(Eigen::Vector3d(1, -2, -3), 1e-12));
   EXPECT_EQ(s->read_scan(5000000).points_sensor[1], Eigen::Vector3f(-3.0f, 4.0f, -0.5f));
 }
 
@@ -231,12 +231,12 @@ TEST_F(KittiLimits, ACorrectSequenceReadsTheSamePoses) {
   file("poses.txt", "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 1 0 1 0 0 0 0 1 0\n0 -1 0 1 1 0 0 2 0 0 1 3\n");
   const std::unique_ptr<Source> s = open_source(dir_.string());
   ASSERT_EQ(s->stamps(), (std::vector<Timestamp>{0, 100000, 200000}));
-  const Eigen::Isometry3d T = s->poses().T_world_sensor(200000);
+  const Eigen::Isometry3d T = s->ground_truth({}).trajectory.T_world_sensor(200000);
   EXPECT_TRUE(T.translation().isApprox(Eigen::Vector3d(1, -2, -3), 1e-12)) << T.translation().transpose();
   Eigen::Matrix3d R;
   R << 0, 1, 0, -1, 0, 0, 0, 0, 1;  // F·Rz(90°)·F = Rz(−90°)
   EXPECT_TRUE(T.linear().isApprox(R, 1e-12)) << T.linear();
-  EXPECT_TRUE(s->poses().T_world_sensor(100000).translation().isApprox(Eigen::Vector3d(1, 0, 0), 1e-12));
+  EXPECT_TRUE(s->ground_truth({}).trajectory.T_world_sensor(100000).translation().isApprox(Eigen::Vector3d(1, 0, 0), 1e-12));
 }
 
 TEST_F(KittiLimits, PoseRotationBlocksMustBeRotations) {

@@ -69,7 +69,7 @@ Eigen::Isometry3d at(const Trajectory& T, Timestamp t) {
 
 TEST(SelfConsistency, GroundTruthAndExtrinsicsMakeScansOneSecondApartOverlap) {
   const Traversal traversal(test::robotcar_sample());
-  const GroundTruthResult gt = align_ground_truth(traversal, traversal, GroundTruthOptions{});
+  const GroundTruthResult gt = align_ground_truth(traversal, world_frame_of(traversal), PoseOptions{});
   const Timestamp ta = traversal.velodyne_stamps()[0], tb = traversal.velodyne_stamps()[19];  // 0.948 s apart
   const VelodyneScan a = traversal.read_scan(ta), b = traversal.read_scan(tb);
   const Eigen::Isometry3d T_radar_velo = gt.extrinsics.T_radar_velo();

@@ -51,7 +51,7 @@ class KittiSource : public ScratchFiles {
 
 TEST_F(KittiSource, ReadsScansLabelsTimesAndPosesInTheProjectFrames) {
   const std::unique_ptr<Source> s = open_source(dir_.string());
-  ASSERT_EQ(s->format(), SourceFormat::kKitti);
+  ASSERT_EQ(s->format(), "kitti");
   EXPECT_EQ(s->stamps(), (std::vector<Timestamp>{0, 103736, 207338}));
   const VelodyneScan scan = s->read_scan(103736);
   ASSERT_EQ(scan.size(), 4u);
@@ -66,7 +66,7 @@ TEST_F(KittiSource, ReadsScansLabelsTimesAndPosesInTheProjectFrames) {
   EXPECT_EQ(s->label_file_name(103736), "000001.label");
   // The camera 1 m along its z (forward): the lidar 1 m along x, no rotation, Tr cancelled.
   ASSERT_TRUE(s->has_poses());
-  const SensorTrajectory poses = s->poses();
+  const SensorTrajectory poses = s->ground_truth({}).trajectory;
   const Eigen::Isometry3d T1 = poses.T_world_sensor(103736), T2 = poses.T_world_sensor(207338);
   EXPECT_NEAR(T1.translation().x(), 0.99997386, 1e-7);  // Tr's lidar x is 0.0072 rad off the camera's z
   EXPECT_NEAR(T1.translation().norm(), 1.0, 1e-7);  // Tr orthonormal to its printed digits
@@ -126,10 +126,10 @@ TEST(KittiRealData, SemanticKittiScansAndLabelsInTheZDownFrame) {
   // sequences/00 of the tiny sample opens as it is (no times, no poses)
   const std::string tiny = test::shared_data("semantickitti/mmdet3d_tiny/sequences/00").string();
   const std::unique_ptr<Source> t = open_source(tiny);
-  ASSERT_EQ(t->format(), SourceFormat::kKitti);
+  ASSERT_EQ(t->format(), "kitti");
   ASSERT_EQ(t->stamps().size(), 1u);
   EXPECT_FALSE(t->has_poses());
-  EXPECT_INPUT_ERROR((void)t->poses(), tiny, "holds no sensor poses");
+  EXPECT_INPUT_ERROR((void)t->ground_truth({}), tiny, "expected sensor poses");
   EXPECT_EQ(t->read_scan_labels(0, t->read_scan(0).size()).size(), 50u);
   // two real scans of sequence 08 in a KITTI layout
   const fs::path seq = test::scratch_dir("semantickitti_08");
@@ -179,7 +179,7 @@ class PcdSource : public ScratchFiles {
 TEST_F(PcdSource, ReadsAsciiBinaryAndCompressedWithViewpoint) {
   write_all();
   const std::unique_ptr<Source> s = open_source(dir_.string());
-  ASSERT_EQ(s->format(), SourceFormat::kPcd);
+  ASSERT_EQ(s->format(), "pcd");
   EXPECT_EQ(s->stamps(), (std::vector<Timestamp>{0, 100000, 200000}));  // no times.txt: 0.1 s apart
   for (int k = 0; k < 3; ++k) {
     const Timestamp t = s->stamps()[static_cast<std::size_t>(k)];
@@ -191,7 +191,7 @@ TEST_F(PcdSource, ReadsAsciiBinaryAndCompressedWithViewpoint) {
     ASSERT_TRUE(s->has_labels(t));
     EXPECT_EQ(s->read_scan_labels(t, 3), (std::vector<std::uint32_t>{10, 40, static_cast<std::uint32_t>(99 + k)})) << k;
     // VIEWPOINT (1 + k, 2, 3), yaw +90° about z up → (1 + k, −2, −3), yaw −90° about z down.
-    const Eigen::Isometry3d T = s->poses().T_world_sensor(t);
+    const Eigen::Isometry3d T = s->ground_truth({}).trajectory.T_world_sensor(t);
     EXPECT_TRUE(T.translation().isApprox(Eigen::Vector3d(1.0 + k, -2.0, -3.0), 1e-5)) << T.translation().transpose();
     EXPECT_NEAR(std::atan2(T.linear()(1, 0), T.linear()(0, 0)), -M_PI / 2, 1e-5);
   }
@@ -205,7 +205,7 @@ TEST_F(PcdSource, TumPosesGiveStampsAndPoses) {
   o.poses_tum = tum;
   const std::unique_ptr<Source> s = open_source(dir_.string(), o);
   EXPECT_EQ(s->stamps(), (std::vector<Timestamp>{10000000, 10500000, 11000000}));
-  EXPECT_TRUE(s->poses().T_world_sensor(11000000).translation().isApprox(Eigen::Vector3d(7.0, 0.0, -1.0), 1e-9));
+  EXPECT_TRUE(s->ground_truth({}).trajectory.T_world_sensor(11000000).translation().isApprox(Eigen::Vector3d(7.0, 0.0, -1.0), 1e-9));
   file("poses.tum", "10.0 5 0 0 0 0 0 1\n10.5 6 0 0 0 0 0 1\n");
   EXPECT_INPUT_ERROR(open_source(dir_.string(), o), "poses.tum", "expected 3 poses (one per PCD scan");
 }
@@ -221,13 +221,13 @@ TEST_F(PcdSource, RefusesAPcdWithoutXyz) {
 TEST_F(ScratchFiles, DetectionNamesTheFolderAndWhatWasLookedFor) {
   EXPECT_INPUT_ERROR(open_source(dir_.string()), dir_.string(), "velodyne_left.timestamps", "velodyne/*.bin", "*.pcd");
   EXPECT_INPUT_ERROR(open_source((dir_ / "missing").string()), "missing", "expected a traversal folder");
-  EXPECT_INPUT_ERROR(parse_source_format("las"), "--format", "robotcar, kitti or pcd");
+  EXPECT_INPUT_ERROR((void)parse_source_format("las"), "--format", "robotcar, kitti or pcd");
   fs::create_directories(dir_ / "pcd");
   PcdScan p;
   p.points = {{1, 2, 3}};
   write_pcd_scan((dir_ / "pcd" / "000000.pcd").string(), p, "binary");
-  EXPECT_EQ(detect_source_format(dir_.string()), SourceFormat::kPcd);  // the benchmarks' <seq>/pcd/ layout
-  EXPECT_EQ(detect_source_format(test::robotcar_sample()), SourceFormat::kRobotCar);
+  EXPECT_EQ(detect_source_format(dir_.string()), "pcd");  // the benchmarks' <seq>/pcd/ layout
+  EXPECT_EQ(detect_source_format(test::robotcar_sample()), "robotcar");
   EXPECT_INPUT_ERROR(open_source(dir_.string(), {"kitti", "", 0.1}), "velodyne", "expected KITTI scans");
 }
 

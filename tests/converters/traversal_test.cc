@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "converters_test_util.h"
+#include "steadymap/converters/ground_truth.h"
 #include "steadymap/converters/point_cloud.h"
 #include "steadymap/converters/semantickitti.h"
 #include "steadymap/converters/timestamps.h"
@@ -105,9 +106,9 @@ TEST(PointCloud, InsPosesPlaceScansInTheWorld) {
   const fs::path dir = write_traversal("cloud_ins");
   const Traversal t(dir.string());
   CloudOptions options;
-  options.poses = CloudPoses::kIns;
+  options.poses.poses = PoseSource::kIns;
   options.from_us = options.to_us = kT0;
-  const PointCloud cloud = build_point_cloud(t, t, options);
+  const PointCloud cloud = build_point_cloud(*open_source(t.dir()), options);
   const VelodyneScan scan = t.read_scan(kT0);
   ASSERT_EQ(cloud.size(), scan.size());
   // World = the first INS pose (at kT0 − 200 ms); the vehicle is 4 m further north at kT0.
@@ -125,7 +126,7 @@ TEST(PointCloud, SensorFrameOfSeveralScansUsesRelativeGroundTruth) {
   CloudOptions options;
   options.frame = CloudFrame::kSensor;
   options.to_us = kT0 + 50000;
-  const PointCloud cloud = build_point_cloud(t, t, options);  // no gps.csv needed: no alignment
+  const PointCloud cloud = build_point_cloud(*open_source(t.dir()), options);  // no gps.csv needed: no alignment
   const VelodyneScan a = t.read_scan(kT0), b = t.read_scan(kT0 + 50000);
   ASSERT_EQ(cloud.size(), a.size() + b.size());
   EXPECT_TRUE(std::equal(a.points_sensor.begin(), a.points_sensor.end(), cloud.points.begin()));
@@ -141,7 +142,7 @@ TEST(PointCloud, OneRealScanInTheSensorFrameIsThatScanInFileOrder) {
   CloudOptions options;
   options.frame = CloudFrame::kSensor;
   options.from_us = options.to_us = t.velodyne_stamps()[5];
-  const PointCloud cloud = build_point_cloud(t, t, options);
+  const PointCloud cloud = build_point_cloud(*open_source(t.dir()), options);
   const VelodyneScan scan = read_velodyne_bin(t.scan_path_bin(t.velodyne_stamps()[5]));
   EXPECT_EQ(cloud.points, scan.points_sensor);
   EXPECT_EQ(cloud.intensity, scan.intensity);
@@ -165,8 +166,8 @@ TEST(PointCloud, RealScansInTheWorldWithGroundTruth) {
   CloudOptions options;
   options.from_us = t.velodyne_stamps()[0];
   options.to_us = t.velodyne_stamps()[2];
-  const PointCloud cloud = build_point_cloud(t, t, options);
-  const GroundTruthResult gt = align_ground_truth(t, t, GroundTruthOptions{});
+  const PointCloud cloud = build_point_cloud(*open_source(t.dir()), options);
+  const GroundTruthResult gt = align_ground_truth(t, world_frame_of(t), PoseOptions{});
   const VelodyneScan a = t.read_scan(t.velodyne_stamps()[0]);
   std::size_t total = 0;
   for (int i = 0; i < 3; ++i) total += t.read_scan(t.velodyne_stamps()[i]).size();
@@ -175,10 +176,10 @@ TEST(PointCloud, RealScansInTheWorldWithGroundTruth) {
   EXPECT_TRUE(cloud.points[100].isApprox((T0 * a.points_sensor[100].cast<double>()).cast<float>(), 1e-5f));
   options.from_us = 1;
   options.to_us = 2;
-  EXPECT_INPUT_ERROR(build_point_cloud(t, t, options), "expected at least one scan stamp in [1, 2]");
+  EXPECT_INPUT_ERROR(build_point_cloud(*open_source(t.dir()), options), "expected at least one scan stamp in [1, 2]");
   options = CloudOptions{};
-  options.poses = CloudPoses::kIns;
-  EXPECT_INPUT_ERROR(build_point_cloud(t, t, options), "ins.csv", "cannot open");
+  options.poses.poses = PoseSource::kIns;
+  EXPECT_INPUT_ERROR(build_point_cloud(*open_source(t.dir()), options), "ins.csv", "cannot open");
 }
 
 TEST(PointCloud, BrokenPly) {

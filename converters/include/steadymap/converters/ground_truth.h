@@ -13,25 +13,15 @@
 #include "steadymap/converters/extrinsics.h"
 #include "steadymap/converters/gt_alignment.h"
 #include "steadymap/converters/ins_poses.h"
+#include "steadymap/converters/source.h"
 #include "steadymap/converters/traversal.h"
 
 namespace steadymap {
 
-enum class OdometrySource { kAuto, kIns, kGps };  ///< kAuto: INS if gps/ins.csv exists, else GPS
-/// "auto" | "ins" | "gps"; throws InputError otherwise.
-OdometrySource parse_odometry_source(const std::string& name);
-const char* to_string(OdometrySource source);
-
-struct GroundTruthOptions {
-  OdometrySource odometry = OdometrySource::kAuto;
-  std::string extrinsics_dir;  ///< empty: <traversal>/extrinsics/, else the built-in SDK values
-  AlignmentOptions alignment;
-};
-
 struct GroundTruthResult {
   WorldFrame world;
   Extrinsics extrinsics;
-  OdometrySource odometry = OdometrySource::kAuto;  ///< the source actually used (never kAuto)
+  PoseSource odometry = PoseSource::kAuto;  ///< the UTM odometry aligned to: kIns or kGps (never kAuto)
   std::string odometry_file;
   std::size_t odometry_samples = 0;  ///< positions available for matching
   std::size_t ins_not_good = 0;      ///< INS rows left out (status not INS_SOLUTION_GOOD)
@@ -45,7 +35,7 @@ struct GroundTruthResult {
 WorldFrame world_frame_of(const Traversal& reference);
 /// The odometry positions of `traversal` in `world` (see above); not_good receives the count of
 /// INS rows left out (0 for GPS).
-std::vector<StampedPosition> odometry_positions(const Traversal& traversal, OdometrySource source,
+std::vector<StampedPosition> odometry_positions(const Traversal& traversal, PoseSource source,
                                                 const WorldFrame& world, const Extrinsics& extrinsics,
                                                 std::size_t* not_good);
 /// The planar ground truth made 3-D with the INS: x, y and yaw from T_world_radar_planar (SE(2):
@@ -55,11 +45,12 @@ std::vector<StampedPosition> odometry_positions(const Traversal& traversal, Odom
 Trajectory with_ins_elevation(const Trajectory& T_world_radar_planar, const Trajectory& T_world_ins,
                               const Eigen::Isometry3d& T_ins_radar);
 
-/// Runs the whole pipeline (with_ins_elevation when the odometry is the INS). Scans outside the
-/// ground truth's time span get no pose (counted in scans_outside). Throws InputError on missing or
-/// bad files, too few pairs, or no scan within the span.
-GroundTruthResult align_ground_truth(const Traversal& traversal, const Traversal& reference,
-                                     const GroundTruthOptions& options);
+/// Runs the whole pipeline in `world` with options.align_to (auto, ins or gps), options.extrinsics_dir
+/// and options.alignment (with_ins_elevation when the odometry is the INS): the RobotCar source's
+/// ground truth (source_robotcar.cc). Scans outside the ground truth's time span get no pose
+/// (counted in scans_outside). Throws InputError on missing or bad files, too few pairs, or no scan
+/// within the span.
+GroundTruthResult align_ground_truth(const Traversal& traversal, const WorldFrame& world, const PoseOptions& options);
 
 /// T_world_velo(t) = T_world_ins(t) · T_ins_velo at each stamp, with the bracketing INS poses at
 /// most max_gap_us apart. Throws InputError naming the stamp otherwise.

@@ -8,8 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "steadymap/converters/ground_truth.h"
-#include "steadymap/converters/traversal.h"
+#include "steadymap/converters/source.h"
 
 namespace steadymap {
 
@@ -20,29 +19,24 @@ struct PointCloud {
   std::size_t size() const { return points.size(); }
 };
 
-enum class CloudPoses { kGroundTruth, kIns };  ///< "gt": aligned radar GT + extrinsics; "ins": INS + extrinsics
-enum class CloudFrame { kSensor, kWorld };     ///< sensor: the first scan's Velodyne frame (z down)
-CloudPoses parse_cloud_poses(const std::string& name);  ///< "gt" | "ins"
+enum class CloudFrame { kSensor, kWorld };     ///< sensor: the first scan's frame (z down)
 CloudFrame parse_cloud_frame(const std::string& name);  ///< "sensor" | "world"
 
 struct CloudOptions {
   Timestamp from_us = 0;  ///< first scan stamp, inclusive (0: the first scan)
   Timestamp to_us = 0;    ///< last scan stamp, inclusive (0: the last scan)
-  CloudPoses poses = CloudPoses::kGroundTruth;
   CloudFrame frame = CloudFrame::kWorld;
-  GroundTruthOptions ground_truth;    ///< odometry source, extrinsics, alignment (for "gt")
+  /// The source's poses asked for: gt or ins, the world, alignment and extrinsics (source.h).
+  PoseOptions poses;
   Timestamp ins_max_gap_us = 200000;  ///< µs, largest gap between the INS poses around a scan
 };
 
-/// Concatenates the scans in [from, to]. T_world_velo(t) comes from `poses`; world = the frame of
-/// `reference` (see ground_truth.h). frame = sensor expresses everything in the first scan's frame:
-/// a single scan is then copied exactly (no poses needed, file order kept), and with poses = gt the
-/// relative placement comes from the chained ground truth alone (no UTM odometry needed). Throws
-/// InputError when no scan lies in [from, to] or poses are missing.
-PointCloud build_point_cloud(const Traversal& traversal, const Traversal& reference, const CloudOptions& options);
-class Source;
-/// The same for any sequence (source.h): a RobotCar traversal as above (world = its own), a KITTI
-/// or PCD sequence with its own poses (world = theirs, z down), sensor frame = the first scan's.
+/// Concatenates the scans in [from, to] of any sequence (source.h), each placed with the source's
+/// poses T_world_sensor (options.poses) at its stamp. frame = sensor expresses everything in the
+/// first scan's frame: a single scan is then copied exactly (no poses needed, file order kept),
+/// and only the scans' relative placement is asked of the source (RobotCar: the chained ground
+/// truth, no UTM odometry needed). Throws InputError when no scan lies in [from, to], a scan has
+/// no pose, or the poses are missing.
 PointCloud build_point_cloud(const Source& source, const CloudOptions& options);
 /// The placement step alone: p_out = T_out_velo[i] · p of scan i.
 void append_scan(const VelodyneScan& scan, const Eigen::Isometry3d& T_out_velo, bool exact_copy, PointCloud* cloud);

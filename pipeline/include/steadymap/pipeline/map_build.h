@@ -18,18 +18,6 @@
 
 namespace steadymap {
 
-enum class PoseSource {
-  /// "gt": RobotCar: align-gt of the converters (radar GT, SE(2), aligned to INS/GPS), the paper's
-  /// choice; kitti and pcd: the source's own poses (poses.txt, VIEWPOINT or the --poses TUM file).
-  kGroundTruth,
-  kTruth,        ///< "truth": <traversal>/truth/poses_velodyne.tum, the simulator's exact 6-DoF poses.
-};
-/// "gt" | "truth"; InputError otherwise.
-PoseSource parse_pose_source(const std::string& name);
-/// --poses of build and partition-score: "gt", "truth", or a TUM file of a kitti or pcd source's
-/// sensor poses (set as source->poses_tum; the pose source is then gt, "the source's poses").
-PoseSource parse_pose_argument(const std::string& value, SourceOptions* source);
-
 struct BuildOptions {
   std::vector<std::string> traversals;      ///< Traversal folders; the first defines the world frame,
   /// unless world_traversal is set: the traversal whose first INS pose defines the world frame W
@@ -39,7 +27,7 @@ struct BuildOptions {
   ClassSet map_classes = ClassSet::all();   ///< δm. Anything but S,E,D needs a label for every scan.
   LabelSelection labels;                    ///< --labels: the traversals' labels if present, else auto (labels.h).
   SourceOptions source;                     ///< --format and a pcd/kitti --poses FILE.tum (source.h).
-  PoseSource poses = PoseSource::kGroundTruth;
+  PoseSource poses = PoseSource::kGroundTruth;  ///< --poses gt or truth (pose_source.h)
   std::string extrinsics_dir;               ///< Empty: <traversal>/extrinsics, else the SDK values.
   MapperConfig config;
   std::string checkpoint_dir;               ///< Empty: "<output>.checkpoint".
