@@ -14,6 +14,7 @@ steadymap_add_library(inspectors
     src/isolate.cc
     src/realism.cc
     src/realism_format.cc
+    src/realism_gt.cc
     src/realism_input.cc
     src/realism_report.cc
     src/render.cc

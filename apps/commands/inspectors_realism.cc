@@ -22,6 +22,10 @@ void add_realism_command(CLI::App& app) {
   auto a = std::make_shared<Args>();
   reads_folder(cmd->add_option("--real", a->o.real_dirs, "Real data set: a RobotCar traversal folder or SemanticKITTI scans (repeatable)"));
   reads_folder(cmd->add_option("--sim", a->o.sim_dirs, "Simulated traversal folder; classes from its truth/ (repeatable)"));
+  reads_folder(cmd->add_option("--real-gt", a->o.gt_real_dirs,
+                               "Real ground truth alone: a folder with gt/radar_odometry.csv, scans not needed (repeatable)"));
+  reads_folder(cmd->add_option("--sim-gt", a->o.gt_sim_dirs,
+                               "Simulated traversal whose ground truth alone is compared with its truth/ (repeatable)"));
   checked(cmd->add_option("--every", a->o.sim_every, "Use every Nth scan of a simulated set"), {1, 1e9, "", false, true})->capture_default_str();
   checked(cmd->add_option("--every-real", a->o.real_every, "Use every Nth scan of a real set"), {1, 1e9, "", false, true})->capture_default_str();
   checked(cmd->add_option("--max-scans", a->o.max_scans, "At most M scans per set after the stride (0 = all)"), {0, 1e12, "", false, true});

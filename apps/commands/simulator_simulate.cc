@@ -21,6 +21,7 @@ void add_simulate_command(CLI::App& app) {
     std::uint64_t seed = 1;
     bool no_raw_png = false, raw_png = false, quiet = false;
     int days = 0, threads = 0;
+    double gt_error = sim::NavConfig{}.gt_slow_xy;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("--preset", o->preset, "tiny (tests), demo (the README's job) or paper (the paper's 9 traversals)")
@@ -31,6 +32,11 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_flag("--raw-png", o->raw_png, "Write the raw .png scans even where the preset does not (demo)");
   auto* days_option = cmd->add_option("--days", o->days, "Number of days (default: the preset's; first and last day get the mapping traversals)");
   checked(cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)"), {1, 256, "", false, true});
+  checked(cmd->add_option("--gt-error", o->gt_error,
+                          "Stationary sigma per axis [m] of the slow absolute error of gt/radar_odometry.csv (the real "
+                          "loop closure's 1.55 m / 2 by default; CONVENTIONS 1.5.1)"),
+          {0, 100, "m", false, false})
+      ->capture_default_str();
   cmd->add_flag("-q,--quiet", o->quiet, "No progress display");
   cmd->callback([o, days_option] {
     if (days_option->count() > 0 && (o->days < 1 || o->days > 3650)) {
@@ -42,6 +48,7 @@ void add_simulate_command(CLI::App& app) {
     if (o->raw_png) config.raw_png = true;
     if (o->no_raw_png) config.raw_png = false;
     config.threads = o->threads;
+    config.nav.gt_slow_xy = o->gt_error;
     // The one progress display over the scans of all traversals (the ETA is the whole job's).
     sim::ProgressFn progress;
     if (!o->quiet) {

@@ -104,6 +104,10 @@ std::string RealismConfig::validate() const {
   }
   if (beside_min_points < 1) return "beside_min_points: expected at least 1";
   if (!std::isfinite(low_kept_share)) return "low_kept_share: expected a finite value";
+  for (std::size_t i = 0; i < semi_static_edges.size(); ++i) {
+    const double e = semi_static_edges[i];
+    if (!(e > 0 && e < 1) || (i > 0 && !(e > semi_static_edges[i - 1]))) return "semi_static_edges: expected increasing values in (0, 1)";
+  }
   return "";
 }
 
@@ -195,6 +199,11 @@ ScanRealism scan_realism(const std::vector<Eigen::Vector3f>& points_sensor, cons
   r.info_xx_by_id.assign(by_id.begin(), by_id.end());
   if (r.has_classes) r.info_static = along_track_information(static_points, c);
   return r;
+}
+
+int semi_static_bin(double share, const std::vector<double>& edges) {
+  if (!std::isfinite(share)) return -1;
+  return static_cast<int>(std::upper_bound(edges.begin(), edges.end(), share) - edges.begin());
 }
 
 double ScanRealism::kept_share() const { return has_classes ? ratio_or_nan(info_static(0, 0), info_all(0, 0)) : kNaN; }

@@ -57,6 +57,17 @@ std::string top_ids(const ById& by_id, std::size_t top) {
 
 nlohmann::json kept_json(const KeptSummary& k) { return {{"median", k.median}, {"p10", k.p10}, {"p90", k.p90}, {"scans", k.scans}}; }
 
+nlohmann::json semi_static_json(const DataSetRealism& d, const RealismConfig& c) {
+  nlohmann::json bins = nlohmann::json::array();
+  for (std::size_t i = 0; i < d.kept_by_semi_static.size(); ++i) {
+    nlohmann::json b = kept_json(d.kept_by_semi_static[i]);
+    b["from"] = i == 0 ? 0.0 : c.semi_static_edges[i - 1];
+    b["below"] = i < c.semi_static_edges.size() ? nlohmann::json(c.semi_static_edges[i]) : nlohmann::json();
+    bins.push_back(b);
+  }
+  return bins;
+}
+
 nlohmann::json set_json(const DataSetRealism& d, const RealismConfig& c) {
   nlohmann::json scans = nlohmann::json::array();
   for (std::size_t j = 0; j < d.scans.size(); ++j) {
@@ -88,6 +99,7 @@ nlohmann::json set_json(const DataSetRealism& d, const RealismConfig& c) {
           {"along_track_by_id",
            {{"all", by_id_json(d.along_by_id, true)},
             {"low_kept", {{"below", c.low_kept_share}, {"scans", d.low_scans}, {"by_id", by_id_json(d.along_by_id_low, true)}}}}},
+          {"kept_share_by_semi_static", semi_static_json(d, c)},
           {"kept_share_by_frontage",
            {{"building_beside", kept_json(d.kept_building_beside)}, {"no_building", kept_json(d.kept_no_building)}}},
           {"histograms",
@@ -98,6 +110,92 @@ nlohmann::json set_json(const DataSetRealism& d, const RealismConfig& c) {
             {"planarity", d.pooled.planarity},
             {"scattering", d.pooled.scattering}}},
           {"per_scan", scans}};
+}
+
+/// "< 3%", "3-8%", ..., ">= 15%" for the bins of `edges`.
+std::string bin_label(const std::vector<double>& edges, std::size_t i) {
+  if (edges.empty()) return "all";
+  if (i == 0) return "< " + num(100 * edges[0], 0) + "%";
+  if (i == edges.size()) return ">= " + num(100 * edges.back(), 0) + "%";
+  return num(100 * edges[i - 1], 0) + "-" + num(100 * edges[i], 0) + "%";
+}
+
+std::string semi_static_text(const RealismReport& r, std::size_t w) {
+  const std::vector<double>& edges = r.config.semi_static_edges;
+  std::string out = "\nKept share by the scan's semi-static share (scans: median kept [p10, p90])\n" + padded("data set", w);
+  for (std::size_t i = 0; i <= edges.size(); ++i) out += padded(bin_label(edges, i), 26);
+  out += "\n";
+  for (const DataSetRealism& d : r.sets) {
+    if (d.kept.scans == 0) continue;
+    out += padded(d.input.name, w);
+    for (const KeptSummary& k : d.kept_by_semi_static) {
+      out += padded(k.scans ? std::to_string(k.scans) + ": " + num(k.median, 3) + " [" + num(k.p10, 2) + ", " + num(k.p90, 2) + "]" : "-", 26);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string vec_text(const Eigen::Vector3d& v, double scale_xy, double scale_yaw, int digits, std::size_t width) {
+  return right(num(v.x() * scale_xy, digits), width) + right(num(v.y() * scale_xy, digits), width) + right(num(v.z() * scale_yaw, digits), width);
+}
+
+std::string ground_truth_text(const RealismReport& r) {
+  std::size_t w = 8;
+  for (const GroundTruthSet& g : r.ground_truths) w = std::max(w, g.name.size() + 2);
+  std::string out =
+      "\nGround truth (gt/radar_odometry.csv chained; jitter = robust sigma of the rows about their " +
+      std::to_string(r.gt_config.window) + "-row moving mean, ac1 its lag-1 autocorrelation, hf = robust sigma of the second difference / sqrt 6 of moving rows (x >= " + num(r.gt_config.moving_row, 2) + " m);\n"
+      "closure where the route closes, drift of the chained rows started at the truth's first pose, rmse/max after the best rigid fit)\n";
+  out += padded("data set", w) +
+         "role   rows     km  closure m   m/km  drift m   m/km  rmse m  max m   jitter x mm  y mm  yaw mrad    ac1 x     y   yaw     hf x mm  y mm  yaw mrad\n";
+  for (const GroundTruthSet& g : r.ground_truths) {
+    const GroundTruthRealism& s = g.stats;
+    out += padded(g.name, w) + padded(g.role, 5) + right(std::to_string(s.rows), 6) + right(num(s.length_m / 1000, 3), 7) +
+           right(num(s.closure_m, 3), 11) + right(num(s.closure_per_km, 3), 7) + right(num(s.drift_m, 3), 9) +
+           right(num(s.drift_per_km, 3), 7) + right(num(s.aligned_rmse_m, 3), 8) + right(num(s.aligned_max_m, 3), 7) +
+           right(num(s.jitter.x() * 1e3, 1), 14) + right(num(s.jitter.y() * 1e3, 1), 6) + right(num(s.jitter.z() * 1e3, 2), 10) +
+           vec_text(s.jitter_ac1, 1, 1, 2, 6) + "   " + right(num(s.jitter_hf.x() * 1e3, 1), 9) + right(num(s.jitter_hf.y() * 1e3, 1), 6) +
+           right(num(s.jitter_hf.z() * 1e3, 2), 10) + "\n";
+  }
+  bool header = false;
+  for (const GroundTruthSet& sim : r.ground_truths) {
+    if (sim.role != "sim") continue;
+    for (const GroundTruthSet& real : r.ground_truths) {
+      if (real.role != "real") continue;
+      if (!header) {
+        out += "\nsim / real: jitter x, y, yaw (target 0.5-1.5), drift per km / real closure per km (target <= 2)\n";
+        header = true;
+      }
+      const GroundTruthRealism &a = sim.stats, &b = real.stats;
+      out += padded(sim.name, w) + padded(real.name, w) + right(num(a.jitter.x() / b.jitter.x(), 2), 7) +
+             right(num(a.jitter.y() / b.jitter.y(), 2), 7) + right(num(a.jitter.z() / b.jitter.z(), 2), 7) +
+             right(num(a.drift_per_km / b.closure_per_km, 2), 9) + "\n";
+    }
+  }
+  return out;
+}
+
+nlohmann::json ground_truth_json(const GroundTruthSet& g) {
+  const GroundTruthRealism& s = g.stats;
+  auto v3 = [](const Eigen::Vector3d& v) { return nlohmann::json{{"x", v.x()}, {"y", v.y()}, {"yaw", v.z()}}; };
+  return {{"name", g.name},
+          {"role", g.role},
+          {"rows", s.rows},
+          {"length_m", s.length_m},
+          {"end_to_start_m", s.end_to_start_m},
+          {"closes", s.closes},
+          {"closure_m", s.closure_m},
+          {"closure_per_km", s.closure_per_km},
+          {"has_truth", s.has_truth},
+          {"truth_poses", s.truth_poses},
+          {"drift_m", s.drift_m},
+          {"drift_per_km", s.drift_per_km},
+          {"aligned_rmse_m", s.aligned_rmse_m},
+          {"aligned_max_m", s.aligned_max_m},
+          {"jitter", v3(s.jitter)},
+          {"jitter_ac1", v3(s.jitter_ac1)},
+          {"jitter_hf", v3(s.jitter_hf)}};
 }
 
 }  // namespace
@@ -133,6 +231,8 @@ std::string realism_to_text(const RealismReport& r) {
              top_ids(d.along_by_id_low, 5) + "\n";
     }
   }
+  if (std::any_of(r.sets.begin(), r.sets.end(), [](const DataSetRealism& d) { return d.kept.scans > 0; })) out += semi_static_text(r, w);
+  if (!r.ground_truths.empty()) out += ground_truth_text(r);
   if (r.pairs.empty()) return out;
   out += "\nJensen-Shannon divergence [bits] of the pooled histograms\n";
   out += padded("sim", w) + padded("real", w) + "   range  linearity  planarity  scattering\n";
@@ -147,6 +247,8 @@ std::string realism_to_json(const RealismReport& r) {
   const RealismConfig& c = r.config;
   nlohmann::json sets = nlohmann::json::array(), pairs = nlohmann::json::array();
   for (const DataSetRealism& d : r.sets) sets.push_back(set_json(d, c));
+  nlohmann::json gts = nlohmann::json::array();
+  for (const GroundTruthSet& g : r.ground_truths) gts.push_back(ground_truth_json(g));
   for (const RealismPair& p : r.pairs) {
     pairs.push_back({{"sim", r.sets[p.sim].input.name},
                      {"real", r.sets[p.real].input.name},
@@ -164,8 +266,11 @@ std::string realism_to_json(const RealismReport& r) {
                               {"beside_max_along_m", c.beside_max_along},
                               {"beside_lateral_m", {c.beside_min_lateral, c.beside_max_lateral}},
                               {"beside_min_points", c.beside_min_points},
-                              {"low_kept_share", c.low_kept_share}}},
+                              {"low_kept_share", c.low_kept_share},
+                              {"semi_static_edges", c.semi_static_edges},
+                              {"gt_window_rows", r.gt_config.window}}},
                             {"data_sets", sets},
+                            {"ground_truths", gts},
                             {"pairs", pairs}};
   return j.dump(2);
 }

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -109,6 +110,7 @@ void summarise(DataSetRealism* d, const RealismConfig& c) {
   d->kept = kept_summary(kept);
   d->kept_building_beside = kept_summary(kept_beside);
   d->kept_no_building = kept_summary(kept_open);
+  d->kept_by_semi_static = kept_by_semi_static_bin(d->scans, c.semi_static_edges);
   d->along_by_id.assign(by_id.begin(), by_id.end());
   d->along_by_id_low.assign(by_id_low.begin(), by_id_low.end());
   d->along_across_median = percentile_of_finite(along, 50);
@@ -123,10 +125,59 @@ double js_or_nan(const std::vector<double>& p, const std::vector<double>& q) {
   return sp > 0 && sq > 0 ? js_divergence_bits(p, q) : kNaN;
 }
 
+bool has_ground_truth(const std::string& dir) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(std::filesystem::path(dir) / "gt" / "radar_odometry.csv", ec);
+}
+
+/// The folders whose ground truth the report takes, real then simulated, each once.
+std::vector<std::pair<std::string, std::string>> ground_truth_dirs(const RealismOptions& o) {
+  std::vector<std::pair<std::string, std::string>> out;
+  auto add = [&](const std::string& dir, const char* role) {
+    for (const auto& [d, r] : out) {
+      if (d == dir) return;
+    }
+    out.emplace_back(dir, role);
+  };
+  for (const std::string& d : o.gt_real_dirs) add(d, "real");
+  for (const std::string& d : o.real_dirs) if (has_ground_truth(d)) add(d, "real");
+  for (const std::string& d : o.gt_sim_dirs) add(d, "sim");
+  for (const std::string& d : o.sim_dirs) if (has_ground_truth(d)) add(d, "sim");
+  return out;
+}
+
 }  // namespace
 
+std::vector<KeptSummary> kept_by_semi_static_bin(const std::vector<ScanRealism>& scans, const std::vector<double>& edges) {
+  std::vector<std::vector<double>> kept(edges.size() + 1);
+  for (const ScanRealism& s : scans) {
+    const int bin = semi_static_bin(s.semi_static_share(), edges);
+    if (bin >= 0) kept[static_cast<std::size_t>(bin)].push_back(s.kept_share());
+  }
+  std::vector<KeptSummary> out;
+  for (const std::vector<double>& k : kept) out.push_back(kept_summary(k));
+  return out;
+}
+
+GroundTruthSet open_ground_truth(const std::string& dir, const std::string& role, const GroundTruthRealismConfig& config) {
+  GroundTruthSet g;
+  g.dir = dir;
+  g.name = std::filesystem::path(dir).lexically_normal().filename().string();
+  if (g.name.empty()) g.name = std::filesystem::path(dir).lexically_normal().parent_path().filename().string();
+  g.role = role;
+  const std::string csv = (std::filesystem::path(dir) / "gt" / "radar_odometry.csv").string();
+  if (!has_ground_truth(dir)) throw InputError(located(csv, "", "expected a ground truth file (gt/radar_odometry.csv) in " + dir));
+  const Trajectory truth = role == "sim" ? read_truth_radar_poses(dir) : Trajectory();
+  if (role == "sim" && truth.empty()) throw InputError(located(dir, "", "expected a simulated traversal with truth/poses_velodyne.tum"));
+  g.stats = ground_truth_realism(read_radar_odometry_csv(csv), truth, config);
+  return g;
+}
+
 std::string RealismOptions::validate() const {
-  if (real_dirs.empty() && sim_dirs.empty()) return "expected at least one --real or --sim folder";
+  if (real_dirs.empty() && sim_dirs.empty() && gt_real_dirs.empty() && gt_sim_dirs.empty()) {
+    return "expected at least one --real, --sim, --real-gt or --sim-gt folder";
+  }
+  if (std::string e = gt_config.validate(); !e.empty()) return "gt_config." + e;
   if (sim_every < 1) return "sim_every: expected ≥ 1";
   if (real_every < 1) return "real_every: expected ≥ 1";
   if (threads < 0) return "threads: expected ≥ 0";
@@ -148,6 +199,7 @@ RealismReport realism_report(const RealismOptions& o, const RealismProgressFn& p
   if (std::string e = o.validate(); !e.empty()) throw InputError("realism: " + e);
   RealismReport report;
   report.config = o.config;
+  report.gt_config = o.gt_config;
   for (const auto& [dirs, role, every] : {std::tuple{&o.real_dirs, "real", o.real_every}, std::tuple{&o.sim_dirs, "sim", o.sim_every}}) {
     for (const std::string& dir : *dirs) {
       DataSetRealism d;
@@ -158,6 +210,7 @@ RealismReport realism_report(const RealismOptions& o, const RealismProgressFn& p
       report.sets.push_back(std::move(d));
     }
   }
+  for (const auto& [dir, role] : ground_truth_dirs(o)) report.ground_truths.push_back(open_ground_truth(dir, role, o.gt_config));
   std::vector<WorkItem> items;
   for (std::size_t s = 0; s < report.sets.size(); ++s) {
     for (std::size_t j = 0; j < report.sets[s].scan_indices.size(); ++j) items.push_back({s, report.sets[s].scan_indices[j], j});

@@ -162,7 +162,48 @@ void make_gps(const Traversal& trav, const NavConfig& c, Rng& rng, NavFiles* out
   }
 }
 
-void make_radar(const Traversal& trav, const NavConfig& c, Rng& rng, NavFiles* out) {
+// A smooth Gauss–Markov process over distance: a first-order one (correlation length ℓ) passed
+// through a first-order low-pass of the same ℓ. Its stationary σ is `sigma`, and unlike the first
+// order alone its change over a row is ~ σ·Δs/ℓ, not σ·√(2Δs/ℓ): a slow error with no roughness.
+struct SmoothGaussMarkov {
+  GaussMarkov inner;
+  double x = 0.0;
+  SmoothGaussMarkov(double sigma, double length, Rng& rng) : inner{sigma * std::sqrt(2.0), length} {
+    inner.x = inner.sigma * rng.normal();  // stationary start: var(x) = σ_inner²/2, cov(x, inner) = σ_inner²/2
+    x = 0.5 * inner.x + 0.5 * inner.sigma * rng.normal();
+  }
+  void step(double ds, Rng& rng) {
+    inner.step(ds, rng);
+    const double a = std::exp(-ds / inner.tau);
+    x = a * x + (1.0 - a) * inner.x;
+  }
+};
+
+// The ground truth's error along the drive (CONVENTIONS §1.5.1), over the distance driven, from
+// the stationary distribution: a smooth slow position (local frame) and heading error, and a
+// jitter in the radar frame (first order, correlation length well below a row's travel). At rest
+// neither changes.
+struct GroundTruthError {
+  SmoothGaussMarkov x, y, yaw;
+  GaussMarkov jitter_x, jitter_y, jitter_yaw;
+  GroundTruthError(const NavConfig& c, Rng& rng)
+      : x(c.gt_slow_xy, c.gt_slow_length, rng), y(c.gt_slow_xy, c.gt_slow_length, rng),
+        yaw(c.gt_slow_xy * std::sqrt(2.0) / c.gt_slow_length, c.gt_slow_length, rng), jitter_x{c.gt_jitter_x, c.gt_jitter_length},
+        jitter_y{c.gt_jitter_y, c.gt_jitter_length}, jitter_yaw{c.gt_jitter_yaw, c.gt_jitter_length} {
+    for (GaussMarkov* g : {&jitter_x, &jitter_y, &jitter_yaw}) g->x = g->sigma * rng.normal();
+  }
+  /// The perturbed pose of T_local_radar after driving `ds` metres since the previous one.
+  Eigen::Isometry3d perturb(const Eigen::Isometry3d& T_local_radar, double ds, Rng& rng) {
+    for (SmoothGaussMarkov* g : {&x, &y, &yaw}) g->step(ds, rng);
+    for (GaussMarkov* g : {&jitter_x, &jitter_y, &jitter_yaw}) g->step(ds, rng);
+    Eigen::Isometry3d T = T_local_radar;
+    T.linear() = Eigen::AngleAxisd(yaw.x, Eigen::Vector3d::UnitZ()).toRotationMatrix() * T.linear();
+    T.translation() += Eigen::Vector3d(x.x, y.x, 0.0);
+    return T * to_isometry({jitter_x.x, jitter_y.x, jitter_yaw.x});
+  }
+};
+
+void make_radar(const Traversal& trav, const NavConfig& c, Rng& rng, Rng& error_rng, NavFiles* out) {
   static const Eigen::Isometry3d T_stereo_radar = T_stereo("radar");
   std::string& ts_file = out->radar_timestamps;
   std::string& odo = out->radar_odometry_csv;
@@ -170,18 +211,18 @@ void make_radar(const Traversal& trav, const NavConfig& c, Rng& rng, NavFiles* o
   const Timestamp start = trav.spec().start_us;
   Timestamp sweep = start - 500000 + std::llround(rng.uniform(0.0, 250000.0));
   Timestamp prev_sweep = 0, prev_pose = 0;
-  Eigen::Isometry3d prev;
+  GroundTruthError error(c, error_rng);
+  Eigen::Isometry3d prev_true = Eigen::Isometry3d::Identity(), prev;
   char line[512];
   while (static_cast<double>(sweep - start) * 1e-6 + 0.15 <= trav.duration() + 0.2) {
     const Timestamp pose = sweep + std::llround(c.radar_mid_sweep_us + rng.normal(0.0, 400.0));
-    const Eigen::Isometry3d T = trav.T_local_stereo_at(pose) * T_stereo_radar;
+    const Eigen::Isometry3d T_true = trav.T_local_stereo_at(pose) * T_stereo_radar;
+    const double ds = prev_sweep != 0 ? (T_true.translation() - prev_true.translation()).norm() : 0.0;
+    const Eigen::Isometry3d T = error.perturb(T_true, ds, error_rng);
     std::snprintf(line, sizeof line, "%" PRId64 " 1\n", static_cast<std::int64_t>(sweep));
     ts_file += line;
     if (prev_sweep != 0) {
-      Pose2 rel = to_pose2(prev.inverse() * T);
-      rel.x += c.radar_xy_noise * rng.normal();
-      rel.y += c.radar_xy_noise * rng.normal();
-      rel.yaw += c.radar_yaw_noise * rng.normal();
+      const Pose2 rel = to_pose2(prev.inverse() * T);
       std::snprintf(line, sizeof line, "%" PRId64 ",%" PRId64 ",%.6f,%.6f,0.000000,0.000000,0.000000,%.6f,%" PRId64 ",%" PRId64 "\n",
                     static_cast<std::int64_t>(pose), static_cast<std::int64_t>(prev_pose),
                     rel.x, rel.y, rel.yaw, static_cast<std::int64_t>(sweep),
@@ -190,6 +231,7 @@ void make_radar(const Traversal& trav, const NavConfig& c, Rng& rng, NavFiles* o
       ++out->radar_rows;
     }
     prev = T;
+    prev_true = T_true;
     prev_sweep = sweep;
     prev_pose = pose;
     sweep += std::llround(c.radar_period_us + rng.normal(0.0, c.radar_jitter_us));
@@ -200,10 +242,11 @@ void make_radar(const Traversal& trav, const NavConfig& c, Rng& rng, NavFiles* o
 
 NavFiles make_nav_files(const Traversal& traversal, const NavConfig& config, std::uint64_t stream) {
   NavFiles out;
-  Rng ins_rng(stream_seed(stream, 1)), gps_rng(stream_seed(stream, 2)), radar_rng(stream_seed(stream, 3));
+  Rng ins_rng(stream_seed(stream, 1)), gps_rng(stream_seed(stream, 2)), radar_rng(stream_seed(stream, 3)),
+      gt_error_rng(stream_seed(stream, 4));
   make_ins(traversal, config, ins_rng, &out);
   make_gps(traversal, config, gps_rng, &out);
-  make_radar(traversal, config, radar_rng, &out);
+  make_radar(traversal, config, radar_rng, gt_error_rng, &out);
   return out;
 }
 

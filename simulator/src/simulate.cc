@@ -1,6 +1,7 @@
 #include "steadymap/simulator/simulate.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <algorithm>
 #include <filesystem>
@@ -73,7 +74,14 @@ std::string traversal_json(const Traversal& trav, const SimulationConfig& c, con
         {"object_miss", l.object_miss},
         {"person_confusion", l.person_confusion},
         {"static_as_car", l.static_as_car},
-        {"ground_confusion", l.ground_confusion}}}};
+        {"ground_confusion", l.ground_confusion}}},
+      {"ground_truth_error",
+       {{"slow_xy_m", c.nav.gt_slow_xy},
+        {"slow_length_m", c.nav.gt_slow_length},
+        {"jitter_x_m", c.nav.gt_jitter_x},
+        {"jitter_y_m", c.nav.gt_jitter_y},
+        {"jitter_yaw_rad", c.nav.gt_jitter_yaw},
+        {"jitter_length_m", c.nav.gt_jitter_length}}}};
   return j.dump(2);
 }
 
@@ -133,6 +141,12 @@ void check_config(const SimulationConfig& c) {
   require(c.lidar.range_noise >= 0, "lidar.range_noise", "≥ 0 m", c.lidar.range_noise);
   require(c.nav.ins_period_us > 0 && c.nav.gps_period_us > 0 && c.nav.radar_period_us > 0, "nav.*_period_us", "> 0",
           std::min({c.nav.ins_period_us, c.nav.gps_period_us, c.nav.radar_period_us}));
+  for (const auto& [field, v] : {std::pair{"nav.gt_slow_xy", c.nav.gt_slow_xy}, {"nav.gt_jitter_x", c.nav.gt_jitter_x},
+                                  {"nav.gt_jitter_y", c.nav.gt_jitter_y}, {"nav.gt_jitter_yaw", c.nav.gt_jitter_yaw}}) {
+    require(v >= 0 && v <= 100, field, "0…100 (m or rad)", v);
+  }
+  require(c.nav.gt_slow_length > 0 && c.nav.gt_jitter_length > 0 && std::isfinite(c.nav.gt_slow_length) && std::isfinite(c.nav.gt_jitter_length),
+          "nav.gt_*_length", "a finite length > 0 m", std::min(c.nav.gt_slow_length, c.nav.gt_jitter_length));
   require(c.ego.overlap >= 0, "ego.overlap", "≥ 0 m", c.ego.overlap);
   require(c.threads >= 0, "threads", "≥ 0", c.threads);
   for (std::size_t i = 0; i < c.schedule.size(); ++i) {

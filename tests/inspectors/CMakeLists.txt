@@ -2,7 +2,7 @@ add_test(NAME inspect_cli
   COMMAND ${CMAKE_COMMAND} -DSTEADYMAP=$<TARGET_FILE:steadymap> -DWRITER_SAMPLE=$<TARGET_FILE:write_sample_archive>
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/inspect_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/inspect_cli.cmake)
 steadymap_add_test(inspectors_tests
-  SOURCES evaluation_test.cc realism_test.cc verify_test.cc
+  SOURCES evaluation_test.cc realism_test.cc realism_bins_test.cc realism_gt_test.cc verify_test.cc
   LIBS steadymap_inspectors)
 target_include_directories(inspectors_tests SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(inspectors_tests PRIVATE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})

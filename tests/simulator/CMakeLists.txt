@@ -16,6 +16,6 @@ add_test(NAME simulate_cli
 # The realism target of the along-track information on a sample of scans of every preset (the realism statistic).
 if(TARGET steadymap_inspectors)
   steadymap_add_test(simulator_realism_tests
-    SOURCES realism_target_test.cc
+    SOURCES realism_target_test.cc ground_truth_target_test.cc
     LIBS steadymap::simulator steadymap_inspectors steadymap::converters)
 endif()

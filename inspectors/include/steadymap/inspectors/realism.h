@@ -46,6 +46,9 @@ struct RealismConfig {
   /// The report also sums info_xx_by_id over the scans whose kept share is below this (the issue's
   /// 10th-percentile target): which objects the along-track information of those scans comes from.
   double low_kept_share = 0.4;
+  /// Upper edges of the bins of a scan's semi-static share the report splits the kept share by
+  /// (the last bin is open): < 3 %, 3–8 %, 8–15 %, ≥ 15 %. Increasing, in (0, 1).
+  std::vector<double> semi_static_edges{0.03, 0.08, 0.15};
   /// Empty when valid, else the bad field and why.
   std::string validate() const;
   int range_bins() const;  ///< ceil((max_range − min_range) / range_bin)
@@ -97,6 +100,10 @@ struct ScanRealism {
   /// semi_static_points / points_in_range; NaN without classes or points.
   double semi_static_share() const;
 };
+
+/// The bin of a semi-static share among `edges` (bin i holds edges[i−1] ≤ share < edges[i]; the last
+/// bin is open); −1 for NaN (a scan without classes).
+int semi_static_bin(double share, const std::vector<double>& edges);
 
 /// The statistics of one scan; `classes` and `ids` (SemanticKITTI ids, for the frontage) are each
 /// empty or have one entry per point.

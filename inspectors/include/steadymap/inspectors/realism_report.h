@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "steadymap/inspectors/realism.h"
+#include "steadymap/inspectors/realism_gt.h"
 
 namespace steadymap {
 
@@ -49,7 +50,12 @@ struct RealismOptions {
   std::size_t real_every = 1;   ///< every Nth scan of a real set
   std::size_t max_scans = 0;    ///< at most this many scans per set after the stride (0 = all)
   int threads = 0;              ///< scans processed at once; 0 = the hardware's count. Results do not depend on it.
+  /// Ground truths alone (folders with gt/radar_odometry.csv, no scans needed): real ones, and
+  /// simulated traversals (compared with their truth/). Every RobotCar set of real_dirs and
+  /// sim_dirs with a gt/radar_odometry.csv is added to these as well.
+  std::vector<std::string> gt_real_dirs, gt_sim_dirs;
   RealismConfig config;
+  GroundTruthRealismConfig gt_config;
   std::string validate() const;  ///< empty when valid, else the bad field
 };
 
@@ -78,6 +84,9 @@ struct DataSetRealism {
   /// The kept share split by frontage (ScanRealism::building_beside; needs ids):
   KeptSummary kept_building_beside;  ///< scans with a building beside the road
   KeptSummary kept_no_building;      ///< the others (car parks, parks, open land, junctions)
+  /// The kept share per bin of the scans' semi-static share (config.semi_static_edges; one more
+  /// bin than edges).
+  std::vector<KeptSummary> kept_by_semi_static;
   /// ScanRealism::info_xx_by_id summed over the set's scans (ascending ids), and over those whose
   /// kept share is below config.low_kept_share (low_scans of them); empty without ids.
   std::vector<std::pair<std::uint32_t, double>> along_by_id, along_by_id_low;
@@ -93,11 +102,28 @@ struct RealismPair {
   double range = 0, linearity = 0, planarity = 0, scattering = 0;
 };
 
+/// The ground truth of one folder (realism_gt.h).
+struct GroundTruthSet {
+  std::string name, dir;
+  std::string role;  ///< "real" | "sim"
+  GroundTruthRealism stats;
+};
+
 struct RealismReport {
   RealismConfig config;
   std::vector<DataSetRealism> sets;  ///< the real sets, then the simulated ones, in the order given
   std::vector<RealismPair> pairs;    ///< every sim × real pair, sim-major
+  std::vector<GroundTruthSet> ground_truths;  ///< real, then simulated; each folder once
+  GroundTruthRealismConfig gt_config;
 };
+
+/// Kept share (median, p10, p90) of the scans in each semi-static bin (semi_static_bin over
+/// `edges`); scans without classes fall in none.
+std::vector<KeptSummary> kept_by_semi_static_bin(const std::vector<ScanRealism>& scans, const std::vector<double>& edges);
+
+/// The ground truth of a folder: <dir>/gt/radar_odometry.csv, and for role "sim" the truth of
+/// read_truth_radar_poses. Throws InputError naming the folder or file.
+GroundTruthSet open_ground_truth(const std::string& dir, const std::string& role, const GroundTruthRealismConfig& config);
 
 /// done of total scans; called on the calling thread about five times a second and once at the end.
 using RealismProgressFn = std::function<void(std::size_t done, std::size_t total)>;

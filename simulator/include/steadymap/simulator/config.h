@@ -49,8 +49,18 @@ struct NavConfig {
   double radar_period_us = 251900.0;   ///< µs between sweeps (4 Hz)
   double radar_jitter_us = 300.0;      ///< µs (1σ)
   double radar_mid_sweep_us = 126000.0;  ///< µs from sweep start to the pose time (source_timestamp)
-  double radar_xy_noise = 0.004;       ///< m (1σ) per odometry row
-  double radar_yaw_noise = 0.0003;     ///< rad (1σ) per odometry row
+  // The radar ground truth's error (CONVENTIONS §1.5.1): each true radar pose is perturbed by a slow
+  // error (position in the local frame and heading; a smooth, second-order Gauss–Markov process)
+  // and a jitter (in the radar frame; first order), both over the distance driven, and the rows
+  // are the differences of the
+  // perturbed poses: chained they give truth + error, which stays bounded. Neither part changes
+  // while the vehicle stands (the real rows at rest are below 0.5 mm and 0.02 mrad).
+  double gt_slow_xy = 0.78;          ///< m, stationary σ per axis of the slow position error (real loop closure 1.55 m / 2)
+  double gt_slow_length = 1000.0;    ///< m driven, correlation length of the slow error (an assumption; heading σ = gt_slow_xy·√2 / this)
+  double gt_jitter_x = 0.0062;       ///< m (1σ), jitter along the radar x axis
+  double gt_jitter_y = 0.0017;       ///< m (1σ), across it
+  double gt_jitter_yaw = 0.00043;    ///< rad (1σ)
+  double gt_jitter_length = 0.5;     ///< m driven, correlation length of the jitter (white at driving speeds)
 };
 
 /// One traversal of the data set, in recording order.
