@@ -69,20 +69,30 @@ std::string table_iii(const std::vector<const RunResult*>& runs, const Reference
   return md.str();
 }
 
-/// a − b over the pairs where both exist.
-std::vector<double> differences(const std::vector<const RunResult*>& runs, const Reference& ate, const std::string& type_a,
-                                const std::string& method_a, const std::string& type_b, const std::string& method_b) {
+/// a − b over the pairs where both exist, grouped by world (in the order of the pairs' keys).
+std::vector<std::vector<double>> differences_by_world(const std::vector<const RunResult*>& runs, const Reference& ate,
+                                                      const std::string& type_a, const std::string& method_a,
+                                                      const std::string& type_b, const std::string& method_b) {
   // The map traversal is part of the key; a pair differs only in map type and method.
   std::map<PairKey, double> a, b;
   for (const RunResult* r : runs) {
     if (r->job.map_type == type_a && r->job.method == method_a) a[pair_key(*r)] = ate(*r);
     if (r->job.map_type == type_b && r->job.method == method_b) b[pair_key(*r)] = ate(*r);
   }
-  std::vector<double> d;
+  std::vector<std::vector<double>> by_world;
+  std::string world;
   for (const auto& [key, x] : a) {
     const auto it = b.find(key);
-    if (it != b.end()) d.push_back(x - it->second);
+    if (it == b.end()) continue;
+    if (by_world.empty() || std::get<0>(key) != world) by_world.emplace_back(), world = std::get<0>(key);
+    by_world.back().push_back(x - it->second);
   }
+  return by_world;
+}
+
+std::vector<double> flattened(const std::vector<std::vector<double>>& by_world) {
+  std::vector<double> d;
+  for (const std::vector<double>& w : by_world) d.insert(d.end(), w.begin(), w.end());
   return d;
 }
 
@@ -90,17 +100,28 @@ std::string findings(const std::vector<const RunResult*>& runs, const Reference&
   std::vector<std::string> methods, types;
   for (const RunResult* r : runs) add_unique(&methods, r->job.method), add_unique(&types, r->job.map_type);
   auto has = [](const std::vector<std::string>& v, const char* x) { return std::find(v.begin(), v.end(), x) != v.end(); };
-  std::ostringstream md;
+  std::ostringstream md, over_worlds;
   md << "| finding | difference (a − b) | pairs | mean [m] | 95 % CI | a better / worse | sign test p |\n"
      << "|---|---|---|---|---|---|---|\n";
+  over_worlds << "Over worlds (a claim about worlds in general): the cluster bootstrap resamples worlds, then pairs within "
+                 "them; the spread is the sample SD of the per-world means; the sign test counts worlds.\n\n"
+              << "| finding | difference (a − b) | worlds | mean [m] | world-level 95 % CI | world means: SD [m] | lowest … highest [m] "
+                 "| worlds a better / worse | sign test p (worlds) |\n"
+              << "|---|---|---|---|---|---|---|---|---|\n";
   int rows = 0;
   auto row = [&](const char* finding, const std::string& ta, const std::string& ma, const std::string& tb, const std::string& mb) {
-    const std::vector<double> d = differences(runs, ate, ta, ma, tb, mb);
+    const std::vector<std::vector<double>> by_world = differences_by_world(runs, ate, ta, ma, tb, mb);
+    const std::vector<double> d = flattened(by_world);
     if (d.empty()) return;
     ++rows;
     const PairedComparison c = compare_paired(d);
-    md << "| " << finding << " | " << ta << " map + " << ma << " − " << tb << " map + " << mb << " | " << c.pairs << " | "
-       << fixed4(c.mean) << " | " << ci(c.interval) << " | " << c.negative << " / " << c.positive << " | " << pvalue(c.p) << " |\n";
+    const std::string difference = ta + " map + " + ma + " − " + tb + " map + " + mb;
+    md << "| " << finding << " | " << difference << " | " << c.pairs << " | " << fixed4(c.mean) << " | " << ci(c.interval) << " | "
+       << c.negative << " / " << c.positive << " | " << pvalue(c.p) << " |\n";
+    const WorldComparison w = compare_over_worlds(by_world);
+    over_worlds << "| " << finding << " | " << difference << " | " << w.worlds << " | " << fixed4(w.mean) << " | " << ci(w.interval)
+                << " | " << fixed4(w.between_world_sd) << " | " << fixed4(w.lowest) << " … " << fixed4(w.highest) << " | "
+                << w.negative << " / " << w.positive << " | " << pvalue(w.p) << " |\n";
   };
   if (has(types, "static") && has(types, "baseline")) {
     for (const std::string& m : methods) row("1: static map helps", "static", m, "baseline", m);
@@ -117,7 +138,7 @@ std::string findings(const std::vector<const RunResult*>& runs, const Reference&
     return "Findings: not available (a finding pairs runs that differ in map type or method only: it needs both map types, or "
            "the baseline method and another, with runs of the same world, traversals and seed).\n";
   }
-  return md.str();
+  return md.str() + "\n" + over_worlds.str();
 }
 
 }  // namespace
@@ -174,7 +195,8 @@ std::string statistics_report(const std::vector<RunResult>& results) {
   md << "). Intervals: percentile bootstrap of the mean, " << kBootstrapResamples << " resamples, seed " << kBootstrapSeed
      << ", " << static_cast<int>(100 * kConfidenceLevel) << " %. Paired differences a − b over runs with the same world, "
      << "map traversal, localisation traversal and seed; negative = a has the lower ATE; sign test exact, two-sided, "
-     << "ties left out.\n\n";
+     << "ties left out. The findings' first table resamples runs (a claim about these worlds); the second resamples worlds, "
+     << "then runs within them (a claim about worlds in general: use it whenever the worlds disagree).\n\n";
   std::vector<std::pair<const char*, Reference>> references = {
       {"truth (the simulator's exact poses, ate_truth)", [](const RunResult& r) { return r.ate_rmse; }},
       {"radar ground truth aligned as the maps were built (the paper's protocol, ate_gt)", [](const RunResult& r) { return r.ate_gt; }}};

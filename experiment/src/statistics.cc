@@ -71,4 +71,65 @@ PairedComparison compare_paired(const std::vector<double>& d) {
   return c;
 }
 
+namespace {
+
+std::size_t draw_index(std::mt19937_64& rng, std::size_t n) {
+  const double u = std::generate_canonical<double, 53>(rng);
+  return std::min(n - 1, static_cast<std::size_t>(u * static_cast<double>(n)));
+}
+
+Interval percentile_bounds(std::vector<double> means, double level) {
+  std::sort(means.begin(), means.end());
+  const std::size_t b = means.size();
+  const double alpha = 1.0 - level, last = static_cast<double>(b - 1);
+  const auto low = static_cast<std::size_t>(std::floor(0.5 * alpha * last));
+  const auto high = static_cast<std::size_t>(std::ceil((1.0 - 0.5 * alpha) * last));
+  return {means[low], means[std::min(high, b - 1)]};
+}
+
+}  // namespace
+
+Interval cluster_bootstrap_mean_interval(const std::vector<std::vector<double>>& all_groups, double level, std::size_t resamples,
+                                         std::uint64_t seed) {
+  std::vector<const std::vector<double>*> groups;
+  for (const std::vector<double>& g : all_groups) {
+    if (!g.empty()) groups.push_back(&g);
+  }
+  if (groups.empty() || resamples == 0) return {};
+  std::mt19937_64 rng(seed);
+  std::vector<double> means(resamples);
+  for (double& m : means) {
+    double sum = 0.0;
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < groups.size(); ++k) {
+      const std::vector<double>& g = *groups[draw_index(rng, groups.size())];
+      for (std::size_t i = 0; i < g.size(); ++i) sum += g[draw_index(rng, g.size())];
+      count += g.size();
+    }
+    m = sum / static_cast<double>(count);
+  }
+  return percentile_bounds(std::move(means), level);
+}
+
+WorldComparison compare_over_worlds(const std::vector<std::vector<double>>& by_world) {
+  WorldComparison c;
+  std::vector<double> all;
+  for (const std::vector<double>& d : by_world) {
+    if (d.empty()) continue;
+    all.insert(all.end(), d.begin(), d.end());
+    c.world_means.push_back(summarize(d).mean);
+  }
+  c.worlds = c.world_means.size();
+  c.pairs = all.size();
+  if (c.worlds == 0) return c;
+  c.mean = summarize(all).mean;
+  c.interval = cluster_bootstrap_mean_interval(by_world);
+  c.between_world_sd = std::sqrt(summarize(c.world_means).variance);
+  c.lowest = *std::min_element(c.world_means.begin(), c.world_means.end());
+  c.highest = *std::max_element(c.world_means.begin(), c.world_means.end());
+  for (double m : c.world_means) c.positive += m > 0.0, c.negative += m < 0.0;
+  c.p = sign_test_p(c.positive, c.negative);
+  return c;
+}
+
 }  // namespace steadymap

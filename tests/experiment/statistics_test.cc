@@ -1,6 +1,8 @@
 // The experiment's statistics against values computed by hand on small tables.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "steadymap/experiment/statistics.h"
 
 namespace steadymap {
@@ -58,6 +60,56 @@ TEST(Statistics, PairedComparisonOfASmallTable) {
   EXPECT_GE(c.interval.high, c.mean);
   EXPECT_GE(c.interval.low, -0.4);
   EXPECT_LE(c.interval.high, 0.1);
+}
+
+TEST(Statistics, ClusterBootstrapResamplesWorldsFirst) {
+  // Worlds A = {1, 1}, B = {3, 3, 3, 3}. Resampling worlds: AA (1/4) gives mean 1, BB (1/4) mean 3,
+  // AB or BA (1/2) (2 + 12) / 6 = 7/3, whatever the runs drawn within; so the 2.5 % and 97.5 %
+  // percentiles are 1 and 3. Resampling the six runs instead: the mean is 3 − k/3 with
+  // k ~ Binomial(6, 1/3) ones, P(k ≥ 5) = 1.8 %, P(k ≥ 4) = 10 %, P(k = 0) = 8.8 %: [5/3, 3].
+  const Interval worlds = cluster_bootstrap_mean_interval({{1.0, 1.0}, {3.0, 3.0, 3.0, 3.0}});
+  EXPECT_DOUBLE_EQ(worlds.low, 1.0);
+  EXPECT_DOUBLE_EQ(worlds.high, 3.0);
+  const Interval runs = bootstrap_mean_interval({1.0, 1.0, 3.0, 3.0, 3.0, 3.0});
+  EXPECT_NEAR(runs.low, 5.0 / 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(runs.high, 3.0);
+  // Deterministic for a seed; empty worlds left out; nothing gives {0, 0}.
+  const Interval again = cluster_bootstrap_mean_interval({{1.0, 1.0}, {}, {3.0, 3.0, 3.0, 3.0}});
+  EXPECT_EQ(again.low, worlds.low);
+  EXPECT_EQ(again.high, worlds.high);
+  const Interval none = cluster_bootstrap_mean_interval({{}, {}});
+  EXPECT_EQ(none.low, 0.0);
+  EXPECT_EQ(none.high, 0.0);
+}
+
+TEST(Statistics, ComparisonOverWorldsOfATwoLevelTable) {
+  // Three worlds × three pairs: world means −0.2, 0.1, −0.4; all nine pairs −1.5 / 9.
+  // SD of the world means: deviations from −1/6 are −1/30, 8/30, −7/30, squares (1 + 64 + 49) / 900,
+  // over n − 1 = 2: 114 / 1800. Two worlds better, one worse: p = 2 · (1 + 3) / 8, capped at 1.
+  const WorldComparison w = compare_over_worlds({{-0.2, -0.1, -0.3}, {0.1, 0.2, 0.0}, {}, {-0.4, -0.5, -0.3}});
+  EXPECT_EQ(w.worlds, 3u);
+  EXPECT_EQ(w.pairs, 9u);
+  EXPECT_NEAR(w.mean, -1.5 / 9.0, 1e-12);
+  ASSERT_EQ(w.world_means.size(), 3u);
+  EXPECT_NEAR(w.world_means[0], -0.2, 1e-12);
+  EXPECT_NEAR(w.world_means[1], 0.1, 1e-12);
+  EXPECT_NEAR(w.world_means[2], -0.4, 1e-12);
+  EXPECT_NEAR(w.between_world_sd, std::sqrt(114.0 / 1800.0), 1e-12);
+  EXPECT_NEAR(w.lowest, -0.4, 1e-12);
+  EXPECT_NEAR(w.highest, 0.1, 1e-12);
+  EXPECT_EQ(w.negative, 2u);
+  EXPECT_EQ(w.positive, 1u);
+  EXPECT_DOUBLE_EQ(w.p, 1.0);
+  // The interval lies within the range of the pairs and holds the mean.
+  EXPECT_LE(w.interval.low, w.mean);
+  EXPECT_GE(w.interval.high, w.mean);
+  EXPECT_GE(w.interval.low, -0.5);
+  EXPECT_LE(w.interval.high, 0.2);
+  // Six worlds all better: the sign test over worlds reaches 2 / 64.
+  const WorldComparison six = compare_over_worlds({{-0.1}, {-0.2, -0.1}, {-0.3}, {-0.05}, {-0.2}, {-0.1, 0.1, -0.3}});
+  EXPECT_EQ(six.negative, 6u);
+  EXPECT_DOUBLE_EQ(six.p, 2.0 / 64.0);
+  EXPECT_EQ(compare_over_worlds({{0.2}}).between_world_sd, 0.0);
 }
 
 }  // namespace
