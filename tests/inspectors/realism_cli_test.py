@@ -100,9 +100,15 @@ def main():
     low = [s for s in sim["per_scan"] if s["kept_share"] is not None and s["kept_share"] < j["config"]["low_kept_share"]]
     check(by_id["low_kept"]["scans"] == len(low), f"low scans {by_id['low_kept']['scans']} against {len(low)}")
     check("Along-track information" in text, "the table by id is missing")
-    for line in text.splitlines():  # the table's row of the sim set carries its median kept share
-        if line.startswith(sim["name"]) and " sim " in line:
+    for line in text.splitlines():  # the first table's row of the sim set carries its median kept share
+        if line.startswith(sim["name"]) and " sim " in line and " robotcar " in line:
             check(f"{sim['kept_share']['median']:.3f}" in line, f"row {line!r} lacks the median kept share")
+    # The simulated traversal's ground truth, against its truth (its own section, a row per set).
+    gts = [g for g in j["ground_truths"] if g["name"] == sim["name"]]
+    check(len(gts) == 1 and gts[0]["role"] == "sim" and gts[0]["has_truth"] and gts[0]["rows"] > 0,
+          f"ground truth of the sim set: {gts}")
+    check("Ground truth (gt/radar_odometry.csv" in text, "the ground-truth section is missing")
+    check(len(sim["kept_share_by_semi_static"]) == len(j["config"]["semi_static_edges"]) + 1, "the semi-static bins")
 
     png = os.path.join(work, "png_only", os.path.basename(traversal))
     png_only_copy(traversal, png)
