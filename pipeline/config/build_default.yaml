@@ -44,6 +44,9 @@ auto_labels:                # labels from geometry for traversals without a netw
   vehicle_max_height: 2.8           # highest vehicle roof above the ground (high-roof van) [m]
   vehicle_min_visible_side: 1.5     # the longer visible side is at least a narrow car's width [m]
   vehicle_max_clearance: 0.6        # a vehicle's lowest points lie at most this above the ground [m]
+  vehicle_max_lorry_length: 12      # longest lorry or bus (96/53/EC Annex I: rigid vehicle, two-axle bus) [m]
+  vehicle_max_lorry_height: 4       # highest lorry or bus (96/53/EC Annex I) ... [m]
+  vehicle_min_lorry_length: 6       # ... taller or longer than a van: must show this much of its side [m]
   persons: false                    # also label standing persons (30); off: unreliable (docs/RESULTS.md)
   person_min_height: 1.4            # lowest head above the ground [m]
   person_max_height: 2              # highest head above the ground [m]
@@ -53,7 +56,20 @@ auto_labels:                # labels from geometry for traversals without a netw
   min_points: 5                     # smaller clusters are never vehicles or persons
   angle_step_deg: 1                 # heading resolution of the footprint fit (Zhang et al. 2017) [deg]
   box_margin: 0.1                   # points this close to a vehicle's footprint and below its top are part of it [m]
+  vehicle_floor: 0.05               # a vehicle's points lower than this above the ground are the road under it [m]
   split_cell_size: 0.2              # clusters larger than any vehicle are clustered again on this grid (0 = never) [m]
+  structure:                        # what tells a vehicle's body from hedges, walls and planters (auto_labels.h)
+    ring_step_deg: 0.6              # consecutive points at most this far apart in bearing are ring neighbours [deg]
+    scatter_step: 0.1               # a point farther than this from its ring neighbours' mean range is scattered [m]
+    max_scatter: 0.25               # vehicles have at most this share of scattered points ...
+    min_scatter_points: 10          # ... measured on at least this many points (fewer: not used)
+    low_band_top: 0.6               # top of the low band (bumpers, sills, wheels) above the ground [m]
+    min_low_share: 0.1              # vehicles have at least this share of their points up to a car's roof in it
+    body_band_top: 1.5              # top of the body band (doors, beltline) above the ground [m]
+    min_body_share: 0.25            # vehicles have at least this share of their points in it
+    column_size: 0.25               # ground cells of the gap cue [m]
+    sill_height: 0.25               # a body cell with points from vehicle_floor up to this is grounded [m]
+    max_grounded_share: 0.45        # vehicles have at most this share of grounded body cells (their wheels)
 ground:                     # ground removal (ground_segmentation.h)
   sectors: 360              # azimuth sectors
   bin_length: 1             # range bin [m]

@@ -23,16 +23,16 @@ std::string VehiclePriors::validate() const {
 }
 
 std::string StructureCues::validate() const {
-  if (!(ring_step_deg > 0.0 && ring_step_deg <= 10.0)) return "auto_labels.ring_step_deg must be in (0, 10]";
-  if (!(scatter_step > 0.0)) return "auto_labels.scatter_step must be > 0 m";
-  if (!(max_scatter >= 0.0 && max_scatter <= 1.0)) return "auto_labels.max_scatter must be in [0, 1]";
-  if (min_scatter_points < 1) return "auto_labels.min_scatter_points must be >= 1";
-  if (!(low_band_top > 0.0 && body_band_top > low_band_top)) return "auto_labels.low_band_top must be in (0, auto_labels.body_band_top)";
-  if (!(min_low_share >= 0.0 && min_low_share <= 1.0)) return "auto_labels.min_low_share must be in [0, 1]";
-  if (!(min_body_share >= 0.0 && min_body_share <= 1.0)) return "auto_labels.min_body_share must be in [0, 1]";
-  if (!(column_size > 0.0)) return "auto_labels.column_size must be > 0 m";
-  if (!(sill_height > 0.0 && sill_height < low_band_top)) return "auto_labels.sill_height must be in (0, auto_labels.low_band_top)";
-  if (!(max_grounded_share >= 0.0 && max_grounded_share <= 1.0)) return "auto_labels.max_grounded_share must be in [0, 1]";
+  if (!(ring_step_deg > 0.0 && ring_step_deg <= 10.0)) return "auto_labels.structure.ring_step_deg must be in (0, 10]";
+  if (!(scatter_step > 0.0)) return "auto_labels.structure.scatter_step must be > 0 m";
+  if (!(max_scatter >= 0.0 && max_scatter <= 1.0)) return "auto_labels.structure.max_scatter must be in [0, 1]";
+  if (min_scatter_points < 1) return "auto_labels.structure.min_scatter_points must be >= 1";
+  if (!(low_band_top > 0.0 && body_band_top > low_band_top)) return "auto_labels.structure.low_band_top must be in (0, body_band_top)";
+  if (!(min_low_share >= 0.0 && min_low_share <= 1.0)) return "auto_labels.structure.min_low_share must be in [0, 1]";
+  if (!(min_body_share >= 0.0 && min_body_share <= 1.0)) return "auto_labels.structure.min_body_share must be in [0, 1]";
+  if (!(column_size > 0.0)) return "auto_labels.structure.column_size must be > 0 m";
+  if (!(sill_height > 0.0 && sill_height < low_band_top)) return "auto_labels.structure.sill_height must be in (0, low_band_top)";
+  if (!(max_grounded_share >= 0.0 && max_grounded_share <= 1.0)) return "auto_labels.structure.max_grounded_share must be in [0, 1]";
   return "";
 }
 
