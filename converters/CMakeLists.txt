@@ -17,6 +17,7 @@ steadymap_add_library(converters
     src/point_sink.cc
     src/pose_source.cc
     src/radar_odometry.cc
+    src/ros2_messages.cc
     src/semantickitti.cc
     src/source.cc
     src/source_formats.cc

@@ -9,6 +9,7 @@ PACKAGES=(
   libceres-dev libboost-serialization-dev
   libgtest-dev libgmock-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libtbb-dev libpng-dev
+  libzstd-dev liblz4-dev   # the MCAP bag reader and writer's chunk compression (third_party/mcap)
   python3-numpy python3-h5py python3-matplotlib
   pybind11-dev python3-pybind11 python3-dev
   slurm-wlm munge parallel   # the cluster tests: a one-node Slurm cluster, GNU parallel (tests/e2e/cluster_engines.py)

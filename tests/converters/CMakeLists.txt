@@ -1,5 +1,5 @@
 steadymap_add_test(converters_tests
-  SOURCES ground_truth_test.cc gt_alignment_test.cc poses_test.cc reader_limits_test.cc readers_test.cc self_consistency_test.cc semantickitti_test.cc source_test.cc
+  SOURCES ground_truth_test.cc gt_alignment_test.cc poses_test.cc reader_limits_test.cc readers_test.cc ros2_messages_test.cc self_consistency_test.cc semantickitti_test.cc source_test.cc
           traversal_test.cc velodyne_test.cc
   LIBS steadymap::converters PNG::PNG)
 
