@@ -12,6 +12,7 @@ steadymap_add_library(experiment
     src/map_build_plan.cc
     src/plan.cc
     src/plan_checks.cc
+    src/plan_modes.cc
     src/plot.cc
     src/process.cc
     src/profiles.cc

@@ -1,3 +1,4 @@
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -22,7 +23,7 @@ void add_experiment_command(CLI::App& app) {
     std::vector<std::string> data;
     int jobs = 1;
     bool report_only = false, require_fresh = false, quiet = false;
-    PlanModeArgs plan;
+    PlanMode plan;
   };
   auto args = std::make_shared<Args>();
   reads(cmd->add_option("--config", args->config, "Experiment YAML (data_dir, map_types, methods, particles, seed, ...)"))->required();
@@ -48,7 +49,10 @@ void add_experiment_command(CLI::App& app) {
     plan.report.push_back("--report-only");
     const std::string exe = self_executable();
     write_plan_files(plan, exe);
-    if (handle_plan_modes(plan, args->plan, cluster, exe, args->require_fresh)) return;
+    if (const auto said = run_plan_mode(plan, args->plan, cluster, exe, args->require_fresh, std::filesystem::current_path().string())) {
+      std::cout << *said;
+      return;
+    }
     if (!args->report_only) {
       RunCounts counts;
       const int failed = run_with_display(plan, exe, args->jobs, args->require_fresh, args->quiet, &counts);

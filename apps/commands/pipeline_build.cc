@@ -1,5 +1,6 @@
 // steadymap build: traversals → NDT-OM map archive (baseline δm = {S,E,D} or static δm = {S}).
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <set>
@@ -29,7 +30,7 @@ struct BuildArgs {
   std::uint64_t checkpoint_every = 0, max_scans = 0;
   bool resume = false, quiet = false;
 #ifdef STEADYMAP_WITH_EXPERIMENT
-  PlanModeArgs plan;
+  PlanMode plan;
   std::string plan_dir;
   int jobs = 0;  ///< --jobs N (0: not given: one build of every traversal)
 #endif
@@ -87,7 +88,10 @@ void run_build_plan(const BuildArgs& a, const CLI::App& cmd) {
   plan.rerun.insert(plan.rerun.end(), {"--plan-dir", plan.out_dir});
   const std::string exe = self_executable();
   write_plan_files(plan, exe);
-  if (handle_plan_modes(plan, a.plan, cluster, exe, false)) return;
+  if (const auto said = run_plan_mode(plan, a.plan, cluster, exe, false, std::filesystem::current_path().string())) {
+    std::cout << *said;
+    return;
+  }
   RunCounts counts;
   const int failed = run_with_display(plan, exe, a.jobs, false, a.quiet, &counts);
   std::cout << "jobs: " << counts_line(counts) << "\n";
@@ -131,7 +135,7 @@ void add_build_command(CLI::App& app) {
     // Files named after the output (<output>.checkpoint, <output>.plan) need a real path beside it.
     const bool beside_output = a->checkpoint_every > 0 && a->checkpoint_dir.empty();
 #ifdef STEADYMAP_WITH_EXPERIMENT
-    const bool plan_beside_output = (plan_mode_requested(a->plan) || a->jobs > 0) && a->plan_dir.empty();
+    const bool plan_beside_output = (a->plan.requested() || a->jobs > 0) && a->plan_dir.empty();
 #else
     const bool plan_beside_output = false;
 #endif
@@ -140,7 +144,7 @@ void add_build_command(CLI::App& app) {
                        std::string(beside_output ? "<output>.checkpoint (give --checkpoint-dir)" : "<output>.plan (give --plan-dir)"));
     }
 #ifdef STEADYMAP_WITH_EXPERIMENT
-    if (plan_mode_requested(a->plan) || a->jobs > 0) {
+    if (a->plan.requested() || a->jobs > 0) {
       run_build_plan(*a, *cmd);
       return;
     }

@@ -20,6 +20,8 @@ struct Args {
   LocalizeOptions options;
   std::string method = "combined";
   std::string labels;
+  std::string init = "uniform";
+  bool quiet = false;
   bool json = false;
 };
 
@@ -79,9 +81,9 @@ void add_localize_command(CLI::App& app) {
   checked(cmd->add_option("--particles", o.particles, "Particles (default: config, 500)"), {1, 1e6, "", false, true});
   CLI::Option* seed = checked(cmd->add_option("--seed", o.seed, "Random seed (default: config, 1)"), {0, 1.8e19, "", false, true});
   checked(cmd->add_option("--threads", o.threads, "Threads for scoring (default: config, 2); results do not depend on it"), {1, 256, "", false, true});
-  reads(cmd->add_option("--config", o.config, "YAML: section localizer (NdtMclConfig keys) and the mapper's partition sections"));
+  reads(cmd->add_option("--config", o.config, "YAML: sections localizer (NdtMclConfig keys), quality, and partition, auto_labels, ground, cluster, tracker as in the build's config"));
   reads(cmd->add_option("--reference", o.reference, "Reference trajectory (TUM) for the initial pose and the ATE"));
-  cmd->add_option("--init", o.init, "uniform (±extent, [0, 2π): the paper) or gaussian (σ 1 m, 0.1 rad)")->capture_default_str();
+  cmd->add_option("--init", args->init, "uniform (±extent, [0, 2π): the paper) or gaussian (σ 1 m, 0.1 rad)")->capture_default_str();
   checked(cmd->add_option("--init-extent", o.init_extent, "Half side of the uniform initialisation [m]"), {0, 1e5, "m"})->capture_default_str();
   checked(cmd->add_option("--init-yaw-extent", o.init_yaw_extent,
                           "Half width of the uniform yaw interval around the initial yaw [rad] (π: all of [0, 2π), the paper)"),
@@ -91,9 +93,7 @@ void add_localize_command(CLI::App& app) {
   checked(cmd->add_option("--start-scan", o.start_scan, "Start at the K-th scan within the INS span (the initial pose is taken there)"), NumberRange{0, 1e12, "", false, true});
   checked(cmd->add_option("--max-scans", o.max_scans, "Localise at most N scans (0 = all)"), NumberRange{0, 1e12, "", false, true});
   writes(cmd->add_option("--log", o.log, "CSV with one line per scan: status, estimate, spread, match, filter time, point match, message (CONVENTIONS §4.1)"));
-  checked(cmd->add_option("--kidnap-at", o.kidnap_at, "Test aid: at scan K (counted from --start-scan) the vehicle is carried ahead by --kidnap-skip scans"), NumberRange{0, 1e12, "", false, true});
-  checked(cmd->add_option("--kidnap-skip", o.kidnap_skip, "Test aid: scans skipped at --kidnap-at (the odometry sees one ordinary step)"), NumberRange{0, 1e12, "", false, true});
-  cmd->add_flag("-q,--quiet", o.quiet, "No progress display");
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress display");
   cmd->add_flag("--strict", o.strict,
                 "Exit 1 (and write nothing) when the localisation did not work: never converged, ended lost, "
                 "started more than 30 m from every map cell, or the traversal is not on the map or does not match it "
@@ -114,8 +114,9 @@ void add_localize_command(CLI::App& app) {
     refuse_format1_map(args->options.map);
     args->options.method = parse_localize_method(args->method);
     args->options.labels = LabelSelection::parse(args->labels);
+    args->options.init = parse_localize_init(args->init);
     args->options.seed_given = seed->count() > 0;
-    const LocalizeSummary summary = run_localize(args->options, args->options.quiet ? LocalizeProgressFn{} : progress_printer());
+    const LocalizeSummary summary = run_localize(args->options, args->quiet ? LocalizeProgressFn{} : progress_printer());
     if (args->json) std::fputs(localize_summary_json(args->options, summary).c_str(), stdout);
     else if (summary.written) print_summary(args->options, summary);
     if (!summary.failure.empty()) {

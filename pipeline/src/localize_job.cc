@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -34,11 +35,11 @@ constexpr Timestamp kGapUs = 500000;  ///< INS samples further apart than this: 
 
 /// The sensor's odometry: a RobotCar traversal's INS, T_world_velo(t) = T_world_ins(t) · T_ins_velo;
 /// for other sources --odometry FILE.tum, else the poses with noise (odometry_noise.h).
-SensorTrajectory read_odometry(const LocalizeOptions& o, const Source& source, const NdtMapView& map, std::string* used) {
+SensorTrajectory read_odometry(const LocalizeOptions& o, const Source& source, const ArchiveMetadata& map, std::string* used) {
   if (source.has_odometry() || (o.odometry.empty() && source.georeferenced())) {
     PoseOptions asked;
     asked.extrinsics_dir = o.extrinsics;
-    if (source.georeferenced()) asked.world = world_frame_of_map(map.metadata(), o.map);
+    if (source.georeferenced()) asked.world = world_frame_of_map(map, o.map);
     SourcePoses odometry = source.odometry(asked);
     *used = odometry.name;
     return std::move(odometry.trajectory);
@@ -145,9 +146,9 @@ void count_status(LocalizationStatus s, LocalizeSummary* summary) {
   summary->initializing += s == LocalizationStatus::kInitializing;
 }
 
-void evaluate(const LocalizeOptions& o, const Trajectory& estimate, LocalizeSummary* summary) {
-  if (o.reference.empty()) return;
-  const EvaluationResult e = evaluate_trajectory(estimate, read_tum(o.reference));
+void evaluate(const std::optional<Trajectory>& reference, const Trajectory& estimate, LocalizeSummary* summary) {
+  if (!reference) return;
+  const EvaluationResult e = evaluate_trajectory(estimate, *reference);
   summary->has_evaluation = true;
   summary->ate_rmse = e.ate_rmse;
   summary->ate_rmse_converged = e.ate_rmse_converged;
@@ -172,19 +173,25 @@ LocalizeConfig effective_localize_config(const LocalizeOptions& o) {
 
 namespace {
 
-/// Everything one run needs, set up from the options.
+/// Everything one run needs, set up from the options; each file is read once.
 struct Job {
   explicit Job(const LocalizeOptions& o)
-      : config(effective_localize_config(o)),
-        source(open_source(o.traversal, o.source)) {
-    map = std::make_shared<NdtMapView>(o.map, config.mcl.map);
-    odometry = read_odometry(o, *source, *map, &odometry_used);
+      : config(effective_localize_config(o)), source(open_source(o.traversal, o.source)), archive(o.map) {
+    odometry = read_odometry(o, *source, archive->metadata(), &odometry_used);
+    if (!o.reference.empty()) reference = read_tum(o.reference);
+  }
+  /// The filter's view of the map; the archive opened at construction moves into it.
+  void open_map_view() {
+    map = std::make_shared<NdtMapView>(std::move(*archive), config.mcl.map);
+    archive.reset();
   }
   LocalizeConfig config;
   std::shared_ptr<const Source> source;
+  std::optional<ArchiveReader> archive;  ///< Until open_map_view().
   std::string odometry_used;
   std::shared_ptr<NdtMapView> map;
   SensorTrajectory odometry;
+  std::optional<Trajectory> reference;
 };
 
 /// ±init_extent around T0 in xy; yaw all of [0, 2π) or ±init_yaw_extent around T0's yaw.
@@ -202,24 +209,22 @@ UniformInit uniform_init(const LocalizeOptions& o, const Eigen::Isometry3d& T0) 
 Eigen::Isometry3d start_pose(const LocalizeOptions& o, const Job& job, Timestamp first, LocalizeSummary* summary) {
   Eigen::Isometry3d T0 = job.odometry.T_world_sensor(first);
   summary->init_pose_source = job.odometry_used;
-  if (!o.reference.empty() && read_tum(o.reference).at(first, &T0)) summary->init_pose_source = "reference " + o.reference;
-  summary->start_distance_to_map = distance_to_nearest_cell(o.map, T0.translation().head<2>());
+  if (job.reference && job.reference->at(first, &T0)) summary->init_pose_source = "reference " + o.reference;
+  summary->start_distance_to_map = distance_to_nearest_cell(*job.archive, T0.translation().head<2>());
   return T0;
 }
 
 /// The paper's start: around the known initial pose T0 (start_pose).
 void initialise(const LocalizeOptions& o, const Eigen::Isometry3d& T0, NdtMcl* mcl) {
-  if (o.init == "gaussian") mcl->initialize_gaussian(T0);
-  else if (o.init == "uniform") mcl->initialize_uniform(T0, uniform_init(o, T0));
-  else throw InputError("--init: expected uniform or gaussian, found " + quote_input(o.init));
+  if (o.init == LocalizeInit::kGaussian) mcl->initialize_gaussian(T0);
+  else mcl->initialize_uniform(T0, uniform_init(o, T0));
 }
 
-/// The scans in the order the vehicle sees them: all of them, or with `skip` scans cut out at
-/// `at` (a kidnapped vehicle: carried ahead while the odometry reports one ordinary step).
-std::vector<std::size_t> scan_order(std::size_t n, std::uint64_t at, std::uint64_t skip) {
+/// The scans in the order the vehicle sees them: all of them, or with the kidnapping's scans cut out.
+std::vector<std::size_t> scan_order(std::size_t n, const Kidnapping& kidnapping) {
   std::vector<std::size_t> order;
   for (std::size_t k = 0; k < n; ++k) {
-    if (skip == 0 || k < at || k >= at + skip) order.push_back(k);
+    if (kidnapping.skip == 0 || k < kidnapping.at || k >= kidnapping.at + kidnapping.skip) order.push_back(k);
   }
   return order;
 }
@@ -310,7 +315,15 @@ double median_of(std::vector<double> values) {
   return 0.5 * (lower + upper);
 }
 
-LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn& progress) {
+LocalizeInit parse_localize_init(const std::string& name) {
+  if (name == "uniform") return LocalizeInit::kUniform;
+  if (name == "gaussian") return LocalizeInit::kGaussian;
+  throw InputError("--init: expected uniform or gaussian, found " + quote_input(name));
+}
+
+const char* to_string(LocalizeInit init) { return init == LocalizeInit::kGaussian ? "gaussian" : "uniform"; }
+
+LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn& progress, const Kidnapping& kidnapping) {
   const auto start = Clock::now();
   Job job(o);
   LocalizeSummary summary;
@@ -318,11 +331,12 @@ LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn&
                                                      &summary.scans_without_odometry);
   const LocalizeQualityConfig& quality = job.config.quality;
   summary.quality = quality;
+  const Eigen::Isometry3d T0 = start_pose(o, job, stamps.front(), &summary);
+  job.open_map_view();
   const OnMapCount on_map = count_on_map(job.map->index(), traversal_positions(job, stamps, &summary.on_map_position_source),
                                          quality.on_map_margin);
   summary.on_map_positions = on_map.positions;
   summary.on_map_share = on_map.share();
-  const Eigen::Isometry3d T0 = start_pose(o, job, stamps.front(), &summary);
   if (o.strict && summary.on_map_share < quality.min_on_map_share) {  // not this map's traversal: nothing to localise
     summary.final_status = to_string(LocalizationStatus::kUninitialized);
     summary.failure = localisation_failure(summary, false);
@@ -333,7 +347,7 @@ LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn&
   SweepCompensator compensator(job.config.scans, job.source->motion_compensated());
   NdtMcl mcl(job.config.mcl, job.map);
   initialise(o, T0, &mcl);
-  const std::vector<std::size_t> order = scan_order(stamps.size(), o.kidnap_at, o.kidnap_skip);
+  const std::vector<std::size_t> order = scan_order(stamps.size(), kidnapping);
   std::vector<StampedPose> estimates;
   std::ostringstream log;
   log << "stamp_us,status,x,y,yaw,sd_xy,sd_yaw,match,scan_cells,points,filter_ms,point_match,message\n";
@@ -394,7 +408,7 @@ LocalizeSummary run_localize(const LocalizeOptions& o, const LocalizeProgressFn&
   summary.scans = order.size();
   summary.match_fraction_scans = converged_matches.size();
   summary.match_fraction_median = median_of(std::move(converged_matches));
-  evaluate(o, estimate, &summary);  // before any output: a failed evaluation leaves nothing behind
+  evaluate(job.reference, estimate, &summary);  // before any output: a failed evaluation leaves nothing behind
   summary.failure = localisation_failure(summary, true);
   summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   if (o.strict && !summary.failure.empty()) return summary;

@@ -11,8 +11,7 @@
 
 namespace steadymap {
 
-double distance_to_nearest_cell(const std::string& path, const Eigen::Vector2d& p) {
-  const ArchiveReader reader(path);
+double distance_to_nearest_cell(const ArchiveReader& reader, const Eigen::Vector2d& p) {
   std::vector<std::pair<double, TileKey>> boxes;  // (xy distance to the submap's bounds, its key)
   for (const SubmapInfo& s : reader.index()) {
     if (s.cell_count == 0) continue;

@@ -20,8 +20,11 @@ endif()
 
 # `steadymap localize` end to end on the tiny preset (about 45 s).
 if(TARGET steadymap_simulator AND TARGET steadymap)
+  # The kidnapping (a robustness experiment, not a CLI option) through its own small driver.
+  add_executable(localize_kidnapped localize_kidnapped.cc)
+  target_link_libraries(localize_kidnapped PRIVATE steadymap::pipeline)
   add_test(NAME pipeline_localize_cli
-    COMMAND ${CMAKE_COMMAND} -DSTEADYMAP=$<TARGET_FILE:steadymap> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/localize_cli
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/localize_cli.cmake)
+    COMMAND ${CMAKE_COMMAND} -DSTEADYMAP=$<TARGET_FILE:steadymap> -DKIDNAPPED=$<TARGET_FILE:localize_kidnapped>
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/localize_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/localize_cli.cmake)
   set_tests_properties(pipeline_localize_cli PROPERTIES TIMEOUT 600)
 endif()

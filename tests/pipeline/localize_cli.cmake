@@ -3,7 +3,7 @@
 # Bound: ATE RMSE after convergence < 0.5 m. Measured with seeds 1-8 on the first 300 scans:
 # 0.16-0.29 m (converged after 1.2-2.5 s); 0.5 m is under one 0.6 m map cell, and about twice
 # the worst seed.
-# Arguments: -DSTEADYMAP= -DWORK=
+# Arguments: -DSTEADYMAP= -DKIDNAPPED= (tests/pipeline/localize_kidnapped.cc) -DWORK=
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 function(run step)
@@ -74,9 +74,8 @@ endif()
 # 150 and 300 recover too (at 531 and 467), and all nine of 150/300/450 × seeds 1–3, and the
 # three in the map from the radar ground truth (README).
 run("build full" ${STEADYMAP} build --traversal ${day0} --map-type static --poses truth -q -o ${WORK}/static_full.h5)
-run("localize kidnapped" ${STEADYMAP} localize --map ${WORK}/static_full.h5 --traversal ${day1} --method combined
-    --reference ${day1}/truth/poses_velodyne.tum --init gaussian --kidnap-at 450 --kidnap-skip 20 -q -o ${WORK}/kidnapped.tum
-    --log ${WORK}/kidnapped.csv)
+run("localize kidnapped" ${KIDNAPPED} ${WORK}/static_full.h5 ${day1} ${day1}/truth/poses_velodyne.tum 450 20 1
+    ${WORK}/kidnapped.tum ${WORK}/kidnapped.csv)
 if(NOT last_output MATCHES "lost [0-9]+ \\(([0-9]+) episodes\\)" OR CMAKE_MATCH_1 LESS 1)
   message(FATAL_ERROR "kidnapped: the kidnapping was not noticed (no lost episode)")
 endif()

@@ -155,7 +155,7 @@ TEST(LocalizeQualityConfig, ReadsValidatesAndDumpsTheQualitySection) {
   EXPECT_EQ(error_of("quality:\n  point_max_mahalanobis: 0\n"),
             "loc.yaml: quality.point_max_mahalanobis (line 2): expected a positive value, found 0");
   EXPECT_EQ(error_of("quality:\n  min_match: 0.5\n"), "loc.yaml: quality.min_match (line 2): unknown key");
-  EXPECT_EQ(error_of("quality: 3\n"), "loc.yaml: quality: expected a map of keys");
+  EXPECT_EQ(error_of("quality: 3\n"), "loc.yaml: quality (line 1): expected a map of keys, found '3'");
   const std::string text = dump_localize_config_yaml(c);
   EXPECT_NE(text.find("\nquality:"), std::string::npos) << text;
   EXPECT_NE(text.find("  min_match_fraction: 0.7"), std::string::npos) << text;

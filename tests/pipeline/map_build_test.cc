@@ -613,7 +613,7 @@ TEST(Localize, TheEstimateDoesNotDependOnTheThreadsNorOnHowFarTheScanPreparation
     o.threads = threads;
     o.particles = 200;
     o.max_scans = 120;
-    o.init = "gaussian";
+    o.init = LocalizeInit::kGaussian;
     o.output = (dir / (name + ".tum")).string();
     const LocalizeSummary s = run_localize(o, [&](const LocalizeProgress& p) {
       if (filter_waits && p.scans_done % 5 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));

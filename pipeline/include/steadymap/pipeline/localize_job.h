@@ -23,6 +23,15 @@
 
 namespace steadymap {
 
+/// How the particles start around the known initial pose.
+enum class LocalizeInit {
+  kUniform,   ///< "uniform": ±init_extent in x and y, yaw in [0, 2π) (or ±init_yaw_extent): the paper.
+  kGaussian,  ///< "gaussian": σ 1 m, 0.1 rad.
+};
+/// "uniform" | "gaussian"; InputError otherwise (naming --init).
+LocalizeInit parse_localize_init(const std::string& name);
+const char* to_string(LocalizeInit init);
+
 struct LocalizeOptions {
   std::string map;        ///< Archive (.h5).
   std::string traversal;  ///< Sequence folder: a RobotCar traversal (velodyne_left, gps/ins.csv), a KITTI sequence or PCD scans.
@@ -42,7 +51,7 @@ struct LocalizeOptions {
   std::size_t threads = 0;    ///< 0: the config's.
   std::uint64_t seed = 0;
   bool seed_given = false;
-  std::string init = "uniform";  ///< "uniform" (±init_extent, [0, 2π): the paper) or "gaussian".
+  LocalizeInit init = LocalizeInit::kUniform;
   double init_extent = 20.0;     ///< [m]
   /// Half width of the uniform yaw interval around the initial pose's yaw [rad]; π (default):
   /// all of [0, 2π), as in the paper.
@@ -50,9 +59,6 @@ struct LocalizeOptions {
   std::uint64_t start_scan = 0;  ///< Index of the first usable scan localised (the start pose is taken there).
   std::uint64_t max_scans = 0;   ///< 0: all.
   std::string log;               ///< Optional CSV, one line per scan (status, spread, match, time, message).
-  std::uint64_t kidnap_at = 0;   ///< Test aid: at this scan index the vehicle is carried ahead ...
-  std::uint64_t kidnap_skip = 0; ///< ... by this many scans, the odometry seeing one ordinary step (0: off).
-  bool quiet = false;
   /// A run that did not work (LocalizeSummary::failure) writes nothing; the CLI then exits 1.
   bool strict = false;
 };
@@ -126,10 +132,19 @@ double median_of(std::vector<double> values);
 /// and --seed when given. Throws InputError on a bad file.
 LocalizeConfig effective_localize_config(const LocalizeOptions& options);
 
-/// Runs the whole job. Throws InputError on bad input (missing files, a traversal without
-/// ins.csv, labels missing for filtered/static/combined (--labels none, or a label folder without
-/// some scan's file), an INS in another UTM zone than the map).
-LocalizeSummary run_localize(const LocalizeOptions& options, const LocalizeProgressFn& progress = {});
+/// A robustness experiment, not a user option: at scan `at` (counted from start_scan) the vehicle
+/// is carried ahead by `skip` scans while the odometry reports one ordinary step (0: off).
+struct Kidnapping {
+  std::uint64_t at = 0;
+  std::uint64_t skip = 0;
+};
+
+/// Runs the whole job. The archive, the traversal's odometry and the reference are each read once.
+/// Throws InputError on bad input (missing files, a traversal without ins.csv, labels missing for
+/// filtered/static/combined (--labels none, or a label folder without some scan's file), an INS in
+/// another UTM zone than the map).
+LocalizeSummary run_localize(const LocalizeOptions& options, const LocalizeProgressFn& progress = {},
+                             const Kidnapping& kidnapping = {});
 
 /// The summary as one JSON object (`steadymap localize --json`; the keys are in CONVENTIONS §4.1).
 std::string localize_summary_json(const LocalizeOptions& options, const LocalizeSummary& summary);
