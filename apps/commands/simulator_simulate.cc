@@ -1,7 +1,9 @@
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "commands.h"
 #include "output_roles.h"
@@ -22,6 +24,11 @@ void add_simulate_command(CLI::App& app) {
     bool no_raw_png = false, raw_png = false, quiet = false;
     int days = 0, threads = 0;
     double gt_error = sim::NavConfig{}.gt_slow_xy;
+    // The world's parameters no real data fixes (CONVENTIONS 1.7): the sensitivity runs' settings.
+    std::vector<double> parking_occupancy{sim::ParkingConfig{}.occupancy_min, sim::ParkingConfig{}.occupancy_max};
+    double parking_turnover = sim::ParkingConfig{}.same_day_turnover;
+    double long_stay_presence = sim::ParkingConfig{}.long_stay_presence;
+    double label_noise = 1.0, traffic_density = 1.0;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("--preset", o->preset, "tiny (tests), demo (the README's job) or paper (the paper's 9 traversals)")
@@ -37,8 +44,30 @@ void add_simulate_command(CLI::App& app) {
                           "loop closure's 1.55 m / 2 by default; CONVENTIONS 1.5.1)"),
           {0, 100, "m", false, false})
       ->capture_default_str();
+  auto* occupancy_option = checked(cmd->add_option("--parking-occupancy", o->parking_occupancy,
+                          "Share of short-stay bays occupied, drawn per day in [MIN, MAX] (CONVENTIONS 1.7)")
+              ->expected(2),
+          {0, 1, "", false, false})
+      ->capture_default_str();
+  auto* turnover_option = checked(cmd->add_option("--parking-turnover", o->parking_turnover,
+                          "Share of short-stay bays re-drawn for a later traversal of the same day (CONVENTIONS 1.7)"),
+          {0, 1, "", false, false})
+      ->capture_default_str();
+  auto* presence_option = checked(cmd->add_option("--long-stay-presence", o->long_stay_presence,
+                          "Probability that a long-stay vehicle is in its bay on a day (CONVENTIONS 1.7)"),
+          {0, 1, "", false, false})
+      ->capture_default_str();
+  checked(cmd->add_option("--label-noise", o->label_noise,
+                          "Factor on the network-like labels' confusion rates (edge, vehicle, missed object, person, "
+                          "static as car, ground; CONVENTIONS 1.7)"),
+          {0, 4, "", false, false})
+      ->capture_default_str();
+  checked(cmd->add_option("--traffic-density", o->traffic_density,
+                          "Factor on the moving vehicles per metre of lane, both directions (CONVENTIONS 1.7)"),
+          {0.25, 4, "", false, false})
+      ->capture_default_str();
   cmd->add_flag("-q,--quiet", o->quiet, "No progress display");
-  cmd->callback([o, days_option] {
+  cmd->callback([o, days_option, occupancy_option, turnover_option, presence_option] {
     if (days_option->count() > 0 && (o->days < 1 || o->days > 3650)) {
       throw InputError("--days: expected a number of days >= 1 (at most 3650), found " + std::to_string(o->days));
     }
@@ -49,6 +78,27 @@ void add_simulate_command(CLI::App& app) {
     if (o->no_raw_png) config.raw_png = false;
     config.threads = o->threads;
     config.nav.gt_slow_xy = o->gt_error;
+    // Each setting replaces the preset's value only when given: without them the files are the preset's.
+    if (occupancy_option->count() > 0) {
+      if (o->parking_occupancy[0] > o->parking_occupancy[1]) {
+        throw InputError("--parking-occupancy: expected MIN <= MAX, found " + std::to_string(o->parking_occupancy[0]) + " " +
+                         std::to_string(o->parking_occupancy[1]));
+      }
+      config.parking.occupancy_min = o->parking_occupancy[0];
+      config.parking.occupancy_max = o->parking_occupancy[1];
+    }
+    if (turnover_option->count() > 0) config.parking.same_day_turnover = o->parking_turnover;
+    if (presence_option->count() > 0) config.parking.long_stay_presence = o->long_stay_presence;
+    if (o->label_noise != 1.0) {  // 1: the preset's rates exactly
+      for (double* rate : {&config.labels.edge_confusion, &config.labels.vehicle_confusion, &config.labels.object_miss,
+                           &config.labels.person_confusion, &config.labels.static_as_car, &config.labels.ground_confusion}) {
+        *rate = std::min(1.0, *rate * o->label_noise);
+      }
+    }
+    if (o->traffic_density != 1.0) {
+      config.traffic.same_direction_spacing /= o->traffic_density;
+      config.traffic.oncoming_spacing /= o->traffic_density;
+    }
     // The one progress display over the scans of all traversals (the ETA is the whole job's).
     sim::ProgressFn progress;
     if (!o->quiet) {
