@@ -1,6 +1,8 @@
 // results.csv and the statistics of results.md (report.h): Table III with bootstrap intervals per
-// profile and reference, and the paired differences behind the paper's three findings.
+// profile and reference (and against the truth after convergence), and the paired differences
+// behind the paper's three findings.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -19,6 +21,12 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string ci(const Interval& i) { return "[" + fixed4(i.low) + ", " + fixed4(i.high) + "]"; }
+
+std::string fixed1(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", x);
+  return buf;
+}
 
 std::string pvalue(double p) {
   char buf[32];
@@ -48,17 +56,50 @@ void add_unique(std::vector<T>* v, const T& x) {
   if (std::find(v->begin(), v->end(), x) == v->end()) v->push_back(x);
 }
 
-std::string table_iii(const std::vector<const RunResult*>& runs, const Reference& ate) {
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// Table III of one reference. A reference that is NaN for a run leaves the run out (after
+/// convergence: the runs that did not converge); then the table says how many runs converged and
+/// when, beside the ATE of those that did.
+std::string table_iii(const std::vector<const RunResult*>& runs, const Reference& ate, bool after_convergence) {
   std::vector<std::string> methods, types;
   for (const RunResult* r : runs) add_unique(&methods, r->job.method), add_unique(&types, r->job.map_type);
   std::ostringstream md;
-  md << "| method | map | n | ATE mean | ATE var | 95 % CI of the mean | converged |\n|---|---|---|---|---|---|---|\n";
+  if (after_convergence) {
+    md << "| method | map | converged | convergence time: median (lowest … highest) [s] | ATE after convergence: mean | "
+          "ATE var | 95 % CI of the mean |\n|---|---|---|---|---|---|---|\n";
+  } else {
+    md << "| method | map | n | ATE mean | ATE var | 95 % CI of the mean | converged |\n|---|---|---|---|---|---|---|\n";
+  }
   for (const std::string& m : methods) {
     for (const std::string& t : types) {
-      std::vector<double> v;
-      int converged = 0;
+      std::vector<double> v, times;
+      int converged = 0, total = 0;
       for (const RunResult* r : runs) {
-        if (r->job.method == m && r->job.map_type == t) v.push_back(ate(*r)), converged += r->converged;
+        if (r->job.method != m || r->job.map_type != t) continue;
+        ++total, converged += r->converged;
+        if (r->converged) times.push_back(r->convergence_time);
+        const double x = ate(*r);
+        if (!std::isnan(x)) v.push_back(x);
+      }
+      if (total == 0) continue;
+      if (after_convergence) {
+        md << "| " << m << " | " << t << " | " << converged << "/" << total << " | ";
+        if (times.empty()) md << "– | ";
+        else md << fixed1(median(times)) << " (" << fixed1(*std::min_element(times.begin(), times.end())) << " … "
+                << fixed1(*std::max_element(times.begin(), times.end())) << ") | ";
+        if (v.empty()) {
+          md << "– | – | – |\n";
+          continue;
+        }
+        const SampleSummary s = summarize(v);
+        md << fixed4(s.mean) << " | " << (s.n > 1 ? fixed4(s.variance) : std::string("–")) << " | "
+           << ci(bootstrap_mean_interval(v)) << " |\n";
+        continue;
       }
       if (v.empty()) continue;
       const SampleSummary s = summarize(v);
@@ -74,10 +115,13 @@ std::vector<std::vector<double>> differences_by_world(const std::vector<const Ru
                                                       const std::string& type_a, const std::string& method_a,
                                                       const std::string& type_b, const std::string& method_b) {
   // The map traversal is part of the key; a pair differs only in map type and method.
+  // A NaN (after convergence: a run that did not converge) leaves its pair out.
   std::map<PairKey, double> a, b;
   for (const RunResult* r : runs) {
-    if (r->job.map_type == type_a && r->job.method == method_a) a[pair_key(*r)] = ate(*r);
-    if (r->job.map_type == type_b && r->job.method == method_b) b[pair_key(*r)] = ate(*r);
+    const double x = ate(*r);
+    if (std::isnan(x)) continue;
+    if (r->job.map_type == type_a && r->job.method == method_a) a[pair_key(*r)] = x;
+    if (r->job.map_type == type_b && r->job.method == method_b) b[pair_key(*r)] = x;
   }
   std::vector<std::vector<double>> by_world;
   std::string world;
@@ -197,22 +241,32 @@ std::string statistics_report(const std::vector<RunResult>& results) {
      << "map traversal, localisation traversal and seed; negative = a has the lower ATE; sign test exact, two-sided, "
      << "ties left out. The findings' first table resamples runs (a claim about these worlds); the second resamples worlds, "
      << "then runs within them (a claim about worlds in general: use it whenever the worlds disagree).\n\n";
-  std::vector<std::pair<const char*, Reference>> references = {
-      {"truth (the simulator's exact poses, ate_truth)", [](const RunResult& r) { return r.ate_rmse; }},
-      {"radar ground truth aligned as the maps were built (the paper's protocol, ate_gt)", [](const RunResult& r) { return r.ate_gt; }}};
+  struct NamedReference {
+    const char* name;
+    Reference ate;
+    bool after_convergence;
+  };
+  std::vector<NamedReference> references = {
+      {"truth (the simulator's exact poses, ate_truth)", [](const RunResult& r) { return r.ate_rmse; }, false},
+      {"radar ground truth aligned as the maps were built (the paper's protocol, ate_gt)", [](const RunResult& r) { return r.ate_gt; },
+       false},
+      {"truth after convergence (the tracking phase: ATE from the convergence time on, converged runs only; findings over "
+       "the pairs where both runs converged)",
+       [](const RunResult& r) { return r.ate_after_convergence; }, true}};
   // Runs without the simulator's truth have one reference (ate_truth = ate_gt): one table, not two alike.
   if (std::none_of(results.begin(), results.end(), [](const RunResult& r) { return r.job.reference != r.job.reference_gt; })) {
     references = {{"ground truth as `align-gt` writes it (no simulator truth, ate_truth = ate_gt: a KITTI or PCD source's own poses, "
                    "a RobotCar drive's aligned radar ground truth)",
-                   [](const RunResult& r) { return r.ate_gt; }}};
+                   [](const RunResult& r) { return r.ate_gt; }, false}};
   }
   for (const std::string& p : profiles) {
     std::vector<const RunResult*> runs;
     for (const RunResult& r : results) {
       if (r.job.localizer == p) runs.push_back(&r);
     }
-    for (const auto& [name, ate] : references) {
-      md << "### Profile `" << p << "`, reference: " << name << "\n\n" << table_iii(runs, ate) << "\n" << findings(runs, ate) << "\n";
+    for (const NamedReference& ref : references) {
+      md << "### Profile `" << p << "`, reference: " << ref.name << "\n\n" << table_iii(runs, ref.ate, ref.after_convergence) << "\n"
+         << findings(runs, ref.ate) << "\n";
     }
   }
   return md.str();

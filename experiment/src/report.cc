@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -214,6 +215,9 @@ std::vector<RunResult> collect_results(const ExperimentPlan& plan, std::vector<s
       r.ate_max = j.at("ate_max").get<double>();
       r.converged = j.at("converged").get<bool>();
       r.convergence_time = j.at("convergence_time").get<double>();
+      // Not converged, or a result from before the field: no tracking phase to score.
+      r.ate_after_convergence = r.converged && j.contains("ate_rmse_converged") ? j.at("ate_rmse_converged").get<double>()
+                                                                                : std::numeric_limits<double>::quiet_NaN();
       r.wall_time = j.at("wall_time").get<double>();
       out.push_back(r);
     } catch (const nlohmann::json::exception& e) {

@@ -2,7 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
 
+#include "steadymap/experiment/report.h"
 #include "steadymap/experiment/statistics.h"
 
 namespace steadymap {
@@ -110,6 +114,54 @@ TEST(Statistics, ComparisonOverWorldsOfATwoLevelTable) {
   EXPECT_EQ(six.negative, 6u);
   EXPECT_DOUBLE_EQ(six.p, 2.0 / 64.0);
   EXPECT_EQ(compare_over_worlds({{0.2}}).between_world_sd, 0.0);
+}
+
+TEST(Statistics, TableIiiAfterConvergenceOfAHandMadeTable) {
+  // One world, baseline and static maps, method baseline, three localisation traversals (seeds
+  // 1, 2, 3). Converged runs (tracking-phase ATE, convergence time): baseline map seeds 1, 2
+  // (0.30 m, 4 s; 0.50 m, 6 s), static map seeds 1, 3 (0.20 m, 2 s; 0.40 m, 8 s). Per cell: 2 of 3
+  // converged, median time 5 s, mean 0.40 / 0.30 m, variance 0.1² · 2 / 1 = 0.02; the bootstrap of
+  // two values puts 1/4 on each alone: the interval is the two values. Finding 1 pairs seed 1 only
+  // (both converged): 0.20 − 0.30 = −0.10 m.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  struct Row {
+    const char* map;
+    std::uint64_t seed;
+    bool converged;
+    double after, time;
+  };
+  std::vector<RunResult> results;
+  for (const Row& row : std::vector<Row>{{"baseline", 1, true, 0.30, 4}, {"baseline", 2, true, 0.50, 6}, {"baseline", 3, false, nan, 0},
+                                         {"static", 1, true, 0.20, 2}, {"static", 2, false, nan, 0}, {"static", 3, true, 0.40, 8}}) {
+    RunResult r;
+    r.job.world = "w";
+    r.job.localizer = "steadymap";
+    r.job.map_traversal = "m";
+    r.job.localization_traversal = "l" + std::to_string(row.seed);
+    r.job.seed = row.seed;
+    r.job.map_type = row.map;
+    r.job.method = "baseline";
+    r.job.reference = "truth.tum";
+    r.job.reference_gt = "gt.tum";
+    r.ate_rmse = r.ate_gt = 2.0;  // the whole run's
+    r.converged = row.converged;
+    r.convergence_time = row.time;
+    r.ate_after_convergence = row.after;
+    results.push_back(r);
+  }
+  const std::string md = statistics_report(results);
+  const std::size_t at = md.find("### Profile `steadymap`, reference: truth after convergence");
+  ASSERT_NE(at, std::string::npos) << md;
+  const std::string section = md.substr(at);
+  EXPECT_NE(section.find("| baseline | baseline | 2/3 | 5.0 (4.0 … 6.0) | 0.4000 | 0.0200 | [0.3000, 0.5000] |"), std::string::npos)
+      << section;
+  EXPECT_NE(section.find("| baseline | static | 2/3 | 5.0 (2.0 … 8.0) | 0.3000 | 0.0200 | [0.2000, 0.4000] |"), std::string::npos)
+      << section;
+  EXPECT_NE(section.find("| 1: static map helps | static map + baseline − baseline map + baseline | 1 | -0.1000 | [-0.1000, -0.1000] | 1 / 0 |"),
+            std::string::npos)
+      << section;
+  // The whole-run table still counts every run.
+  EXPECT_NE(md.find("| baseline | baseline | 3 | 2.0000 | 0.0000 | [2.0000, 2.0000] | 2/3 |"), std::string::npos) << md;
 }
 
 }  // namespace

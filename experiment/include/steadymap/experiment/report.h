@@ -15,6 +15,9 @@ struct RunResult {
   double ate_rmse = 0;  ///< Against the simulator's truth (ate_truth) [m].
   double ate_gt = 0;    ///< Against the aligned radar ground truth (the paper's reference) [m].
   double rpe_rmse = 0, ate_max = 0, convergence_time = 0, wall_time = 0;
+  /// ATE against the truth from the convergence time on [m] (the tracking phase); NaN when the run
+  /// did not converge or its result predates the field.
+  double ate_after_convergence = 0;
   bool converged = false;
 };
 
@@ -29,6 +32,8 @@ void write_cells_csv(const std::string& path, const std::vector<RunResult>& resu
 /// the simulator's truth, KITTI/PCD ones, have the one, gt): Table III (mean, variance, 95 %
 /// bootstrap CI per cell) and the paired differences of the paper's three findings (CI, sign test;
 /// "not available" when no two runs pair). Pairs: same world, map traversal, localisation traversal and seed.
+/// With the truth also after convergence: the tracking phase's ATE of the converged runs, beside
+/// the convergence rate and time per cell, and the findings over the pairs where both runs converged.
 std::string statistics_report(const std::vector<RunResult>& results);
 
 /// Reads the results of the finished runs (missing ones are listed in `missing`).
