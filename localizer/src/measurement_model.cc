@@ -1,6 +1,8 @@
 #include "measurement_model.h"
 
 #include "score_math.h"
+#include "cell_bricks.h"
+#include "score_kernel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -37,7 +39,10 @@ MeasurementModel::MeasurementModel(const MeasurementConfig& config, const NdtMap
       voxel_(coarse ? map.coarse_voxel_size() : map.voxel_size()),
       inv_voxel_(1.0 / voxel_),
       d2d_(config.model == ScoreModel::kD2dNdtMcl),
-      table_(map.table(coarse)) {
+      table_(map.table(coarse)),
+      bricks_(map.bricks(coarse)),
+      locate_lanes_(locate_lanes_for_this_cpu()),
+      score_lanes_(score_lanes_for_this_cpu()) {
   offsets_.push_back({0, 0, 0});
   if (config.neighbours == MapNeighbours::kFaces) {
     for (int axis = 0; axis < 3; ++axis) {
@@ -103,7 +108,10 @@ void MeasurementModel::score_block(const double* x, const double* y, const doubl
   const bool shared = std::isfinite(covariance_yaw);
   const double c0 = std::cos(covariance_yaw), s0 = std::sin(covariance_yaw);
   BlockState b;
+  for (std::size_t i = n; i < kBlock; ++i) b.x[i] = b.y[i] = b.s[i] = 0.0, b.c[i] = 1.0;  // lanes past the particles
   for (std::size_t i = 0; i < n; ++i) {
+    b.x[i] = x[i];
+    b.y[i] = y[i];
     b.c[i] = std::cos(yaw[i]);
     b.s[i] = std::sin(yaw[i]);
     b.d2d[i] = 1.0;
@@ -114,7 +122,7 @@ void MeasurementModel::score_block(const double* x, const double* y, const doubl
     if (offsets_.size() == 1) {
       double c_shared[6];
       if (shared) rotate_covariance(p, c0, s0, c_shared);
-      score_cell_containing(p, x, y, n, shared ? c_shared : nullptr, &b);
+      score_cell_containing(p, n, shared ? c_shared : nullptr, &b);
       continue;
     }
     for (std::size_t i = 0; i < n; ++i) {
@@ -135,20 +143,12 @@ void MeasurementModel::score_block(const double* x, const double* y, const doubl
   }
 }
 
-inline void MeasurementModel::add_pair(double l, std::size_t i, BlockState* b, double* best_l) const {
-  if (!std::isfinite(l)) return;
-  *best_l = std::min(*best_l, l);
-  if (d2d_) b->d2d[i] += config_.d3 + config_.d4 * exp_non_positive(-0.5 * config_.d2 * l);
-}
-
-void MeasurementModel::score_cell_containing(const PreparedScanCell& p, const double* x, const double* y, std::size_t n,
-                                             const double* c_shared, BlockState* b) const {
+void MeasurementModel::score_cell_containing(const PreparedScanCell& p, std::size_t n, const double* c_shared,
+                                             BlockState* b) const {
   // Cell indices are taken in the packed key's offset form u = k + kPackLimit, which is positive
   // inside the packable range, so that floor is a plain truncation and the key needs no further offset.
   constexpr double kOffset = kPackLimit;
   constexpr double kLow = 2.0, kHigh = 2.0 * kPackLimit - 2.0;  // keys stay packable
-  const MapGaussian* g[kBlock];
-  double dx[kBlock], dy[kBlock];
   const double uz_real = p.az * inv_voxel_ + kOffset;
   if (!(uz_real > kLow && uz_real < kHigh)) {
     for (std::size_t i = 0; i < n; ++i) account(std::numeric_limits<double>::infinity(), i, b);
@@ -157,45 +157,62 @@ void MeasurementModel::score_cell_containing(const PreparedScanCell& p, const do
   // Signed 64-bit: x86-64 converts int64 ↔ double in one instruction, unsigned in several.
   const auto uz = static_cast<std::int64_t>(uz_real);
   const double dz = (static_cast<double>(uz) - kOffset + 0.5) * voxel_ - p.az;
-  for (std::size_t i = 0; i < n; ++i) {  // lookups
-    const double qx = b->c[i] * p.ax - b->s[i] * p.ay + x[i], qy = b->s[i] * p.ax + b->c[i] * p.ay + y[i];
-    const double ux_real = qx * inv_voxel_ + kOffset, uy_real = qy * inv_voxel_ + kOffset;
-    g[i] = nullptr;
-    if (!(ux_real > kLow && ux_real < kHigh && uy_real > kLow && uy_real < kHigh)) continue;
-    const auto ux = static_cast<std::int64_t>(ux_real), uy = static_cast<std::int64_t>(uy_real);
-    g[i] = table_.find(static_cast<std::uint64_t>((ux << 42) | (uy << 21) | uz));  // pack_key of the cell key
-    dx[i] = (static_cast<double>(ux) - kOffset + 0.5) * voxel_ - qx;  // cell centre − q; the mean offset is added below
-    dy[i] = (static_cast<double>(uy) - kOffset + 0.5) * voxel_ - qy;
-  }
-  // With c_shared, M⁻¹ depends on the map cell only: a few recent ones are kept (a converged
-  // cloud sends each scan cell into one to four map cells).
-  constexpr int kCache = 4;
-  const MapGaussian* cached[kCache] = {nullptr, nullptr, nullptr, nullptr};
-  double cached_inv[kCache][6];
-  int next = 0;
-  for (std::size_t i = 0; i < n; ++i) {  // arithmetic
-    double best_l = std::numeric_limits<double>::infinity();
-    if (const MapGaussian* m = g[i]) {
-      const double* inv = nullptr;
-      for (int e = 0; c_shared && e < kCache; ++e) {
-        if (cached[e] == m) inv = cached_inv[e];
-      }
-      if (!inv) {
-        double c_rot[6];
-        if (!c_shared) rotate_covariance(p, b->c[i], b->s[i], c_rot);
-        const double* c = c_shared ? c_shared : c_rot;
-        const double cov[6] = {m->cov[0] + c[0], m->cov[1] + c[1], m->cov[2] + c[2],
-                               m->cov[3] + c[3], m->cov[4] + c[4], m->cov[5] + c[5]};
-        inverse_sym(cov, cached_inv[next]);
-        cached[next] = m;
-        inv = cached_inv[next];
-        next = (next + 1) % kCache;
-      }
-      add_pair(quadratic(inv, dx[i] + m->mean[0], dy[i] + m->mean[1], dz + m->mean[2]), i, b, &best_l);
+  PairLanes& pairs = b->pairs;
+  // Where the block's particles put the scan cell (vectorised, score_kernel.h), then lookups one
+  // particle after the other: a particle in the same map cell as the one before (the copies of a
+  // resampled parent, a converged cloud) takes its cell without a second lookup. The particles
+  // with a pair go to the kernel's lanes, one after the other.
+  CellPlaces& at = b->places;
+  const std::size_t located = (n + kLaneMultiple - 1) / kLaneMultiple * kLaneMultiple;
+  locate_lanes_(LocateConstants{p.ax, p.ay, inv_voxel_, voxel_}, b->x, b->y, b->c, b->s, located, &at);
+  std::uint64_t last_key = kEmptyPackedKey;
+  const MapGaussian* last = nullptr;
+  std::uint8_t with_pair[kBlock];
+  std::size_t pairs_n = 0;
+  const bool dense = bricks_.dense();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!at.inside[i]) continue;
+    const std::int64_t ux = at.ux[i], uy = at.uy[i];
+    const auto key = static_cast<std::uint64_t>((ux << 42) | (uy << 21) | uz);  // pack_key of the cell key
+    if (key != last_key) {
+      last = dense ? bricks_.find(ux, uy, uz) : table_.find(key);
+      last_key = key;
     }
-    account(best_l, i, b);
+    const MapGaussian* m = last;
+    if (!m) continue;
+    const std::size_t j = pairs_n++;
+    with_pair[j] = static_cast<std::uint8_t>(i);
+    for (int k = 0; k < 6; ++k) pairs.cov[k][j] = m->cov[k];
+    // Δ = cell centre + mean offset − q, summed in the order of the scalar formula.
+    pairs.dx[j] = at.dx[i] + m->mean[0];
+    pairs.dy[j] = at.dy[i] + m->mean[1];
+    pairs.dz[j] = dz + m->mean[2];
+    pairs.c[j] = b->c[i];
+    pairs.s[j] = b->s[i];
   }
+  double best_l[kBlock];
+  for (std::size_t i = 0; i < n; ++i) best_l[i] = std::numeric_limits<double>::infinity();
+  if (pairs_n > 0) {
+    const std::size_t lanes = (pairs_n + kLaneMultiple - 1) / kLaneMultiple * kLaneMultiple;
+    for (std::size_t j = pairs_n; j < lanes; ++j) set_no_pair(j, &pairs);
+    const KernelConstants k{p.cxx, p.cxy, p.cxz, p.cyy, p.cyz, p.czz, c_shared, d2d_, -0.5 * config_.d2, config_.d3, config_.d4};
+    double term[kBlock], lane_l[kBlock];
+    score_lanes_(k, pairs, lanes, term, lane_l);
+    for (std::size_t j = 0; j < pairs_n; ++j) {
+      const std::size_t i = with_pair[j];
+      best_l[i] = lane_l[j];
+      if (d2d_ && lane_l[j] < std::numeric_limits<double>::infinity()) b->d2d[i] += term[j];  // add_pair
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) account(best_l[i], i, b);
 }
 
+void MeasurementModel::set_no_pair(std::size_t j, PairLanes* pairs) {
+  static constexpr double kIdentity[6] = {1, 0, 0, 1, 0, 1};
+  for (int k = 0; k < 6; ++k) pairs->cov[k][j] = kIdentity[k];
+  pairs->dx[j] = pairs->dy[j] = pairs->dz[j] = 0.0;
+  pairs->c[j] = 1.0;
+  pairs->s[j] = 0.0;
+}
 
 }  // namespace steadymap::internal

@@ -10,9 +10,12 @@
 #include "motion_model.h"
 #include "steadymap/localizer/ndt_map_view.h"
 #include "steadymap/localizer/ndt_mcl_config.h"
+#include "score_kernel.h"
 #include "steadymap/localizer/scan_ndt.h"
 
 namespace steadymap::internal {
+
+class CellBricks;
 
 /// A scan cell rotated by the shared roll and pitch and lifted to the vehicle's z, so that a
 /// particle only adds its yaw rotation and its (x, y).
@@ -49,21 +52,25 @@ class MeasurementModel {
   }
 
  private:
-  static constexpr std::size_t kBlock = 64;
-  /// Per-particle accumulators of one block.
+  static constexpr std::size_t kBlock = PairLanes::kMax;
+  /// Per-particle accumulators of one block, and the pairs of the scan cell being scored.
   struct BlockState {
-    double c[kBlock], s[kBlock];  ///< cos, sin of the particles' yaw
-    double d2d[kBlock], loglik[kBlock];
+    alignas(32) double x[kBlock];  ///< the particles' x [m]
+    alignas(32) double y[kBlock];  ///< y [m]
+    alignas(32) double c[kBlock];  ///< cos of the particles' yaw
+    alignas(32) double s[kBlock];  ///< sin
+    alignas(32) double d2d[kBlock];
+    double loglik[kBlock];
     std::uint32_t inliers[kBlock];
+    CellPlaces places;
+    PairLanes pairs;
   };
   void score_block(const double* x, const double* y, const double* yaw, std::size_t n,
                    const std::vector<PreparedScanCell>& cells, ParticleFit* fits, double covariance_yaw) const;
   /// The fast path of MapNeighbours::kContaining for one scan cell and a block of particles;
   /// c_shared: the scan covariance rotated once for all particles, or nullptr.
-  void score_cell_containing(const PreparedScanCell& p, const double* x, const double* y, std::size_t n,
-                             const double* c_shared, BlockState* b) const;
-  /// l of one pair from Δ and the inverse-ready adjugate of Σ_map + R·C·Rᵀ.
-  void add_pair(double l, std::size_t i, BlockState* b, double* best_l) const;
+  void score_cell_containing(const PreparedScanCell& p, std::size_t n, const double* c_shared, BlockState* b) const;
+  static void set_no_pair(std::size_t j, PairLanes* pairs);
   static void rotate_covariance(const PreparedScanCell& p, double c, double s, double* out);
   void account(double best_l, std::size_t i, BlockState* b) const;
   /// l of the best pair and Σ over pairs of the D2D term, for one transformed scan cell.
@@ -74,7 +81,10 @@ class MeasurementModel {
   double voxel_, inv_voxel_;
   bool d2d_;
   const FlatTable<MapGaussian>& table_;  ///< Of the level scored; rebuilt in place by prepare().
+  const CellBricks& bricks_;             ///< The same cells for the containing-cell lookups; likewise.
   std::vector<CellKey> offsets_;
+  LocateLanesFn locate_lanes_;  ///< Likewise.
+  ScoreLanesFn score_lanes_;  ///< The widest kernel this CPU runs (score_kernel.h); all give the same bits.
 };
 
 }  // namespace steadymap::internal

@@ -10,6 +10,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
+#include "cell_bricks.h"
 #include "steadymap/formats/core/cell_key.h"
 #include "steadymap/formats/core/error.h"
 
@@ -82,6 +83,7 @@ struct NdtMapView::Impl {
   std::vector<SubmapInfo> memory_index;
   MapViewConfig config;
   std::vector<ResidentSubmap> resident;
+  internal::CellBricks bricks, coarse_bricks;  ///< The tables' cells laid out for the scoring (cell_bricks.h)
   std::uint64_t tick = 0;
   std::size_t reads = 0;
 
@@ -185,8 +187,11 @@ void NdtMapView::rebuild_table() {
   std::size_t total = 0;
   for (const ResidentSubmap& r : impl_->resident) total += r.cells.size();
   table_.reset(total);
+  std::vector<std::pair<std::uint64_t, const MapGaussian*>> cells;
+  cells.reserve(total);
   for (const ResidentSubmap& r : impl_->resident) {
     for (const auto& [key, gaussian] : r.cells) {
+      cells.emplace_back(key, &gaussian);
       bool inserted = false;
       *table_.find_or_insert(key, &inserted) = gaussian;
       if (!inserted) {
@@ -195,6 +200,7 @@ void NdtMapView::rebuild_table() {
       }
     }
   }
+  impl_->bricks.build(cells);
   rebuild_coarse_table();
 }
 
@@ -204,13 +210,24 @@ void NdtMapView::rebuild_coarse_table() {
     for (const auto& [key, part] : r.coarse) merge_statistics(&merged[key], part.n, part.mean_vector(), part.scatter_matrix());
   }
   coarse_table_.reset(merged.size());
+  std::vector<std::pair<std::uint64_t, MapGaussian>> cells;
   for (const auto& [key, cell] : merged) {
     Eigen::Vector3d mean;
     Eigen::Matrix3d cov;
     if (!packable(key) || !cell_gaussian(cell, impl_->metadata().gaussian, &mean, &cov)) continue;
     bool inserted = false;
-    *coarse_table_.find_or_insert(pack_key(key), &inserted) = to_map_gaussian(mean, cov);
+    const MapGaussian g = to_map_gaussian(mean, cov);
+    *coarse_table_.find_or_insert(pack_key(key), &inserted) = g;
+    cells.emplace_back(pack_key(key), g);
   }
+  std::vector<std::pair<std::uint64_t, const MapGaussian*>> refs;
+  refs.reserve(cells.size());
+  for (const auto& [key, g] : cells) refs.emplace_back(key, &g);
+  impl_->coarse_bricks.build(refs);
+}
+
+const internal::CellBricks& NdtMapView::bricks(bool coarse) const {
+  return coarse && coarse_voxel_size_ != voxel_size_ ? impl_->coarse_bricks : impl_->bricks;
 }
 
 namespace {

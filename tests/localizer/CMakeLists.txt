@@ -11,6 +11,7 @@ steadymap_add_test(localizer_tests
     particles_test.cc
     pose_refinement_test.cc
     scan_ndt_test.cc
+    score_kernel_test.cc
     status_tracker_test.cc
     toy_scenario.cc
   LIBS steadymap::localizer steadymap_test_support)

@@ -22,6 +22,10 @@
 
 namespace steadymap {
 
+namespace internal {
+class CellBricks;
+}
+
 /// A map cell ready for scoring.
 struct MapGaussian {
   std::array<float, 3> mean{};  ///< Mean minus the cell centre [m, world axes] (as NdtCell::mean).
@@ -78,6 +82,8 @@ class NdtMapView {
   const FlatTable<MapGaussian>& table(bool coarse) const {
     return coarse && coarse_voxel_size_ != voxel_size_ ? coarse_table_ : table_;
   }
+  /// The same cells of a level laid out for the scoring's lookups (localizer/src/cell_bricks.h).
+  const internal::CellBricks& bricks(bool coarse) const;
 
   std::vector<TileKey> resident_tiles() const;  ///< Sorted.
   std::size_t resident_cells() const { return table_.size(); }  ///< Cells in the lookup table.
