@@ -24,6 +24,7 @@ class PointGrid {
       order_.resize(points.size());
       sorted_.resize(points.size());
       for (std::size_t i = 0; i < points.size(); ++i) order_[i] = static_cast<std::uint32_t>(i), sorted_[i] = points[i].cast<double>();
+      slot_ = order_;
       return;
     }
     Eigen::Vector2d lo = points.front().cast<double>(), hi = lo;
@@ -50,26 +51,39 @@ class PointGrid {
       order_[at] = static_cast<std::uint32_t>(i);
       sorted_[at] = points[i].cast<double>();
     }
+    slot_.resize(points.size());
+    for (std::uint32_t at = 0; at < order_.size(); ++at) slot_[order_[at]] = at;
   }
   /// Index of the nearest point within `radius` of q, or −1 (ties: the first one found). q's own
   /// cell is searched first, then the cells around it within the radius, each skipped (a whole
   /// column at once) when its box is farther than the best point so far: a dense cluster costs a
   /// few points per query, not all points within the radius.
-  int nearest(const Eigen::Vector2d& q, double radius) const {
-    if (start_.empty()) return nearest_of(q, radius * radius, 0, static_cast<std::uint32_t>(sorted_.size()), -1);
+  /// hint: a point to start from (−1: none); when within the radius its distance bounds the search
+  /// from the start, so that fewer cells are visited (the previous iteration's match, usually the
+  /// nearest again).
+  int nearest(const Eigen::Vector2d& q, double radius, int hint = -1) const {
+    double best = radius * radius;
+    int found = -1;
+    if (hint >= 0) {
+      const double d2 = (hinted(hint) - q).squaredNorm();
+      if (d2 <= best) best = d2, found = hint;
+    }
+    if (start_.empty()) return nearest_of(q, best, 0, static_cast<std::uint32_t>(sorted_.size()), found);
     const double ux = q.x() * inv_, uy = q.y() * inv_, fx = std::floor(ux), fy = std::floor(uy);
-    const int reach = std::max(1, static_cast<int>(std::ceil(radius * inv_)));  // cells the radius spans
+    int reach = std::max(1, static_cast<int>(std::ceil(radius * inv_)));  // cells the radius spans
     // Queries beyond the grid's reach (beyond int64 too) find nothing.
     if (!(fx - x0_ >= -reach && fx - x0_ < nx_ + reach && fy - y0_ >= -reach && fy - y0_ < ny_ + reach)) return -1;
     const std::int64_t kx = static_cast<std::int64_t>(fx) - x0_, ky = static_cast<std::int64_t>(fy) - y0_;
     const double rx = ux - fx, ry = uy - fy, cell2 = 1.0 / (inv_ * inv_);  // q within its cell [0, 1)², cell² [m²]
+    // Cells d > 1 columns away are at least d − 1 cells from q: beyond the best so far (the hint's
+    // distance) when d − 1 > √best / cell. They are skipped below anyway; not looping over them is
+    // cheaper (one ring more than needed, against rounding).
+    if (found >= 0) reach = std::min(reach, 2 + static_cast<int>(std::sqrt(best) * inv_));
     // Squared distance [m²] from q to the cells `d` columns (rows) away along one axis.
     const auto gap2 = [cell2](int d, double r) {
       const double g = d > 0 ? d - r : d < 0 ? r - (d + 1) : 0.0;
       return g * g * cell2;
     };
-    double best = radius * radius;
-    int found = -1;
     const auto scan = [&](std::int64_t cx, std::int64_t cy) {
       const std::size_t c = static_cast<std::size_t>(index_of(cx, cy));
       found = nearest_of(q, best, start_[c], start_[c + 1], found, &best);
@@ -87,6 +101,8 @@ class PointGrid {
     }
     return found;
   }
+  /// The point of original index i.
+  const Eigen::Vector2d& hinted(int i) const { return sorted_[slot_[static_cast<std::size_t>(i)]]; }
   /// Calls f(index) for the points within `radius` (≤ the cell size) of q.
   template <class F>
   void within(const Eigen::Vector2d& q, double radius, F&& f) const {
@@ -139,7 +155,7 @@ class PointGrid {
 
   double inv_ = 1.0;
   std::int64_t x0_ = 0, y0_ = 0, nx_ = 0, ny_ = 0;
-  std::vector<std::uint32_t> start_, order_;
+  std::vector<std::uint32_t> start_, order_, slot_;  ///< slot_: inverse of order_.
   std::vector<Eigen::Vector2d> sorted_;  ///< The points in slot order.
 };
 
@@ -180,30 +196,38 @@ Registration register_translation(const std::vector<Eigen::Vector2f>& before, co
   Registration r;
   r.shift = initial;
   if (before.empty() || after.empty()) return r;
-  // The grid's cells are as wide as the search radius (rebuilt when it shrinks: a cheap O(n) pass);
-  // half as wide costs more in cells visited than it saves in points (measured with callgrind).
+  // One grid for every radius, with cells of the last (smallest) radius; each point's search
+  // starts from its match of the previous iteration. The nearest point within the radius does not
+  // depend on the grid (only the order in which exact ties are met would), so this gives the
+  // matches of a grid per radius at a fraction of the cells and points visited (callgrind).
   constexpr double kMinCell = 1e-3;  // m
   const double info_radius = std::min(0.3, radius_start);
+  const bool point_to_line = line_weight > 0.0;
   const std::vector<Eigen::Matrix2d> info =
-      point_information(after, info_radius, std::max(info_radius, kMinCell), line_weight);
-  std::optional<PointGrid> grid;
-  double grid_radius = -1.0;
+      point_to_line ? point_information(after, info_radius, std::max(info_radius, kMinCell), line_weight) : std::vector<Eigen::Matrix2d>();
+  const PointGrid grid(after, std::max(std::min(radius_start, radius_end), kMinCell));
+  std::vector<int> match(before.size(), -1);
   for (int it = 0; it < iterations; ++it) {
     const int shrink = std::max(1, iterations / 2 - 1);
     const double radius = it >= shrink ? radius_end : radius_start + (radius_end - radius_start) * it / shrink;
-    if (radius != grid_radius) grid.emplace(after, std::max(radius, kMinCell)), grid_radius = radius;
-    // Normal equations: Σ H (q − (p + d + step)) = 0.
+    // Normal equations: Σ H (q − (p + d + step)) = 0; H = I without the point-to-line term.
     Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
     Eigen::Vector2d b = Eigen::Vector2d::Zero();
     std::size_t matched = 0;
-    for (const Eigen::Vector2f& p : before) {
-      const Eigen::Vector2d moved = p.cast<double>() + r.shift;
-      const int q = grid->nearest(moved, radius);
+    for (std::size_t i = 0; i < before.size(); ++i) {
+      const Eigen::Vector2d moved = before[i].cast<double>() + r.shift;
+      const int q = grid.nearest(moved, radius, match[i]);
+      match[i] = q;
       if (q < 0) continue;
-      A += info[q];
-      b += info[q] * (after[q].cast<double>() - moved);
+      if (point_to_line) {
+        A += info[q];
+        b += info[q] * (after[q].cast<double>() - moved);
+      } else {
+        b += after[q].cast<double>() - moved;
+      }
       ++matched;
     }
+    if (!point_to_line) A.diagonal().setConstant(static_cast<double>(matched));
     r.inlier_fraction = static_cast<double>(matched) / before.size();
     if (matched == 0) break;
     const Eigen::Vector2d step = A.ldlt().solve(b);

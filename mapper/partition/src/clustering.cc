@@ -22,9 +22,16 @@ std::string ClusterConfig::validate() const {
 
 namespace {
 
+/// floor(v) as an int for v in the int32 range (what static_cast<int32_t>(std::floor(v)) gives),
+/// without the libm call.
+std::int32_t floor_int(double v) {
+  const std::int32_t i = static_cast<std::int32_t>(v);
+  return i - (v < i ? 1 : 0);
+}
+
 /// Grid cell of p; `group` separates movable-labelled points (1) from the rest (0).
 std::uint64_t grid_key(const Eigen::Vector3f& p, double inv_cell, int group) {
-  return pack_key({static_cast<std::int32_t>(std::floor(p.x() * inv_cell)), static_cast<std::int32_t>(std::floor(p.y() * inv_cell)), group});
+  return pack_key({floor_int(p.x() * inv_cell), floor_int(p.y() * inv_cell), group});
 }
 
 /// Labels connected grid cells (8-neighbourhood) by breadth-first search, in cell order.

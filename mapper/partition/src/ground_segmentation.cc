@@ -16,13 +16,43 @@ struct Bin {
   float range = 0.0f;
 };
 
-/// Ground height (up) per bin of one sector, from its bins' lowest points (see header).
-void sector_ground_line(const Bin* bins, int n_bins, const GroundConfig& c, float* ground_up) {
+/// The horizontal range of a point: hypotf's value (glibc computes it as this double expression,
+/// rounded once to float), without its call.
+float horizontal_range(float x, float y) {
+  return static_cast<float>(std::sqrt(static_cast<double>(x) * x + static_cast<double>(y) * y));
+}
+
+/// The sector of bearing atan2(y, x) (as float, like std::atan2 of floats) among `sectors` from −π:
+/// an odd polynomial for atan on [0, 1] (Abramowitz & Stegun 4.4.49, |error| ≤ 1e-5 rad) decides,
+/// unless the bearing lies within 4e-5 rad of a sector boundary, where atan2f itself does: the
+/// same sector as atan2f for every point, at a fraction of its cost.
+int sector_of(float x, float y, double sector_scale, int sectors) {
+  constexpr double kHalfPi = 1.5707963267948966, kPi = 3.141592653589793;
+  const double ax = std::abs(static_cast<double>(x)), ay = std::abs(static_cast<double>(y));
+  const double hi = std::max(ax, ay), lo = std::min(ax, ay);
+  double u = -1.0;
+  if (hi > 0.0 && std::isfinite(hi)) {
+    const double t = lo / hi, t2 = t * t;
+    double a = t * (0.9998660 + t2 * (-0.3302995 + t2 * (0.1801410 + t2 * (-0.0851330 + t2 * 0.0208351))));
+    if (ay > ax) a = kHalfPi - a;
+    if (x < 0.0f) a = kPi - a;
+    if (y < 0.0f) a = -a;
+    u = (a + kPi) * sector_scale;
+  }
+  const double margin = 4e-5 * sector_scale;
+  const double frac = u - static_cast<double>(static_cast<int>(u));  // u ≥ 0: the cast is floor
+  if (!(u >= 0.0) || frac < margin || frac > 1.0 - margin) u = (std::atan2(y, x) + kPi) * sector_scale;
+  return std::min(std::max(static_cast<int>(u), 0), sectors - 1);
+}
+
+/// Ground height (up) per bin of one sector, from its bins' lowest points (see header). anchors:
+/// scratch.
+void sector_ground_line(const Bin* bins, int n_bins, const GroundConfig& c, float* ground_up, std::vector<int>* anchor_scratch) {
   const double prior = -c.sensor_height;
   double last_r = 0.0, last_h = prior;
   bool have = false;
-  std::vector<int> anchors;
-  anchors.reserve(16);
+  std::vector<int>& anchors = *anchor_scratch;
+  anchors.clear();
   for (int b = 0; b < n_bins; ++b) {
     if (!std::isfinite(bins[b].lowest_up) || bins[b].highest_up - bins[b].lowest_up > c.max_bin_span) continue;
     const double r = bins[b].range, h = bins[b].lowest_up;
@@ -90,10 +120,9 @@ void segment_ground(const std::vector<Eigen::Vector3f>& p_level, const GroundCon
   const double sector_scale = c.sectors / kTwoPi;
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector3f& p = p_level[i];
-    const double r = std::hypot(p.x(), p.y());
+    const double r = horizontal_range(p.x(), p.y());
     if (!(r < c.max_range)) continue;
-    int s = static_cast<int>((std::atan2(p.y(), p.x()) + kTwoPi / 2) * sector_scale);
-    s = std::min(std::max(s, 0), c.sectors - 1);
+    const int s = sector_of(p.x(), p.y(), sector_scale, c.sectors);
     const int b = std::min(static_cast<int>(r / c.bin_length), n_bins - 1);
     const std::int32_t k = s * n_bins + b;
     cell[i] = k;
@@ -106,7 +135,9 @@ void segment_ground(const std::vector<Eigen::Vector3f>& p_level, const GroundCon
     bin.highest_up = std::max(bin.highest_up, up);
   }
   std::vector<float> ground_up(bins.size());
-  for (int s = 0; s < c.sectors; ++s) sector_ground_line(&bins[s * n_bins], n_bins, c, &ground_up[s * n_bins]);
+  std::vector<int> anchors;
+  anchors.reserve(static_cast<std::size_t>(n_bins));
+  for (int s = 0; s < c.sectors; ++s) sector_ground_line(&bins[s * n_bins], n_bins, c, &ground_up[s * n_bins], &anchors);
   out->height_above_ground.assign(n, kNaN);
   out->is_ground.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
