@@ -2,14 +2,20 @@
 # chained radar ground truth aligned with Ceres), point clouds and the one PLY / PCD / PNG writer out.
 # No PCL or Ceres in the public headers; PCL I/O (the PCD writer and reader) is confined to src/pcd_io.cc, Ceres to
 # src/gt_alignment.cc.
+# ROS 2 bags: foxglove's MCAP library (third_party/mcap, header-only; its implementation in
+# src/mcap_file.cc) with zstd and lz4 chunks (Debian: libzstd-dev, liblz4-dev).
+find_library(STEADYMAP_ZSTD_LIBRARY NAMES zstd REQUIRED)
+find_library(STEADYMAP_LZ4_LIBRARY NAMES lz4 REQUIRED)
 steadymap_add_library(converters
   SOURCES
+    src/bag_writer.cc
     src/extrinsics.cc
     src/gps.cc
     src/ground_truth.cc
     src/gt_alignment.cc
     src/ins.cc
     src/ins_poses.cc
+    src/mcap_file.cc
     src/pcd_io.cc
     src/ply_io.cc
     src/png_write.cc
@@ -22,6 +28,7 @@ steadymap_add_library(converters
     src/source.cc
     src/source_formats.cc
     src/source_kitti.cc
+    src/source_mcap.cc
     src/source_pcd.cc
     src/source_robotcar.cc
     src/source_identity.cc
@@ -36,7 +43,7 @@ steadymap_add_library(converters
     src/velodyne_png.cc
     src/vo.cc
   PUBLIC_LINK steadymap::formats
-  PRIVATE_LINK PNG::PNG Ceres::ceres ${PCL_IO_LIBRARIES} ${PCL_COMMON_LIBRARIES})
+  PRIVATE_LINK PNG::PNG Ceres::ceres ${PCL_IO_LIBRARIES} ${PCL_COMMON_LIBRARIES} ${STEADYMAP_ZSTD_LIBRARY} ${STEADYMAP_LZ4_LIBRARY})
 # PCL's I/O for the one PCD writer, as SYSTEM headers so its warnings do not fail our build.
 set_source_files_properties(src/pcd_io.cc PROPERTIES COMPILE_OPTIONS "-Wno-pedantic")
-target_include_directories(steadymap_converters SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_include_directories(steadymap_converters SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/third_party/mcap/include)

@@ -39,6 +39,15 @@ inline constexpr const char* kLabelsHelp =
 /// (converters/source.h).
 inline const std::string kFormatHelp = source_format_help();
 
+/// The options of a bag (--format mcap; converters/source.h), on every command that reads a sequence.
+inline void add_bag_options(CLI::App* cmd, SourceOptions* o) {
+  cmd->add_option("--topic", o->cloud_topic, "mcap: the sensor_msgs/PointCloud2 topic of the scans; default: the bag's only one");
+  cmd->add_option("--poses-topic", o->poses_topic,
+                  "mcap: the poses from this nav_msgs/Odometry topic, or tf (/tf + /tf_static); default: the bag's only Odometry topic, else tf");
+  cmd->add_option("--odometry-topic", o->odometry_topic, "mcap: the odometry from this Odometry topic or tf; default: the poses'");
+  cmd->add_option("--bag-frame", o->fixed_frame, "mcap with tf: the fixed frame (the parent of the lidar's moving frame); default: whatever it is");
+}
+
 // pipeline_*.cc: build, partition-score, localize, merge
 void add_pipeline_commands(CLI::App& app);
 void add_config_command(CLI::App& app);  ///< config dump build|localize|experiment

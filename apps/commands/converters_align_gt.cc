@@ -15,6 +15,7 @@ namespace steadymap::cli {
 namespace {
 
 struct AlignGtArgs {
+  SourceOptions bag;
   std::string traversal, format, poses, reference, odometry = "auto", extrinsics, loss = "none", output;
   double loss_scale_m = 2.0;
 };
@@ -37,6 +38,7 @@ void add_align_gt_command(CLI::App& app) {
                   "Traversal folder (gt/radar_odometry.csv, gps/, velodyne_left.timestamps)"))
       ->required();
   cmd->add_option("--format", args->format, kFormatHelp);
+  add_bag_options(cmd, &args->bag);
   reads(cmd->add_option("--poses", args->poses, "KITTI/PCD: the sensor poses from this TUM file (z up) instead of poses.txt / VIEWPOINT"));
   reads_folder(cmd->add_option("--reference-traversal", args->reference,
                   "Traversal whose first GOOD INS pose (else first GPS fix) is the world frame; default: --traversal"));
@@ -49,7 +51,7 @@ void add_align_gt_command(CLI::App& app) {
   checked(cmd->add_option("--loss-scale", args->loss_scale_m, "Scale of the robust loss (m)"), {0, 1e6, "m", /*lo_open=*/true});
   writes(cmd->add_option("-o,--output", args->output, "Output TUM file of T_world_velo"))->required();
   cmd->callback([args] {
-    SourceOptions source_options;
+    SourceOptions source_options = args->bag;
     source_options.format = args->format;
     source_options.poses_tum = args->poses;
     const std::unique_ptr<Source> source = open_source(args->traversal, source_options);

@@ -13,6 +13,7 @@ namespace steadymap::cli {
 namespace {
 
 struct CloudArgs {
+  SourceOptions bag;
   std::string traversal, format, reference, poses = "gt", frame = "world", odometry = "auto", extrinsics, output;
   Timestamp from_us = 0, to_us = 0;
 };
@@ -25,6 +26,7 @@ void add_cloud_command(CLI::App& app) {
   auto args = std::make_shared<CloudArgs>();
   reads_folder(cmd->add_option("--traversal", args->traversal, "Traversal folder"))->required();
   cmd->add_option("--format", args->format, kFormatHelp);
+  add_bag_options(cmd, &args->bag);
   cmd->add_option("--from", args->from_us, "First scan stamp (µs, inclusive); default: the first scan");
   cmd->add_option("--to", args->to_us, "Last scan stamp (µs, inclusive); default: the last scan");
   reads(cmd->add_option("--poses", args->poses, "Poses: gt (RobotCar: aligned radar ground truth; KITTI/PCD: their own poses) or ins; KITTI/PCD: FILE.tum"));
@@ -38,7 +40,7 @@ void add_cloud_command(CLI::App& app) {
       throw InputError("cloud: expected 0 ≤ --from ≤ --to, found --from " + std::to_string(args->from_us) + " --to " +
                        std::to_string(args->to_us));
     }
-    SourceOptions source_options;
+    SourceOptions source_options = args->bag;
     source_options.format = args->format;
     CloudOptions options;
     options.poses.poses = parse_pose_argument(args->poses, {PoseSource::kGroundTruth, PoseSource::kIns}, &source_options);

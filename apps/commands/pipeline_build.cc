@@ -24,6 +24,7 @@ namespace steadymap::cli {
 namespace {
 
 struct BuildArgs {
+  SourceOptions bag;
   std::vector<std::string> traversals;
   std::string format, map_type, classes, poses = "gt", world_traversal, config, extrinsics, output, checkpoint_dir, labels;
   int threads = 0;
@@ -112,6 +113,7 @@ void add_build_command(CLI::App& app) {
   reads_folder(cmd->add_option("--labels", a->labels, kLabelsHelp));
   cmd->add_option("--classes", a->classes, "δm as letters, e.g. S or S,E (instead of --map-type)");
   cmd->add_option("--format", a->format, kFormatHelp);
+  add_bag_options(cmd, &a->bag);
   reads(cmd->add_option("--poses", a->poses, "gt: RobotCar's aligned radar ground truth, a KITTI/PCD source's own poses (default); truth: simulator "
                                                   "truth/poses_velodyne.tum; FILE.tum: a KITTI/PCD source's sensor poses (z up, like VIEWPOINT)"));
   reads(cmd->add_option("--config", a->config, "YAML configuration (see pipeline/config/build_default.yaml)"));
@@ -155,6 +157,7 @@ void add_build_command(CLI::App& app) {
     o.output = a->output;
     o.map_classes = map_classes(*a);
     o.labels = LabelSelection::parse(a->labels);
+    o.source = a->bag;
     o.source.format = a->format;
     o.poses = parse_pose_argument(a->poses, {PoseSource::kGroundTruth, PoseSource::kTruth}, &o.source);
     o.extrinsics_dir = a->extrinsics;

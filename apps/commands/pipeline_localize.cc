@@ -71,6 +71,7 @@ void add_localize_command(CLI::App& app) {
   reads(cmd->add_option("--map", o.map, "Map archive (.h5)"))->required();
   reads_folder(cmd->add_option("--traversal", o.traversal, "Sequence folder: RobotCar traversal (velodyne_left, gps/ins.csv), KITTI sequence or PCD scans; labels: see --labels"))->required();
   cmd->add_option("--format", o.source.format, kFormatHelp);
+  add_bag_options(cmd, &o.source);
   reads(cmd->add_option("--poses", o.source.poses_tum, "KITTI/PCD: the sensor poses from this TUM file (z up, like VIEWPOINT) instead of poses.txt / VIEWPOINT"));
   reads(cmd->add_option("--odometry", o.odometry, "KITTI/PCD: odometry T_world_sensor (TUM, the project's z-down frames); default: the source's poses "
                                             "with noise (2 % of the distance in x and y, yaw 0.001 rad/m + 2 % of the turn)"));

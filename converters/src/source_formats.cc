@@ -7,9 +7,10 @@ namespace steadymap {
 SourceFormat robotcar_source_format();  // source_robotcar.cc
 SourceFormat kitti_source_format();     // source_kitti.cc
 SourceFormat pcd_source_format();       // source_pcd.cc
+SourceFormat mcap_source_format();      // source_mcap.cc
 
 const std::vector<SourceFormat>& source_formats() {
-  static const std::vector<SourceFormat> formats = {robotcar_source_format(), kitti_source_format(), pcd_source_format()};
+  static const std::vector<SourceFormat> formats = {robotcar_source_format(), kitti_source_format(), pcd_source_format(), mcap_source_format()};
   return formats;
 }
 

@@ -62,7 +62,9 @@ std::string auto_description(const AutoLabelConfig& c) {
 
 TraversalLabels resolve_labels(const LabelSelection& selection, const Traversal& traversal, const std::vector<Timestamp>& stamps,
                                const AutoLabelConfig& auto_config) {
-  return resolve_labels(selection, std::shared_ptr<const Source>(open_source(traversal.dir(), {"robotcar", "", 0.1})), stamps, auto_config);
+  SourceOptions robotcar;
+  robotcar.format = "robotcar";
+  return resolve_labels(selection, std::shared_ptr<const Source>(open_source(traversal.dir(), robotcar)), stamps, auto_config);
 }
 
 TraversalLabels resolve_labels(const LabelSelection& selection, const std::shared_ptr<const Source>& source,

@@ -1,7 +1,9 @@
 steadymap_add_test(converters_tests
-  SOURCES ground_truth_test.cc gt_alignment_test.cc poses_test.cc reader_limits_test.cc readers_test.cc ros2_messages_test.cc self_consistency_test.cc semantickitti_test.cc source_test.cc
+  SOURCES bag_test.cc ground_truth_test.cc gt_alignment_test.cc poses_test.cc reader_limits_test.cc readers_test.cc ros2_messages_test.cc self_consistency_test.cc semantickitti_test.cc source_test.cc
           traversal_test.cc velodyne_test.cc
   LIBS steadymap::converters PNG::PNG)
+# bag_test.cc writes a broken bag with the vendored MCAP writer (its implementation is in converters).
+target_include_directories(converters_tests SYSTEM PRIVATE ${PROJECT_SOURCE_DIR}/third_party/mcap/include)
 
 add_test(NAME converters_cli
   COMMAND ${CMAKE_COMMAND} -DSTEADYMAP=$<TARGET_FILE:steadymap>

@@ -93,7 +93,9 @@ TEST_F(KittiSource, RefusesMissingCalibPoseCountAndShortLabels) {
   write_labels((dir_ / "labels" / "000001.label").string(), {1, 2, 3});
   const std::unique_ptr<Source> s = open_source(dir_.string());
   EXPECT_INPUT_ERROR(s->read_scan_labels(100000, 4), "000001.label", "expected 4 labels (one per scan point), found 3");
-  EXPECT_INPUT_ERROR(open_source(dir_.string(), {"pcd", "", 0.1}), dir_.string(), "expected PCD scans");
+  SourceOptions pcd;
+  pcd.format = "pcd";
+  EXPECT_INPUT_ERROR(open_source(dir_.string(), pcd), dir_.string(), "expected PCD scans");
 }
 
 TEST(KittiRealData, Sequence00PosesThroughTr) {
@@ -221,14 +223,16 @@ TEST_F(PcdSource, RefusesAPcdWithoutXyz) {
 TEST_F(ScratchFiles, DetectionNamesTheFolderAndWhatWasLookedFor) {
   EXPECT_INPUT_ERROR(open_source(dir_.string()), dir_.string(), "velodyne_left.timestamps", "velodyne/*.bin", "*.pcd");
   EXPECT_INPUT_ERROR(open_source((dir_ / "missing").string()), "missing", "expected a traversal folder");
-  EXPECT_INPUT_ERROR((void)parse_source_format("las"), "--format", "robotcar, kitti or pcd");
+  EXPECT_INPUT_ERROR((void)parse_source_format("las"), "--format", "robotcar, kitti, pcd or mcap");
   fs::create_directories(dir_ / "pcd");
   PcdScan p;
   p.points = {{1, 2, 3}};
   write_pcd_scan((dir_ / "pcd" / "000000.pcd").string(), p, "binary");
   EXPECT_EQ(detect_source_format(dir_.string()), "pcd");  // the benchmarks' <seq>/pcd/ layout
   EXPECT_EQ(detect_source_format(test::robotcar_sample()), "robotcar");
-  EXPECT_INPUT_ERROR(open_source(dir_.string(), {"kitti", "", 0.1}), "velodyne", "expected KITTI scans");
+  SourceOptions kitti;
+  kitti.format = "kitti";
+  EXPECT_INPUT_ERROR(open_source(dir_.string(), kitti), "velodyne", "expected KITTI scans");
 }
 
 }  // namespace

@@ -68,7 +68,7 @@ TEST(ExperimentDatasetIndex, BadEntriesAreRefusedNamingTheFileTheEntryAndTheReas
   const fs::path dir = test::make_kitti_dataset(test::scratch_dir("dataset_index_bad") / "data");
   const std::string at = (dir / "preset.json").string() + ": traversals[1]: ";
   EXPECT_EQ(refusal(dir, R"({"name": "01", "day": 3, "mapping": false, "path": "seq/01", "format": "velodyne"})"),
-            at + "format: expected robotcar, kitti or pcd, found 'velodyne'");
+            at + "format: expected robotcar, kitti, pcd or mcap, found 'velodyne'");
   EXPECT_EQ(refusal(dir, R"({"name": "01", "day": 3, "mapping": false, "path": "seq/01", "poses": "poses/07.tum"})"),
             at + "poses: expected a file, found none at " + (dir / "poses" / "07.tum").string());
   EXPECT_EQ(refusal(dir, R"({"name": "01", "day": 3, "mapping": "yes", "path": "seq/01"})"),

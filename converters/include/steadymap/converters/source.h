@@ -39,6 +39,15 @@ struct SourceOptions {
   std::string poses_tum;
   /// kitti and pcd without times.txt (and pcd without TUM poses): scan i is stamped i · scan_period_s [s].
   double scan_period_s = 0.1;
+  /// mcap: the sensor_msgs/msg/PointCloud2 topic of the scans; empty: the bag's only one.
+  std::string cloud_topic;
+  /// mcap: the poses from this nav_msgs/msg/Odometry topic, or "tf" (/tf + /tf_static); empty: the
+  /// bag's only Odometry topic, else tf.
+  std::string poses_topic;
+  /// mcap: the odometry (localize, the dynamic filter) from this topic or "tf"; empty: the poses'.
+  std::string odometry_topic;
+  /// mcap with tf: the fixed frame, the parent of the lidar's moving frame; empty: whatever it is.
+  std::string fixed_frame;
 };
 
 /// What a source's poses (ground_truth) and odometry are asked with.
