@@ -39,6 +39,11 @@ add_test(NAME e2e_sources
   COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/sources.py --steadymap $<TARGET_FILE:steadymap>
           --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/sources)
 set_tests_properties(e2e_sources PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 600 LABELS e2e)
+# A simulated traversal as ROS 2 bags (MCAP): the same map and localisation; broken bags refused.
+add_test(NAME e2e_bags
+  COMMAND /usr/bin/python3 -s ${CMAKE_CURRENT_SOURCE_DIR}/bags.py --steadymap $<TARGET_FILE:steadymap>
+          --data ${TINY_DATA} --work ${CMAKE_CURRENT_BINARY_DIR}/bags)
+set_tests_properties(e2e_bags PROPERTIES FIXTURES_REQUIRED tiny_data TIMEOUT 600 LABELS e2e)
 # Kill points scale with a reference run's wall time: keep the other heavy end-to-end runs apart.
 set_tests_properties(e2e_kill_resume e2e_experiment_tiny e2e_experiment_worlds PROPERTIES RESOURCE_LOCK e2e_timing)
 # Progress to a pipe: plain lines, no \r; --quiet: none.
