@@ -94,8 +94,12 @@ endif()
 
 # The Python module (after the tests: it adds its own) needs the map builder and the localize target (pipeline/).
 if(STEADYMAP_BUILD_PYTHON AND TARGET steadymap_ndt_om AND TARGET steadymap_localize)
-  set(Python3_EXECUTABLE ${STEADYMAP_PYTHON} CACHE FILEPATH "Python interpreter the module is built for" FORCE)
+  # pybind11 finds Python through FindPython: its hint is Python_EXECUTABLE (Python3_EXECUTABLE is
+  # FindPython3's), found here first so that pybind11 builds for this interpreter and not for the
+  # first python3 on PATH.
+  set(Python_EXECUTABLE ${STEADYMAP_PYTHON} CACHE FILEPATH "Python interpreter the module is built for" FORCE)
   set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
   find_package(pybind11 2.6 CONFIG QUIET)
   if(pybind11_FOUND)
     add_subdirectory(python)
