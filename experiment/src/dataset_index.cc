@@ -74,7 +74,7 @@ class EntryReader {
     e.mapping = mapping.get<bool>();
     e.path = (fs::path(data_dir_) / (has("path") ? text("path") : e.name)).string();
     std::error_code ec;
-    if (!fs::is_directory(e.path, ec)) refuse("'" + e.name + "': no folder " + e.path);
+    if (!fs::is_directory(e.path, ec) && !fs::is_regular_file(e.path, ec)) refuse("'" + e.name + "': no folder (or bag) " + e.path);
     read_source(&e);
     return e;
   }
@@ -94,6 +94,12 @@ class EntryReader {
     }
     if (has("poses")) e->poses = file("poses", false);
     if (has("odometry")) e->odometry = file("odometry", false);
+    const std::pair<const char*, std::string*> topics[] = {{"topic", &e->cloud_topic}, {"poses_topic", &e->poses_topic}, {"odometry_topic", &e->odometry_topic}};
+    for (const auto& [key, value] : topics) {
+      if (!has(key)) continue;
+      if (e->format != "mcap") refuse(std::string(key) + ": is for mcap traversals (bags); '" + e->name + "' is " + e->format);
+      *value = text(key);
+    }
     if (e->format == "robotcar") {
       if (!e->poses.empty() || !e->odometry.empty())
         refuse("poses and odometry are for kitti and pcd traversals; '" + e->name + "' is a RobotCar traversal (its poses: the aligned "

@@ -43,6 +43,10 @@ std::vector<std::string> source_args(const TraversalEntry& t) {
   std::vector<std::string> a = {"--traversal", t.path};
   if (t.format_given || !is_robotcar(t)) a.insert(a.end(), {"--format", t.format});
   if (!t.poses.empty()) a.insert(a.end(), {"--poses", t.poses});
+  for (const auto& [option, topic] : {std::pair<const char*, const std::string&>{"--topic", t.cloud_topic}, {"--poses-topic", t.poses_topic},
+                                      {"--odometry-topic", t.odometry_topic}}) {
+    if (!topic.empty()) a.insert(a.end(), {option, topic});
+  }
   return a;
 }
 

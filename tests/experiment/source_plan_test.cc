@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "steadymap/experiment/report.h"
 #include "steadymap/experiment/runner.h"
 #include "dataset_index.h"
+#include "steadymap/formats/core/error.h"
 #include "test_util.h"
 
 namespace steadymap {
@@ -177,6 +179,43 @@ TEST(ExperimentSources, KittiExperimentRunsAndItsReportSaysWhatIsNotAvailable) {
   const std::string md1 = write_reports(one, collect_results(one, &missing), warnings);
   EXPECT_NE(md1.find("Findings: not available"), std::string::npos) << md1;
   EXPECT_EQ(md1.find("| 1: static map helps |"), std::string::npos) << md1;
+}
+
+// Index entries may name ROS 2 bags: their jobs pass --format mcap and the topics the entry gives;
+// topics on another format are refused naming the entry.
+TEST(ExperimentSources, BagEntriesPassTheFormatAndTheirTopics) {
+  const fs::path dir = test::scratch_dir("experiment_bag_plan");
+  const fs::path data = dir / "data";
+  fs::create_directories(data / "bags");
+  for (const char* bag : {"a.mcap", "b.mcap"}) std::ofstream((data / "bags" / bag).string()) << "not read when the plan is made";
+  const auto index = [&](const std::string& extra) {
+    std::ofstream(data / "preset.json") << R"({"traversals": [
+      {"name": "a", "day": 0, "mapping": true, "format": "mcap", "path": "bags/a.mcap", "poses_topic": "/ground_truth", "odometry_topic": "/odom"},
+      {"name": "b", "day": 3, "mapping": false, "format": "mcap", "path": "bags/b.mcap", "topic": "/points")" + extra + "}]}";
+  };
+  index("");
+  ExperimentConfig config;
+  config.data_dir = data.string();
+  config.methods = {"baseline"};
+  const std::string out = (dir / "out").string();
+  const ExperimentPlan plan = make_plan(config, out);
+  const std::string a = (data / "bags/a.mcap").string(), b = (data / "bags/b.mcap").string();
+  EXPECT_EQ(job_named(plan, "map_data_a_baseline").argv,
+            (Argv{"build", "--traversal", a, "--format", "mcap", "--poses-topic", "/ground_truth", "--odometry-topic", "/odom", "--map-type", "baseline",
+                  "-o", out + "/data/maps/a_baseline.h5"}));
+  EXPECT_EQ(job_named(plan, "gt_data_b").argv, (Argv{"align-gt", "--traversal", b, "--format", "mcap", "--topic", "/points", "-o", out + "/data/gt/b.tum"}));
+  fs::remove_all(dir / "out");
+  std::ofstream(data / "preset.json") << R"({"traversals": [{"name": "a", "day": 0, "mapping": true, "path": "bags/a.mcap", "format": "pcd", "topic": "/x"}]})";
+  EXPECT_THROW(
+      {
+        try {
+          (void)make_plan(config, out);
+        } catch (const InputError& e) {
+          EXPECT_NE(std::string(e.what()).find("topic: is for mcap traversals (bags)"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      InputError);
 }
 
 }  // namespace

@@ -22,14 +22,17 @@ namespace steadymap {
 
 struct TraversalEntry {
   std::string name;      ///< e.g. 2019-01-10-11-46-21-radar-oxford-10k
-  std::string path;      ///< Folder of the traversal (data set folder / path, or / name).
+  std::string path;      ///< Folder of the traversal, or an MCAP bag (data set folder / path, or / name).
   int day = 0;           ///< Days since the first traversal's day.
   bool mapping = false;  ///< Maps are built from it; else it is localised.
-  /// "robotcar", "kitti" or "pcd": as given, else detected from the folder.
+  /// "robotcar", "kitti", "pcd" or "mcap": as given, else detected from the folder (or bag).
   std::string format = "robotcar";
   bool format_given = false;  ///< The index names the format (the jobs then pass --format).
   std::string poses;     ///< TUM file of the sensor poses (kitti, pcd), or "".
   std::string odometry;  ///< TUM file of the odometry (kitti, pcd), or "".
+  /// mcap (path a bag): the topics of the scans, the poses and the odometry (--topic, --poses-topic,
+  /// --odometry-topic), or "" (the bag's only one, CONVENTIONS §2.4).
+  std::string cloud_topic, poses_topic, odometry_topic;
   /// The simulator's truth of a RobotCar-layout traversal: truth/poses_velodyne.tum (score jobs and
   /// ate_truth need it), or "" when there is none.
   std::string truth;
