@@ -15,7 +15,8 @@ mapping traversal, the first other traversal is localised in that traversal's st
 and again in a static map built from the simulator's exact poses. PCL starts at the known pose,
 so compare its xy ATE with the xy ATE after convergence. The targets of the project
 (docs/RESULTS.md): build >= 10x real time and >= 10x OctoMap; localize >= 25x real time at an xy
-ATE no worse than PCL NDT's.
+ATE no worse than PCL NDT's; the paper profile (configs/localizer_paper.yaml) <= 4.5 ms per scan on
+the first --paper-scans scans.
 """
 import argparse
 import json
@@ -66,6 +67,10 @@ def main():
     ap.add_argument("--rate", type=float, default=20.0, help="scan rate [Hz] for the real-time factor (default 20)")
     ap.add_argument("--out", default="", help="keep the maps and estimates here (default: a temporary folder)")
     ap.add_argument("--octomap-scans", type=int, default=600, help="scans OctoMap inserts (default 600: it is slow)")
+    ap.add_argument("--octomap-repeat", type=int, default=3, help="OctoMap runs, the median reported (default 3)")
+    ap.add_argument("--paper-scans", type=int, default=400, help="scans the paper profile localises (default 400; 0: skip)")
+    ap.add_argument("--source", default=os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+                    help="the source tree (for configs/localizer_paper.yaml)")
     ap.add_argument("--no-peers", action="store_true", help="skip OctoMap and PCL")
     a = ap.parse_args()
     exe = os.path.join(a.bin, "steadymap")
@@ -96,12 +101,19 @@ def main():
     run([exe, "build", "--traversal", t_map, "--map-type", "static", "-q", "-o", static_map])
     octomap_rate = None
     if not a.no_peers:
-        bm = run([os.path.join(a.bin, "bench_mapping"), "--sim", t_map, "--sim-scans", str(min(n_map, a.octomap_scans)), "--repeat", "1"])
-        rates = re.findall(r"\|\s*octomap insertPointCloud\s*\|\s*([\d.]+)", bm["out"])
-        octomap_rate = float(rates[-1]) if rates else None
+        # The median of several runs, so that one slow or fast run does not decide the ratio.
+        rates = []
+        for _ in range(max(1, a.octomap_repeat)):
+            bm = run([os.path.join(a.bin, "bench_mapping"), "--sim", t_map, "--sim-scans", str(min(n_map, a.octomap_scans)),
+                      "--repeat", "1"])
+            found = re.findall(r"\|\s*octomap insertPointCloud\s*\|\s*([\d.]+)", bm["out"])
+            if found:
+                rates.append(float(found[-1]))
+        octomap_rate = sorted(rates)[len(rates) // 2] if rates else None
     for threads, runs in build_runs.items():
         best = n_map / min(r["wall"] for r in runs)
-        peer = f"{best / octomap_rate:.1f}× OctoMap ({octomap_rate:.0f} scans/s)" if octomap_rate else ""
+        peer = (f"{best / octomap_rate:.1f}× OctoMap (median of {max(1, a.octomap_repeat)}: {octomap_rate:.0f} scans/s)"
+                if octomap_rate else "")
         row(f"`build --map-type baseline --threads {threads}`", n_map, runs, peer)
 
     # ---- localize ----------------------------------------------------------------------------
@@ -126,6 +138,18 @@ def main():
         ate = (f"xy ATE {ev['ate_xy_rmse']:.3f} m; after convergence ({ev['convergence_time']:.1f} s) "
                f"xy {ev['ate_xy_rmse_converged']:.3f} m, 3-D {ev['ate_rmse_converged']:.3f} m")
         row(f"`localize --method combined --particles 500`, {label}", n_loc, runs, peer, ate)
+
+    # ---- the paper profile (configs/localizer_paper.yaml: 2000 particles, every scan cell) ------
+    # The same first scans in the radar-GT static map; its peer is PCL NDT's alignment above.
+    if a.paper_scans > 0:
+        paper = os.path.join(a.source, "configs", "localizer_paper.yaml")
+        n_paper = min(n_loc, a.paper_scans)
+        est = os.path.join(out, "estimate_paper.tum")
+        runs = [run([exe, "localize", "--map", static_map, "--traversal", t_loc, "--config", paper, "--method", "combined",
+                     "--max-scans", str(n_paper), "--reference", truth, "-q", "-o", est]) for _ in range(a.repeat)]
+        ev = json.loads(run([exe, "evaluate", "--estimate", est, "--reference", truth, "--json"])["out"])
+        row("`localize --config configs/localizer_paper.yaml --method combined`, radar-GT map", n_paper, runs,
+            "PCL NDT: the row above", f"xy ATE {ev['ate_xy_rmse']:.3f} m (the paper's NDT-MCL, uniform start)")
 
     print(f"data: {os.path.basename(os.path.normpath(a.data))} (map traversal {os.path.basename(t_map)}, {n_map} scans; "
           f"localised {os.path.basename(t_loc)}, {n_loc} scans); {os.cpu_count()} cores; best of {a.repeat}\n")
