@@ -7,7 +7,7 @@ partition's ground / clusters / tracking, scan NDT, scoring, refinement, resampl
 Library code (libm, libc, the kernel) is thus charged to the stage that called it. Prints a markdown
 table of CPU milliseconds per scan per stage and the threads that spent them, beside the wall time.
 
-    bench/profile_stages.py [--freq HZ] [--keep perf.data] -- build/bin/steadymap localize --map M ...
+    bench/profile_stages.py [--freq HZ] [--keep perf.data] [--within REGEX] -- build/bin/steadymap localize --map M ...
 
 The number of scans is read from the command's summary (`scans N` of build, the status counts of
 localize) or given with --scans. Needs `perf` (Debian package linux-perf) and a RelWithDebInfo
@@ -81,6 +81,10 @@ def main():
     ap.add_argument("--scans", type=int, default=0, help="scans of the run (default: from its summary)")
     ap.add_argument("--keep", default="", help="keep perf's data in this file")
     ap.add_argument("--detail", action="append", default=[], help="also list the leaf symbols of this stage")
+    ap.add_argument("--within", action="append", default=[],
+                    help="also the CPU ms per scan of the samples with a frame matching this regex (repeatable), "
+                         "e.g. 'Partitioner::classify' for the partition f_d alone, without the auto labeller's "
+                         "ground and clusters")
     ap.add_argument("command", nargs=argparse.REMAINDER, help="-- the command")
     a = ap.parse_args()
     cmd = a.command[1:] if a.command[:1] == ["--"] else a.command
@@ -104,7 +108,11 @@ def main():
     leaves = collections.defaultdict(collections.Counter)
     tids = []
     total = 0
+    within = [re.compile(rx) for rx in a.within]
+    within_n = [0] * len(within)
     for tid, frames in samples(data):
+        for k, rx in enumerate(within):
+            within_n[k] += any(rx.search(f) for f in frames)
         if tid not in tids:
             tids.append(tid)
         total += 1
@@ -125,6 +133,8 @@ def main():
     print("|---|---|---|---|")
     for name, n in per_stage.most_common():
         print(f"| {name} | {ms(n):.3f} | {100.0 * n / total:.1f} % | {', '.join(str(t) for t in sorted(threads[name]))} |")
+    for rx, n in zip(a.within, within_n):
+        print(f"\nwithin {rx}: {ms(n):.3f} CPU ms per scan ({100.0 * n / max(1, total):.1f} %)")
     for name in a.detail:
         print(f"\n{name}, by leaf symbol: " + "; ".join(f"{s} {100.0 * n / total:.1f} %" for s, n in leaves[name].most_common(8)))
     if other:

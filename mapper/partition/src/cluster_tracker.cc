@@ -198,16 +198,35 @@ std::vector<std::uint8_t> ClusterTracker::update(Timestamp stamp_us, const std::
     throw InputError("dynamic filter: scan stamp " + std::to_string(stamp_us) + " does not follow " + std::to_string(last_stamp_));
   }
   last_stamp_ = stamp_us;
-  // Candidate pairs within the gate, nearest first (ties by index: deterministic).
+  // Candidate pairs within the gate, nearest first (ties by index: deterministic). The clusters are
+  // bucketed by their centroid in cells wider than the gate, so a track looks at the 3 × 3 cells
+  // around its prediction only: the same pairs as against every cluster.
+  const double inv_gate = 1.0 / (1.01 * config_.gate);  // cells a little wider than the gate, against rounding
+  const auto cell_of = [inv_gate](const Eigen::Vector3d& p) {
+    return std::make_pair(static_cast<std::int64_t>(std::floor(p.x() * inv_gate)), static_cast<std::int64_t>(std::floor(p.y() * inv_gate)));
+  };
+  std::vector<std::tuple<std::int64_t, std::int64_t, std::size_t>> buckets;  // cell x, cell y, cluster
+  buckets.reserve(clusters.size());
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    const auto [cx, cy] = cell_of(clusters[c].centroid_world);
+    buckets.emplace_back(cx, cy, c);
+  }
+  std::sort(buckets.begin(), buckets.end());
   std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
   for (std::size_t t = 0; t < tracks_.size(); ++t) {
     const Track& tr = tracks_[t];
     const double dt = (stamp_us - tr.stamps_us.back()) * 1e-6;
     const Eigen::Vector3d predicted = tr.positions.back() + tr.velocity * dt;
-    for (std::size_t c = 0; c < clusters.size(); ++c) {
-      if (tr.labelled && clusters[c].labelled && tr.movable != clusters[c].movable) continue;
-      const double d = (clusters[c].centroid_world - predicted).head<2>().norm();
-      if (d <= config_.gate) pairs.emplace_back(d, t, c);
+    if (!predicted.head<2>().allFinite()) continue;
+    const auto [px, py] = cell_of(predicted);
+    for (std::int64_t cx = px - 1; cx <= px + 1; ++cx) {
+      auto it = std::lower_bound(buckets.begin(), buckets.end(), std::make_tuple(cx, py - 1, std::size_t{0}));
+      for (; it != buckets.end() && std::get<0>(*it) == cx && std::get<1>(*it) <= py + 1; ++it) {
+        const std::size_t c = std::get<2>(*it);
+        if (tr.labelled && clusters[c].labelled && tr.movable != clusters[c].movable) continue;
+        const double d = (clusters[c].centroid_world - predicted).head<2>().norm();
+        if (d <= config_.gate) pairs.emplace_back(d, t, c);
+      }
     }
   }
   std::sort(pairs.begin(), pairs.end());
