@@ -3,20 +3,26 @@
 // (64 beams) and thinned to 32 beams (every other ring, partition/vehicle_agreement.h), one row per
 // scan and pooled over the tuning scans and over the others (docs/RESULTS.md §9); the labeller's
 // time per scan (labelling only, one thread); the moving objects' points it keeps out of the
-// static class. With --traversal SIM, also a simulated traversal's auto and network-like labels
-// against its truth.
-// Usage: bench_auto_labels [DATA_DIR] [--traversal SIM_TRAVERSAL] (DATA_DIR: the shared data folder).
+// static class. With --traversal SIM (repeatable), also each simulated traversal's auto and
+// network-like labels against its truth: the car table of the pipeline, and every vehicle id
+// (vehicle recall, static precision and recall, vehicle precision) with the labeller's time.
+// Usage: bench_auto_labels [DATA_DIR] [--traversal SIM_TRAVERSAL ...] (DATA_DIR: the shared data folder).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "steadymap/converters/semantickitti.h"
 #include "steadymap/partition/auto_labels.h"
 #include "steadymap/partition/label_table.h"
 #include "steadymap/partition/vehicle_agreement.h"
+#include "steadymap/converters/truth.h"
 #include "steadymap/pipeline/auto_label_score.h"
+#include "steadymap/pipeline/build_plan.h"
+#include "steadymap/pipeline/partition_score.h"
+#include "steadymap/pipeline/scan_preparer.h"
 
 namespace {
 
@@ -52,13 +58,34 @@ struct Moving {
   std::uint64_t points[2] = {0, 0}, kept_out[2] = {0, 0};
 };
 
+/// A simulated traversal's labels (auto or its network-like ones) against its truth ids, every
+/// vehicle id; *ms: the labels' time per scan (reading, deskew and labelling; wall clock).
+VehicleAgreement simulated_vehicles(const PartitionScoreOptions& o, double* ms) {
+  BuildOptions bo = scoring_build_options(o);
+  bo.config.partition.semantic_filter = bo.config.partition.dynamic_filter = false;  // the labels only
+  const build::Plan plan = build::make_plan(bo);
+  build::ScanPreparer preparer(plan, bo.config, LabelTable::semantickitti());
+  VehicleAgreement a;
+  build::PreparedScan ps;
+  const auto start = std::chrono::steady_clock::now();
+  for (std::uint64_t g = 0; g < plan.total_scans; ++g) {
+    preparer.prepare(g, false, &ps);
+    tally_vehicles(ps.labels, read_scan_truth(truth_classes_path(o.traversal, ps.stamp_us), ps.labels.size()).ids,
+                   LabelTable::semantickitti(), &a);
+  }
+  *ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() /
+        static_cast<double>(std::max<std::uint64_t>(1, plan.total_scans));
+  return a;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string data = STEADYMAP_SHARED_DATA, traversal;
+  std::string data = STEADYMAP_SHARED_DATA;
+  std::vector<std::string> traversals;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--traversal" && i + 1 < argc) traversal = argv[++i];
+    if (a == "--traversal" && i + 1 < argc) traversals.push_back(argv[++i]);
     else data = a;
   }
   const std::string kitti = data + "/semantickitti/";
@@ -121,15 +148,25 @@ int main(int argc, char** argv) {
                 "moving-person (254) %llu of %llu\n",
                 static_cast<unsigned long long>(moving.kept_out[0]), static_cast<unsigned long long>(moving.points[0]),
                 static_cast<unsigned long long>(moving.kept_out[1]), static_cast<unsigned long long>(moving.points[1]));
-    if (!traversal.empty()) {
+    for (const std::string& traversal : traversals) {
       PartitionScoreOptions o;
       o.traversal = traversal;
       o.poses = PoseSource::kTruth;
       o.labels = LabelSelection::parse("auto");
+      std::printf("\nsimulated traversal %s\n", traversal.c_str());
       std::fputs(label_agreement_header().c_str(), stdout);
       std::fputs(label_agreement_row("simulated: auto labels", score_labels_against_truth(o)).c_str(), stdout);
       o.labels = LabelSelection::parse("");
       std::fputs(label_agreement_row("simulated: its network-like labels", score_labels_against_truth(o)).c_str(), stdout);
+      std::printf("\n| labels | points | vehicle recall (n) | static precision | static recall | vehicle precision | ms per scan (read, deskew, label) |\n");
+      std::printf("|---|---|---|---|---|---|---|\n");
+      double ms = 0.0;
+      o.labels = LabelSelection::parse("auto");
+      const VehicleAgreement automatic = simulated_vehicles(o, &ms);
+      print_row("auto", automatic, ms);
+      o.labels = LabelSelection::parse("");
+      const VehicleAgreement network = simulated_vehicles(o, &ms);
+      print_row("network-like", network, ms);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_auto_labels: %s\n", e.what());
