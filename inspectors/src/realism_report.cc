@@ -142,7 +142,11 @@ std::vector<std::pair<std::string, std::string>> ground_truth_dirs(const Realism
   for (const std::string& d : o.gt_real_dirs) add(d, "real");
   for (const std::string& d : o.real_dirs) if (has_ground_truth(d)) add(d, "real");
   for (const std::string& d : o.gt_sim_dirs) add(d, "sim");
-  for (const std::string& d : o.sim_dirs) if (has_ground_truth(d)) add(d, "sim");
+  // A --sim folder joins the ground-truth section when it is a simulated traversal (it has the truth
+  // to measure the drift against); a real one standing in for simulated scans does not.
+  for (const std::string& d : o.sim_dirs) {
+    if (has_ground_truth(d) && std::filesystem::exists(std::filesystem::path(d) / "truth" / "poses_velodyne.tum")) add(d, "sim");
+  }
   return out;
 }
 
