@@ -160,13 +160,13 @@ struct SourceFormat {
 };
 /// The registered formats, in the order detection tries them (source_formats.cc).
 const std::vector<SourceFormat>& source_formats();
-/// "robotcar, kitti or pcd".
+/// The registered names, e.g. "robotcar, kitti, pcd or mcap".
 std::string source_format_names();
 /// The help of --format, from the registry.
 std::string source_format_help();
 /// The format named `name`, nullptr when none is.
 const SourceFormat* find_source_format(const std::string& name);
-/// The format named `name`; InputError "--format: expected robotcar, kitti or pcd, found 'x'".
+/// The format named `name`; InputError "--format: expected <source_format_names()>, found 'x'".
 const SourceFormat& parse_source_format(const std::string& name);
 /// The first registered format whose layout `path` holds; InputError naming the path and what was
 /// looked for when none does.
