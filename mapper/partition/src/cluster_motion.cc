@@ -54,7 +54,7 @@ class PointGrid {
     slot_.resize(points.size());
     for (std::uint32_t at = 0; at < order_.size(); ++at) slot_[order_[at]] = at;
   }
-  /// Index of the nearest point within `radius` of q, or −1 (ties: the first one found). q's own
+  /// Index of the nearest point within `radius` of q, or −1 (ties: the hint, else the first one found). q's own
   /// cell is searched first, then the cells around it within the radius, each skipped (a whole
   /// column at once) when its box is farther than the best point so far: a dense cluster costs a
   /// few points per query, not all points within the radius.
@@ -199,7 +199,8 @@ Registration register_translation(const std::vector<Eigen::Vector2f>& before, co
   // One grid for every radius, with cells of the last (smallest) radius; each point's search
   // starts from its match of the previous iteration. The nearest point within the radius does not
   // depend on the grid (only the order in which exact ties are met would), so this gives the
-  // matches of a grid per radius at a fraction of the cells and points visited (callgrind).
+  // matches of a grid per radius without rebuilding it and with fewer points compared (callgrind:
+  // a tenth fewer instructions in the registration).
   constexpr double kMinCell = 1e-3;  // m
   const double info_radius = std::min(0.3, radius_start);
   const bool point_to_line = line_weight > 0.0;
