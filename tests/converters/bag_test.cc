@@ -3,7 +3,10 @@
 // agrees to 1e-9; broken bags are refused naming the file and the record.
 #include "steadymap/converters/bag_writer.h"
 
+#include <cmath>
 #include <fstream>
+#include <map>
+#include <tuple>
 
 #include <mcap/writer.hpp>
 
@@ -166,6 +169,84 @@ TEST(Bag, BrokenBagsAreRefusedNamingTheRecord) {
   const std::string unknown = (dir / "unknown.mcap").string();
   write_bytes(unknown, z);
   EXPECT_INPUT_ERROR(open_source(unknown, bag("/odom")), "unknown.mcap", "chunk at byte", "expected the compression zstd, lz4 or none, found 'zzzz'");
+}
+
+/// A bag of one message per (topic, type, bytes), log times 1 s apart.
+void write_raw_bag(const std::string& path, const std::vector<std::tuple<std::string, const char*, const char*, std::vector<std::uint8_t>>>& messages) {
+  mcap::McapWriter writer;
+  ASSERT_TRUE(writer.open(path, mcap::McapWriterOptions("ros2")).ok());
+  std::map<std::string, mcap::ChannelId> channels;
+  std::uint64_t t = 1000000000;
+  for (const auto& [topic, type, definition, bytes] : messages) {
+    if (!channels.count(topic)) {
+      mcap::Schema schema(type, "ros2msg", definition);
+      writer.addSchema(schema);
+      mcap::Channel channel(topic, "cdr", schema.id);
+      writer.addChannel(channel);
+      channels[topic] = channel.id;
+    }
+    mcap::Message m;
+    m.channelId = channels[topic];
+    m.sequence = 0;
+    m.logTime = m.publishTime = t += 1000000000;
+    m.data = reinterpret_cast<const std::byte*>(bytes.data());
+    m.dataSize = bytes.size();
+    ASSERT_TRUE(writer.write(m).ok());
+  }
+  writer.close();
+}
+
+// A driver's layout: big-endian data, fields in another order at their own offsets (float64 x y z
+// after a uint32 time in ns and an intensity byte), 2 × 2 points with padding and a no-return (NaN).
+TEST(Bag, AnyFieldLayoutAndByteOrderAsTheMessageDeclares) {
+  ros2::PointCloud2 c;
+  c.header = {{5, 0}, "os_lidar"};
+  c.height = 2;
+  c.width = 2;
+  c.fields = {{"t", 0, ros2::kUint32, 1}, {"intensity", 4, ros2::kUint8, 1}, {"z", 8, ros2::kFloat64, 1}, {"y", 16, ros2::kFloat64, 1},
+              {"x", 24, ros2::kFloat64, 1}};
+  c.is_bigendian = true;
+  c.point_step = 40;  // 8 bytes of padding after x
+  c.row_step = 88;    // 8 bytes of padding after each row
+  c.data.assign(176, 0);
+  const auto put = [&](std::size_t at, const void* v, std::size_t n) {
+    const auto* b = static_cast<const std::uint8_t*>(v);
+    for (std::size_t i = 0; i < n; ++i) c.data[at + i] = b[n - 1 - i];  // big endian
+  };
+  const double xyz[4][3] = {{1.5, 2.0, -0.25}, {-3.0, 0.5, 1.0}, {std::nan(""), 0, 0}, {10.0, -10.0, 2.5}};
+  for (int k = 0; k < 4; ++k) {
+    const std::size_t at = static_cast<std::size_t>(k / 2) * 88 + static_cast<std::size_t>(k % 2) * 40;
+    const std::uint32_t t_ns = 1000000u * static_cast<std::uint32_t>(k);  // k ms after the stamp
+    const std::uint8_t intensity = static_cast<std::uint8_t>(50 + k);
+    put(at, &t_ns, 4);
+    put(at + 4, &intensity, 1);
+    put(at + 8, &xyz[k][2], 8);
+    put(at + 16, &xyz[k][1], 8);
+    put(at + 24, &xyz[k][0], 8);
+  }
+  ros2::TFMessage tf;
+  for (int k = 0; k < 3; ++k) {
+    ros2::TransformStamped ts;
+    ts.header = {{4 + k, 0}, "odom"};
+    ts.child_frame_id = "os_lidar";
+    ts.translation = Eigen::Vector3d(k, 0, 0);
+    tf.transforms.push_back(ts);
+  }
+  const std::string path = (test::scratch_dir("converters_bag_layout") / "layout.mcap").string();
+  write_raw_bag(path, {{"/tf", "tf2_msgs/msg/TFMessage", ros2::kTFMessageDefinition, ros2::encode(tf)},
+                       {"/os/points", "sensor_msgs/msg/PointCloud2", ros2::kPointCloud2Definition, ros2::encode(c)}});
+  const std::unique_ptr<Source> s = open_source(path);
+  ASSERT_EQ(s->stamps(), std::vector<Timestamp>{5000000});
+  const VelodyneScan scan = s->read_scan(5000000);
+  ASSERT_EQ(scan.size(), 3u);  // the no-return left out
+  EXPECT_EQ(scan.points_sensor[0], Eigen::Vector3f(1.5f, -2.0f, 0.25f));  // z up → z down
+  EXPECT_EQ(scan.points_sensor[1], Eigen::Vector3f(-3.0f, -0.5f, -1.0f));
+  EXPECT_EQ(scan.points_sensor[2], Eigen::Vector3f(10.0f, 10.0f, -2.5f));
+  EXPECT_EQ(scan.intensity, (std::vector<float>{50, 51, 53}));
+  EXPECT_EQ(scan.point_stamps_us, (std::vector<Timestamp>{5000000, 5001000, 5003000}));
+  EXPECT_FALSE(s->motion_compensated());
+  // the lidar frame moves in /tf itself: its poses are the transforms, 1 m a second along x (ROS) = x
+  EXPECT_NEAR(s->ground_truth({}).trajectory.T_world_sensor(5500000).translation().x(), 1.5, 1e-12);
 }
 
 TEST(Bag, APointCloudWithLessDataThanItsRowsIsRefused) {
