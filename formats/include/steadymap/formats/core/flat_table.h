@@ -31,14 +31,6 @@ class FlatTable {
     set_capacity(capacity);
     size_ = 0;
   }
-  /// Mean number of slots a successful find() inspects (1 = no collision): a diagnostic of the hash.
-  double mean_probe_length() const {
-    std::size_t total = 0;
-    for (std::size_t i = 0; i < slots_.size(); ++i) {
-      if (slots_[i].key != kEmptyPackedKey) total += ((i - index_of(slots_[i].key)) & mask_) + 1;
-    }
-    return size_ ? static_cast<double>(total) / static_cast<double>(size_) : 0.0;
-  }
   std::size_t capacity() const { return slots_.size(); }
   std::size_t memory_bytes() const { return slots_.capacity() * sizeof(Slot); }
   /// Empties the table, keeping its capacity (cost proportional to the capacity).

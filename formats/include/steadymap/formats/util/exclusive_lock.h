@@ -17,8 +17,6 @@ class ExclusiveLock {
   ExclusiveLock(const ExclusiveLock&) = delete;
   ExclusiveLock& operator=(const ExclusiveLock&) = delete;
 
-  const std::string& lock_path() const { return lock_path_; }
-
  private:
   std::string lock_path_;
   int fd_ = -1;
