@@ -1,6 +1,6 @@
 // The auto labeller (mapper/partition/auto_labels.h) against real labels: every labelled
 // SemanticKITTI scan of ../shared/data/semantickitti with at least 1000 points, as recorded
-// (64 beams) and thinned to 32 beams (every other ring, partition/vehicle_agreement.h), one row per
+// (64 beams) and thinned to 32 beams (every other ring, partition/label_agreement.h), one row per
 // scan and pooled over the tuning scans and over the others (docs/RESULTS.md §9); the labeller's
 // time per scan (labelling only, one thread); the moving objects' points it keeps out of the
 // static class. With --traversal SIM (repeatable), also each simulated traversal's auto and
@@ -17,7 +17,7 @@
 #include "steadymap/converters/semantickitti.h"
 #include "steadymap/partition/auto_labels.h"
 #include "steadymap/partition/label_table.h"
-#include "steadymap/partition/vehicle_agreement.h"
+#include "steadymap/partition/label_agreement.h"
 #include "steadymap/converters/truth.h"
 #include "steadymap/pipeline/auto_label_score.h"
 #include "steadymap/pipeline/build_plan.h"
@@ -45,7 +45,7 @@ const RealScan kScans[] = {
     {"ssc_seq08_loop_pair/001500", "ssc_seq08_loop_pair/001500", "ssc_seq08_loop_pair/001500", false},
 };
 
-void print_row(const std::string& name, const VehicleAgreement& a, double ms) {
+void print_row(const std::string& name, const LabelAgreement& a, double ms) {
   std::printf("| %s | %llu | %.3f (%llu) | %.4f | %.4f | %.3f |", name.c_str(), static_cast<unsigned long long>(a.points),
               a.vehicle_recall(), static_cast<unsigned long long>(a.vehicle), a.static_precision(), a.static_recall(),
               a.vehicle_precision());
@@ -58,25 +58,6 @@ struct Moving {
   std::uint64_t points[2] = {0, 0}, kept_out[2] = {0, 0};
 };
 
-/// A simulated traversal's labels (auto or its network-like ones) against its truth ids, every
-/// vehicle id; *ms: the labels' time per scan (reading, deskew and labelling; wall clock).
-VehicleAgreement simulated_vehicles(const PartitionScoreOptions& o, double* ms) {
-  BuildOptions bo = scoring_build_options(o);
-  bo.config.partition.semantic_filter = bo.config.partition.dynamic_filter = false;  // the labels only
-  const build::Plan plan = build::make_plan(bo);
-  build::ScanPreparer preparer(plan, bo.config, LabelTable::semantickitti());
-  VehicleAgreement a;
-  build::PreparedScan ps;
-  const auto start = std::chrono::steady_clock::now();
-  for (std::uint64_t g = 0; g < plan.total_scans; ++g) {
-    preparer.prepare(g, false, &ps);
-    tally_vehicles(ps.labels, read_scan_truth(truth_classes_path(o.traversal, ps.stamp_us), ps.labels.size()).ids,
-                   LabelTable::semantickitti(), &a);
-  }
-  *ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() /
-        static_cast<double>(std::max<std::uint64_t>(1, plan.total_scans));
-  return a;
-}
 
 }  // namespace
 
@@ -96,7 +77,7 @@ int main(int argc, char** argv) {
     AutoLabeller labeller(config.auto_labels, config.partition.dynamic.ground, config.partition.dynamic.cluster);
     std::printf("| scan | beams | points | vehicle recall (n) | static precision | static recall | vehicle precision | ms per scan (labeller) |\n");
     std::printf("|---|---|---|---|---|---|---|---|\n");
-    VehicleAgreement pooled[2][2];  // [tuning][beams 64, 32]
+    LabelAgreement pooled[2][2];  // [tuning][beams 64, 32]
     Moving moving;
     double ms_64 = 0.0, points_64 = 0.0;
     for (const RealScan& s : kScans) {
@@ -120,8 +101,8 @@ int main(int argc, char** argv) {
           labeller.label(points, T_level_sensor, &labels);
           best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
         }
-        VehicleAgreement a;
-        tally_vehicles(labels, truth, table, &a);
+        LabelAgreement a;
+        tally_agreement(labels, truth, table, &a);
         pooled[s.tuning ? 1 : 0][beams == 64 ? 0 : 1] += a;
         print_row(std::string(s.name) + (s.tuning ? " (tuning)" : "") + " | " + std::to_string(beams), a, best);
         if (beams == 64) {
@@ -154,19 +135,24 @@ int main(int argc, char** argv) {
       o.poses = PoseSource::kTruth;
       o.labels = LabelSelection::parse("auto");
       std::printf("\nsimulated traversal %s\n", traversal.c_str());
+      // The traversal's auto labels and its network-like ones against its truth ids, every vehicle id;
+      // ms: the labels' time per scan (reading, deskew and labelling; wall clock).
+      const std::uint64_t scans = std::max<std::uint64_t>(1, build::make_plan(scoring_build_options(o)).total_scans);
+      LabelAgreement agreement[2];
+      double ms[2] = {0.0, 0.0};
+      for (int k = 0; k < 2; ++k) {
+        o.labels = LabelSelection::parse(k == 0 ? "auto" : "");
+        const auto start = std::chrono::steady_clock::now();
+        agreement[k] = score_labels_against_truth(o);
+        ms[k] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / static_cast<double>(scans);
+      }
       std::fputs(label_agreement_header().c_str(), stdout);
-      std::fputs(label_agreement_row("simulated: auto labels", score_labels_against_truth(o)).c_str(), stdout);
-      o.labels = LabelSelection::parse("");
-      std::fputs(label_agreement_row("simulated: its network-like labels", score_labels_against_truth(o)).c_str(), stdout);
+      std::fputs(label_agreement_row("simulated: auto labels", agreement[0]).c_str(), stdout);
+      std::fputs(label_agreement_row("simulated: its network-like labels", agreement[1]).c_str(), stdout);
       std::printf("\n| labels | points | vehicle recall (n) | static precision | static recall | vehicle precision | ms per scan (read, deskew, label) |\n");
       std::printf("|---|---|---|---|---|---|---|\n");
-      double ms = 0.0;
-      o.labels = LabelSelection::parse("auto");
-      const VehicleAgreement automatic = simulated_vehicles(o, &ms);
-      print_row("auto", automatic, ms);
-      o.labels = LabelSelection::parse("");
-      const VehicleAgreement network = simulated_vehicles(o, &ms);
-      print_row("network-like", network, ms);
+      print_row("auto", agreement[0], ms[0]);
+      print_row("network-like", agreement[1], ms[1]);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_auto_labels: %s\n", e.what());

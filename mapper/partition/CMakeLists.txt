@@ -12,6 +12,6 @@ steadymap_add_library(partition
     src/ground_segmentation.cc
     src/label_table.cc
     src/partition.cc
-    src/vehicle_agreement.cc
+    src/label_agreement.cc
   PUBLIC_LINK steadymap::formats
   PRIVATE_LINK yaml-cpp)

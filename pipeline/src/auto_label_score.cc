@@ -13,53 +13,8 @@ namespace steadymap {
 namespace {
 
 double ratio(std::uint64_t a, std::uint64_t b) { return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0; }
-bool is_person(std::uint32_t id) { return id == 30 || id == 254; }
-bool is_static_id(std::uint32_t id) { return id >= 40 && id <= 99; }
 
 }  // namespace
-
-double LabelAgreement::car_recall() const { return ratio(car_found, car); }
-double LabelAgreement::moving_car_recall() const { return ratio(moving_car_found, moving_car); }
-double LabelAgreement::static_precision() const { return ratio(labelled_static_true, labelled_static); }
-double LabelAgreement::static_recall() const { return ratio(labelled_static_true, truth_static); }
-double LabelAgreement::car_precision() const { return ratio(labelled_car_true, labelled_car); }
-double LabelAgreement::person_recall() const { return ratio(person_found, person); }
-double LabelAgreement::person_precision() const { return ratio(labelled_person_true, labelled_person); }
-
-LabelAgreement& LabelAgreement::operator+=(const LabelAgreement& o) {
-  points += o.points;
-  car += o.car, car_found += o.car_found;
-  moving_car += o.moving_car, moving_car_found += o.moving_car_found;
-  person += o.person, person_found += o.person_found;
-  labelled_car += o.labelled_car, labelled_car_true += o.labelled_car_true;
-  labelled_person += o.labelled_person, labelled_person_true += o.labelled_person_true;
-  labelled_static += o.labelled_static, labelled_static_true += o.labelled_static_true;
-  truth_static += o.truth_static;
-  return *this;
-}
-
-void tally_agreement(const std::vector<std::uint32_t>& labels, const std::vector<std::uint32_t>& reference,
-                     const LabelTable& table, LabelAgreement* a) {
-  if (labels.size() != reference.size()) {
-    throw InputError("auto label score: " + std::to_string(labels.size()) + " labels for " + std::to_string(reference.size()) +
-                     " reference labels");
-  }
-  for (std::size_t i = 0; i < labels.size(); ++i) {
-    const std::uint32_t truth = semantic_of(reference[i]), id = semantic_of(labels[i]);
-    if (truth <= 1) continue;
-    ++a->points;
-    const bool car = id == auto_label::kCar, person = id == auto_label::kPerson;
-    const bool truth_car = truth == 10 || truth == 252;
-    a->car += truth == 10, a->car_found += truth == 10 && car;
-    a->moving_car += truth == 252, a->moving_car_found += truth == 252 && car;
-    a->person += is_person(truth), a->person_found += is_person(truth) && person;
-    a->labelled_car += car, a->labelled_car_true += car && truth_car;
-    a->labelled_person += person, a->labelled_person_true += person && is_person(truth);
-    const bool called_static = table.class_of(id) == DynamicClass::kStatic;
-    a->labelled_static += called_static, a->labelled_static_true += called_static && is_static_id(truth);
-    a->truth_static += is_static_id(truth);
-  }
-}
 
 LabelAgreement score_auto_labels_semantickitti(const std::string& bin_path, const std::string& label_path,
                                                const MapperConfig& config) {
@@ -119,7 +74,7 @@ std::string label_agreement_row(const std::string& name, const LabelAgreement& a
   return "| " + name + " | " + std::to_string(a.points) + " | " + recall_cell(a.car_found, a.car) + " | " +
          recall_cell(a.moving_car_found, a.moving_car) + " | " + ratio_cell(a.labelled_static_true, a.labelled_static, "%.4f") +
          " | " + ratio_cell(a.labelled_static_true, a.truth_static, "%.3f") + " | " +
-         ratio_cell(a.labelled_car_true, a.labelled_car, "%.3f") + " |\n";
+         ratio_cell(a.labelled_vehicle_car, a.labelled_vehicle, "%.3f") + " |\n";
 }
 
 }  // namespace steadymap

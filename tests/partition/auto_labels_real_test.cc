@@ -11,7 +11,7 @@
 
 #include "steadymap/partition/auto_labels.h"
 #include "steadymap/partition/label_table.h"
-#include "steadymap/partition/vehicle_agreement.h"
+#include "steadymap/partition/label_agreement.h"
 #include "test_util.h"
 
 namespace steadymap {
@@ -28,7 +28,7 @@ std::vector<T> read_records(const std::filesystem::path& path) {
 }
 
 /// The labeller on one scan (every ring, or every other one) scored against its labels.
-VehicleAgreement score(const std::string& bin, const std::string& label, int ring_step) {
+LabelAgreement score(const std::string& bin, const std::string& label, int ring_step) {
   const std::filesystem::path base = test::shared_data("semantickitti");
   const std::vector<float> raw = read_records<float>(base / (bin + ".bin"));
   const std::vector<std::uint32_t> reference = read_records<std::uint32_t>(base / (label + ".label"));
@@ -51,8 +51,8 @@ VehicleAgreement score(const std::string& bin, const std::string& label, int rin
   T_level_sensor.linear() = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal().toDenseMatrix();
   std::vector<std::uint32_t> labels;
   labeller.label(points, T_level_sensor, &labels);
-  VehicleAgreement a;
-  tally_vehicles(labels, truth, LabelTable::semantickitti(), &a);
+  LabelAgreement a;
+  tally_agreement(labels, truth, LabelTable::semantickitti(), &a);
   return a;
 }
 
@@ -71,9 +71,9 @@ void expect_at_least(double value, double target, double reached, const std::str
 
 void check_targets(int ring_step, double vehicle_recall, double static_precision, double vehicle_precision,
                    double scan_static_precision, double scan_vehicle_recall, double scan_vehicle_precision) {
-  VehicleAgreement pooled;
+  LabelAgreement pooled;
   for (const auto& s : kScans) {
-    const VehicleAgreement a = score(s[0], s[1], ring_step);
+    const LabelAgreement a = score(s[0], s[1], ring_step);
     const std::string name = std::string(s[0]) + (ring_step == 2 ? " (32 beams)" : "");
     EXPECT_GT(a.points, 1000u) << name;
     EXPECT_GE(a.static_recall(), 0.98) << name;  // met on every scan
@@ -96,8 +96,8 @@ TEST(AutoLabelsOnRealScans, TargetsOn32BeamScans) { check_targets(2, 0.835, 0.98
 TEST(AutoLabelsOnRealScans, VehicleIdsAndTheScoreOfOnePoint) {
   for (std::uint32_t id : {10u, 11u, 13u, 15u, 16u, 18u, 20u, 252u, 256u, 257u, 258u, 259u}) EXPECT_TRUE(is_vehicle_id(id)) << id;
   for (std::uint32_t id : {0u, 1u, 30u, 31u, 40u, 99u, 253u, 254u, 255u}) EXPECT_FALSE(is_vehicle_id(id)) << id;
-  VehicleAgreement a;
-  tally_vehicles({10, 10, 99, 99, 40}, {0, 18, 1, 50, 258}, LabelTable::semantickitti(), &a);
+  LabelAgreement a;
+  tally_agreement({10, 10, 99, 99, 40}, {0, 18, 1, 50, 258}, LabelTable::semantickitti(), &a);
   EXPECT_EQ(a.points, 3u);  // 0 and 1 left out
   EXPECT_EQ(a.vehicle, 2u);
   EXPECT_EQ(a.vehicle_found, 1u);
