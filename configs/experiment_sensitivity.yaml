@@ -1,4 +1,4 @@
-# The sensitivity runs of docs/RESULTS.md (the world's parameters no real data fixes, CONVENTIONS §1.7):
+# The runs of docs/RESULTS.md §1.1 and the sensitivity runs of §1.2 (the world's parameters no real data fixes, CONVENTIONS §1.5.2):
 # configs/experiment_demo.yaml's four cells (baseline and static maps of each world's first mapping
 # traversal, methods baseline and combined, the other 3 traversals localised from the uniform start)
 # with the steadymap profile only. Use with:

@@ -24,7 +24,7 @@ void add_simulate_command(CLI::App& app) {
     bool no_raw_png = false, raw_png = false, quiet = false;
     int days = 0, threads = 0;
     double gt_error = sim::NavConfig{}.gt_slow_xy;
-    // The world's parameters no real data fixes (CONVENTIONS 1.7): the sensitivity runs' settings.
+    // The world's parameters no real data fixes (CONVENTIONS 1.5.2): the sensitivity runs' settings.
     std::vector<double> parking_occupancy{sim::ParkingConfig{}.occupancy_min, sim::ParkingConfig{}.occupancy_max};
     double parking_turnover = sim::ParkingConfig{}.same_day_turnover;
     double long_stay_presence = sim::ParkingConfig{}.long_stay_presence;
@@ -45,25 +45,25 @@ void add_simulate_command(CLI::App& app) {
           {0, 100, "m", false, false})
       ->capture_default_str();
   auto* occupancy_option = checked(cmd->add_option("--parking-occupancy", o->parking_occupancy,
-                          "Share of short-stay bays occupied, drawn per day in [MIN, MAX] (CONVENTIONS 1.7)")
+                          "Share of short-stay bays occupied, drawn per day in [MIN, MAX] (CONVENTIONS 1.5.2)")
               ->expected(2),
           {0, 1, "", false, false})
       ->capture_default_str();
   auto* turnover_option = checked(cmd->add_option("--parking-turnover", o->parking_turnover,
-                          "Share of short-stay bays re-drawn for a later traversal of the same day (CONVENTIONS 1.7)"),
+                          "Share of short-stay bays re-drawn for a later traversal of the same day (CONVENTIONS 1.5.2)"),
           {0, 1, "", false, false})
       ->capture_default_str();
   auto* presence_option = checked(cmd->add_option("--long-stay-presence", o->long_stay_presence,
-                          "Probability that a long-stay vehicle is in its bay on a day (CONVENTIONS 1.7)"),
+                          "Probability that a long-stay vehicle is in its bay on a day (CONVENTIONS 1.5.2)"),
           {0, 1, "", false, false})
       ->capture_default_str();
   checked(cmd->add_option("--label-noise", o->label_noise,
                           "Factor on the network-like labels' confusion rates (edge, vehicle, missed object, person, "
-                          "static as car, ground; CONVENTIONS 1.7)"),
+                          "static as car, ground; CONVENTIONS 1.5.2)"),
           {0, 4, "", false, false})
       ->capture_default_str();
   checked(cmd->add_option("--traffic-density", o->traffic_density,
-                          "Factor on the moving vehicles per metre of lane, both directions (CONVENTIONS 1.7)"),
+                          "Factor on the moving vehicles per metre of lane, both directions (CONVENTIONS 1.5.2)"),
           {0.25, 4, "", false, false})
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", o->quiet, "No progress display");
