@@ -82,7 +82,7 @@ TEST(ExperimentDatasetIndex, BadEntriesAreRefusedNamingTheFileTheEntryAndTheReas
   EXPECT_EQ(refusal(dir, R"({"name": "01", "day": 9000000000, "mapping": false, "path": "seq/01"})"),
             at + "day: expected a whole number of days in [-1000000, 1000000], found number '9000000000'");
   EXPECT_EQ(refusal(dir, R"({"name": "01", "day": 3, "mapping": false, "path": "seq/09"})"),
-            at + "'01': no folder " + (dir / "seq" / "09").string());
+            at + "'01': no folder (or bag) " + (dir / "seq" / "09").string());
   EXPECT_EQ(refusal(dir, R"({"name": "01", "day": 3, "mapping": false, "path": "seq/01", "format": 3})"),
             at + "format: expected a non-empty string, found number '3'");
   fs::create_directories(dir / "empty");
