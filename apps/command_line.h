@@ -1,6 +1,6 @@
 #pragma once
 // A command's arguments as the user gave them, read back from the parsed options: the one source of
-// a map's recorded command line (provenance, joined by formats/shell_words.h) and of the options a
+// a map's recorded command line (provenance, joined by formats/util/shell_words.h) and of the options a
 // plan forwards to its jobs, so the two can never disagree or forget an option.
 #include <set>
 #include <string>

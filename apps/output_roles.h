@@ -1,7 +1,7 @@
 #pragma once
 // What each option of a command reads or writes. Options are tagged where they are declared; once
 // the command line parsed, and before any command runs, every output the user named is checked
-// against every input (formats/output_guard.h): a command never writes over what it reads, nor into
+// against every input (formats/util/output_guard.h): a command never writes over what it reads, nor into
 // a folder it reads, and two file outputs of one command are never the same file.
 #include <CLI/CLI.hpp>
 

@@ -10,7 +10,7 @@
 
 namespace steadymap::detail {
 
-/// The one bound of positions (formats/pose.h), for the readers here.
+/// The one bound of positions (formats/core/pose.h), for the readers here.
 using steadymap::kMaxCoordinate_m;
 
 /// Reads a text file line by line; strips a trailing '\r'; counts lines from 1.

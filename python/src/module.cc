@@ -1,6 +1,6 @@
 // The Python module `steadymap` (pybind11): maps (archive or built in memory) as numpy arrays, the
 // map builder from numpy points and poses, and NDT-MCL. Frames: the archive's world frame is FRD;
-// the array accessors take frame="flu" for REP-103 (formats/frame.h, the lossless cell mapping).
+// the array accessors take frame="flu" for REP-103 (formats/core/frame.h, the lossless cell mapping).
 #include <cstdio>
 #include <memory>
 #include <string>

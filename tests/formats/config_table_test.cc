@@ -1,4 +1,4 @@
-// The one config-table mechanism (formats/config_table.h) over yaml-cpp: the errors every config
+// The one config-table mechanism (formats/config/config_table.h) over yaml-cpp: the errors every config
 // reader relies on (duplicate, unknown, wrong type, non-finite, check) and the commented dump.
 #include <gtest/gtest.h>
 

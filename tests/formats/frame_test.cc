@@ -1,4 +1,4 @@
-// formats/frame.h: FRD ↔ FLU (REP-103) for points, covariances and cells, a known cell both ways.
+// formats/core/frame.h: FRD ↔ FLU (REP-103) for points, covariances and cells, a known cell both ways.
 #include <gtest/gtest.h>
 
 #include "steadymap/formats/core/error.h"

@@ -1,4 +1,4 @@
-// libFuzzer harness: read_tum (formats/tum.h).
+// libFuzzer harness: read_tum (formats/io/tum.h).
 #include "steadymap/formats/io/tum.h"
 #include "fuzz_util.h"
 

@@ -323,7 +323,7 @@ TEST(MapBuild, TheBuildJobAndMapBuilderFromTheSameScansGiveTheSameMap) {
   }
   write_map((dir / "map_builder.h5").string(), builder.finish());
   expect_same_cells(job.output, (dir / "map_builder.h5").string());
-  EXPECT_GT(ArchiveReader(job.output).index().size(), 1u);  // more than one submap: streaming was at work
+  EXPECT_GT(ArchiveReader(job.output).index().size(), 1u);  // several submaps (the streaming itself: tests/ndt_om/map_builder_test.cc)
 }
 
 /// Runs the CLI with `args`; returns its pid (the caller waits).

@@ -7,10 +7,10 @@
 //   within ±50 % of the real one's, and the chained ground truth stays within a bounded error of
 //   the truth: after the best rigid fit its RMSE is below the slow error's 2-D amplitude √2 σ
 //   (the random walk of before was 1.69 m RMSE on the paper preset).
-// Printed, not asserted: y (on the worlds of seed 3 the simulated drive moves sideways at 4 Hz,
+// Shown with a failure, not asserted: y (on the worlds of seed 3 the simulated drive moves sideways at 4 Hz,
 // 16–35 mm about the moving mean against the real 2.6 mm: the drive, not the ground truth's error),
 // the jitter about the 9-row moving mean (on the tiny preset's 40 m blocks the turns dominate yaw)
-// and the drift per km (a bounded error over 0.2–1.8 km routes: 1/length), docs/RESULTS.md §11.
+// and the drift per km (a bounded error over 0.2–1.8 km routes: 1/length), docs/RESULTS.md §5.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -87,14 +87,16 @@ TEST_P(GroundTruthTarget, JitterLikeTheRealOneAndNoDrift) {
     Eigen::Vector3d error_hf;
     const GroundTruthRealism g = simulated(GetParam(), seed, nav, &error_hf);
     const Eigen::Vector3d expected = std::sqrt(10.0 / 3.0) * Eigen::Vector3d(nav.gt_jitter_x, nav.gt_jitter_y, nav.gt_jitter_yaw);
-    std::printf("%s seed %llu: %.3f km, drift %.3f m (%.2f m/km; real closure %.3f m/km), aligned rmse %.3f m, jitter %.1f mm %.1f mm "
-                "%.2f mrad (real %.1f %.1f %.2f), hf %.1f mm %.1f mm %.2f mrad (real %.1f %.1f %.2f)\n",
+    char line[512], model[160];
+    std::snprintf(line, sizeof line, "%s seed %llu: %.3f km, drift %.3f m (%.2f m/km; real closure %.3f m/km), aligned rmse %.3f m, jitter %.1f mm %.1f mm "
+                "%.2f mrad (real %.1f %.1f %.2f), hf %.1f mm %.1f mm %.2f mrad (real %.1f %.1f %.2f)",
                 GetParam(), static_cast<unsigned long long>(seed), g.length_m / 1000, g.drift_m, g.drift_per_km, real.closure_per_km,
                 g.aligned_rmse_m, g.jitter.x() * 1e3, g.jitter.y() * 1e3, g.jitter.z() * 1e3, real.jitter.x() * 1e3,
                 real.jitter.y() * 1e3, real.jitter.z() * 1e3, g.jitter_hf.x() * 1e3, g.jitter_hf.y() * 1e3, g.jitter_hf.z() * 1e3,
                 real.jitter_hf.x() * 1e3, real.jitter_hf.y() * 1e3, real.jitter_hf.z() * 1e3);
-    std::printf("  error hf %.1f mm %.1f mm %.2f mrad (model %.1f %.1f %.2f)\n", error_hf.x() * 1e3, error_hf.y() * 1e3, error_hf.z() * 1e3,
+    std::snprintf(model, sizeof model, "  error hf %.1f mm %.1f mm %.2f mrad (model %.1f %.1f %.2f)", error_hf.x() * 1e3, error_hf.y() * 1e3, error_hf.z() * 1e3,
                 expected.x() * 1e3, expected.y() * 1e3, expected.z() * 1e3);
+    SCOPED_TRACE(std::string(line) + model);  // the measurements, shown when an assertion fails
     ASSERT_TRUE(g.has_truth);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(error_hf[k] / expected[k], 1.0, 0.3) << "component " << k;
     for (int k : {0, 2}) {

@@ -4,7 +4,7 @@
 //   {"traversals": [{"name": "00", "day": 0, "mapping": true, "format": "kitti", "path": "seq/00",
 //                    "poses": "poses/00.tum", "odometry": "odo/00.tum"}, ...]}
 // name (string, unique, one path component: it names output files and job ids; safe_name_component,
-// formats/output_guard.h), day (integer, days since the first traversal's day) and mapping (true: maps
+// formats/util/output_guard.h), day (integer, days since the first traversal's day) and mapping (true: maps
 // are built from it; false: it is localised) are required; the rest is optional:
 //   format    robotcar | kitti | pcd; default: detected from the folder (detect_source_format)
 //   path      the traversal's folder, relative to the data set folder; default: name

@@ -7,7 +7,7 @@
 // its source (format, poses, odometry: ExperimentJob). A map job that is re-run rewrites its map, so
 // the runs that read that map see a new identity and are re-run too.
 //
-// An input's identity is its content: the digest of a file is FNV-1a 64 (formats/digest.h) over its
+// An input's identity is its content: the digest of a file is FNV-1a 64 (formats/io/digest.h) over its
 // bytes; that of a folder folds the relative path and digest of every regular file under it. So a
 // file rewritten with other bytes is a changed input even when its size and modification time were
 // kept (`cp -p`, `rsync -t`, a restored backup), and a file touched or copied with the same bytes

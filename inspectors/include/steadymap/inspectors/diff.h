@@ -24,7 +24,7 @@
 namespace steadymap {
 
 /// Georeference origins closer than origin_tolerance_m (1 mm) and roll/pitch/yaw closer than
-/// rotation_tolerance_rad (1e-6 rad) are the same frame (formats/archive_compare.h).
+/// rotation_tolerance_rad (1e-6 rad) are the same frame (formats/io/archive_compare.h).
 using DiffConfig = FrameTolerance;
 
 /// Tallies of one submap or of the whole map. Means of the sums are taken over their counts.

@@ -40,7 +40,7 @@ struct ExportStats {
 std::string export_stats_to_text(const ExportStats& stats, const std::string& format, const std::string& path);
 
 /// Streams the selected cells of `reader` into `sink` (fields: cell_point_fields()) and finishes it.
-/// frame: the archive's FRD or REP-103 FLU (formats/frame.h: keys, means and covariances mapped).
+/// frame: the archive's FRD or REP-103 FLU (formats/core/frame.h: keys, means and covariances mapped).
 ExportStats export_cell_points(const ArchiveReader& reader, CellSelection selection, PointSink* sink,
                                MapFrame frame = MapFrame::kFrd);
 
@@ -54,7 +54,7 @@ ExportStats export_ply(const std::string& map_path, const std::string& out_path,
 /// regularised as SCHEMA.md says). Only cells that are occupied (log-odds > 0) and have a Gaussian
 /// are written: beluga's map has no other kind of cell. Root attributes record the source map, its
 /// frame and georeference (beluga ignores them).
-/// With frame flu the cells, means and covariances are REP-103 (z up; formats/frame.h).
+/// With frame flu the cells, means and covariances are REP-103 (z up; formats/core/frame.h).
 ExportStats export_beluga(const std::string& map_path, const std::string& out_path, MapFrame frame = MapFrame::kFrd);
 
 /// NDT ellipsoids for mesh viewers: a binary PLY mesh with one icosahedron (12 vertices, 20

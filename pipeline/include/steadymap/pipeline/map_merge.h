@@ -6,7 +6,7 @@
 //
 // Refused with an InputError naming the input, the object and both values (`steadymap merge` exits
 // 2): another archive format major (schema), voxel size, tiling or world frame
-// (formats/archive_compare.h), other map classes δm, occupancy or Gaussian constants, other
+// (formats/io/archive_compare.h), other map classes δm, occupancy or Gaussian constants, other
 // builder settings (carving, ray bundles, free cells, dropping statistics: the `map` section of the
 // inputs' recorded mapper_config), a traversal in two inputs (its points would count twice), the
 // output among the inputs.
