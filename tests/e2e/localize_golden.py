@@ -81,8 +81,8 @@ def main():
                 + (["--config"] + config if config else []))
             with open(out, "rb") as f:
                 tum[threads] = f.read()
-        check(len(tum["1"]) > 0 and tum["1"].count(b"\n") == int(SCANS), f"{profile}: expected {SCANS} estimates")
-        check(tum["1"] == tum["2"], f"{profile} profile: the TUM of --threads 1 and 2 differ")
+        assert len(tum["1"]) > 0 and tum["1"].count(b"\n") == int(SCANS), f"{profile}: expected {SCANS} estimates"
+        assert tum["1"] == tum["2"], f"{profile} profile: the TUM of --threads 1 and 2 differ"
         digests[profile] = hashlib.sha256(tum["1"]).hexdigest()
         print(f"  {profile}: {digests[profile]}")
     print(f"  inputs: {inputs}")
@@ -93,7 +93,7 @@ def main():
               "golden comparison not applicable (threads compared; the toy-world golden test pins the scoring)")
         return
     for profile, golden in GOLDEN.items():
-        check(digests[profile] == golden, f"{profile} profile: the estimates differ from the recorded ones")
+        assert digests[profile] == golden, f"{profile} profile: the estimates differ from the recorded ones"
 
 
 if __name__ == "__main__":

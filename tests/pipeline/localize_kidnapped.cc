@@ -29,6 +29,13 @@ int main(int argc, char** argv) {
     o.log = argv[8];
     const steadymap::Kidnapping kidnapping{std::stoull(argv[4]), std::stoull(argv[5])};
     const steadymap::LocalizeSummary s = steadymap::run_localize(o, {}, kidnapping);
+    // Known answers of any kidnapped run: the estimates were written, one per scan fed (the kidnapping's
+    // scans left out), every scan counted under one status.
+    if (!s.written || s.scans == 0 || s.tracking + s.lost + s.initializing != s.scans) {
+      std::fprintf(stderr, "localize_kidnapped: assertion failed: written %d, %llu scans, statuses %llu\n", s.written ? 1 : 0,
+                   static_cast<unsigned long long>(s.scans), static_cast<unsigned long long>(s.tracking + s.lost + s.initializing));
+      return 1;
+    }
     std::printf("%llu poses; lost %llu (%llu episodes); final status %s\n", static_cast<unsigned long long>(s.scans),
                 static_cast<unsigned long long>(s.lost), static_cast<unsigned long long>(s.lost_episodes), s.final_status.c_str());
     return 0;
